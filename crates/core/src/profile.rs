@@ -1,0 +1,148 @@
+//! The print profile: printer, slicer settings and material, loadable from TOML.
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// How the model will be printed. Every field has a default (PLA on a 0.4 mm nozzle), so a TOML
+/// file names only what differs; an unknown key is an error that names it.
+///
+/// ```
+/// use printready_core::PrintProfile;
+/// let p = PrintProfile::from_toml("target_size_mm = 150\ninfill = 0.15").unwrap();
+/// assert_eq!(p.target_size_mm, 150.0);
+/// assert_eq!(p.nozzle_mm, 0.4);
+/// assert!(PrintProfile::from_toml("nozle_mm = 0.6").unwrap_err().to_string().contains("nozle_mm"));
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PrintProfile {
+    /// Longest side of the print, as the thesis printed.
+    pub target_size_mm: f64,
+    pub nozzle_mm: f64,
+    pub line_width_mm: f64,
+    pub layer_height_mm: f64,
+    /// Wall loops.
+    pub perimeters: u32,
+    /// Solid layers at the top and at the bottom.
+    pub top_bottom_layers: u32,
+    /// Infill as a fraction of the inside, 0..1.
+    pub infill: f64,
+    /// PLA: 1.24 g/cm3 (NatureWorks Ingeo 3D850 technical data sheet).
+    pub density_g_cm3: f64,
+    /// Tensile strength along the printed lines. PLA printed flat, about 50 MPa (Song et al. 2017,
+    /// "Measurements of the mechanical response of unidirectional 3D-printed PLA", Materials & Design).
+    pub strength_in_plane_mpa: f64,
+    /// Tensile strength across layers, the weak direction: about half the in-plane value for PLA
+    /// in the same study, taken as 25 MPa.
+    pub strength_between_layers_mpa: f64,
+    /// A model is balanced when it must be tilted at least this much to fall.
+    pub min_tip_angle_deg: f64,
+    /// Points this close to the lowest point touch the build plate (about three layers).
+    pub floor_tolerance_mm: f64,
+    /// Cell of the solid at print scale: one nozzle width, the printer forms nothing finer.
+    pub solid_cell_mm: f64,
+    /// Cap on the solid's cells; a larger model gets coarser cells.
+    pub max_solid_cells: u64,
+}
+
+impl Default for PrintProfile {
+    fn default() -> Self {
+        Self {
+            target_size_mm: 100.0,
+            nozzle_mm: 0.4,
+            line_width_mm: 0.45,
+            layer_height_mm: 0.15,
+            perimeters: 2,
+            top_bottom_layers: 4,
+            infill: 0.2,
+            density_g_cm3: 1.24,
+            strength_in_plane_mpa: 50.0,
+            strength_between_layers_mpa: 25.0,
+            min_tip_angle_deg: 5.0,
+            floor_tolerance_mm: 0.5,
+            solid_cell_mm: 0.4,
+            max_solid_cells: 16_000_000,
+        }
+    }
+}
+
+/// A profile that could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum ProfileError {
+    #[error("cannot read profile {path}: {source}")]
+    Io { path: String, source: std::io::Error },
+    #[error("profile {path}: {message}")]
+    Invalid { path: String, message: String },
+}
+
+impl PrintProfile {
+    /// Parses a TOML profile and checks that its values make sense.
+    pub fn from_toml(text: &str) -> Result<Self, String> {
+        let profile: PrintProfile = toml::from_str(text).map_err(|e| e.to_string().trim_end().to_owned())?;
+        profile.validate()?;
+        Ok(profile)
+    }
+
+    pub fn load(path: &Path) -> Result<Self, ProfileError> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| ProfileError::Io { path: name.clone(), source })?;
+        Self::from_toml(&text).map_err(|message| ProfileError::Invalid { path: name, message })
+    }
+
+    fn validate(&self) -> Result<(), String> {
+        let positive = [
+            ("target_size_mm", self.target_size_mm),
+            ("nozzle_mm", self.nozzle_mm),
+            ("line_width_mm", self.line_width_mm),
+            ("layer_height_mm", self.layer_height_mm),
+            ("density_g_cm3", self.density_g_cm3),
+            ("strength_in_plane_mpa", self.strength_in_plane_mpa),
+            ("strength_between_layers_mpa", self.strength_between_layers_mpa),
+            ("solid_cell_mm", self.solid_cell_mm),
+        ];
+        for (name, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(format!("{name} must be a positive number, not {value}"));
+            }
+        }
+        if !(0.0..=1.0).contains(&self.infill) {
+            return Err(format!("infill is a fraction from 0 to 1, not {}", self.infill));
+        }
+        if !(self.floor_tolerance_mm.is_finite() && self.floor_tolerance_mm >= 0.0) {
+            return Err(format!("floor_tolerance_mm must be zero or more, not {}", self.floor_tolerance_mm));
+        }
+        if !(0.0..90.0).contains(&self.min_tip_angle_deg) {
+            return Err(format!("min_tip_angle_deg must be from 0 to 90, not {}", self.min_tip_angle_deg));
+        }
+        if self.max_solid_cells == 0 {
+            return Err("max_solid_cells must be at least 1".to_owned());
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn empty_toml_is_the_default() {
+        assert_eq!(PrintProfile::from_toml("").unwrap(), PrintProfile::default());
+    }
+
+    #[test]
+    fn shipped_default_profile_matches_the_code() {
+        let shipped = include_str!("../../../assets/profiles/pla-0.4mm.toml");
+        assert_eq!(PrintProfile::from_toml(shipped).unwrap(), PrintProfile::default());
+    }
+
+    #[test]
+    fn bad_values_are_named() {
+        let err = PrintProfile::from_toml("infill = 1.5").unwrap_err();
+        assert!(err.contains("infill"), "{err}");
+        let err = PrintProfile::from_toml("target_size_mm = -3").unwrap_err();
+        assert!(err.contains("target_size_mm"), "{err}");
+        let err = PrintProfile::from_toml("perimeters = \"two\"").unwrap_err();
+        assert!(err.contains("perimeters") || err.contains("integer"), "{err}");
+    }
+}

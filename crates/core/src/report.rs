@@ -1,0 +1,142 @@
+//! The JSON report of `check` (its schema is `schema/report.schema.json`) and its human summary.
+
+use crate::import::{ImportError, Loaded};
+use crate::model::Model;
+use crate::profile::PrintProfile;
+use serde::Serialize;
+
+/// Facts about the model as read and cleaned.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModelFacts {
+    /// Triangles as read, after polygons were triangulated.
+    pub triangles: usize,
+    pub duplicate_triangles: usize,
+    pub degenerate_triangles: usize,
+    /// Triangles in double-sided sheets of zero thickness, left out of the solid.
+    pub sheet_triangles: usize,
+    pub reoriented_triangles: usize,
+    pub flipped_shells: usize,
+    /// After welding, only those a triangle uses.
+    pub vertices: usize,
+    pub parts: usize,
+    /// Model units, the file's own axes.
+    pub bounds_min: [f64; 3],
+    pub bounds_max: [f64; 3],
+    /// Print size at the profile's target size, the file's own axes.
+    pub size_mm: [f64; 3],
+    pub closed: bool,
+    pub boundary_edges: usize,
+    pub nonmanifold_edges: usize,
+}
+
+impl ModelFacts {
+    pub fn new(model: &Model, profile: &PrintProfile) -> Self {
+        let topology = model.topology();
+        let (lo, hi) = model.file_bounds();
+        let scale = model.print_scale(profile.target_size_mm);
+        let c = model.cleanup;
+        ModelFacts {
+            triangles: c.triangles_read,
+            duplicate_triangles: c.duplicate_triangles,
+            degenerate_triangles: c.degenerate_triangles,
+            sheet_triangles: c.sheet_triangles,
+            reoriented_triangles: c.reoriented_triangles,
+            flipped_shells: c.flipped_shells,
+            vertices: model.positions.len(),
+            parts: model.parts.len(),
+            bounds_min: lo.to_array(),
+            bounds_max: hi.to_array(),
+            size_mm: ((hi - lo) * scale).to_array(),
+            closed: topology.closed,
+            boundary_edges: topology.boundary_edges,
+            nonmanifold_edges: topology.nonmanifold_edges,
+        }
+    }
+}
+
+/// Why a file could not be checked.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ErrorInfo {
+    pub message: String,
+    pub line: Option<usize>,
+}
+
+/// One model's entry in the report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModelReport {
+    pub file: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub model: Option<ModelFacts>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<ErrorInfo>,
+    pub warnings: Vec<String>,
+    /// Until the analyses land: the model loaded and has triangles.
+    pub approved: bool,
+}
+
+impl ModelReport {
+    pub fn new(file: &str, loaded: &Result<Loaded, ImportError>, profile: &PrintProfile) -> Self {
+        match loaded {
+            Ok(loaded) => ModelReport {
+                file: file.to_owned(),
+                model: Some(ModelFacts::new(&loaded.model, profile)),
+                error: None,
+                warnings: loaded.warnings.clone(),
+                approved: !loaded.model.triangles.is_empty(),
+            },
+            Err(e) => ModelReport {
+                file: file.to_owned(),
+                model: None,
+                error: Some(ErrorInfo { message: e.message.clone(), line: e.line }),
+                warnings: Vec::new(),
+                approved: false,
+            },
+        }
+    }
+
+    /// A few lines for a person: what the model is and what is wrong with it.
+    pub fn summary(&self) -> String {
+        let mut out = String::new();
+        let Some(m) = &self.model else {
+            let e = self.error.as_ref().map_or_else(String::new, |e| match e.line {
+                Some(l) => format!("line {l}: {}", e.message),
+                None => e.message.clone(),
+            });
+            return format!("{}: cannot be read: {e}\n", self.file);
+        };
+        let verdict = if self.approved { "ok" } else { "rejected" };
+        let [x, y, z] = m.size_mm;
+        out += &format!(
+            "{}: {verdict}, {} triangles, {} vertices, {} parts, {x:.1} x {y:.1} x {z:.1} mm\n",
+            self.file, m.triangles, m.vertices, m.parts
+        );
+        if m.closed {
+            out += "  surface: closed\n";
+        } else {
+            out += &format!(
+                "  surface: not closed ({} boundary edges, {} non-manifold edges)\n",
+                m.boundary_edges, m.nonmanifold_edges
+            );
+        }
+        let cleaned = [
+            (m.duplicate_triangles, "duplicate triangles ignored"),
+            (m.degenerate_triangles, "zero-area triangles ignored"),
+            (m.sheet_triangles, "triangles in zero-thickness sheets left out of the solid"),
+            (m.reoriented_triangles, "triangles turned to match their neighbours"),
+            (m.flipped_shells, "inside-out shells turned outward"),
+        ];
+        for (count, what) in cleaned.iter().filter(|(c, _)| *c > 0) {
+            out += &format!("  clean-up: {count} {what}\n");
+        }
+        for w in &self.warnings {
+            out += &format!("  warning: {w}\n");
+        }
+        out
+    }
+}
+
+/// The whole `check --json` document.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CheckReport {
+    pub models: Vec<ModelReport>,
+}

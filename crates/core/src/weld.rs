@@ -1,0 +1,95 @@
+//! Welding: positions within a tolerance of each other become one vertex.
+
+use glam::DVec3;
+use std::collections::HashMap;
+
+/// The relative tolerance of DESIGN.md: positions closer than this times the bounding-box diagonal
+/// are one vertex.
+pub const WELD_TOLERANCE: f64 = 1e-8;
+
+/// Welds `positions`, keeping only those in `used` (indices into `positions`, any order).
+///
+/// Returns the welded positions, in order of first use by ascending index, and for every input
+/// index the welded index (`u32::MAX` for an unused one).
+pub fn weld(positions: &[DVec3], used: &[bool]) -> (Vec<DVec3>, Vec<u32>) {
+    let (lo, hi) = positions
+        .iter()
+        .zip(used)
+        .filter(|(_, u)| **u)
+        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), (p, _)| (lo.min(*p), hi.max(*p)));
+    let tolerance = if lo.x.is_finite() { (hi - lo).length() * WELD_TOLERANCE } else { 0.0 };
+
+    let mut welded: Vec<DVec3> = Vec::new();
+    let mut remap = vec![u32::MAX; positions.len()];
+    // Cells of the tolerance's size: a match lies in the cell of the point or one of its 26 neighbours.
+    let mut cells: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+    let cell_of = |p: DVec3| -> [i64; 3] {
+        if tolerance > 0.0 {
+            let c = ((p - lo) / tolerance).floor();
+            [c.x as i64, c.y as i64, c.z as i64]
+        } else {
+            [p.x.to_bits() as i64, p.y.to_bits() as i64, p.z.to_bits() as i64]
+        }
+    };
+    for (i, p) in positions.iter().enumerate() {
+        if !used[i] {
+            continue;
+        }
+        let cell = cell_of(*p);
+        let found = if tolerance > 0.0 {
+            neighbours(cell).find_map(|n| {
+                cells.get(&n)?.iter().copied().find(|&w| welded[w as usize].distance(*p) <= tolerance)
+            })
+        } else {
+            cells.get(&cell).and_then(|list| list.first().copied())
+        };
+        remap[i] = match found {
+            Some(w) => w,
+            None => {
+                let w = welded.len() as u32;
+                welded.push(*p);
+                cells.entry(cell).or_default().push(w);
+                w
+            }
+        };
+    }
+    (welded, remap)
+}
+
+fn neighbours(c: [i64; 3]) -> impl Iterator<Item = [i64; 3]> {
+    (0..27).map(move |k| [c[0] + k % 3 - 1, c[1] + (k / 3) % 3 - 1, c[2] + k / 9 - 1])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn merges_within_tolerance_only() {
+        let diag_scale = DVec3::new(1.0, 0.0, 0.0);
+        let points = [
+            DVec3::ZERO,
+            DVec3::splat(1e-10), // within 1e-8 of a diagonal of about 1: merged
+            diag_scale,
+            DVec3::new(1.0, 1e-6, 0.0), // 1e-6 away: kept
+        ];
+        let (welded, remap) = weld(&points, &[true; 4]);
+        assert_eq!(welded.len(), 3);
+        assert_eq!(remap, vec![0, 0, 1, 2]);
+    }
+
+    #[test]
+    fn unused_points_are_dropped() {
+        let points = [DVec3::ZERO, DVec3::ONE, DVec3::X];
+        let (welded, remap) = weld(&points, &[true, false, true]);
+        assert_eq!(welded, vec![DVec3::ZERO, DVec3::X]);
+        assert_eq!(remap, vec![0, u32::MAX, 1]);
+    }
+
+    #[test]
+    fn all_points_equal() {
+        let points = [DVec3::ONE; 3];
+        let (welded, _) = weld(&points, &[true; 3]);
+        assert_eq!(welded.len(), 1);
+    }
+}
