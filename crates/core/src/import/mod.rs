@@ -95,6 +95,13 @@ impl std::error::Error for ImportError {}
 
 /// Reads a model file; sibling files (an OBJ's MTL) are looked up beside it.
 pub fn load_path(path: &Path, options: &ImportOptions) -> Result<Loaded, ImportError> {
+    let (raw, format, warnings) = read_raw_path(path)?;
+    build(raw, format, warnings, options)
+}
+
+/// Reads a model file as the triangle soup it holds, before welding and clean-up, in the file's
+/// axes: what another tool that reads the same file sees.
+pub fn read_raw_path(path: &Path) -> Result<(RawMesh, Format, Vec<String>), ImportError> {
     let format = Format::from_path(path).ok_or_else(|| {
         ImportError::new("unknown file type: printready reads .obj, .stl, .ply and .3mf files")
     })?;
@@ -110,7 +117,7 @@ pub fn load_path(path: &Path, options: &ImportOptions) -> Result<Loaded, ImportE
         )));
     }
     let bytes = std::fs::read(path).map_err(|e| ImportError::new(format!("cannot read the file: {e}")))?;
-    load(&bytes, format, path.parent(), options)
+    read_raw(&bytes, format, path.parent())
 }
 
 /// Reads a model from memory; `name` gives the format by its extension. An OBJ's MTL is not
@@ -118,10 +125,11 @@ pub fn load_path(path: &Path, options: &ImportOptions) -> Result<Loaded, ImportE
 pub fn load_bytes(bytes: &[u8], name: &str, options: &ImportOptions) -> Result<Loaded, ImportError> {
     let format = Format::from_path(Path::new(name))
         .ok_or_else(|| ImportError::new(format!("unknown file type of '{name}'")))?;
-    load(bytes, format, None, options)
+    let (raw, format, warnings) = read_raw(bytes, format, None)?;
+    build(raw, format, warnings, options)
 }
 
-fn load(bytes: &[u8], format: Format, dir: Option<&Path>, options: &ImportOptions) -> Result<Loaded, ImportError> {
+fn read_raw(bytes: &[u8], format: Format, dir: Option<&Path>) -> Result<(RawMesh, Format, Vec<String>), ImportError> {
     if bytes.is_empty() {
         return Err(ImportError::new("the file is empty"));
     }
@@ -135,6 +143,10 @@ fn load(bytes: &[u8], format: Format, dir: Option<&Path>, options: &ImportOption
     if raw.triangles.is_empty() {
         return Err(ImportError::new("the file has no triangles"));
     }
+    Ok((raw, format, warnings))
+}
+
+fn build(raw: RawMesh, format: Format, warnings: Vec<String>, options: &ImportOptions) -> Result<Loaded, ImportError> {
     let up = options.up.unwrap_or(format.default_up());
     let model = Model::from_raw(raw, up).map_err(|e| ImportError::new(e.to_string()))?;
     if model.triangles.is_empty() {

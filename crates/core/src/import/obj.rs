@@ -15,12 +15,12 @@ pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<String>)
     if let Some(line) = line_with_nul(bytes) {
         return Err(ImportError::at_line(line, "binary data: this is not a text OBJ file"));
     }
-    let text = String::from_utf8_lossy(bytes);
+    let text = prepare_lines(&String::from_utf8_lossy(bytes));
     let text = if has_comma_decimals(&text) {
         warnings.push("numbers use a comma as decimal separator; read as points".to_owned());
         commas_to_points(&text)
     } else {
-        text.into_owned()
+        text
     };
     validate(&text)?;
 
@@ -75,6 +75,31 @@ pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<String>)
         }
     }
     Ok(raw)
+}
+
+/// Joins lines that end in a backslash with the next, as the OBJ format allows, and blanks a
+/// `usemtl` with no name (tobj refuses it), keeping every line at its number.
+fn prepare_lines(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut pending_breaks = 0;
+    for line in text.lines() {
+        match line.strip_suffix('\\') {
+            Some(head) => {
+                out.push_str(head);
+                out.push(' ');
+                pending_breaks += 1;
+            }
+            None => {
+                if line.split_whitespace().ne(["usemtl"]) {
+                    out.push_str(line);
+                }
+                out.push('\n');
+                out.extend(std::iter::repeat_n('\n', pending_breaks));
+                pending_breaks = 0;
+            }
+        }
+    }
+    out
 }
 
 fn line_with_nul(bytes: &[u8]) -> Option<usize> {
@@ -213,6 +238,14 @@ mod tests {
         assert_eq!(raw.triangles.len(), 3);
         assert_eq!(raw.parts, vec!["quad", "second"]);
         assert_eq!(raw.triangle_part, vec![0, 0, 1]);
+    }
+
+    #[test]
+    fn continued_lines_are_joined_and_keep_numbers() {
+        let raw = read_str("usemtl \nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 \\\n 3 4\nf 1 2 3\n").unwrap();
+        assert_eq!(raw.triangles.len(), 3);
+        let err = read_str("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 \\\n 2 3\nv 1 x 0\n").unwrap_err();
+        assert_eq!(err.line, Some(6));
     }
 
     #[test]

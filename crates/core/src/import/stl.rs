@@ -34,7 +34,7 @@ pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
 
 fn looks_ascii(bytes: &[u8]) -> bool {
     let start = bytes.iter().position(|b| !b.is_ascii_whitespace()).unwrap_or(bytes.len());
-    bytes[start..].starts_with(b"solid") && bytes.iter().take(4096).all(|b| b.is_ascii() && *b != 0)
+    bytes[start..].len() >= 5 && bytes[start..start + 5].eq_ignore_ascii_case(b"solid") && bytes.iter().take(4096).all(|b| b.is_ascii() && *b != 0)
 }
 
 fn read_binary(bytes: &[u8], count: usize) -> RawMesh {
@@ -82,7 +82,8 @@ fn read_ascii(bytes: &[u8]) -> Result<RawMesh, ImportError> {
     let mut facet: Vec<DVec3> = Vec::new();
     let mut facet_line = 1;
     while let Some((line, word)) = words.next() {
-        match word {
+        // Keywords are case-insensitive: some exporters write SOLID, FACET, VERTEX.
+        match word.to_ascii_lowercase().as_str() {
             "solid" | "endsolid" => {
                 // The name runs to the end of its line.
                 while words.peek().is_some_and(|(l, _)| *l == line) {
@@ -116,10 +117,15 @@ fn read_ascii(bytes: &[u8]) -> Result<RawMesh, ImportError> {
                 let n = raw.positions.len() as u32 - base;
                 raw.triangles.extend((1..n - 1).map(|k| [base, base + k, base + k + 1]));
             }
-            // Normals are recomputed from the winding; loops and ends carry nothing.
-            "normal" | "outer" | "loop" | "endloop" => {}
-            _ if word.parse::<f64>().is_ok() => {}
-            other => return Err(ImportError::at_line(line, format!("unexpected '{other}' in an ASCII STL file"))),
+            // Normals are recomputed from the winding (some files write +inf or words there).
+            "normal" => {
+                for _ in 0..3 {
+                    words.next_if(|(l, _)| *l == line);
+                }
+            }
+            // Everything else carries nothing: PrusaSlicer, too, reads files with words after
+            // `endloop` and `endfacet`.
+            _ => {}
         }
     }
     Ok(raw)
@@ -138,6 +144,12 @@ mod tests {
             assert_eq!(raw.triangles.len(), 1);
             assert_eq!(raw.positions[1], DVec3::X);
         }
+    }
+
+    #[test]
+    fn ascii_keywords_in_any_case_and_odd_normals() {
+        let text = ASCII.to_uppercase().replace("NORMAL 0 0 1", "NORMAL +inf -inf weirdvalue");
+        assert_eq!(read(text.as_bytes()).unwrap().triangles.len(), 1);
     }
 
     #[test]
