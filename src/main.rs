@@ -1,1 +1,14 @@
-fn main() {}
+//! The `printready` command: with no subcommand it opens the app, otherwise it runs the CLI.
+
+use clap::Parser;
+use printready::cli::{Cli, Command};
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match cli.command {
+        Some(Command::Check(args)) => printready::cli::check(&args),
+        Some(Command::Export(args)) => printready::cli::export(&args),
+        None => printready::run_app(cli.model.unwrap_or_else(printready::sample_model_path)),
+    }
+}

@@ -1,0 +1,177 @@
+//! The command line: `check` and `export` run the same core as the app, so a teacher can check a
+//! whole class's folder at once.
+
+use clap::{Args, Parser, Subcommand};
+use printready_core::axes::UpAxis;
+use printready_core::export::{ExportFormat, export as write_export};
+use printready_core::import::{ImportOptions, load_path};
+use printready_core::report::{CheckReport, ModelReport};
+use printready_core::PrintProfile;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Exit status: approved or done.
+const OK: u8 = 0;
+/// Exit status: a model was rejected.
+const REJECTED: u8 = 1;
+/// Exit status: an input could not be read, or another error.
+const ERROR: u8 = 2;
+
+#[derive(Parser, Debug)]
+#[command(name = "printready", version, about = "Turn a Google Blocks model into a 3D print that comes out in one piece, stands up and survives a drop.")]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// A model to open in the app (the bundled sample when left out).
+    pub model: Option<PathBuf>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Check models for printing and print what is wrong (exit 0 all approved, 1 rejected, 2 unreadable).
+    Check(CheckArgs),
+    /// Export a model for the slicer, scaled to its print size.
+    Export(ExportArgs),
+}
+
+/// Options every command that reads a model shares.
+#[derive(Args, Debug, Clone)]
+pub struct ModelOptions {
+    /// Print profile (TOML); the defaults are PLA on a 0.4 mm nozzle.
+    #[arg(long, value_name = "FILE")]
+    pub profile: Option<PathBuf>,
+    /// The file's up axis; OBJ files are read as Y up, STL, PLY and 3MF as Z up.
+    #[arg(long, value_name = "y|z")]
+    pub up: Option<UpAxis>,
+    /// Longest side of the print in millimetres (the profile's target size otherwise).
+    #[arg(long, value_name = "N")]
+    pub size_mm: Option<f64>,
+}
+
+#[derive(Args, Debug)]
+pub struct CheckArgs {
+    #[arg(required = true, value_name = "MODEL")]
+    pub models: Vec<PathBuf>,
+    /// One JSON document for the whole run instead of the summaries.
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub options: ModelOptions,
+}
+
+#[derive(Args, Debug)]
+pub struct ExportArgs {
+    #[arg(value_name = "MODEL")]
+    pub model: PathBuf,
+    /// Output file: .stl, .3mf or .obj (with its .mtl beside it).
+    #[arg(short, long, value_name = "OUT")]
+    pub output: PathBuf,
+    /// ASCII STL instead of binary.
+    #[arg(long)]
+    pub ascii: bool,
+    /// Export even when the checks reject the model.
+    #[arg(long)]
+    pub force: bool,
+    #[command(flatten)]
+    pub options: ModelOptions,
+}
+
+impl ModelOptions {
+    /// The profile in force, with `--size-mm` applied.
+    fn profile(&self) -> Result<PrintProfile, String> {
+        let mut profile = match &self.profile {
+            Some(path) => PrintProfile::load(path).map_err(|e| e.to_string())?,
+            None => PrintProfile::default(),
+        };
+        if let Some(size) = self.size_mm {
+            if !(size.is_finite() && size > 0.0) {
+                return Err(format!("--size-mm must be a positive number of millimetres, not {size}"));
+            }
+            profile.target_size_mm = size;
+        }
+        Ok(profile)
+    }
+
+    fn import(&self) -> ImportOptions {
+        ImportOptions { up: self.up }
+    }
+}
+
+fn display(path: &Path) -> String {
+    path.display().to_string()
+}
+
+pub fn check(args: &CheckArgs) -> ExitCode {
+    let profile = match args.options.profile() {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("printready: {e}");
+            return ExitCode::from(ERROR);
+        }
+    };
+    let reports: Vec<ModelReport> = args
+        .models
+        .iter()
+        .map(|path| ModelReport::new(&display(path), &load_path(path, &args.options.import()), &profile))
+        .collect();
+    let status = reports
+        .iter()
+        .map(|r| match (&r.error, r.approved) {
+            (Some(_), _) => ERROR,
+            (None, false) => REJECTED,
+            (None, true) => OK,
+        })
+        .max()
+        .unwrap_or(OK);
+    if args.json {
+        let report = CheckReport { models: reports };
+        match serde_json::to_string_pretty(&report) {
+            Ok(json) => println!("{json}"),
+            Err(e) => {
+                eprintln!("printready: cannot write the report: {e}");
+                return ExitCode::from(ERROR);
+            }
+        }
+    } else {
+        for report in &reports {
+            print!("{}", report.summary());
+        }
+    }
+    ExitCode::from(status)
+}
+
+pub fn export(args: &ExportArgs) -> ExitCode {
+    match run_export(args) {
+        Ok(status) => ExitCode::from(status),
+        Err(message) => {
+            eprintln!("printready: {message}");
+            ExitCode::from(ERROR)
+        }
+    }
+}
+
+fn run_export(args: &ExportArgs) -> Result<u8, String> {
+    let profile = args.options.profile()?;
+    let format = ExportFormat::for_path(&args.output, args.ascii).map_err(|e| e.to_string())?;
+    let file = display(&args.model);
+    let loaded = load_path(&args.model, &args.options.import());
+    let report = ModelReport::new(&file, &loaded, &profile);
+    let loaded = loaded.map_err(|e| format!("{file}: cannot be read: {e}"))?;
+    if !report.approved && !args.force {
+        print!("{}", report.summary());
+        eprintln!("printready: not exported because the checks reject the model; --force exports it anyway");
+        return Ok(REJECTED);
+    }
+    let done = write_export(&loaded.model, &args.output, format, profile.target_size_mm).map_err(|e| e.to_string())?;
+    let names: Vec<String> = done.files.iter().map(|p| display(p)).collect();
+    println!(
+        "wrote {}: {} triangles, {:.1} x {:.1} x {:.1} mm",
+        names.join(" and "),
+        done.triangles,
+        done.size_mm.x,
+        done.size_mm.y,
+        done.size_mm.z
+    );
+    Ok(OK)
+}

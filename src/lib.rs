@@ -1,0 +1,42 @@
+//! The printready app: one [`AppPlugin`] that adds one plugin per feature.
+//!
+//! Each feature module exposes `plugin(app)`; the core crate does the geometry, these plugins
+//! turn its results into entities.
+
+pub mod cli;
+pub mod model;
+mod camera;
+
+use bevy::prelude::*;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// The bundled sample model, opened when no model is named.
+pub fn sample_model_path() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/seesaw.obj"))
+}
+
+/// The whole app on a flat screen.
+pub struct AppPlugin {
+    pub model: PathBuf,
+}
+
+impl Plugin for AppPlugin {
+    fn build(&self, app: &mut App) {
+        app.add_plugins(DefaultPlugins.set(WindowPlugin {
+            primary_window: Some(Window { title: "printready".into(), ..default() }),
+            ..default()
+        }))
+        .insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
+        .insert_resource(model::ModelSource(self.model.clone()))
+        .add_plugins((model::plugin, camera::plugin));
+    }
+}
+
+/// Opens the window with `model` and runs until it is closed.
+pub fn run_app(model: PathBuf) -> ExitCode {
+    match App::new().add_plugins(AppPlugin { model }).run() {
+        AppExit::Success => ExitCode::SUCCESS,
+        AppExit::Error(code) => ExitCode::from(code.get()),
+    }
+}

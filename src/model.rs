@@ -1,0 +1,131 @@
+//! The model plugin: loads the model, holds it with its revision, sends [`ModelChanged`], and
+//! shows it as a flat-shaded mesh in its material colours at print size.
+
+use bevy::asset::RenderAssetUsages;
+use bevy::mesh::PrimitiveTopology;
+use bevy::prelude::*;
+use printready_core::import::{ImportOptions, load_path};
+use printready_core::{Model, PrintProfile};
+use std::path::PathBuf;
+
+pub fn plugin(app: &mut App) {
+    app.add_message::<ModelChanged>()
+        .init_resource::<Profile>()
+        .init_resource::<LoadStatus>()
+        .add_systems(Startup, load_model_source)
+        .add_systems(Update, show_model.run_if(on_message::<ModelChanged>));
+}
+
+/// The file the app opens at start.
+#[derive(Resource, Clone, Debug)]
+pub struct ModelSource(pub PathBuf);
+
+/// The print profile in force.
+#[derive(Resource, Clone, Debug, Default)]
+pub struct Profile(pub PrintProfile);
+
+/// The model being worked on. `revision` increases with every change, so analyses can drop
+/// results of a model that is no longer current.
+#[derive(Resource, Clone, Debug)]
+pub struct CurrentModel {
+    pub model: Model,
+    pub revision: u64,
+    pub path: PathBuf,
+}
+
+/// Sent whenever [`CurrentModel`] changes.
+#[derive(Message, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ModelChanged {
+    pub revision: u64,
+}
+
+/// What the last load said: shown to the user, the model in hand is kept on an error.
+#[derive(Resource, Clone, Debug, Default, PartialEq)]
+pub enum LoadStatus {
+    #[default]
+    Nothing,
+    Loaded { warnings: Vec<String> },
+    Failed { path: PathBuf, message: String },
+}
+
+/// The entity that shows the model.
+#[derive(Component)]
+pub struct ModelView;
+
+fn load_model_source(mut commands: Commands, source: Option<Res<ModelSource>>, current: Option<Res<CurrentModel>>, mut status: ResMut<LoadStatus>, mut changed: MessageWriter<ModelChanged>) {
+    let Some(source) = source else { return };
+    let revision = current.map_or(0, |c| c.revision) + 1;
+    match load_path(&source.0, &ImportOptions::default()) {
+        Ok(loaded) => {
+            for w in &loaded.warnings {
+                warn!("{}: {w}", source.0.display());
+            }
+            *status = LoadStatus::Loaded { warnings: loaded.warnings };
+            commands.insert_resource(CurrentModel { model: loaded.model, revision, path: source.0.clone() });
+            changed.write(ModelChanged { revision });
+        }
+        Err(e) => {
+            error!("{}: cannot be read: {e}", source.0.display());
+            *status = LoadStatus::Failed { path: source.0.clone(), message: e.to_string() };
+        }
+    }
+}
+
+/// Metres per model unit when shown: the print's own size, as the balance simulation uses.
+pub fn display_scale(model: &Model, profile: &PrintProfile) -> f32 {
+    (model.print_scale(profile.target_size_mm) / 1000.0) as f32
+}
+
+/// A flat-shaded mesh: three corners per triangle, each with the face normal and its colour.
+pub fn build_mesh(model: &Model) -> Mesh {
+    let n = model.triangles.len() * 3;
+    let (mut positions, mut normals, mut colors) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+    for tri in &model.triangles {
+        let [a, b, c] = tri.vertices.map(|v| model.positions[v as usize].as_vec3());
+        let normal = (b - a).cross(c - a).normalize_or_zero().to_array();
+        let [r, g, bl] = tri
+            .material
+            .and_then(|m| model.materials.get(m as usize))
+            .map_or([0.75, 0.75, 0.78], |m| m.color);
+        for p in [a, b, c] {
+            positions.push(p.to_array());
+            normals.push(normal);
+            colors.push([r, g, bl, 1.0]);
+        }
+    }
+    Mesh::new(PrimitiveTopology::TriangleList, RenderAssetUsages::default())
+        .with_inserted_attribute(Mesh::ATTRIBUTE_POSITION, positions)
+        .with_inserted_attribute(Mesh::ATTRIBUTE_NORMAL, normals)
+        .with_inserted_attribute(Mesh::ATTRIBUTE_COLOR, colors)
+}
+
+fn show_model(
+    mut commands: Commands,
+    current: Res<CurrentModel>,
+    profile: Res<Profile>,
+    views: Query<Entity, With<ModelView>>,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<StandardMaterial>>,
+) {
+    for view in &views {
+        commands.entity(view).despawn();
+    }
+    let model = &current.model;
+    let scale = display_scale(model, &profile.0);
+    // Stand the model on the floor (y = 0), centred over the origin.
+    let (lo, hi) = model.bounds();
+    let centre = ((lo + hi) / 2.0).as_vec3();
+    let offset = Vec3::new(-centre.x, -lo.y as f32, -centre.z) * scale;
+    commands.spawn((
+        ModelView,
+        Mesh3d(meshes.add(build_mesh(model))),
+        MeshMaterial3d(materials.add(StandardMaterial {
+            base_color: Color::WHITE,
+            perceptual_roughness: 0.8,
+            double_sided: true,
+            cull_mode: None,
+            ..default()
+        })),
+        Transform::from_translation(offset).with_scale(Vec3::splat(scale)),
+    ));
+}
