@@ -12,7 +12,11 @@ pub fn plugin(app: &mut App) {
 struct ViewCamera;
 
 fn spawn_camera_and_light(mut commands: Commands) {
-    commands.spawn((ViewCamera, Camera3d::default(), Transform::from_xyz(0.15, 0.12, 0.2).looking_at(Vec3::new(0.0, 0.03, 0.0), Vec3::Y)));
+    commands.spawn((
+        ViewCamera,
+        Camera3d::default(),
+        Transform::from_xyz(0.15, 0.12, 0.2).looking_at(Vec3::new(0.0, 0.03, 0.0), Vec3::Y),
+    ));
     commands.spawn((
         DirectionalLight { illuminance: 8000.0, shadow_maps_enabled: true, ..default() },
         Transform::from_xyz(0.3, 1.0, 0.5).looking_at(Vec3::ZERO, Vec3::Y),
@@ -21,7 +25,11 @@ fn spawn_camera_and_light(mut commands: Commands) {
 }
 
 /// Points the camera at the model from the front and above, far enough to see all of it.
-fn frame_model(current: Res<CurrentModel>, profile: Res<Profile>, mut cameras: Query<&mut Transform, With<ViewCamera>>) {
+fn frame_model(
+    current: Res<CurrentModel>,
+    profile: Res<Profile>,
+    mut cameras: Query<&mut Transform, With<ViewCamera>>,
+) {
     let model = &current.model;
     let scale = display_scale(model, &profile.0);
     let (lo, hi) = model.bounds();
@@ -29,6 +37,7 @@ fn frame_model(current: Res<CurrentModel>, profile: Res<Profile>, mut cameras: Q
     let target = Vec3::new(0.0, size.y / 2.0, 0.0);
     let distance = size.length() * 1.3;
     for mut transform in &mut cameras {
-        *transform = Transform::from_translation(target + Vec3::new(0.45, 0.35, 0.8).normalize() * distance).looking_at(target, Vec3::Y);
+        *transform = Transform::from_translation(target + Vec3::new(0.45, 0.35, 0.8).normalize() * distance)
+            .looking_at(target, Vec3::Y);
     }
 }

@@ -2,11 +2,11 @@
 //! whole class's folder at once.
 
 use clap::{Args, Parser, Subcommand};
+use printready_core::PrintProfile;
 use printready_core::axes::UpAxis;
 use printready_core::export::{ExportFormat, export as write_export};
 use printready_core::import::{ImportOptions, load_path};
 use printready_core::report::{CheckReport, ModelReport};
-use printready_core::PrintProfile;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -18,7 +18,11 @@ const REJECTED: u8 = 1;
 const ERROR: u8 = 2;
 
 #[derive(Parser, Debug)]
-#[command(name = "printready", version, about = "Turn a Google Blocks model into a 3D print that comes out in one piece, stands up and survives a drop.")]
+#[command(
+    name = "printready",
+    version,
+    about = "Turn a Google Blocks model into a 3D print that comes out in one piece, stands up and survives a drop."
+)]
 #[command(args_conflicts_with_subcommands = true)]
 pub struct Cli {
     #[command(subcommand)]

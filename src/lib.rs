@@ -3,9 +3,9 @@
 //! Each feature module exposes `plugin(app)`; the core crate does the geometry, these plugins
 //! turn its results into entities.
 
+mod camera;
 pub mod cli;
 pub mod model;
-mod camera;
 
 use bevy::prelude::*;
 use std::path::PathBuf;

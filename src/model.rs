@@ -44,15 +44,26 @@ pub struct ModelChanged {
 pub enum LoadStatus {
     #[default]
     Nothing,
-    Loaded { warnings: Vec<String> },
-    Failed { path: PathBuf, message: String },
+    Loaded {
+        warnings: Vec<String>,
+    },
+    Failed {
+        path: PathBuf,
+        message: String,
+    },
 }
 
 /// The entity that shows the model.
 #[derive(Component)]
 pub struct ModelView;
 
-fn load_model_source(mut commands: Commands, source: Option<Res<ModelSource>>, current: Option<Res<CurrentModel>>, mut status: ResMut<LoadStatus>, mut changed: MessageWriter<ModelChanged>) {
+fn load_model_source(
+    mut commands: Commands,
+    source: Option<Res<ModelSource>>,
+    current: Option<Res<CurrentModel>>,
+    mut status: ResMut<LoadStatus>,
+    mut changed: MessageWriter<ModelChanged>,
+) {
     let Some(source) = source else { return };
     let revision = current.map_or(0, |c| c.revision) + 1;
     match load_path(&source.0, &ImportOptions::default()) {
@@ -79,14 +90,13 @@ pub fn display_scale(model: &Model, profile: &PrintProfile) -> f32 {
 /// A flat-shaded mesh: three corners per triangle, each with the face normal and its colour.
 pub fn build_mesh(model: &Model) -> Mesh {
     let n = model.triangles.len() * 3;
-    let (mut positions, mut normals, mut colors) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+    let (mut positions, mut normals, mut colors) =
+        (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
     for tri in &model.triangles {
         let [a, b, c] = tri.vertices.map(|v| model.positions[v as usize].as_vec3());
         let normal = (b - a).cross(c - a).normalize_or_zero().to_array();
-        let [r, g, bl] = tri
-            .material
-            .and_then(|m| model.materials.get(m as usize))
-            .map_or([0.75, 0.75, 0.78], |m| m.color);
+        let [r, g, bl] =
+            tri.material.and_then(|m| model.materials.get(m as usize)).map_or([0.75, 0.75, 0.78], |m| m.color);
         for p in [a, b, c] {
             positions.push(p.to_array());
             normals.push(normal);

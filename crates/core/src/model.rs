@@ -157,16 +157,8 @@ impl Model {
         if parts.is_empty() {
             parts.push("model".to_owned());
         }
-        let mut model = Model {
-            positions,
-            triangles,
-            parts,
-            materials: raw.materials,
-            unit: raw.unit,
-            up,
-            opened_extent,
-            cleanup,
-        };
+        let mut model =
+            Model { positions, triangles, parts, materials: raw.materials, unit: raw.unit, up, opened_extent, cleanup };
         model.orient_shells();
         Ok(model)
     }
@@ -257,9 +249,8 @@ impl Model {
             size_per_shell[shell_of[t] as usize] += 1;
             flipped_per_shell[shell_of[t] as usize] += usize::from(flip[t]);
         }
-        self.cleanup.reoriented_triangles = (0..shell_count)
-            .map(|s| flipped_per_shell[s].min(size_per_shell[s] - flipped_per_shell[s]))
-            .sum();
+        self.cleanup.reoriented_triangles =
+            (0..shell_count).map(|s| flipped_per_shell[s].min(size_per_shell[s] - flipped_per_shell[s])).sum();
 
         let mut volume = vec![0.0; shell_count];
         for (t, tri) in tris.iter().enumerate() {

@@ -37,9 +37,8 @@ pub fn weld(positions: &[DVec3], used: &[bool]) -> (Vec<DVec3>, Vec<u32>) {
         }
         let cell = cell_of(*p);
         let found = if tolerance > 0.0 {
-            neighbours(cell).find_map(|n| {
-                cells.get(&n)?.iter().copied().find(|&w| welded[w as usize].distance(*p) <= tolerance)
-            })
+            neighbours(cell)
+                .find_map(|n| cells.get(&n)?.iter().copied().find(|&w| welded[w as usize].distance(*p) <= tolerance))
         } else {
             cells.get(&cell).and_then(|list| list.first().copied())
         };

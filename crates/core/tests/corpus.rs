@@ -3,19 +3,19 @@
 //! The corpus lives beside the project at `../shared/corpus` (or `PRINTREADY_CORPUS`); it is never
 //! copied into the repository. Absent, the test says so and passes, except under CI.
 
+use printready_core::PrintProfile;
 use printready_core::axes::UpAxis;
 use printready_core::import::{ImportOptions, load_path, read_raw_path};
-use printready_core::topology::Topology;
 use printready_core::report::ModelFacts;
-use printready_core::PrintProfile;
+use printready_core::topology::Topology;
 use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 fn corpus_dir() -> Option<PathBuf> {
-    let dir = std::env::var_os("PRINTREADY_CORPUS").map(PathBuf::from).unwrap_or_else(|| {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus")
-    });
+    let dir = std::env::var_os("PRINTREADY_CORPUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus"));
     if dir.join("expected.json").is_file() {
         return Some(dir);
     }

@@ -1,9 +1,9 @@
 //! Import and export: round trips, real tools reading what we write, and bad input.
 
 use glam::DVec3;
+use printready_core::Model;
 use printready_core::export::{ExportFormat, export};
 use printready_core::import::{ImportOptions, load_bytes, load_path};
-use printready_core::Model;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -113,7 +113,8 @@ fn prusaslicer_reads_our_3mf() {
 
 #[test]
 fn exported_closed_corpus_model_needs_no_repair() {
-    let corpus = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus/mikedh__trimesh/models/featuretype.STL");
+    let corpus =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus/mikedh__trimesh/models/featuretype.STL");
     if !corpus.is_file() {
         assert!(std::env::var("CI").is_err(), "corpus missing under CI");
         eprintln!("corpus absent: test skipped");
@@ -128,7 +129,9 @@ fn exported_closed_corpus_model_needs_no_repair() {
     let out = Command::new(admesh).arg(&path).output().unwrap();
     let report = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{report}");
-    for line in ["Edges fixed", "Backwards edges", "Normals fixed", "Facets removed", "Facets added", "Degenerate facets"] {
+    for line in
+        ["Edges fixed", "Backwards edges", "Normals fixed", "Facets removed", "Facets added", "Degenerate facets"]
+    {
         let value = report
             .lines()
             .find(|l| l.trim_start().starts_with(line))

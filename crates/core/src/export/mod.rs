@@ -114,7 +114,8 @@ pub fn write_atomically(
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    let mut file = tempfile::Builder::new().prefix(".printready-").suffix(".part").tempfile_in(dir).map_err(io_error)?;
+    let mut file =
+        tempfile::Builder::new().prefix(".printready-").suffix(".part").tempfile_in(dir).map_err(io_error)?;
     {
         let mut w = std::io::BufWriter::new(file.as_file_mut());
         write(&mut w).map_err(io_error)?;

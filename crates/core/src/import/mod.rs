@@ -102,9 +102,8 @@ pub fn load_path(path: &Path, options: &ImportOptions) -> Result<Loaded, ImportE
 /// Reads a model file as the triangle soup it holds, before welding and clean-up, in the file's
 /// axes: what another tool that reads the same file sees.
 pub fn read_raw_path(path: &Path) -> Result<(RawMesh, Format, Vec<String>), ImportError> {
-    let format = Format::from_path(path).ok_or_else(|| {
-        ImportError::new("unknown file type: printready reads .obj, .stl, .ply and .3mf files")
-    })?;
+    let format = Format::from_path(path)
+        .ok_or_else(|| ImportError::new("unknown file type: printready reads .obj, .stl, .ply and .3mf files"))?;
     let metadata = std::fs::metadata(path).map_err(|e| ImportError::new(format!("cannot open the file: {e}")))?;
     if metadata.is_dir() {
         return Err(ImportError::new("this is a folder, not a model file"));
@@ -123,8 +122,8 @@ pub fn read_raw_path(path: &Path) -> Result<(RawMesh, Format, Vec<String>), Impo
 /// Reads a model from memory; `name` gives the format by its extension. An OBJ's MTL is not
 /// looked for.
 pub fn load_bytes(bytes: &[u8], name: &str, options: &ImportOptions) -> Result<Loaded, ImportError> {
-    let format = Format::from_path(Path::new(name))
-        .ok_or_else(|| ImportError::new(format!("unknown file type of '{name}'")))?;
+    let format =
+        Format::from_path(Path::new(name)).ok_or_else(|| ImportError::new(format!("unknown file type of '{name}'")))?;
     let (raw, format, warnings) = read_raw(bytes, format, None)?;
     build(raw, format, warnings, options)
 }

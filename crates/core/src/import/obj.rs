@@ -32,13 +32,17 @@ pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<String>)
         };
         let path = dir.join(name);
         let bytes = std::fs::read(&path).map_err(|e| {
-            mtl_warnings.borrow_mut().push(format!("material file {} not read ({e}): colours left grey", name.display()));
+            mtl_warnings
+                .borrow_mut()
+                .push(format!("material file {} not read ({e}): colours left grey", name.display()));
             tobj::LoadError::OpenFileFailed
         })?;
         let text = String::from_utf8_lossy(&bytes);
         let text = if has_comma_decimals(&text) { commas_to_points(&text) } else { text.into_owned() };
         tobj::load_mtl_buf(&mut text.as_bytes()).inspect_err(|e| {
-            mtl_warnings.borrow_mut().push(format!("material file {} is broken ({e}): colours left grey", name.display()));
+            mtl_warnings
+                .borrow_mut()
+                .push(format!("material file {} is broken ({e}): colours left grey", name.display()));
         })
     };
     let options = tobj::LoadOptions {
@@ -181,11 +185,13 @@ fn check_numbers(line: usize, what: &str, args: &[&str], min: usize, max: usize)
         return Err(ImportError::at_line(line, format!("a {what} needs {min} numbers, this one has {}", args.len())));
     }
     for arg in args {
-        let value: f64 = arg
-            .parse()
-            .map_err(|_| ImportError::at_line(line, format!("'{arg}' in a {what} is not a number")))?;
+        let value: f64 =
+            arg.parse().map_err(|_| ImportError::at_line(line, format!("'{arg}' in a {what} is not a number")))?;
         if !value.is_finite() {
-            return Err(ImportError::at_line(line, format!("a {what} has the coordinate '{arg}', which is not a finite number")));
+            return Err(ImportError::at_line(
+                line,
+                format!("a {what} has the coordinate '{arg}', which is not a finite number"),
+            ));
         }
     }
     Ok(())
@@ -193,7 +199,10 @@ fn check_numbers(line: usize, what: &str, args: &[&str], min: usize, max: usize)
 
 fn check_face(line: usize, args: &[&str], seen: [usize; 3], totals: [usize; 3]) -> Result<(), ImportError> {
     if args.len() < 3 {
-        return Err(ImportError::at_line(line, format!("a face needs at least 3 corners, this one has {}", args.len())));
+        return Err(ImportError::at_line(
+            line,
+            format!("a face needs at least 3 corners, this one has {}", args.len()),
+        ));
     }
     const WHAT: [&str; 3] = ["vertex", "texture coordinate", "normal"];
     for arg in args {

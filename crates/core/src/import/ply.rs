@@ -15,7 +15,9 @@ pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
     let mut raw = RawMesh::default();
     for (i, v) in vertices.iter().enumerate() {
         let coordinate = |name: &str| {
-            v.get(name).and_then(scalar).ok_or_else(|| ImportError::new(format!("PLY vertex {i} has no number '{name}'")))
+            v.get(name)
+                .and_then(scalar)
+                .ok_or_else(|| ImportError::new(format!("PLY vertex {i} has no number '{name}'")))
         };
         raw.positions.push(DVec3::new(coordinate("x")?, coordinate("y")?, coordinate("z")?));
     }

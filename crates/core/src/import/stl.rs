@@ -9,8 +9,7 @@ const HEADER: usize = 80;
 const RECORD: u64 = 50;
 
 pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
-    let claimed = (bytes.len() >= HEADER + 4)
-        .then(|| u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]));
+    let claimed = (bytes.len() >= HEADER + 4).then(|| u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]));
     let binary_size = claimed.map(|n| (HEADER as u64 + 4) + RECORD * u64::from(n));
     // A binary file can start with "solid" too: its exact size decides.
     if binary_size == Some(bytes.len() as u64) {
@@ -34,7 +33,9 @@ pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
 
 fn looks_ascii(bytes: &[u8]) -> bool {
     let start = bytes.iter().position(|b| !b.is_ascii_whitespace()).unwrap_or(bytes.len());
-    bytes[start..].len() >= 5 && bytes[start..start + 5].eq_ignore_ascii_case(b"solid") && bytes.iter().take(4096).all(|b| b.is_ascii() && *b != 0)
+    bytes[start..].len() >= 5
+        && bytes[start..start + 5].eq_ignore_ascii_case(b"solid")
+        && bytes.iter().take(4096).all(|b| b.is_ascii() && *b != 0)
 }
 
 fn read_binary(bytes: &[u8], count: usize) -> RawMesh {
@@ -98,9 +99,8 @@ fn read_ascii(bytes: &[u8]) -> Result<RawMesh, ImportError> {
                 let mut p = [0.0; 3];
                 for slot in &mut p {
                     let (l, w) = words.next().ok_or_else(|| ImportError::at_line(line, "a vertex needs 3 numbers"))?;
-                    let value: f64 = w
-                        .parse()
-                        .map_err(|_| ImportError::at_line(l, format!("'{w}' in a vertex is not a number")))?;
+                    let value: f64 =
+                        w.parse().map_err(|_| ImportError::at_line(l, format!("'{w}' in a vertex is not a number")))?;
                     if !value.is_finite() {
                         return Err(ImportError::at_line(l, format!("the coordinate '{w}' is not a finite number")));
                     }

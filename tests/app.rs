@@ -1,0 +1,57 @@
+//! Headless tests of the app's plugins (MinimalPlugins, `App::update`). One file: every test
+//! binary links all of Bevy.
+
+use bevy::prelude::*;
+use printready::model::{self, CurrentModel, LoadStatus, ModelChanged, ModelSource, ModelView};
+use std::path::PathBuf;
+
+/// The app without a window: what every plugin test starts from.
+fn create_app(source: PathBuf) -> App {
+    let mut app = App::new();
+    app.add_plugins((MinimalPlugins, AssetPlugin::default()))
+        .init_asset::<Mesh>()
+        .init_asset::<StandardMaterial>()
+        .insert_resource(ModelSource(source))
+        .add_plugins(model::plugin);
+    app
+}
+
+fn sent_changes(app: &App) -> Vec<ModelChanged> {
+    let messages = app.world().resource::<Messages<ModelChanged>>();
+    messages.get_cursor().read(messages).copied().collect()
+}
+
+#[test]
+fn loading_the_sample_sends_model_changed_and_shows_it() {
+    let mut app = create_app(printready::sample_model_path());
+    app.update();
+    assert_eq!(sent_changes(&app), vec![ModelChanged { revision: 1 }]);
+    let current = app.world().resource::<CurrentModel>();
+    assert_eq!(current.model.triangles.len(), 24);
+    assert_eq!(current.model.parts, vec!["fulcrum", "board"]);
+    assert!(matches!(app.world().resource::<LoadStatus>(), LoadStatus::Loaded { warnings } if warnings.is_empty()));
+
+    let world = app.world_mut();
+    let mut views = world.query_filtered::<&Mesh3d, With<ModelView>>();
+    let handle = views.single(world).expect("one model view").0.clone();
+    let meshes = world.resource::<Assets<Mesh>>();
+    assert_eq!(meshes.get(&handle).unwrap().count_vertices(), 72, "three corners per triangle");
+}
+
+#[test]
+fn an_unreadable_file_is_reported_and_nothing_panics() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("broken.obj");
+    std::fs::write(&path, "v 0 0 0\nv 1 0\nf 1 2 3\n").unwrap();
+    let mut app = create_app(path.clone());
+    app.update();
+    assert!(app.world().get_resource::<CurrentModel>().is_none());
+    assert!(sent_changes(&app).is_empty());
+    match app.world().resource::<LoadStatus>() {
+        LoadStatus::Failed { path: failed, message } => {
+            assert_eq!(failed, &path);
+            assert!(message.starts_with("line 2:"), "{message}");
+        }
+        other => panic!("{other:?}"),
+    }
+}

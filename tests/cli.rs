@@ -1,0 +1,103 @@
+//! The `printready` command line, run as a user runs it.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn printready(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_printready")).args(args).output().unwrap()
+}
+
+fn sample() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/seesaw.obj").display().to_string()
+}
+
+fn schema() -> jsonschema::Validator {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("schema/report.schema.json");
+    let schema: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    jsonschema::validator_for(&schema).unwrap()
+}
+
+fn assert_valid(json: &serde_json::Value) {
+    let validator = schema();
+    let errors: Vec<String> = validator.iter_errors(json).map(|e| format!("{e} at {}", e.instance_path)).collect();
+    assert!(errors.is_empty(), "report does not match the schema:\n{}\n{json:#}", errors.join("\n"));
+}
+
+fn stdout_json(out: &Output) -> serde_json::Value {
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(&out.stdout)))
+}
+
+#[test]
+fn check_json_matches_the_schema_and_the_model() {
+    let out = printready(&["check", "--json", &sample()]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    let m = &json["models"][0]["model"];
+    assert_eq!(m["triangles"], 24);
+    assert_eq!(m["vertices"], 16);
+    assert_eq!(m["parts"], 2);
+    assert_eq!(m["closed"], true);
+    assert_eq!(m["size_mm"], serde_json::json!([100.0, 34.0, 24.0]));
+    assert_eq!(json["models"][0]["approved"], true);
+    // The same file gives the same report on every run.
+    assert_eq!(printready(&["check", "--json", &sample()]).stdout, out.stdout);
+}
+
+#[test]
+fn unreadable_inputs_are_reported_and_the_rest_still_checked() {
+    let dir = tempfile::tempdir().unwrap();
+    let broken = dir.path().join("broken.obj");
+    std::fs::write(&broken, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n").unwrap();
+    let missing = dir.path().join("missing.stl");
+    let (broken, missing) = (broken.display().to_string(), missing.display().to_string());
+
+    let out = printready(&["check", "--json", &broken, &sample(), &missing]);
+    assert_eq!(out.status.code(), Some(2));
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    let models = json["models"].as_array().unwrap();
+    assert_eq!(models.len(), 3);
+    assert_eq!(models[0]["error"]["line"], 4);
+    assert_eq!(models[1]["approved"], true);
+    assert!(models[2]["error"]["message"].as_str().unwrap().contains("cannot open"));
+
+    let out = printready(&["check", &broken]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("broken.obj: cannot be read: line 4:"), "{text}");
+}
+
+#[test]
+fn size_and_up_options_apply() {
+    let out = printready(&["check", "--json", "--size-mm", "50", "--up", "z", &sample()]);
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    // Read as Z up the file's axes stay as written; only the print scale changes.
+    assert_eq!(json["models"][0]["model"]["size_mm"], serde_json::json!([50.0, 17.0, 12.0]));
+}
+
+#[test]
+fn a_bad_profile_names_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let profile = dir.path().join("p.toml");
+    std::fs::write(&profile, "nozzle_mm = 0.4\ninfil = 0.3\n").unwrap();
+    let out = printready(&["check", "--profile", &profile.display().to_string(), &sample()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("infil"), "{err}");
+}
+
+#[test]
+fn export_writes_the_file_and_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_path = dir.path().join("seesaw.3mf").display().to_string();
+    let out = printready(&["export", &sample(), "-o", &out_path, "--size-mm", "150"]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("24 triangles, 150.0 x 36.0 x 51.0 mm"), "{text}");
+    assert!(Path::new(&out_path).is_file());
+
+    let bad = printready(&["export", &sample(), "-o", &dir.path().join("x.gcode").display().to_string()]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains(".stl, .3mf or .obj"));
+}
