@@ -29,6 +29,9 @@ pub struct Cli {
     pub command: Option<Command>,
     /// A model to open in the app (the bundled sample when left out).
     pub model: Option<PathBuf>,
+    /// Render the model, save one frame to this PNG file and exit.
+    #[arg(long, value_name = "FILE.png")]
+    pub screenshot: Option<PathBuf>,
 }
 
 #[derive(Subcommand, Debug)]

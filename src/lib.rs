@@ -6,6 +6,7 @@
 mod camera;
 pub mod cli;
 pub mod model;
+mod screenshot;
 
 use bevy::prelude::*;
 use std::path::PathBuf;
@@ -19,6 +20,8 @@ pub fn sample_model_path() -> PathBuf {
 /// The whole app on a flat screen.
 pub struct AppPlugin {
     pub model: PathBuf,
+    /// Save one frame to this file and exit (`--screenshot`).
+    pub screenshot: Option<PathBuf>,
 }
 
 impl Plugin for AppPlugin {
@@ -29,13 +32,16 @@ impl Plugin for AppPlugin {
         }))
         .insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
         .insert_resource(model::ModelSource(self.model.clone()))
-        .add_plugins((model::plugin, camera::plugin));
+        .add_plugins((model::plugin, camera::plugin, screenshot::plugin));
+        if let Some(path) = &self.screenshot {
+            app.insert_resource(screenshot::ScreenshotRequest(path.clone()));
+        }
     }
 }
 
-/// Opens the window with `model` and runs until it is closed.
-pub fn run_app(model: PathBuf) -> ExitCode {
-    match App::new().add_plugins(AppPlugin { model }).run() {
+/// Opens the window with `model` and runs until it is closed (or the screenshot is saved).
+pub fn run_app(model: PathBuf, screenshot: Option<PathBuf>) -> ExitCode {
+    match App::new().add_plugins(AppPlugin { model, screenshot }).run() {
         AppExit::Success => ExitCode::SUCCESS,
         AppExit::Error(code) => ExitCode::from(code.get()),
     }

@@ -95,16 +95,17 @@ pub fn shells(table: &EdgeTable, triangle_count: usize) -> (Vec<u32>, usize) {
         }
     }
     let mut shell_of_root = vec![u32::MAX; triangle_count];
-    let mut shell = vec![0; triangle_count];
     let mut count = 0;
-    for t in 0..triangle_count {
-        let root = find(&mut parent, t as u32) as usize;
-        if shell_of_root[root] == u32::MAX {
-            shell_of_root[root] = count as u32;
-            count += 1;
-        }
-        shell[t] = shell_of_root[root];
-    }
+    let shell = (0..triangle_count as u32)
+        .map(|t| {
+            let root = find(&mut parent, t) as usize;
+            if shell_of_root[root] == u32::MAX {
+                shell_of_root[root] = count as u32;
+                count += 1;
+            }
+            shell_of_root[root]
+        })
+        .collect();
     (shell, count)
 }
 

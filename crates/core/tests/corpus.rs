@@ -99,10 +99,10 @@ fn every_corpus_model_matches_trimesh() {
             }
         }
         let extents: Vec<f64> = facts["extents"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
-        for axis in 0..3 {
+        for (axis, theirs) in extents.iter().enumerate() {
             let ours = got.bounds_max[axis] - got.bounds_min[axis];
-            if !close(ours, extents[axis]) {
-                failures.push(format!("{name}: extent {axis} {ours}, trimesh {}", extents[axis]));
+            if !close(ours, *theirs) {
+                failures.push(format!("{name}: extent {axis} {ours}, trimesh {theirs}"));
             }
         }
     }

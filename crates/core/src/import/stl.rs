@@ -113,7 +113,7 @@ fn read_ascii(bytes: &[u8]) -> Result<RawMesh, ImportError> {
                     return Err(ImportError::at_line(facet_line, format!("a facet with {} vertices", facet.len())));
                 }
                 let base = raw.positions.len() as u32;
-                raw.positions.extend(facet.drain(..));
+                raw.positions.append(&mut facet);
                 let n = raw.positions.len() as u32 - base;
                 raw.triangles.extend((1..n - 1).map(|k| [base, base + k, base + k + 1]));
             }

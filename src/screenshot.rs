@@ -1,0 +1,29 @@
+//! The screenshot plugin: `printready --screenshot FILE.png [MODEL]` renders the model, saves one
+//! frame and exits, so what a user sees can be checked without a person at the screen.
+
+use bevy::prelude::*;
+use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
+use std::path::PathBuf;
+
+/// Frames to render before the picture is taken: the window, meshes and shadows settle first.
+const SETTLE_FRAMES: u32 = 20;
+
+/// Where to save the screenshot; the plugin does nothing without it.
+#[derive(Resource, Clone, Debug)]
+pub struct ScreenshotRequest(pub PathBuf);
+
+pub fn plugin(app: &mut App) {
+    app.add_systems(Update, take_screenshot.run_if(resource_exists::<ScreenshotRequest>));
+}
+
+fn take_screenshot(mut commands: Commands, request: Res<ScreenshotRequest>, mut frames: Local<u32>) {
+    *frames += 1;
+    if *frames != SETTLE_FRAMES {
+        return;
+    }
+    commands.spawn(Screenshot::primary_window()).observe(save_to_disk(request.0.clone())).observe(
+        |_: On<ScreenshotCaptured>, mut exit: MessageWriter<AppExit>| {
+            exit.write(AppExit::Success);
+        },
+    );
+}
