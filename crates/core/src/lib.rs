@@ -19,6 +19,7 @@ pub mod import;
 pub mod model;
 pub mod profile;
 pub mod report;
+pub mod solid;
 pub mod topology;
 mod weld;
 

@@ -1,7 +1,7 @@
 //! The model: welded, cleaned, indexed triangles in the internal Y-up frame.
 
 use crate::axes::UpAxis;
-use crate::topology::{EdgeTable, Topology, shells};
+use crate::topology::{EdgeTable, Topology, closed_shells, shells};
 use crate::weld::weld;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -205,16 +205,13 @@ impl Model {
         // Neighbours across edges used by exactly two triangles, with whether they run the edge the
         // same way (then one of them is turned the wrong way).
         let mut neighbours: Vec<Vec<(u32, bool)>> = vec![Vec::new(); tris.len()];
-        let mut boundary_in_shell = vec![false; shell_count];
         for edge in table.edges() {
-            match edge {
-                [(_, a, da), (_, b, db)] => {
-                    neighbours[*a as usize].push((*b, da == db));
-                    neighbours[*b as usize].push((*a, da == db));
-                }
-                uses => uses.iter().for_each(|(_, t, _)| boundary_in_shell[shell_of[*t as usize] as usize] = true),
+            if let [(_, a, da), (_, b, db)] = edge {
+                neighbours[*a as usize].push((*b, da == db));
+                neighbours[*b as usize].push((*a, da == db));
             }
         }
+        let closed = closed_shells(&table, &shell_of, shell_count);
         // Breadth-first from the first triangle of each shell; a non-orientable shell keeps what
         // the walk reached first.
         let mut flip = vec![false; tris.len()];
@@ -258,13 +255,13 @@ impl Model {
             volume[shell_of[t] as usize] += a.dot(b.cross(c)) / 6.0;
         }
         for s in 0..shell_count {
-            if !boundary_in_shell[s] && volume[s] < 0.0 {
+            if closed[s] && volume[s] < 0.0 {
                 self.cleanup.flipped_shells += 1;
             }
         }
         for (t, tri) in tris.iter_mut().enumerate() {
             let s = shell_of[t] as usize;
-            if !boundary_in_shell[s] && volume[s] < 0.0 {
+            if closed[s] && volume[s] < 0.0 {
                 tri.swap(1, 2);
             }
         }

@@ -109,6 +109,18 @@ pub fn shells(table: &EdgeTable, triangle_count: usize) -> (Vec<u32>, usize) {
     (shell, count)
 }
 
+/// For each shell, whether it is closed: every edge of its triangles is used by exactly two
+/// triangles (of any shell: an edge shared by three or more leaves every shell on it open).
+pub fn closed_shells(table: &EdgeTable, shell_of: &[u32], shell_count: usize) -> Vec<bool> {
+    let mut closed = vec![true; shell_count];
+    for edge in table.edges().filter(|e| e.len() != 2) {
+        for (_, t, _) in edge {
+            closed[shell_of[*t as usize] as usize] = false;
+        }
+    }
+    closed
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
