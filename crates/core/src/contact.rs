@@ -49,7 +49,8 @@ pub fn triangle_contact(a: &Triangle, b: &Triangle) -> Option<ContactKind> {
         return coplanar_contact(a, b);
     }
     let edges = |t: &Triangle| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])];
-    if edges(a).iter().any(|&(p, q)| crosses_interior(p, q, b)) || edges(b).iter().any(|&(p, q)| crosses_interior(p, q, a))
+    if edges(a).iter().any(|&(p, q)| crosses_interior(p, q, b))
+        || edges(b).iter().any(|&(p, q)| crosses_interior(p, q, a))
     {
         return Some(ContactKind::Overlap);
     }
@@ -96,7 +97,13 @@ fn normal(t: &Triangle) -> DVec3 {
 fn dominant_axis(t: &Triangle) -> (usize, f64) {
     let n = normal(t);
     let a = n.abs();
-    let axis = if a.x >= a.y && a.x >= a.z { 0 } else if a.y >= a.z { 1 } else { 2 };
+    let axis = if a.x >= a.y && a.x >= a.z {
+        0
+    } else if a.y >= a.z {
+        1
+    } else {
+        2
+    };
     (axis, n[axis].signum())
 }
 

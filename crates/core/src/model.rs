@@ -52,8 +52,11 @@ pub struct Cleanup {
     pub duplicate_triangles: usize,
     /// Triangles whose corners weld into fewer than three vertices: ignored.
     pub degenerate_triangles: usize,
-    /// Triangles in double-sided sheets (pairs in reversed order).
+    /// Triangles in double-sided sheets (pairs in reversed order within one part).
     pub sheet_triangles: usize,
+    /// Pairs in reversed order from different parts: faces where two primitives touch, inside
+    /// the solid. Left out of the solid like sheets, but nothing is wrong with them.
+    pub touching_face_triangles: usize,
     /// Triangles turned to agree with their shell's orientation.
     pub reoriented_triangles: usize,
     /// Closed shells turned outward because their signed volume was negative.
@@ -149,7 +152,14 @@ impl Model {
                 sheet,
             });
         }
-        cleanup.sheet_triangles = triangles.iter().filter(|t| t.sheet).count();
+        for t in triangles.iter().filter(|t| t.sheet) {
+            let twin = seen[&rotate_smallest_first([t.vertices[0], t.vertices[2], t.vertices[1]])];
+            if triangles[twin].part == t.part {
+                cleanup.sheet_triangles += 1;
+            } else {
+                cleanup.touching_face_triangles += 1;
+            }
+        }
 
         let (lo, hi) = bounds(&positions);
         let opened_extent = if positions.is_empty() { 0.0 } else { (up.to_file(hi - lo)).abs().max_element() };

@@ -14,6 +14,8 @@ pub struct ModelFacts {
     pub degenerate_triangles: usize,
     /// Triangles in double-sided sheets of zero thickness, left out of the solid.
     pub sheet_triangles: usize,
+    /// Reversed pairs from different parts: where primitives touch face to face.
+    pub touching_face_triangles: usize,
     pub reoriented_triangles: usize,
     pub flipped_shells: usize,
     /// After welding, only those a triangle uses.
@@ -40,6 +42,7 @@ impl ModelFacts {
             duplicate_triangles: c.duplicate_triangles,
             degenerate_triangles: c.degenerate_triangles,
             sheet_triangles: c.sheet_triangles,
+            touching_face_triangles: c.touching_face_triangles,
             reoriented_triangles: c.reoriented_triangles,
             flipped_shells: c.flipped_shells,
             vertices: model.positions.len(),
@@ -122,6 +125,7 @@ impl ModelReport {
             (m.duplicate_triangles, "duplicate triangles ignored"),
             (m.degenerate_triangles, "zero-area triangles ignored"),
             (m.sheet_triangles, "triangles in zero-thickness sheets left out of the solid"),
+            (m.touching_face_triangles, "triangles where parts touch face to face, inside the solid"),
             (m.reoriented_triangles, "triangles turned to match their neighbours"),
             (m.flipped_shells, "inside-out shells turned outward"),
         ];

@@ -37,7 +37,8 @@ impl Solid {
         // One empty cell of margin on every side, so pieces never touch the grid's edge.
         let origin = lo - DVec3::splat(cell_mm);
         let dims = ((hi - lo) / cell_mm).ceil().as_uvec3().to_array().map(|n| n as usize + 2);
-        let mut solid = Solid { origin, cell_mm, dims, scale, filled: vec![0; (dims[0] * dims[1] * dims[2]).div_ceil(64)] };
+        let mut solid =
+            Solid { origin, cell_mm, dims, scale, filled: vec![0; (dims[0] * dims[1] * dims[2]).div_ceil(64)] };
         solid.fill(model);
         solid
     }
@@ -92,16 +93,16 @@ impl Solid {
     }
 
     fn fill(&mut self, model: &Model) {
-        let triangles: Vec<[DVec3; 3]> = model
-            .solid_triangles()
-            .iter()
-            .map(|t| t.map(|v| model.positions[v as usize] * self.scale))
-            .collect();
+        let triangles: Vec<[DVec3; 3]> =
+            model.solid_triangles().iter().map(|t| t.map(|v| model.positions[v as usize] * self.scale)).collect();
         let indices = model.solid_triangles();
         let table = EdgeTable::new(&indices);
         let (shell_of, shell_count) = shells(&table, indices.len());
         let closed = closed_shells(&table, &shell_of, shell_count);
 
+        // Cell centres are nudged up by an irrational fraction of a cell before they are compared
+        // with crossings, so a face exactly through a row of centres fills on one side only.
+        let nudge = 5f64.sqrt() * 1e-6 * self.cell_mm;
         let columns = self.dims[0] * self.dims[2];
         let mut crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
         let mut open_crossings: Vec<Vec<f64>> = vec![Vec::new(); columns];
@@ -128,7 +129,7 @@ impl Solid {
             let mut winding = 0;
             let mut next = 0;
             for j in 0..self.dims[1] {
-                let y = self.centre([i, j, k]).y;
+                let y = self.centre([i, j, k]).y + nudge;
                 while next < list.len() && list[next].0 < y {
                     winding += list[next].1;
                     next += 1;
@@ -148,7 +149,7 @@ impl Solid {
             for pair in list.windows(2) {
                 let cells: Vec<usize> = (0..self.dims[1])
                     .filter(|&j| {
-                        let y = self.centre([i, j, k]).y;
+                        let y = self.centre([i, j, k]).y + nudge;
                         y > pair[0] && y < pair[1]
                     })
                     .collect();
@@ -233,8 +234,8 @@ pub fn winding_number(triangles: &[[DVec3; 3]], p: DVec3) -> f64 {
 mod tests {
     use super::*;
     use crate::axes::UpAxis;
-    use crate::model::tests::raw_cube;
     use crate::model::RawMesh;
+    use crate::model::tests::raw_cube;
 
     fn profile(cell: f64) -> PrintProfile {
         PrintProfile { solid_cell_mm: cell, ..PrintProfile::default() }

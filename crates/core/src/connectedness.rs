@@ -1,0 +1,420 @@
+//! Connectedness: is the model one piece that touches the build plate?
+//!
+//! Two levels, both reported (DESIGN.md). As modelled (the thesis's method): components by shared
+//! welded vertices, joined into groups by exact triangle contacts and containment. As printed: the
+//! face-connected pieces of the solid at print scale; pieces that meet only along an edge or at a
+//! point come out of the printer separate, and each such place is a weak joint.
+
+use crate::contact::{ContactKind, triangle_contact};
+use crate::model::Model;
+use crate::profile::PrintProfile;
+use crate::solid::{Cell, Solid, winding_number};
+use glam::DVec3;
+use rstar::{AABB, RTree, primitives::GeomWithData, primitives::Rectangle};
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// Two components that touch, by component index; for `inside`, `a` lies inside `b`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Contact {
+    pub a: usize,
+    pub b: usize,
+    pub kind: ContactKind,
+}
+
+/// Where printed pieces hold together by too little.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WeakJointKind {
+    Edge,
+    Point,
+    Neck,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WeakJoint {
+    pub kind: WeakJointKind,
+    /// Millimetres at print scale, the file's axes.
+    pub position_mm: [f64; 3],
+}
+
+/// One piece as printed; the list is sorted largest first.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Group {
+    pub triangles: usize,
+    pub floating: bool,
+    pub centroid_mm: [f64; 3],
+}
+
+/// The connectedness report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Connectedness {
+    pub approved: bool,
+    pub components: usize,
+    pub groups_modelled: usize,
+    pub groups: usize,
+    pub floating_groups: usize,
+    pub weak_joints: Vec<WeakJoint>,
+    pub contacts: Vec<Contact>,
+    pub group_list: Vec<Group>,
+    pub solid_cell_mm: f64,
+    /// The printed group of each triangle (index into `group_list`), for colouring; `None` for a
+    /// triangle with no solid beside it (a sheet, or a part thinner than a cell).
+    #[serde(skip)]
+    pub triangle_group: Vec<Option<u32>>,
+}
+
+/// Green for the main group, red for every other, as in the thesis.
+pub const MAIN_GROUP_COLOUR: [f32; 3] = [0.2, 0.75, 0.3];
+pub const OTHER_GROUP_COLOUR: [f32; 3] = [0.85, 0.15, 0.1];
+
+impl Connectedness {
+    /// The colour of each triangle: main group green, the rest red.
+    pub fn triangle_colours(&self) -> Vec<[f32; 3]> {
+        self.triangle_group
+            .iter()
+            .map(|g| if *g == Some(0) || self.groups <= 1 { MAIN_GROUP_COLOUR } else { OTHER_GROUP_COLOUR })
+            .collect()
+    }
+
+    /// One line for a person: what is wrong and where, or that it is one piece.
+    pub fn summary(&self) -> String {
+        if self.approved {
+            return "one piece, standing on the build plate".to_owned();
+        }
+        let at = |p: [f64; 3]| format!("({:.1}, {:.1}, {:.1}) mm", p[0], p[1], p[2]);
+        if self.groups > 1 {
+            let loose = self.groups - 1;
+            let floating = if self.floating_groups > 0 {
+                format!(", {} floating above the build plate", self.floating_groups)
+            } else {
+                String::new()
+            };
+            let first =
+                self.group_list.get(1).map(|g| format!(", the first at {}", at(g.centroid_mm))).unwrap_or_default();
+            let joint = self
+                .weak_joints
+                .first()
+                .map(|j| format!("; they meet only at {} {}", kind_word(j.kind), at(j.position_mm)))
+                .unwrap_or_default();
+            return format!(
+                "prints as {} pieces: {loose} apart from the main one{floating}{first}{joint}",
+                self.groups
+            );
+        }
+        let j = &self.weak_joints[0];
+        format!("one piece, but held together only by {} at {}", kind_word(j.kind), at(j.position_mm))
+    }
+}
+
+fn kind_word(kind: WeakJointKind) -> &'static str {
+    match kind {
+        WeakJointKind::Edge => "an edge",
+        WeakJointKind::Point => "a point",
+        WeakJointKind::Neck => "a thin neck",
+    }
+}
+
+/// Runs both levels of the analysis.
+pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connectedness {
+    let (component_of, components) = vertex_components(model);
+    let contacts = contacts(model, &component_of, components);
+    let mut groups_modelled = UnionFind::new(components);
+    for c in &contacts {
+        groups_modelled.union(c.a, c.b);
+    }
+    let pieces = Pieces::of(solid);
+    let to_file_mm = |p: DVec3| model.up.to_file(p).to_array();
+
+    let floor_cell = pieces.lowest_cell.iter().min().copied().unwrap_or(0);
+    let floating: Vec<bool> = pieces
+        .lowest_cell
+        .iter()
+        .map(|&j| (j - floor_cell) as f64 * solid.cell_mm > profile.floor_tolerance_mm)
+        .collect();
+    let triangle_group = triangle_pieces(model, solid, &pieces);
+    let mut group_list: Vec<Group> = (0..pieces.count)
+        .map(|p| Group {
+            triangles: triangle_group.iter().filter(|g| **g == Some(p as u32)).count(),
+            floating: floating[p],
+            centroid_mm: to_file_mm(pieces.centroid[p]),
+        })
+        .collect();
+    group_list.iter_mut().for_each(|g| g.centroid_mm = g.centroid_mm.map(round_mm));
+    let weak_joints: Vec<WeakJoint> = pieces
+        .joints
+        .iter()
+        .map(|(_, (kind, sum, n))| WeakJoint { kind: *kind, position_mm: to_file_mm(*sum / *n as f64).map(round_mm) })
+        .collect();
+    let groups = pieces.count;
+    let floating_groups = floating.iter().filter(|f| **f).count();
+    Connectedness {
+        approved: groups == 1 && weak_joints.is_empty(),
+        components,
+        groups_modelled: groups_modelled.count(),
+        groups,
+        floating_groups,
+        weak_joints,
+        contacts,
+        group_list,
+        solid_cell_mm: solid.cell_mm,
+        triangle_group,
+    }
+}
+
+/// Positions in the report are rounded to a micrometre: finer is noise at print scale.
+fn round_mm(x: f64) -> f64 {
+    (x * 1000.0).round() / 1000.0
+}
+
+struct UnionFind(Vec<usize>);
+
+impl UnionFind {
+    fn new(n: usize) -> Self {
+        UnionFind((0..n).collect())
+    }
+    fn find(&mut self, mut x: usize) -> usize {
+        while self.0[x] != x {
+            self.0[x] = self.0[self.0[x]];
+            x = self.0[x];
+        }
+        x
+    }
+    fn union(&mut self, a: usize, b: usize) {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra != rb {
+            self.0[ra.max(rb)] = ra.min(rb);
+        }
+    }
+    fn count(&mut self) -> usize {
+        (0..self.0.len()).filter(|&x| self.find(x) == x).count()
+    }
+}
+
+/// Components by shared welded vertices: the component of each triangle, and how many.
+pub fn vertex_components(model: &Model) -> (Vec<usize>, usize) {
+    let mut uf = UnionFind::new(model.positions.len());
+    for t in &model.triangles {
+        uf.union(t.vertices[0] as usize, t.vertices[1] as usize);
+        uf.union(t.vertices[0] as usize, t.vertices[2] as usize);
+    }
+    let mut numbering = BTreeMap::new();
+    let component_of: Vec<usize> = model
+        .triangles
+        .iter()
+        .map(|t| {
+            let root = uf.find(t.vertices[0] as usize);
+            let next = numbering.len();
+            *numbering.entry(root).or_insert(next)
+        })
+        .collect();
+    (component_of, numbering.len())
+}
+
+type TriangleBox = GeomWithData<Rectangle<[f64; 3]>, usize>;
+
+/// Contacts between components: exact triangle tests on candidates an R-tree of triangle boxes
+/// finds, then containment for boxes that overlap without touching.
+fn contacts(model: &Model, component_of: &[usize], components: usize) -> Vec<Contact> {
+    let corners = |t: usize| model.triangles[t].vertices.map(|v| model.positions[v as usize]);
+    let (lo, hi) = model.bounds();
+    // Boxes grow by a hair so touching triangles' boxes overlap despite rounding.
+    let pad = (hi - lo).length() * 1e-9;
+    let boxes: Vec<TriangleBox> = (0..model.triangles.len())
+        .map(|t| {
+            let [a, b, c] = corners(t);
+            let (l, h) = (a.min(b).min(c) - pad, a.max(b).max(c) + pad);
+            GeomWithData::new(Rectangle::from_corners(l.to_array(), h.to_array()), t)
+        })
+        .collect();
+    let tree = RTree::bulk_load(boxes.clone());
+    let mut kinds: BTreeMap<(usize, usize), ContactKind> = BTreeMap::new();
+    for item in &boxes {
+        let t = item.data;
+        let ct = component_of[t];
+        let envelope = AABB::from_corners(item.geom().lower(), item.geom().upper());
+        for other in tree.locate_in_envelope_intersecting(envelope) {
+            let u = other.data;
+            let cu = component_of[u];
+            if u <= t || cu == ct {
+                continue;
+            }
+            let key = (ct.min(cu), ct.max(cu));
+            if kinds.get(&key) == Some(&ContactKind::Overlap) {
+                continue;
+            }
+            if let Some(kind) = triangle_contact(&corners(t), &corners(u)) {
+                let entry = kinds.entry(key).or_insert(kind);
+                *entry = (*entry).max(kind);
+            }
+        }
+    }
+    let mut list: Vec<Contact> = kinds.into_iter().map(|((a, b), kind)| Contact { a, b, kind }).collect();
+    list.extend(containments(model, component_of, components, &list));
+    list.sort_by_key(|c| (c.a.min(c.b), c.a.max(c.b)));
+    list
+}
+
+/// Components inside another without touching it: one point tested by the winding number.
+fn containments(model: &Model, component_of: &[usize], components: usize, touching: &[Contact]) -> Vec<Contact> {
+    let mut boxes = vec![(DVec3::INFINITY, DVec3::NEG_INFINITY); components];
+    let mut triangles: Vec<Vec<[DVec3; 3]>> = vec![Vec::new(); components];
+    for (t, tri) in model.triangles.iter().enumerate() {
+        let c = component_of[t];
+        let p = tri.vertices.map(|v| model.positions[v as usize]);
+        for q in p {
+            boxes[c] = (boxes[c].0.min(q), boxes[c].1.max(q));
+        }
+        if !tri.sheet {
+            triangles[c].push(p);
+        }
+    }
+    let touches = |a: usize, b: usize| touching.iter().any(|c| (c.a, c.b) == (a.min(b), a.max(b)));
+    let mut found = Vec::new();
+    for inner in 0..components {
+        for outer in 0..components {
+            let ((il, ih), (ol, oh)) = (boxes[inner], boxes[outer]);
+            if inner == outer || touches(inner, outer) || !(il.cmpge(ol).all() && ih.cmple(oh).all()) {
+                continue;
+            }
+            let probe = model.triangles[component_of.iter().position(|&c| c == inner).unwrap_or(0)].vertices[0];
+            if winding_number(&triangles[outer], model.positions[probe as usize]).abs() >= 0.5 {
+                found.push(Contact { a: inner, b: outer, kind: ContactKind::Inside });
+            }
+        }
+    }
+    found
+}
+
+/// The face-connected pieces of the solid, largest first, with the weak joints between them.
+struct Pieces {
+    count: usize,
+    /// The piece of each cell, `u32::MAX` where empty.
+    label: Vec<u32>,
+    lowest_cell: Vec<usize>,
+    centroid: Vec<DVec3>,
+    /// Per pair of pieces: the joint's kind, the sum of its contact points and their number.
+    joints: BTreeMap<(u32, u32), (WeakJointKind, DVec3, usize)>,
+}
+
+impl Pieces {
+    fn of(solid: &Solid) -> Pieces {
+        let mut label = vec![u32::MAX; solid.cell_count()];
+        let mut sizes: Vec<usize> = Vec::new();
+        let mut lowest_cell: Vec<usize> = Vec::new();
+        let mut stack = Vec::new();
+        for start in solid.cells() {
+            let s = solid.index(start);
+            if label[s] != u32::MAX {
+                continue;
+            }
+            let piece = sizes.len() as u32;
+            label[s] = piece;
+            stack.push(start);
+            let (mut size, mut lowest) = (0, usize::MAX);
+            while let Some(cell) = stack.pop() {
+                size += 1;
+                lowest = lowest.min(cell[1]);
+                for n in face_neighbours(solid, cell) {
+                    let ni = solid.index(n);
+                    if label[ni] == u32::MAX && solid.is_filled(n) {
+                        label[ni] = piece;
+                        stack.push(n);
+                    }
+                }
+            }
+            sizes.push(size);
+            lowest_cell.push(lowest);
+        }
+        // Largest first; of equal ones the lowest (it stands on the plate), then the first found,
+        // so the order is the same on every run.
+        let mut order: Vec<usize> = (0..sizes.len()).collect();
+        order.sort_by_key(|&p| (std::cmp::Reverse(sizes[p]), lowest_cell[p]));
+        let mut rank = vec![0u32; sizes.len()];
+        for (r, &p) in order.iter().enumerate() {
+            rank[p] = r as u32;
+        }
+        label.iter_mut().filter(|l| **l != u32::MAX).for_each(|l| *l = rank[*l as usize]);
+
+        let count = sizes.len();
+        let lowest_cell = order.iter().map(|&p| lowest_cell[p]).collect();
+        let mut sum = vec![DVec3::ZERO; count];
+        let mut cells = vec![0usize; count];
+        let mut joints = BTreeMap::new();
+        for cell in solid.cells() {
+            let p = label[solid.index(cell)];
+            sum[p as usize] += solid.centre(cell);
+            cells[p as usize] += 1;
+            for (n, kind) in diagonal_neighbours(solid, cell) {
+                let q = label[solid.index(n)];
+                if q == u32::MAX || q == p {
+                    continue;
+                }
+                let key = (p.min(q), p.max(q));
+                let at = (solid.centre(cell) + solid.centre(n)) / 2.0;
+                let entry = joints.entry(key).or_insert((kind, DVec3::ZERO, 0));
+                if kind == WeakJointKind::Edge && entry.0 == WeakJointKind::Point {
+                    *entry = (kind, DVec3::ZERO, 0);
+                }
+                if entry.0 == kind {
+                    entry.1 += at;
+                    entry.2 += 1;
+                }
+            }
+        }
+        let centroid = (0..count).map(|p| sum[p] / cells[p] as f64).collect();
+        Pieces { count, label, lowest_cell, centroid, joints }
+    }
+}
+
+fn offset(solid: &Solid, cell: Cell, d: [i64; 3]) -> Option<Cell> {
+    let mut n = [0; 3];
+    for a in 0..3 {
+        let v = cell[a] as i64 + d[a];
+        if v < 0 || v >= solid.dims[a] as i64 {
+            return None;
+        }
+        n[a] = v as usize;
+    }
+    Some(n)
+}
+
+fn face_neighbours(solid: &Solid, cell: Cell) -> impl Iterator<Item = Cell> + '_ {
+    const FACES: [[i64; 3]; 6] = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
+    FACES.iter().filter_map(move |&d| offset(solid, cell, d))
+}
+
+/// The neighbours sharing only an edge or a corner with `cell`, half of them (each pair is seen
+/// once), with the kind of joint they make.
+fn diagonal_neighbours(solid: &Solid, cell: Cell) -> impl Iterator<Item = (Cell, WeakJointKind)> + '_ {
+    (0..27)
+        .map(|k| [k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1])
+        .filter(|d: &[i64; 3]| {
+            let nonzero = d.iter().filter(|&&x| x != 0).count();
+            nonzero >= 2 && d.iter().find(|&&x| x != 0) == Some(&1)
+        })
+        .filter_map(move |d| {
+            let kind = if d.iter().all(|&x| x != 0) { WeakJointKind::Point } else { WeakJointKind::Edge };
+            offset(solid, cell, d).filter(|&n| solid.is_filled(n)).map(|n| (n, kind))
+        })
+}
+
+/// The printed piece of each triangle: the one holding the solid just inside its centre.
+fn triangle_pieces(model: &Model, solid: &Solid, pieces: &Pieces) -> Vec<Option<u32>> {
+    model
+        .triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.vertices.map(|v| model.positions[v as usize] * solid.scale);
+            let centre = (a + b + c) / 3.0;
+            let inward = -(b - a).cross(c - a).normalize_or_zero() * solid.cell_mm * 0.5;
+            let candidates = [centre + inward, centre, centre - inward];
+            candidates
+                .iter()
+                .filter_map(|&p| solid.cell_of(p))
+                .chain(solid.cell_of(centre).into_iter().flat_map(|c| face_neighbours(solid, c).collect::<Vec<_>>()))
+                .map(|c| pieces.label[solid.index(c)])
+                .find(|&l| l != u32::MAX)
+        })
+        .collect()
+}

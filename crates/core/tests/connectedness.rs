@@ -1,0 +1,179 @@
+//! Connectedness on synthetic models in the Blocks OBJ layout (one `o` per primitive, corners never
+//! shared across primitives, a `vn` per face, a `vt` per corner), one model unit a millimetre.
+
+use printready_core::PrintProfile;
+use printready_core::connectedness::{self, Connectedness, WeakJointKind};
+use printready_core::import::{ImportOptions, load_bytes};
+use printready_core::solid::Solid;
+use std::f64::consts::PI;
+use std::fmt::Write;
+
+/// Writes primitives given as polygons (lists of corners, counter-clockwise from outside).
+fn blocks_obj(primitives: &[Vec<Vec<[f64; 3]>>]) -> String {
+    let mut out = String::new();
+    let (mut v, mut vt) = (0, 0);
+    for (p, faces) in primitives.iter().enumerate() {
+        writeln!(out, "o primitive{p}").unwrap();
+        for (n, face) in faces.iter().enumerate() {
+            for c in face {
+                writeln!(out, "v {} {} {}", c[0], c[1], c[2]).unwrap();
+                writeln!(out, "vt 0 0").unwrap();
+            }
+            writeln!(out, "vn 0 1 0").unwrap();
+            let corners: Vec<String> =
+                (0..face.len()).map(|k| format!("{}/{}/{}", v + k + 1, vt + k + 1, n + 1)).collect();
+            writeln!(out, "f {}", corners.join(" ")).unwrap();
+            v += face.len();
+            vt += face.len();
+        }
+    }
+    out
+}
+
+fn cuboid(min: [f64; 3], size: [f64; 3]) -> Vec<Vec<[f64; 3]>> {
+    let c = |i: usize| [0, 1, 2].map(|a| min[a] + size[a] * ((i >> a) & 1) as f64);
+    [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]
+        .iter()
+        .map(|q| q.iter().map(|&i| c(i)).collect())
+        .collect()
+}
+
+/// A Blocks brush stroke: rings along a path joined by quads, each ring also closed by the hidden
+/// polygon Blocks keeps, so every ring edge carries three triangles.
+fn brush_tube(path: &[[f64; 3]], radius: f64) -> Vec<Vec<[f64; 3]>> {
+    let sides = 12;
+    let rings: Vec<Vec<[f64; 3]>> = path
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let next = path[(i + 1).min(path.len() - 1)];
+            let prev = path[i.saturating_sub(1)];
+            let d = [next[0] - prev[0], next[1] - prev[1]];
+            let len = (d[0] * d[0] + d[1] * d[1]).sqrt();
+            let side = [-d[1] / len, d[0] / len]; // in the xy plane, across the path
+            (0..sides)
+                .map(|k| {
+                    let a = 2.0 * PI * k as f64 / sides as f64;
+                    let (u, w) = (a.cos() * radius, a.sin() * radius);
+                    [p[0] + side[0] * u, p[1] + side[1] * u, p[2] + w]
+                })
+                .collect()
+        })
+        .collect();
+    let mut faces = Vec::new();
+    for r in 0..rings.len() - 1 {
+        for k in 0..sides {
+            let (a, b) = (k, (k + 1) % sides);
+            faces.push(vec![rings[r][a], rings[r + 1][a], rings[r + 1][b], rings[r][b]]);
+        }
+    }
+    faces.push(rings[0].clone());
+    for ring in &rings[1..] {
+        faces.push(ring.clone()); // the hidden polygon at every ring, the last one the end cap
+    }
+    let last = faces.len() - 1;
+    faces[last].reverse();
+    faces
+}
+
+fn analyse(primitives: &[Vec<Vec<[f64; 3]>>]) -> Connectedness {
+    let text = blocks_obj(primitives);
+    let loaded = load_bytes(text.as_bytes(), "test.obj", &ImportOptions::default()).unwrap();
+    let model = loaded.model;
+    let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+    let solid = Solid::build(&model, &profile);
+    let result = connectedness::analyse(&model, &solid, &profile);
+    let again = connectedness::analyse(&model, &Solid::build(&model, &profile), &profile);
+    assert_eq!(result, again, "the same model gives the same report");
+    result
+}
+
+fn counts(c: &Connectedness) -> (usize, usize) {
+    (c.groups_modelled, c.groups)
+}
+
+#[test]
+fn two_overlapping_cubes() {
+    let c = analyse(&[cuboid([0.; 3], [20.; 3]), cuboid([10., 5., 5.], [20.; 3])]);
+    assert_eq!((c.components, counts(&c)), (2, (1, 1)));
+    assert_eq!(c.contacts[0].kind, printready_core::contact::ContactKind::Overlap);
+    assert!(c.approved, "{}", c.summary());
+}
+
+#[test]
+fn cubes_stacked_face_to_face() {
+    // Coincident corners weld: one component, its touching faces inside the solid.
+    let c = analyse(&[cuboid([0.; 3], [20.; 3]), cuboid([0., 20., 0.], [20.; 3])]);
+    assert_eq!((c.components, counts(&c)), (1, (1, 1)));
+    assert!(c.approved);
+    let offset = analyse(&[cuboid([0.; 3], [20.; 3]), cuboid([7., 20., 3.], [20.; 3])]);
+    assert_eq!(counts(&offset), (1, 1));
+    assert_eq!(offset.contacts[0].kind, printready_core::contact::ContactKind::Face);
+    assert!(offset.approved);
+}
+
+#[test]
+fn a_cube_inside_a_cube() {
+    let c = analyse(&[cuboid([0.; 3], [30.; 3]), cuboid([10.; 3], [5.; 3])]);
+    assert_eq!(counts(&c), (1, 1));
+    assert_eq!(c.contacts[0].kind, printready_core::contact::ContactKind::Inside);
+    assert_eq!((c.contacts[0].a, c.contacts[0].b), (1, 0));
+    assert!(c.approved);
+}
+
+#[test]
+fn a_cube_floating_above_another() {
+    let c = analyse(&[cuboid([0.; 3], [20.; 3]), cuboid([0., 25., 0.], [20.; 3])]);
+    assert_eq!(counts(&c), (2, 2));
+    assert_eq!(c.floating_groups, 1);
+    assert!(c.group_list[1].floating && !c.group_list[0].floating, "{:?}", c.group_list);
+    assert!(!c.approved);
+    assert!(c.summary().contains("floating"), "{}", c.summary());
+}
+
+#[test]
+fn towers_sharing_one_edge() {
+    let c = analyse(&[cuboid([0.; 3], [30., 60., 30.]), cuboid([30., 0., 30.], [30., 60., 30.])]);
+    assert_eq!(counts(&c), (1, 2));
+    assert_eq!(c.weak_joints.len(), 1);
+    let joint = &c.weak_joints[0];
+    assert_eq!(joint.kind, WeakJointKind::Edge);
+    // On the shared edge x = 30, z = 30, halfway up.
+    let [x, y, z] = joint.position_mm;
+    assert!((x - 30.0).abs() < 0.5 && (z - 30.0).abs() < 0.5 && (y - 30.0).abs() < 1.0, "{:?}", joint.position_mm);
+    assert!(!c.approved);
+    assert!(c.summary().contains("an edge"), "{}", c.summary());
+}
+
+#[test]
+fn towers_sharing_one_corner() {
+    let c = analyse(&[cuboid([0.; 3], [30.; 3]), cuboid([30., 30., 30.], [30.; 3])]);
+    assert_eq!(counts(&c), (1, 2));
+    assert_eq!(c.weak_joints.len(), 1);
+    assert_eq!(c.weak_joints[0].kind, WeakJointKind::Point);
+    assert_eq!(c.floating_groups, 1, "the upper cube starts 30 mm above the plate");
+}
+
+#[test]
+fn a_brush_tube_arch_is_one_solid() {
+    let path: Vec<[f64; 3]> = (0..=16)
+        .map(|i| {
+            let a = PI * i as f64 / 16.0;
+            [40.0 * a.cos(), 40.0 * a.sin() + 4.0, 0.0]
+        })
+        .collect();
+    let c = analyse(&[brush_tube(&path, 4.0)]);
+    assert_eq!((c.components, counts(&c)), (1, (1, 1)));
+    assert!(c.weak_joints.is_empty(), "{:?}", c.weak_joints);
+    assert!(c.approved, "{}", c.summary());
+}
+
+#[test]
+fn two_separate_towers_on_the_floor() {
+    let c = analyse(&[cuboid([0.; 3], [20., 50., 20.]), cuboid([40., 0., 0.], [20., 50., 20.])]);
+    assert_eq!(counts(&c), (2, 2));
+    assert_eq!(c.floating_groups, 0);
+    assert!(c.contacts.is_empty());
+    assert!(!c.approved);
+    assert!(c.summary().starts_with("prints as 2 pieces"), "{}", c.summary());
+}
