@@ -123,7 +123,10 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connecte
     for c in &contacts {
         groups_modelled.union(c.a, c.b);
     }
-    let pieces = Pieces::of(solid);
+    // Fragments smaller than the minimum feature (two nozzle widths across) are slivers of
+    // rasterisation or of parts too thin to print, not pieces a child would find on the plate.
+    let min_cells = ((2.0 * profile.nozzle_mm / solid.cell_mm).powi(3).ceil() as usize).max(1);
+    let pieces = Pieces::of(solid, min_cells);
     let to_file_mm = |p: DVec3| model.up.to_file(p).to_array();
 
     let floor_cell = pieces.lowest_cell.iter().min().copied().unwrap_or(0);
@@ -298,7 +301,7 @@ struct Pieces {
 }
 
 impl Pieces {
-    fn of(solid: &Solid) -> Pieces {
+    fn of(solid: &Solid, min_cells: usize) -> Pieces {
         let mut label = vec![u32::MAX; solid.cell_count()];
         let mut sizes: Vec<usize> = Vec::new();
         let mut lowest_cell: Vec<usize> = Vec::new();
@@ -328,21 +331,24 @@ impl Pieces {
         }
         // Largest first; of equal ones the lowest (it stands on the plate), then the first found,
         // so the order is the same on every run.
-        let mut order: Vec<usize> = (0..sizes.len()).collect();
+        let mut order: Vec<usize> = (0..sizes.len()).filter(|&p| sizes[p] >= min_cells).collect();
         order.sort_by_key(|&p| (std::cmp::Reverse(sizes[p]), lowest_cell[p]));
-        let mut rank = vec![0u32; sizes.len()];
+        let mut rank = vec![u32::MAX; sizes.len()];
         for (r, &p) in order.iter().enumerate() {
             rank[p] = r as u32;
         }
         label.iter_mut().filter(|l| **l != u32::MAX).for_each(|l| *l = rank[*l as usize]);
 
-        let count = sizes.len();
+        let count = order.len();
         let lowest_cell = order.iter().map(|&p| lowest_cell[p]).collect();
         let mut sum = vec![DVec3::ZERO; count];
         let mut cells = vec![0usize; count];
         let mut joints = BTreeMap::new();
         for cell in solid.cells() {
             let p = label[solid.index(cell)];
+            if p == u32::MAX {
+                continue;
+            }
             sum[p as usize] += solid.centre(cell);
             cells[p as usize] += 1;
             for (n, kind) in diagonal_neighbours(solid, cell) {

@@ -1,8 +1,10 @@
 //! The JSON report of `check` (its schema is `schema/report.schema.json`) and its human summary.
 
+use crate::connectedness::{self, Connectedness};
 use crate::import::{ImportError, Loaded};
 use crate::model::Model;
 use crate::profile::PrintProfile;
+use crate::solid::Solid;
 use serde::Serialize;
 
 /// Facts about the model as read and cleaned.
@@ -71,25 +73,33 @@ pub struct ModelReport {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub model: Option<ModelFacts>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    pub connectedness: Option<Connectedness>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub error: Option<ErrorInfo>,
     pub warnings: Vec<String>,
-    /// Until the analyses land: the model loaded and has triangles.
+    /// Every analysis approves.
     pub approved: bool,
 }
 
 impl ModelReport {
     pub fn new(file: &str, loaded: &Result<Loaded, ImportError>, profile: &PrintProfile) -> Self {
         match loaded {
-            Ok(loaded) => ModelReport {
-                file: file.to_owned(),
-                model: Some(ModelFacts::new(&loaded.model, profile)),
-                error: None,
-                warnings: loaded.warnings.clone(),
-                approved: !loaded.model.triangles.is_empty(),
-            },
+            Ok(loaded) => {
+                let solid = Solid::build(&loaded.model, profile);
+                let connectedness = connectedness::analyse(&loaded.model, &solid, profile);
+                ModelReport {
+                    file: file.to_owned(),
+                    model: Some(ModelFacts::new(&loaded.model, profile)),
+                    approved: connectedness.approved,
+                    connectedness: Some(connectedness),
+                    error: None,
+                    warnings: loaded.warnings.clone(),
+                }
+            }
             Err(e) => ModelReport {
                 file: file.to_owned(),
                 model: None,
+                connectedness: None,
                 error: Some(ErrorInfo { message: e.message.clone(), line: e.line }),
                 warnings: Vec::new(),
                 approved: false,
@@ -131,6 +141,9 @@ impl ModelReport {
         ];
         for (count, what) in cleaned.iter().filter(|(c, _)| *c > 0) {
             out += &format!("  clean-up: {count} {what}\n");
+        }
+        if let Some(c) = &self.connectedness {
+            out += &format!("  connectedness: {}\n", c.summary());
         }
         for w in &self.warnings {
             out += &format!("  warning: {w}\n");
