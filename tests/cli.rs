@@ -7,8 +7,12 @@ fn printready(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_printready")).args(args).output().unwrap()
 }
 
+fn asset(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models").join(name).display().to_string()
+}
+
 fn sample() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/seesaw.obj").display().to_string()
+    asset("seesaw.obj")
 }
 
 fn schema() -> jsonschema::Validator {
@@ -42,6 +46,23 @@ fn check_json_matches_the_schema_and_the_model() {
     assert_eq!(json["models"][0]["approved"], true);
     // The same file gives the same report on every run.
     assert_eq!(printready(&["check", "--json", &sample()]).stdout, out.stdout);
+}
+
+#[test]
+fn a_model_in_two_pieces_is_rejected_and_says_where() {
+    let out =
+        printready(&["check", "--json", "--size-mm", "60", &asset("edge-towers.obj"), &asset("floating-roof.obj")]);
+    assert_eq!(out.status.code(), Some(1));
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    let towers = &json["models"][0]["connectedness"];
+    assert_eq!((towers["groups_modelled"].as_u64(), towers["groups"].as_u64()), (Some(1), Some(2)));
+    assert_eq!(towers["weak_joints"][0]["kind"], "edge");
+    assert_eq!(towers["weak_joints"][0]["position_mm"], serde_json::json!([30.0, 30.0, 30.0]));
+    assert_eq!(json["models"][1]["connectedness"]["floating_groups"], 1);
+
+    let text = String::from_utf8_lossy(&printready(&["check", &asset("edge-towers.obj")]).stdout).into_owned();
+    assert!(text.contains("prints as 2 pieces") && text.contains("only at an edge"), "{text}");
 }
 
 #[test]
