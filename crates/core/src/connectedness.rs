@@ -5,12 +5,12 @@
 //! face-connected pieces of the solid at print scale; pieces that meet only along an edge or at a
 //! point come out of the printer separate, and each such place is a weak joint.
 
+use crate::bvh::TriangleTree;
 use crate::contact::{ContactKind, triangle_contact};
 use crate::model::Model;
 use crate::profile::PrintProfile;
 use crate::solid::{Cell, Solid, winding_number};
 use glam::DVec3;
-use rstar::{AABB, RTree, primitives::GeomWithData, primitives::Rectangle};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -214,30 +214,17 @@ pub fn vertex_components(model: &Model) -> (Vec<usize>, usize) {
     (component_of, numbering.len())
 }
 
-type TriangleBox = GeomWithData<Rectangle<[f64; 3]>, usize>;
-
-/// Contacts between components: exact triangle tests on candidates an R-tree of triangle boxes
+/// Contacts between components: exact triangle tests on candidates the tree of triangle boxes
 /// finds, then containment for boxes that overlap without touching.
 fn contacts(model: &Model, component_of: &[usize], components: usize) -> Vec<Contact> {
-    let corners = |t: usize| model.triangles[t].vertices.map(|v| model.positions[v as usize]);
+    let corners: Vec<[DVec3; 3]> =
+        model.triangles.iter().map(|t| t.vertices.map(|v| model.positions[v as usize])).collect();
     let (lo, hi) = model.bounds();
-    // Boxes grow by a hair so touching triangles' boxes overlap despite rounding.
-    let pad = (hi - lo).length() * 1e-9;
-    let boxes: Vec<TriangleBox> = (0..model.triangles.len())
-        .map(|t| {
-            let [a, b, c] = corners(t);
-            let (l, h) = (a.min(b).min(c) - pad, a.max(b).max(c) + pad);
-            GeomWithData::new(Rectangle::from_corners(l.to_array(), h.to_array()), t)
-        })
-        .collect();
-    let tree = RTree::bulk_load(boxes.clone());
+    let tree = TriangleTree::new(corners, (hi - lo).length() * 1e-9);
     let mut kinds: BTreeMap<(usize, usize), ContactKind> = BTreeMap::new();
-    for item in &boxes {
-        let t = item.data;
+    for (t, [a, b, c]) in tree.triangles.iter().enumerate() {
         let ct = component_of[t];
-        let envelope = AABB::from_corners(item.geom().lower(), item.geom().upper());
-        for other in tree.locate_in_envelope_intersecting(envelope) {
-            let u = other.data;
+        for u in tree.near(a.min(*b).min(*c), a.max(*b).max(*c)) {
             let cu = component_of[u];
             if u <= t || cu == ct {
                 continue;
@@ -246,7 +233,7 @@ fn contacts(model: &Model, component_of: &[usize], components: usize) -> Vec<Con
             if kinds.get(&key) == Some(&ContactKind::Overlap) {
                 continue;
             }
-            if let Some(kind) = triangle_contact(&corners(t), &corners(u)) {
+            if let Some(kind) = triangle_contact(&tree.triangles[t], &tree.triangles[u]) {
                 let entry = kinds.entry(key).or_insert(kind);
                 *entry = (*entry).max(kind);
             }

@@ -1,0 +1,127 @@
+//! A bounding-volume hierarchy over a model's triangles: an R-tree (the `rstar` crate) of their
+//! boxes, queried by box (contacts) or by ray (thickness).
+
+use glam::DVec3;
+use rstar::{AABB, RTree, RTreeObject, SelectionFunction, primitives::GeomWithData, primitives::Rectangle};
+
+type TriangleBox = GeomWithData<Rectangle<[f64; 3]>, usize>;
+
+pub struct TriangleTree {
+    tree: RTree<TriangleBox>,
+    pub triangles: Vec<[DVec3; 3]>,
+}
+
+/// Where a ray meets a triangle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hit {
+    pub triangle: usize,
+    /// Distance along the ray (its direction is a unit vector).
+    pub distance: f64,
+    /// The ray leaves through the triangle's outside (it runs along the triangle's normal).
+    pub exits: bool,
+}
+
+impl TriangleTree {
+    /// `pad` grows each box, so triangles that touch have overlapping boxes despite rounding.
+    pub fn new(triangles: Vec<[DVec3; 3]>, pad: f64) -> Self {
+        let boxes = triangles
+            .iter()
+            .enumerate()
+            .map(|(t, [a, b, c])| {
+                let (lo, hi) = (a.min(*b).min(*c) - pad, a.max(*b).max(*c) + pad);
+                GeomWithData::new(Rectangle::from_corners(lo.to_array(), hi.to_array()), t)
+            })
+            .collect();
+        TriangleTree { tree: RTree::bulk_load(boxes), triangles }
+    }
+
+    /// Triangles whose boxes overlap the box of triangle `t`.
+    pub fn near(&self, lo: DVec3, hi: DVec3) -> impl Iterator<Item = usize> + '_ {
+        self.tree.locate_in_envelope_intersecting(AABB::from_corners(lo.to_array(), hi.to_array())).map(|b| b.data)
+    }
+
+    /// Every triangle the ray from `origin` along unit `direction` meets, nearest first.
+    pub fn ray_hits(&self, origin: DVec3, direction: DVec3) -> Vec<Hit> {
+        let inverse = direction.recip();
+        let mut hits: Vec<Hit> = self
+            .tree
+            .locate_with_selection_function(RayBoxes { origin, inverse })
+            .filter_map(|b| {
+                let [p, q, r] = self.triangles[b.data];
+                ray_triangle(origin, direction, p, q, r).map(|(distance, exits)| Hit {
+                    triangle: b.data,
+                    distance,
+                    exits,
+                })
+            })
+            .collect();
+        hits.sort_by(|a, b| a.distance.total_cmp(&b.distance));
+        hits
+    }
+}
+
+struct RayBoxes {
+    origin: DVec3,
+    inverse: DVec3,
+}
+
+impl SelectionFunction<TriangleBox> for RayBoxes {
+    fn should_unpack_parent(&self, envelope: &AABB<[f64; 3]>) -> bool {
+        ray_meets_box(self.origin, self.inverse, envelope)
+    }
+
+    fn should_unpack_leaf(&self, leaf: &TriangleBox) -> bool {
+        ray_meets_box(self.origin, self.inverse, &leaf.envelope())
+    }
+}
+
+/// The slab test: does the ray meet the box at a distance of zero or more?
+fn ray_meets_box(origin: DVec3, inverse: DVec3, envelope: &AABB<[f64; 3]>) -> bool {
+    let (lo, hi) = (DVec3::from_array(envelope.lower()), DVec3::from_array(envelope.upper()));
+    let (t1, t2) = ((lo - origin) * inverse, (hi - origin) * inverse);
+    // NaN (a zero direction component on a slab face) is skipped by min/max.
+    let near = t1.min(t2).max_element();
+    let far = t1.max(t2).min_element();
+    far >= near.max(0.0)
+}
+
+/// Möller-Trumbore: the distance to the triangle, and whether the ray runs along its normal.
+fn ray_triangle(origin: DVec3, direction: DVec3, a: DVec3, b: DVec3, c: DVec3) -> Option<(f64, bool)> {
+    let (e1, e2) = (b - a, c - a);
+    let p = direction.cross(e2);
+    let det = e1.dot(p);
+    if det.abs() < 1e-14 * e1.length_squared().max(e2.length_squared()) {
+        return None;
+    }
+    let s = origin - a;
+    let u = s.dot(p) / det;
+    if !(0.0..=1.0).contains(&u) {
+        return None;
+    }
+    let q = s.cross(e1);
+    let v = direction.dot(q) / det;
+    if v < 0.0 || u + v > 1.0 {
+        return None;
+    }
+    let t = e2.dot(q) / det;
+    // det < 0: the ray runs along the normal e1 x e2, out of the triangle's solid.
+    (t > 0.0).then_some((t, det < 0.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ray_hits_in_order_with_direction() {
+        let floor = [DVec3::new(-1., 0., -1.), DVec3::new(-1., 0., 1.), DVec3::new(1., 0., 0.)]; // normal +y
+        let ceiling = floor.map(|p| p + DVec3::Y * 2.0);
+        let tree = TriangleTree::new(vec![ceiling, floor], 0.0);
+        let hits = tree.ray_hits(DVec3::new(0.0, -1.0, 0.0), DVec3::Y);
+        assert_eq!(hits.len(), 2);
+        assert_eq!((hits[0].triangle, hits[0].distance, hits[0].exits), (1, 1.0, true));
+        assert_eq!((hits[1].triangle, hits[1].distance), (0, 3.0));
+        assert!(tree.ray_hits(DVec3::new(5.0, -1.0, 0.0), DVec3::Y).is_empty());
+        assert!(tree.ray_hits(DVec3::new(0.0, 5.0, 0.0), DVec3::Y).is_empty(), "behind the origin");
+    }
+}
