@@ -3,7 +3,10 @@
 //! Two levels, both reported (DESIGN.md). As modelled (the thesis's method): components by shared
 //! welded vertices, joined into groups by exact triangle contacts and containment. As printed: the
 //! face-connected pieces of the solid at print scale; pieces that meet only along an edge or at a
-//! point come out of the printer separate, and each such place is a weak joint.
+//! point come out of the printer separate, and each such place is a weak joint; so is a neck
+//! thinner than the minimum feature: a place where eroding the solid by half the minimum feature
+//! splits a piece in two. (The thickness field flags every thin place, wedge tips and plate rims
+//! too; only a thin place that holds two thick parts together is a joint.)
 
 use crate::bvh::TriangleTree;
 use crate::contact::{ContactKind, triangle_contact};
@@ -144,10 +147,11 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connecte
         })
         .collect();
     group_list.iter_mut().for_each(|g| g.centroid_mm = g.centroid_mm.map(round_mm));
-    let weak_joints: Vec<WeakJoint> = pieces
-        .joints
-        .iter()
-        .map(|(_, (kind, sum, n))| WeakJoint { kind: *kind, position_mm: to_file_mm(*sum / *n as f64).map(round_mm) })
+    let contacts_between_pieces = pieces.joints.values().map(|(kind, sum, n)| (*kind, *sum / *n as f64));
+    let necks = necks(solid, &pieces, profile.nozzle_mm, min_cells).into_iter().map(|at| (WeakJointKind::Neck, at));
+    let weak_joints: Vec<WeakJoint> = contacts_between_pieces
+        .chain(necks)
+        .map(|(kind, at)| WeakJoint { kind, position_mm: to_file_mm(at).map(round_mm) })
         .collect();
     let groups = pieces.count;
     let floating_groups = floating.iter().filter(|f| **f).count();
@@ -358,6 +362,73 @@ impl Pieces {
         let centroid = (0..count).map(|p| sum[p] / cells[p] as f64).collect();
         Pieces { count, label, lowest_cell, centroid, joints }
     }
+}
+
+/// Necks: erode the solid by half the minimum feature (one nozzle width); where a piece falls
+/// apart into several pieces of printable size, the places their regrowth fronts meet again are
+/// the necks that held them.
+fn necks(solid: &Solid, pieces: &Pieces, nozzle_mm: f64, min_cells: usize) -> Vec<DVec3> {
+    let steps = ((nozzle_mm / solid.cell_mm).round() as usize).max(1);
+    let mut kept: Vec<bool> = (0..solid.cell_count()).map(|n| pieces.label[n] != u32::MAX).collect();
+    for _ in 0..steps {
+        kept = (0..solid.cell_count())
+            .map(|n| {
+                kept[n]
+                    && face_neighbours(solid, solid.cell_at(n)).count() == 6
+                    && face_neighbours(solid, solid.cell_at(n)).all(|c| kept[solid.index(c)])
+            })
+            .collect();
+    }
+    // Label the eroded cores; cores too small to print are dropped.
+    let mut core = vec![u32::MAX; solid.cell_count()];
+    let mut sizes = Vec::new();
+    for start in 0..solid.cell_count() {
+        if !kept[start] || core[start] != u32::MAX {
+            continue;
+        }
+        let id = sizes.len() as u32;
+        let mut members = vec![start];
+        core[start] = id;
+        let mut k = 0;
+        while k < members.len() {
+            for c in face_neighbours(solid, solid.cell_at(members[k])) {
+                let ci = solid.index(c);
+                if kept[ci] && core[ci] == u32::MAX {
+                    core[ci] = id;
+                    members.push(ci);
+                }
+            }
+            k += 1;
+        }
+        if members.len() < min_cells {
+            members.iter().for_each(|&m| core[m] = u32::MAX - 1);
+        }
+        sizes.push(members.len());
+    }
+    core.iter_mut().filter(|c| **c == u32::MAX - 1).for_each(|c| *c = u32::MAX);
+    // Regrow every core through its piece breadth-first; fronts of different cores meet at necks.
+    let mut queue: std::collections::VecDeque<usize> =
+        (0..solid.cell_count()).filter(|&n| core[n] != u32::MAX).collect();
+    let mut meetings: BTreeMap<(u32, u32), (DVec3, usize)> = BTreeMap::new();
+    while let Some(n) = queue.pop_front() {
+        let cell = solid.cell_at(n);
+        for c in face_neighbours(solid, cell) {
+            let ci = solid.index(c);
+            if pieces.label[ci] == u32::MAX {
+                continue;
+            }
+            if core[ci] == u32::MAX {
+                core[ci] = core[n];
+                queue.push_back(ci);
+            } else if core[ci] != core[n] {
+                let key = (core[n].min(core[ci]), core[n].max(core[ci]));
+                let entry = meetings.entry(key).or_insert((DVec3::ZERO, 0));
+                entry.0 += (solid.centre(cell) + solid.centre(c)) / 2.0;
+                entry.1 += 1;
+            }
+        }
+    }
+    meetings.values().map(|(sum, n)| *sum / *n as f64).collect()
 }
 
 fn offset(solid: &Solid, cell: Cell, d: [i64; 3]) -> Option<Cell> {

@@ -23,6 +23,7 @@ pub mod model;
 pub mod profile;
 pub mod report;
 pub mod solid;
+pub mod thickness;
 pub mod topology;
 mod weld;
 

@@ -169,6 +169,28 @@ fn a_brush_tube_arch_is_one_solid() {
 }
 
 #[test]
+fn a_post_thinner_than_two_nozzles_is_a_neck() {
+    let c = analyse(&[
+        cuboid([0.; 3], [60., 5., 60.]),
+        cuboid([29.8, 5., 29.8], [0.4, 60., 0.4]),
+        cuboid([10., 65., 10.], [40., 5., 40.]),
+    ]);
+    assert!(!c.approved);
+    let necks: Vec<_> = c.weak_joints.iter().filter(|j| j.kind == WeakJointKind::Neck).collect();
+    assert!(!necks.is_empty(), "{:?}", c.weak_joints);
+    for neck in necks {
+        let [x, y, z] = neck.position_mm;
+        assert!(
+            (x - 30.0).abs() < 1.0 && (z - 30.0).abs() < 1.0 && (5.0..=65.0).contains(&y),
+            "{:?}",
+            neck.position_mm
+        );
+    }
+    let thick = analyse(&[cuboid([0.; 3], [60., 5., 60.]), cuboid([26., 5., 26.], [8., 60., 8.])]);
+    assert!(thick.weak_joints.is_empty(), "{:?}", thick.weak_joints);
+}
+
+#[test]
 fn two_separate_towers_on_the_floor() {
     let c = analyse(&[cuboid([0.; 3], [20., 50., 20.]), cuboid([40., 0., 0.], [20., 50., 20.])]);
     assert_eq!(counts(&c), (2, 2));
