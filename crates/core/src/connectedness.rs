@@ -14,8 +14,9 @@ use crate::model::Model;
 use crate::profile::PrintProfile;
 use crate::solid::{Cell, Solid, winding_number};
 use glam::DVec3;
+use rstar::{AABB, RTree, primitives::GeomWithData, primitives::Rectangle};
 use serde::Serialize;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashSet};
 
 /// Two components that touch, by component index; for `inside`, `a` lies inside `b`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -120,12 +121,7 @@ fn kind_word(kind: WeakJointKind) -> &'static str {
 
 /// Runs both levels of the analysis.
 pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connectedness {
-    let (component_of, components) = vertex_components(model);
-    let contacts = contacts(model, &component_of, components);
-    let mut groups_modelled = UnionFind::new(components);
-    for c in &contacts {
-        groups_modelled.union(c.a, c.b);
-    }
+    let modelled = as_modelled(model);
     // Fragments smaller than the minimum feature (two nozzle widths across) are slivers of
     // rasterisation or of parts too thin to print, not pieces a child would find on the plate.
     let min_cells = ((2.0 * profile.nozzle_mm / solid.cell_mm).powi(3).ceil() as usize).max(1);
@@ -157,16 +153,37 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connecte
     let floating_groups = floating.iter().filter(|f| **f).count();
     Connectedness {
         approved: groups == 1 && weak_joints.is_empty(),
-        components,
-        groups_modelled: groups_modelled.count(),
+        components: modelled.components,
+        groups_modelled: modelled.groups,
         groups,
         floating_groups,
         weak_joints,
-        contacts,
+        contacts: modelled.contacts,
         group_list,
         solid_cell_mm: solid.cell_mm,
         triangle_group,
     }
+}
+
+/// The first level, the thesis's: needs no solid, so the app can show it within a frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AsModelled {
+    pub components: usize,
+    pub contacts: Vec<Contact>,
+    /// Components joined by any contact or containment.
+    pub groups: usize,
+    /// The component of each triangle.
+    pub component_of: Vec<usize>,
+}
+
+pub fn as_modelled(model: &Model) -> AsModelled {
+    let (component_of, components) = vertex_components(model);
+    let contacts = contacts(model, &component_of, components);
+    let mut groups = UnionFind::new(components);
+    for c in &contacts {
+        groups.union(c.a, c.b);
+    }
+    AsModelled { components, groups: groups.count(), contacts, component_of }
 }
 
 /// Positions in the report are rounded to a micrometre: finer is noise at print scale.
@@ -263,20 +280,36 @@ fn containments(model: &Model, component_of: &[usize], components: usize, touchi
             triangles[c].push(p);
         }
     }
-    let touches = |a: usize, b: usize| touching.iter().any(|c| (c.a, c.b) == (a.min(b), a.max(b)));
+    let touching: HashSet<(usize, usize)> = touching.iter().map(|c| (c.a, c.b)).collect();
+    let mut probe = vec![None; components];
+    for (t, &c) in component_of.iter().enumerate() {
+        probe[c].get_or_insert(model.positions[model.triangles[t].vertices[0] as usize]);
+    }
+    let tree = RTree::bulk_load(
+        boxes
+            .iter()
+            .enumerate()
+            .map(|(c, (lo, hi))| GeomWithData::new(Rectangle::from_corners(lo.to_array(), hi.to_array()), c))
+            .collect(),
+    );
     let mut found = Vec::new();
-    for inner in 0..components {
-        for outer in 0..components {
-            let ((il, ih), (ol, oh)) = (boxes[inner], boxes[outer]);
-            if inner == outer || touches(inner, outer) || !(il.cmpge(ol).all() && ih.cmple(oh).all()) {
+    for (inner, (lo, hi)) in boxes.iter().enumerate() {
+        // Boxes that hold this component's box.
+        for outer in
+            tree.locate_in_envelope_intersecting(AABB::from_corners(lo.to_array(), hi.to_array())).map(|b| b.data)
+        {
+            let (ol, oh) = boxes[outer];
+            let key = (inner.min(outer), inner.max(outer));
+            if inner == outer || touching.contains(&key) || !(lo.cmpge(ol).all() && hi.cmple(oh).all()) {
                 continue;
             }
-            let probe = model.triangles[component_of.iter().position(|&c| c == inner).unwrap_or(0)].vertices[0];
-            if winding_number(&triangles[outer], model.positions[probe as usize]).abs() >= 0.5 {
+            let Some(point) = probe[inner] else { continue };
+            if winding_number(&triangles[outer], point).abs() >= 0.5 {
                 found.push(Contact { a: inner, b: outer, kind: ContactKind::Inside });
             }
         }
     }
+    found.sort_by_key(|c| (c.a, c.b));
     found
 }
 

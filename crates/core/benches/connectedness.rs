@@ -1,0 +1,86 @@
+//! Connectedness on the Blocks corpus models, the Stanford bunny, the ogre, and a generated scene of
+//! 1,000,000 triangles in 10,000 overlapping primitives. Level 1 (as modelled, no solid) and the
+//! whole analysis (solid included) are measured apart.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use glam::DVec3;
+use printready_core::connectedness::{analyse, as_modelled};
+use printready_core::import::{ImportOptions, load_path};
+use printready_core::model::{Model, RawMesh};
+use printready_core::solid::Solid;
+use printready_core::{PrintProfile, axes::UpAxis};
+use std::path::PathBuf;
+use std::time::Duration;
+
+const MODELS: &[&str] = &[
+    "blocks/icosa-foundation__open-blocks/Assets/Resources/Tutorial/TutorialBillboard/sign.obj",
+    "blocks/icosa-foundation__open-blocks/Assets/Resources/Tutorial/TutorialBillboard/model.obj",
+    "blocks/icosa-foundation__open-blocks/Assets/Mogwai/Design/Models/poly-robopup/poly-robopup.obj",
+    "blocks/icosa-foundation__open-blocks/Assets/Mogwai/Design/Models/poly-horse/poly-horse.obj",
+    "blocks/Akhlei__test_type/model-triangulated.obj",
+    "alecjacobson__common-3d-test-models/data/stanford-bunny.obj",
+    "alecjacobson__common-3d-test-models/data/ogre.obj",
+];
+
+/// 10,000 closed prisms of 26 sides (100 triangles each) scattered so that many overlap.
+fn scene() -> Model {
+    let mut raw = RawMesh::default();
+    let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut random = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let sides = 26;
+    for _ in 0..10_000 {
+        let centre = DVec3::new(random(), random(), random()) * 100.0;
+        let (radius, height) = (1.0 + 2.0 * random(), 2.0 + 6.0 * random());
+        let base = raw.positions.len() as u32;
+        for level in [0.0, height] {
+            for k in 0..sides {
+                let a = std::f64::consts::TAU * k as f64 / sides as f64;
+                raw.positions.push(centre + DVec3::new(radius * a.cos(), level, radius * a.sin()));
+            }
+        }
+        let top = base + sides;
+        for k in 0..sides {
+            let n = (k + 1) % sides;
+            raw.triangles.push([base + k, top + k, top + n]);
+            raw.triangles.push([base + k, top + n, base + n]);
+        }
+        for k in 1..sides - 1 {
+            raw.triangles.push([base, base + k, base + k + 1]);
+            raw.triangles.push([top, top + k + 1, top + k]);
+        }
+    }
+    Model::from_raw(raw, UpAxis::Y).unwrap()
+}
+
+fn bench(c: &mut Criterion) {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
+    let profile = PrintProfile::default();
+    let mut group = c.benchmark_group("connectedness");
+    group.sample_size(10).measurement_time(Duration::from_secs(10));
+    let mut models: Vec<(String, Model)> = Vec::new();
+    if dir.is_dir() {
+        for name in MODELS {
+            let model = load_path(&dir.join(name), &ImportOptions::default()).unwrap().model;
+            models.push((name.rsplit('/').next().unwrap().to_owned(), model));
+        }
+    } else {
+        eprintln!("corpus absent at {}: corpus benchmarks skipped", dir.display());
+    }
+    models.push(("scene of 10000 prisms".to_owned(), scene()));
+    for (name, model) in &models {
+        let label = format!("{name} ({} triangles)", model.triangles.len());
+        group.bench_function(format!("as modelled {label}"), |b| b.iter(|| as_modelled(model)));
+        group.bench_function(format!("whole {label}"), |b| {
+            b.iter(|| analyse(model, &Solid::build(model, &profile), &profile))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,37 @@
+"""Times trimesh's connectedness (body_count and split) on the models of benches/connectedness.rs,
+to compare with printready's level 1 in the same run: `python3 trimesh_connectedness.py CORPUS_DIR`.
+Prints the median of 10 runs per model, loading excluded."""
+import statistics
+import sys
+import time
+
+import trimesh
+
+MODELS = [
+    "blocks/icosa-foundation__open-blocks/Assets/Resources/Tutorial/TutorialBillboard/sign.obj",
+    "blocks/icosa-foundation__open-blocks/Assets/Resources/Tutorial/TutorialBillboard/model.obj",
+    "blocks/icosa-foundation__open-blocks/Assets/Mogwai/Design/Models/poly-robopup/poly-robopup.obj",
+    "blocks/icosa-foundation__open-blocks/Assets/Mogwai/Design/Models/poly-horse/poly-horse.obj",
+    "blocks/Akhlei__test_type/model-triangulated.obj",
+    "alecjacobson__common-3d-test-models/data/stanford-bunny.obj",
+    "alecjacobson__common-3d-test-models/data/ogre.obj",
+]
+
+
+def median_ms(mesh, run, repeat=10):
+    """Median time of run(fresh) on a fresh copy each time: trimesh caches its results."""
+    times = []
+    for _ in range(repeat):
+        fresh = trimesh.Trimesh(mesh.vertices.copy(), mesh.faces.copy(), process=False)
+        start = time.perf_counter()
+        run(fresh)
+        times.append((time.perf_counter() - start) * 1000)
+    return statistics.median(times)
+
+
+for name in MODELS:
+    mesh = trimesh.load(f"{sys.argv[1]}/{name}", force="mesh", process=True)
+
+    body_count = median_ms(mesh, lambda m: m.body_count)
+    split = median_ms(mesh, lambda m: m.split(only_watertight=False))
+    print(f"{name.rsplit('/', 1)[-1]} ({len(mesh.faces)} triangles): body_count {body_count:.2f} ms, split {split:.2f} ms")
