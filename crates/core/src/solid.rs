@@ -139,6 +139,7 @@ impl Solid {
                 }
             }
         }
+        let open_surface = WindingClusters::new(open_triangles, 4.0 * self.cell_mm.max(1.0));
         for (column, list) in open_crossings.iter_mut().enumerate() {
             if list.len() < 2 {
                 continue;
@@ -157,7 +158,7 @@ impl Solid {
                     continue;
                 }
                 let probe = DVec3::new(base.x, (pair[0] + pair[1]) / 2.0, base.z);
-                if winding_number(&open_triangles, probe).abs() >= 0.5 {
+                if open_surface.winding_number(probe).abs() >= 0.5 {
                     cells.into_iter().for_each(|j| self.set([i, j, k]));
                 }
             }
@@ -214,6 +215,59 @@ fn cell_size(extent: DVec3, cell_mm: f64, max_cells: u64) -> f64 {
         c *= (count(c) / max_cells as f64).cbrt().max(1.01);
     }
     c
+}
+
+/// Triangles grouped in clusters by a grid, for a fast generalised winding number (after Barill
+/// et al. 2018): a cluster far from the query point counts as the dipole of its area-weighted
+/// normals, a near one triangle by triangle.
+struct WindingClusters {
+    clusters: Vec<Cluster>,
+}
+
+struct Cluster {
+    centre: DVec3,
+    radius: f64,
+    /// Sum of area times unit normal, i.e. half the sum of the cross products.
+    area_normal: DVec3,
+    triangles: Vec<[DVec3; 3]>,
+}
+
+impl WindingClusters {
+    fn new(triangles: Vec<[DVec3; 3]>, cell: f64) -> Self {
+        let mut by_cell: std::collections::BTreeMap<[i64; 3], Vec<[DVec3; 3]>> = std::collections::BTreeMap::new();
+        for t in triangles {
+            let key = ((t[0] + t[1] + t[2]) / (3.0 * cell)).floor().as_i64vec3().to_array();
+            by_cell.entry(key).or_default().push(t);
+        }
+        let clusters = by_cell
+            .into_values()
+            .map(|triangles| {
+                let centre =
+                    triangles.iter().map(|[a, b, c]| (*a + *b + *c) / 3.0).sum::<DVec3>() / triangles.len() as f64;
+                let radius = triangles.iter().flat_map(|t| t.iter()).map(|p| p.distance(centre)).fold(0.0, f64::max);
+                let area_normal = triangles.iter().map(|[a, b, c]| (*b - *a).cross(*c - *a) / 2.0).sum();
+                Cluster { centre, radius, area_normal, triangles }
+            })
+            .collect();
+        WindingClusters { clusters }
+    }
+
+    fn winding_number(&self, p: DVec3) -> f64 {
+        // Far enough that the dipole term is within a few percent of the exact sum.
+        const FAR: f64 = 3.0;
+        self.clusters
+            .iter()
+            .map(|c| {
+                let d = c.centre - p;
+                let distance = d.length();
+                if distance > FAR * c.radius {
+                    c.area_normal.dot(d) / (4.0 * std::f64::consts::PI * distance.powi(3))
+                } else {
+                    winding_number(&c.triangles, p)
+                }
+            })
+            .sum()
+    }
 }
 
 /// The generalised winding number of `triangles` at `p`: 1 inside a closed outward surface, 0
@@ -287,6 +341,20 @@ mod tests {
         assert!(solid.cell_count() <= 10_000);
         assert!(solid.cell_mm > 4.0);
         assert!((solid.volume_mm3() / 1e6 - 1.0).abs() < 0.35);
+    }
+
+    #[test]
+    fn clustered_winding_number_matches_the_exact_sum() {
+        let mut raw = raw_cube(DVec3::ZERO, 10.0);
+        raw.triangles.truncate(10);
+        let model = Model::from_raw(raw, UpAxis::Y).unwrap();
+        let tris: Vec<[DVec3; 3]> =
+            model.solid_triangles().iter().map(|t| t.map(|v| model.positions[v as usize])).collect();
+        let clusters = WindingClusters::new(tris.clone(), 2.0);
+        for p in [DVec3::splat(5.0), DVec3::new(2.0, 9.0, 3.0), DVec3::splat(40.0), DVec3::new(-30.0, 5.0, 5.0)] {
+            let (fast, exact) = (clusters.winding_number(p), winding_number(&tris, p));
+            assert!((fast - exact).abs() < 0.03, "{p}: {fast} vs {exact}");
+        }
     }
 
     #[test]
