@@ -16,7 +16,7 @@ use crate::solid::{Cell, Solid, winding_number};
 use glam::DVec3;
 use rstar::{AABB, RTree, primitives::GeomWithData, primitives::Rectangle};
 use serde::Serialize;
-use std::collections::{BTreeMap, HashSet};
+use std::collections::BTreeMap;
 
 /// Two components that touch, by component index; for `inside`, `a` lies inside `b`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -235,82 +235,101 @@ pub fn vertex_components(model: &Model) -> (Vec<usize>, usize) {
     (component_of, numbering.len())
 }
 
-/// Contacts between components: exact triangle tests on candidates the tree of triangle boxes
-/// finds, then containment for boxes that overlap without touching.
-fn contacts(model: &Model, component_of: &[usize], components: usize) -> Vec<Contact> {
-    let corners: Vec<[DVec3; 3]> =
-        model.triangles.iter().map(|t| t.vertices.map(|v| model.positions[v as usize])).collect();
-    let (lo, hi) = model.bounds();
-    let tree = TriangleTree::new(corners, (hi - lo).length() * 1e-9);
-    let mut kinds: BTreeMap<(usize, usize), ContactKind> = BTreeMap::new();
-    for (t, [a, b, c]) in tree.triangles.iter().enumerate() {
-        let ct = component_of[t];
-        for u in tree.near(a.min(*b).min(*c), a.max(*b).max(*c)) {
-            let cu = component_of[u];
-            if u <= t || cu == ct {
-                continue;
-            }
-            let key = (ct.min(cu), ct.max(cu));
-            if kinds.get(&key) == Some(&ContactKind::Overlap) {
-                continue;
-            }
-            if let Some(kind) = triangle_contact(&tree.triangles[t], &tree.triangles[u]) {
-                let entry = kinds.entry(key).or_insert(kind);
-                *entry = (*entry).max(kind);
-            }
-        }
-    }
-    let mut list: Vec<Contact> = kinds.into_iter().map(|((a, b), kind)| Contact { a, b, kind }).collect();
-    list.extend(containments(model, component_of, components, &list));
-    list.sort_by_key(|c| (c.a.min(c.b), c.a.max(c.b)));
-    list
+/// Each component's triangles in a tree of their own, and the components' boxes in one more, so
+/// contacts are only looked for where two components' boxes overlap.
+struct ComponentGeometry {
+    boxes: Vec<(DVec3, DVec3)>,
+    trees: Vec<TriangleTree>,
+    /// Triangles that bound the solid (sheets left out), for containment.
+    solid: Vec<Vec<[DVec3; 3]>>,
+    /// A vertex of each component.
+    probe: Vec<DVec3>,
+    box_tree: RTree<GeomWithData<Rectangle<[f64; 3]>, usize>>,
 }
 
-/// Components inside another without touching it: one point tested by the winding number.
-fn containments(model: &Model, component_of: &[usize], components: usize, touching: &[Contact]) -> Vec<Contact> {
-    let mut boxes = vec![(DVec3::INFINITY, DVec3::NEG_INFINITY); components];
-    let mut triangles: Vec<Vec<[DVec3; 3]>> = vec![Vec::new(); components];
-    for (t, tri) in model.triangles.iter().enumerate() {
-        let c = component_of[t];
-        let p = tri.vertices.map(|v| model.positions[v as usize]);
-        for q in p {
-            boxes[c] = (boxes[c].0.min(q), boxes[c].1.max(q));
+impl ComponentGeometry {
+    fn new(model: &Model, component_of: &[usize], components: usize) -> Self {
+        let (lo, hi) = model.bounds();
+        // Boxes grow by a hair so touching triangles' boxes overlap despite rounding.
+        let pad = (hi - lo).length() * 1e-9;
+        let mut all: Vec<Vec<[DVec3; 3]>> = vec![Vec::new(); components];
+        let mut solid: Vec<Vec<[DVec3; 3]>> = vec![Vec::new(); components];
+        for (t, tri) in model.triangles.iter().enumerate() {
+            let corners = tri.vertices.map(|v| model.positions[v as usize]);
+            all[component_of[t]].push(corners);
+            if !tri.sheet {
+                solid[component_of[t]].push(corners);
+            }
         }
-        if !tri.sheet {
-            triangles[c].push(p);
-        }
-    }
-    let touching: HashSet<(usize, usize)> = touching.iter().map(|c| (c.a, c.b)).collect();
-    let mut probe = vec![None; components];
-    for (t, &c) in component_of.iter().enumerate() {
-        probe[c].get_or_insert(model.positions[model.triangles[t].vertices[0] as usize]);
-    }
-    let tree = RTree::bulk_load(
-        boxes
+        let boxes: Vec<(DVec3, DVec3)> = all
             .iter()
-            .enumerate()
-            .map(|(c, (lo, hi))| GeomWithData::new(Rectangle::from_corners(lo.to_array(), hi.to_array()), c))
-            .collect(),
-    );
-    let mut found = Vec::new();
-    for (inner, (lo, hi)) in boxes.iter().enumerate() {
-        // Boxes that hold this component's box.
-        for outer in
-            tree.locate_in_envelope_intersecting(AABB::from_corners(lo.to_array(), hi.to_array())).map(|b| b.data)
-        {
-            let (ol, oh) = boxes[outer];
-            let key = (inner.min(outer), inner.max(outer));
-            if inner == outer || touching.contains(&key) || !(lo.cmpge(ol).all() && hi.cmple(oh).all()) {
+            .map(|tris| {
+                let corners = tris.iter().flatten();
+                let lo = corners.clone().fold(DVec3::INFINITY, |a, p| a.min(*p)) - pad;
+                (lo, corners.fold(DVec3::NEG_INFINITY, |a, p| a.max(*p)) + pad)
+            })
+            .collect();
+        let probe = all.iter().map(|tris| tris[0][0]).collect();
+        let box_tree = RTree::bulk_load(
+            boxes
+                .iter()
+                .enumerate()
+                .map(|(c, (lo, hi))| GeomWithData::new(Rectangle::from_corners(lo.to_array(), hi.to_array()), c))
+                .collect(),
+        );
+        let trees = all.into_iter().map(|tris| TriangleTree::new(tris, pad)).collect();
+        ComponentGeometry { boxes, trees, solid, probe, box_tree }
+    }
+
+    /// Components whose boxes overlap component `c`'s.
+    fn overlapping(&self, c: usize) -> impl Iterator<Item = usize> + '_ {
+        let (lo, hi) = self.boxes[c];
+        self.box_tree.locate_in_envelope_intersecting(AABB::from_corners(lo.to_array(), hi.to_array())).map(|b| b.data)
+    }
+
+    /// The strongest contact between components `a` and `b`, searching only where their boxes meet.
+    fn contact(&self, a: usize, b: usize) -> Option<ContactKind> {
+        let (lo, hi) = (self.boxes[a].0.max(self.boxes[b].0), self.boxes[a].1.min(self.boxes[b].1));
+        let mut strongest = None;
+        for t in self.trees[a].near(lo, hi) {
+            let tri = &self.trees[a].triangles[t];
+            let (tlo, thi) = (tri[0].min(tri[1]).min(tri[2]), tri[0].max(tri[1]).max(tri[2]));
+            for u in self.trees[b].near(tlo.max(lo), thi.min(hi)) {
+                if let Some(kind) = triangle_contact(tri, &self.trees[b].triangles[u]) {
+                    strongest = strongest.max(Some(kind));
+                    if kind == ContactKind::Overlap {
+                        return strongest;
+                    }
+                }
+            }
+        }
+        strongest
+    }
+}
+
+/// Contacts between components: exact triangle tests where their boxes overlap, and containment
+/// (one point tested by the winding number) where one box holds another without a contact.
+fn contacts(model: &Model, component_of: &[usize], components: usize) -> Vec<Contact> {
+    let geometry = ComponentGeometry::new(model, component_of, components);
+    let mut list = Vec::new();
+    for a in 0..components {
+        for b in geometry.overlapping(a).filter(|&b| b > a) {
+            if let Some(kind) = geometry.contact(a, b) {
+                list.push(Contact { a, b, kind });
                 continue;
             }
-            let Some(point) = probe[inner] else { continue };
-            if winding_number(&triangles[outer], point).abs() >= 0.5 {
-                found.push(Contact { a: inner, b: outer, kind: ContactKind::Inside });
+            let holds = |(ol, oh): (DVec3, DVec3), (il, ih): (DVec3, DVec3)| il.cmpge(ol).all() && ih.cmple(oh).all();
+            for (inner, outer) in [(a, b), (b, a)] {
+                let inside = holds(geometry.boxes[outer], geometry.boxes[inner])
+                    && winding_number(&geometry.solid[outer], geometry.probe[inner]).abs() >= 0.5;
+                if inside {
+                    list.push(Contact { a: inner, b: outer, kind: ContactKind::Inside });
+                }
             }
         }
     }
-    found.sort_by_key(|c| (c.a, c.b));
-    found
+    list.sort_by_key(|c| (c.a.min(c.b), c.a.max(c.b)));
+    list
 }
 
 /// The face-connected pieces of the solid, largest first, with the weak joints between them.

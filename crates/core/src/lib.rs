@@ -9,7 +9,7 @@
 //! let obj = "o cube\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
 //! let loaded = import::load_bytes(obj.as_bytes(), "tetra.obj", &import::ImportOptions::default()).unwrap();
 //! let facts = ModelFacts::new(&loaded.model, &PrintProfile::default());
-//! assert_eq!(facts.triangles, 4);
+//! assert_eq!(facts.cleanup.triangles_read, 4);
 //! assert!(facts.closed);
 //! ```
 

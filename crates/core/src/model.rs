@@ -47,6 +47,7 @@ pub enum Unit {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Cleanup {
     /// Triangles in the file, after polygons were triangulated.
+    #[serde(rename = "triangles")]
     pub triangles_read: usize,
     /// Triangles repeating another with the same vertices in the same cyclic order: ignored.
     pub duplicate_triangles: usize,

@@ -2,7 +2,7 @@
 
 use crate::connectedness::{self, Connectedness};
 use crate::import::{ImportError, Loaded};
-use crate::model::Model;
+use crate::model::{Cleanup, Model};
 use crate::profile::PrintProfile;
 use crate::solid::Solid;
 use serde::Serialize;
@@ -10,16 +10,9 @@ use serde::Serialize;
 /// Facts about the model as read and cleaned.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ModelFacts {
-    /// Triangles as read, after polygons were triangulated.
-    pub triangles: usize,
-    pub duplicate_triangles: usize,
-    pub degenerate_triangles: usize,
-    /// Triangles in double-sided sheets of zero thickness, left out of the solid.
-    pub sheet_triangles: usize,
-    /// Reversed pairs from different parts: where primitives touch face to face.
-    pub touching_face_triangles: usize,
-    pub reoriented_triangles: usize,
-    pub flipped_shells: usize,
+    /// What the clean-up on import found: triangles as read, duplicates, sheets and so on.
+    #[serde(flatten)]
+    pub cleanup: Cleanup,
     /// After welding, only those a triangle uses.
     pub vertices: usize,
     pub parts: usize,
@@ -38,15 +31,8 @@ impl ModelFacts {
         let topology = model.topology();
         let (lo, hi) = model.file_bounds();
         let scale = model.print_scale(profile.target_size_mm);
-        let c = model.cleanup;
         ModelFacts {
-            triangles: c.triangles_read,
-            duplicate_triangles: c.duplicate_triangles,
-            degenerate_triangles: c.degenerate_triangles,
-            sheet_triangles: c.sheet_triangles,
-            touching_face_triangles: c.touching_face_triangles,
-            reoriented_triangles: c.reoriented_triangles,
-            flipped_shells: c.flipped_shells,
+            cleanup: model.cleanup,
             vertices: model.positions.len(),
             parts: model.parts.len(),
             bounds_min: lo.to_array(),
@@ -121,7 +107,7 @@ impl ModelReport {
         let [x, y, z] = m.size_mm;
         out += &format!(
             "{}: {verdict}, {} triangles, {} vertices, {} parts, {x:.1} x {y:.1} x {z:.1} mm\n",
-            self.file, m.triangles, m.vertices, m.parts
+            self.file, m.cleanup.triangles_read, m.vertices, m.parts
         );
         if m.closed {
             out += "  surface: closed\n";
@@ -131,13 +117,14 @@ impl ModelReport {
                 m.boundary_edges, m.nonmanifold_edges
             );
         }
+        let c = &m.cleanup;
         let cleaned = [
-            (m.duplicate_triangles, "duplicate triangles ignored"),
-            (m.degenerate_triangles, "zero-area triangles ignored"),
-            (m.sheet_triangles, "triangles in zero-thickness sheets left out of the solid"),
-            (m.touching_face_triangles, "triangles where parts touch face to face, inside the solid"),
-            (m.reoriented_triangles, "triangles turned to match their neighbours"),
-            (m.flipped_shells, "inside-out shells turned outward"),
+            (c.duplicate_triangles, "duplicate triangles ignored"),
+            (c.degenerate_triangles, "zero-area triangles ignored"),
+            (c.sheet_triangles, "triangles in zero-thickness sheets left out of the solid"),
+            (c.touching_face_triangles, "triangles where parts touch face to face, inside the solid"),
+            (c.reoriented_triangles, "triangles turned to match their neighbours"),
+            (c.flipped_shells, "inside-out shells turned outward"),
         ];
         for (count, what) in cleaned.iter().filter(|(c, _)| *c > 0) {
             out += &format!("  clean-up: {count} {what}\n");

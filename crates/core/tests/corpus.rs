@@ -71,7 +71,7 @@ fn every_corpus_model_matches_trimesh() {
         let (vertices, boundary, nonmanifold) = trimesh_way(&dir.join(name));
         let (_, components) = printready_core::connectedness::vertex_components(&loaded.model);
         let mut pairs = vec![
-            ("triangles", got.triangles, int("raw_faces")),
+            ("triangles", got.cleanup.triangles_read, int("raw_faces")),
             ("components", components, int("bodies_edge")),
             ("vertices the trimesh way", vertices, int("merged_verts")),
             ("boundary_edges the trimesh way", boundary, int("boundary_edges")),
