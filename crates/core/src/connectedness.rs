@@ -12,7 +12,7 @@ use crate::bvh::TriangleTree;
 use crate::contact::{ContactKind, triangle_contact};
 use crate::model::Model;
 use crate::profile::PrintProfile;
-use crate::solid::{Cell, Solid, winding_number};
+use crate::solid::{Solid, winding_number};
 use glam::DVec3;
 use rstar::{AABB, RTree, primitives::GeomWithData, primitives::Rectangle};
 use serde::Serialize;
@@ -343,29 +343,56 @@ struct Pieces {
     joints: BTreeMap<(u32, u32), (WeakJointKind, DVec3, usize)>,
 }
 
+/// Index offsets to the 6 face neighbours of a cell. Filled cells never touch the grid's edge (it
+/// has a margin of empty cells), so a filled cell's neighbours are always in the grid.
+fn face_offsets(solid: &Solid) -> [isize; 6] {
+    let [x, y, _] = solid.dims.map(|d| d as isize);
+    [1, -1, x, -x, x * y, -x * y]
+}
+
+/// Index offsets to half of the 20 neighbours that share only an edge or a corner (each pair of
+/// cells is then seen once), with the kind of joint they make.
+fn diagonal_offsets(solid: &Solid) -> Vec<(isize, WeakJointKind)> {
+    let [x, y, _] = solid.dims.map(|d| d as isize);
+    (0..27)
+        .map(|k| [k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1])
+        .filter(|d: &[isize; 3]| d.iter().filter(|&&v| v != 0).count() >= 2 && d.iter().find(|&&v| v != 0) == Some(&1))
+        .map(|d| {
+            let kind = if d.iter().all(|&v| v != 0) { WeakJointKind::Point } else { WeakJointKind::Edge };
+            (d[0] + d[1] * x + d[2] * x * y, kind)
+        })
+        .collect()
+}
+
+fn step(n: usize, offset: isize) -> usize {
+    n.wrapping_add_signed(offset)
+}
+
 impl Pieces {
     fn of(solid: &Solid, min_cells: usize) -> Pieces {
+        let faces = face_offsets(solid);
+        let filled = solid.filled_indices();
         let mut label = vec![u32::MAX; solid.cell_count()];
-        let mut sizes: Vec<usize> = Vec::new();
-        let mut lowest_cell: Vec<usize> = Vec::new();
+        let mut is_filled = vec![false; solid.cell_count()];
+        filled.iter().for_each(|&n| is_filled[n] = true);
+        let (mut sizes, mut lowest_cell) = (Vec::new(), Vec::new());
         let mut stack = Vec::new();
-        for start in solid.cells() {
-            let s = solid.index(start);
-            if label[s] != u32::MAX {
+        for &start in &filled {
+            if label[start] != u32::MAX {
                 continue;
             }
             let piece = sizes.len() as u32;
-            label[s] = piece;
+            label[start] = piece;
             stack.push(start);
             let (mut size, mut lowest) = (0, usize::MAX);
-            while let Some(cell) = stack.pop() {
+            while let Some(n) = stack.pop() {
                 size += 1;
-                lowest = lowest.min(cell[1]);
-                for n in face_neighbours(solid, cell) {
-                    let ni = solid.index(n);
-                    if label[ni] == u32::MAX && solid.is_filled(n) {
-                        label[ni] = piece;
-                        stack.push(n);
+                lowest = lowest.min(solid.cell_at(n)[1]);
+                for &o in &faces {
+                    let m = step(n, o);
+                    if is_filled[m] && label[m] == u32::MAX {
+                        label[m] = piece;
+                        stack.push(m);
                     }
                 }
             }
@@ -380,28 +407,30 @@ impl Pieces {
         for (r, &p) in order.iter().enumerate() {
             rank[p] = r as u32;
         }
-        label.iter_mut().filter(|l| **l != u32::MAX).for_each(|l| *l = rank[*l as usize]);
+        filled.iter().for_each(|&n| label[n] = rank[label[n] as usize]);
 
         let count = order.len();
         let lowest_cell = order.iter().map(|&p| lowest_cell[p]).collect();
         let mut sum = vec![DVec3::ZERO; count];
         let mut cells = vec![0usize; count];
         let mut joints = BTreeMap::new();
-        for cell in solid.cells() {
-            let p = label[solid.index(cell)];
+        let diagonals = diagonal_offsets(solid);
+        for &n in &filled {
+            let p = label[n];
             if p == u32::MAX {
                 continue;
             }
-            sum[p as usize] += solid.centre(cell);
+            let centre = solid.centre(solid.cell_at(n));
+            sum[p as usize] += centre;
             cells[p as usize] += 1;
-            for (n, kind) in diagonal_neighbours(solid, cell) {
-                let q = label[solid.index(n)];
+            for &(o, kind) in &diagonals {
+                let m = step(n, o);
+                let q = label[m];
                 if q == u32::MAX || q == p {
                     continue;
                 }
-                let key = (p.min(q), p.max(q));
-                let at = (solid.centre(cell) + solid.centre(n)) / 2.0;
-                let entry = joints.entry(key).or_insert((kind, DVec3::ZERO, 0));
+                let at = (centre + solid.centre(solid.cell_at(m))) / 2.0;
+                let entry = joints.entry((p.min(q), p.max(q))).or_insert((kind, DVec3::ZERO, 0));
                 if kind == WeakJointKind::Edge && entry.0 == WeakJointKind::Point {
                     *entry = (kind, DVec3::ZERO, 0);
                 }
@@ -420,99 +449,65 @@ impl Pieces {
 /// apart into several pieces of printable size, the places their regrowth fronts meet again are
 /// the necks that held them.
 fn necks(solid: &Solid, pieces: &Pieces, nozzle_mm: f64, min_cells: usize) -> Vec<DVec3> {
+    let faces = face_offsets(solid);
     let steps = ((nozzle_mm / solid.cell_mm).round() as usize).max(1);
-    let mut kept: Vec<bool> = (0..solid.cell_count()).map(|n| pieces.label[n] != u32::MAX).collect();
+    let in_piece: Vec<usize> = (0..solid.cell_count()).filter(|&n| pieces.label[n] != u32::MAX).collect();
+    let mut kept = vec![false; solid.cell_count()];
+    in_piece.iter().for_each(|&n| kept[n] = true);
     for _ in 0..steps {
-        kept = (0..solid.cell_count())
-            .map(|n| {
-                kept[n]
-                    && face_neighbours(solid, solid.cell_at(n)).count() == 6
-                    && face_neighbours(solid, solid.cell_at(n)).all(|c| kept[solid.index(c)])
-            })
-            .collect();
+        let before = kept.clone();
+        for &n in &in_piece {
+            if before[n] && faces.iter().any(|&o| !before[step(n, o)]) {
+                kept[n] = false;
+            }
+        }
     }
     // Label the eroded cores; cores too small to print are dropped.
     let mut core = vec![u32::MAX; solid.cell_count()];
-    let mut sizes = Vec::new();
-    for start in 0..solid.cell_count() {
+    let mut next_id = 0;
+    for &start in &in_piece {
         if !kept[start] || core[start] != u32::MAX {
             continue;
         }
-        let id = sizes.len() as u32;
         let mut members = vec![start];
-        core[start] = id;
+        core[start] = next_id;
         let mut k = 0;
         while k < members.len() {
-            for c in face_neighbours(solid, solid.cell_at(members[k])) {
-                let ci = solid.index(c);
-                if kept[ci] && core[ci] == u32::MAX {
-                    core[ci] = id;
-                    members.push(ci);
+            for &o in &faces {
+                let m = step(members[k], o);
+                if kept[m] && core[m] == u32::MAX {
+                    core[m] = next_id;
+                    members.push(m);
                 }
             }
             k += 1;
         }
         if members.len() < min_cells {
-            members.iter().for_each(|&m| core[m] = u32::MAX - 1);
+            members.iter().for_each(|&m| kept[m] = false);
         }
-        sizes.push(members.len());
+        next_id += 1;
     }
-    core.iter_mut().filter(|c| **c == u32::MAX - 1).for_each(|c| *c = u32::MAX);
+    in_piece.iter().filter(|&&n| !kept[n]).for_each(|&n| core[n] = u32::MAX);
     // Regrow every core through its piece breadth-first; fronts of different cores meet at necks.
-    let mut queue: std::collections::VecDeque<usize> =
-        (0..solid.cell_count()).filter(|&n| core[n] != u32::MAX).collect();
+    let mut queue: std::collections::VecDeque<usize> = in_piece.iter().copied().filter(|&n| kept[n]).collect();
     let mut meetings: BTreeMap<(u32, u32), (DVec3, usize)> = BTreeMap::new();
     while let Some(n) = queue.pop_front() {
-        let cell = solid.cell_at(n);
-        for c in face_neighbours(solid, cell) {
-            let ci = solid.index(c);
-            if pieces.label[ci] == u32::MAX {
+        for &o in &faces {
+            let m = step(n, o);
+            if pieces.label[m] == u32::MAX {
                 continue;
             }
-            if core[ci] == u32::MAX {
-                core[ci] = core[n];
-                queue.push_back(ci);
-            } else if core[ci] != core[n] {
-                let key = (core[n].min(core[ci]), core[n].max(core[ci]));
-                let entry = meetings.entry(key).or_insert((DVec3::ZERO, 0));
-                entry.0 += (solid.centre(cell) + solid.centre(c)) / 2.0;
+            if core[m] == u32::MAX {
+                core[m] = core[n];
+                queue.push_back(m);
+            } else if core[m] != core[n] {
+                let entry = meetings.entry((core[n].min(core[m]), core[n].max(core[m]))).or_insert((DVec3::ZERO, 0));
+                entry.0 += (solid.centre(solid.cell_at(n)) + solid.centre(solid.cell_at(m))) / 2.0;
                 entry.1 += 1;
             }
         }
     }
     meetings.values().map(|(sum, n)| *sum / *n as f64).collect()
-}
-
-fn offset(solid: &Solid, cell: Cell, d: [i64; 3]) -> Option<Cell> {
-    let mut n = [0; 3];
-    for a in 0..3 {
-        let v = cell[a] as i64 + d[a];
-        if v < 0 || v >= solid.dims[a] as i64 {
-            return None;
-        }
-        n[a] = v as usize;
-    }
-    Some(n)
-}
-
-fn face_neighbours(solid: &Solid, cell: Cell) -> impl Iterator<Item = Cell> + '_ {
-    const FACES: [[i64; 3]; 6] = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
-    FACES.iter().filter_map(move |&d| offset(solid, cell, d))
-}
-
-/// The neighbours sharing only an edge or a corner with `cell`, half of them (each pair is seen
-/// once), with the kind of joint they make.
-fn diagonal_neighbours(solid: &Solid, cell: Cell) -> impl Iterator<Item = (Cell, WeakJointKind)> + '_ {
-    (0..27)
-        .map(|k| [k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1])
-        .filter(|d: &[i64; 3]| {
-            let nonzero = d.iter().filter(|&&x| x != 0).count();
-            nonzero >= 2 && d.iter().find(|&&x| x != 0) == Some(&1)
-        })
-        .filter_map(move |d| {
-            let kind = if d.iter().all(|&x| x != 0) { WeakJointKind::Point } else { WeakJointKind::Edge };
-            offset(solid, cell, d).filter(|&n| solid.is_filled(n)).map(|n| (n, kind))
-        })
 }
 
 /// The printed piece of each triangle: the one holding the solid just inside its centre.
@@ -525,10 +520,12 @@ fn triangle_pieces(model: &Model, solid: &Solid, pieces: &Pieces) -> Vec<Option<
             let centre = (a + b + c) / 3.0;
             let inward = -(b - a).cross(c - a).normalize_or_zero() * solid.cell_mm * 0.5;
             let candidates = [centre + inward, centre, centre - inward];
+            let near = [DVec3::X, DVec3::NEG_X, DVec3::Y, DVec3::NEG_Y, DVec3::Z, DVec3::NEG_Z]
+                .map(|d| centre + d * solid.cell_mm);
             candidates
                 .iter()
+                .chain(&near)
                 .filter_map(|&p| solid.cell_of(p))
-                .chain(solid.cell_of(centre).into_iter().flat_map(|c| face_neighbours(solid, c).collect::<Vec<_>>()))
                 .map(|c| pieces.label[solid.index(c)])
                 .find(|&l| l != u32::MAX)
         })

@@ -87,9 +87,18 @@ impl Solid {
         self.filled_cells() as f64 * self.cell_mm.powi(3)
     }
 
-    /// Every filled cell.
-    pub fn cells(&self) -> impl Iterator<Item = Cell> + '_ {
-        (0..self.cell_count()).filter(|n| self.filled[n / 64] >> (n % 64) & 1 == 1).map(|n| self.cell_at(n))
+    /// The index of every filled cell, in index order. Filled cells never lie on the grid's edge:
+    /// it has a margin of empty cells on every side.
+    pub fn filled_indices(&self) -> Vec<usize> {
+        let mut out = Vec::with_capacity(self.filled_cells());
+        for (w, &word) in self.filled.iter().enumerate() {
+            let mut bits = word;
+            while bits != 0 {
+                out.push(w * 64 + bits.trailing_zeros() as usize);
+                bits &= bits - 1;
+            }
+        }
+        out
     }
 
     fn fill(&mut self, model: &Model) {
