@@ -87,6 +87,9 @@ impl Connectedness {
             return "one piece, standing on the build plate".to_owned();
         }
         let at = |p: [f64; 3]| format!("({:.1}, {:.1}, {:.1}) mm", p[0], p[1], p[2]);
+        if self.groups == 0 {
+            return "nothing to print: every part is thinner than the printer can form".to_owned();
+        }
         if self.groups > 1 {
             let loose = self.groups - 1;
             let floating = if self.floating_groups > 0 {
@@ -135,14 +138,13 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connecte
         .map(|&j| (j - floor_cell) as f64 * solid.cell_mm > profile.floor_tolerance_mm)
         .collect();
     let triangle_group = triangle_pieces(model, solid, &pieces);
-    let mut group_list: Vec<Group> = (0..pieces.count)
+    let group_list: Vec<Group> = (0..pieces.count)
         .map(|p| Group {
             triangles: triangle_group.iter().filter(|g| **g == Some(p as u32)).count(),
             floating: floating[p],
-            centroid_mm: to_file_mm(pieces.centroid[p]),
+            centroid_mm: to_file_mm(pieces.centroid[p]).map(round_mm),
         })
         .collect();
-    group_list.iter_mut().for_each(|g| g.centroid_mm = g.centroid_mm.map(round_mm));
     let contacts_between_pieces = pieces.joints.values().map(|(kind, sum, n)| (*kind, *sum / *n as f64));
     let necks = necks(solid, &pieces, profile.nozzle_mm, min_cells).into_iter().map(|at| (WeakJointKind::Neck, at));
     let weak_joints: Vec<WeakJoint> = contacts_between_pieces

@@ -191,6 +191,14 @@ fn a_post_thinner_than_two_nozzles_is_a_neck() {
 }
 
 #[test]
+fn a_model_too_thin_to_print_says_so() {
+    let c = analyse(&[cuboid([0.; 3], [60., 0.2, 60.])]);
+    assert_eq!(c.groups, 0);
+    assert!(!c.approved);
+    assert!(c.summary().starts_with("nothing to print"), "{}", c.summary());
+}
+
+#[test]
 fn two_separate_towers_on_the_floor() {
     let c = analyse(&[cuboid([0.; 3], [20., 50., 20.]), cuboid([40., 0., 0.], [20., 50., 20.])]);
     assert_eq!(counts(&c), (2, 2));
