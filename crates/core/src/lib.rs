@@ -14,6 +14,7 @@
 //! ```
 
 pub mod axes;
+pub mod balance;
 pub mod bvh;
 pub mod connectedness;
 pub mod contact;

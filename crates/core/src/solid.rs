@@ -21,6 +21,13 @@ pub struct Solid {
     pub dims: [usize; 3],
     /// Millimetres per model unit.
     pub scale: f64,
+    /// Where closed shells overlap, the volume counted more than once by summing each shell's
+    /// own volume (cells times the excess winding), and its first moment: what exact per-shell
+    /// integrals must subtract to give the union.
+    pub overlap_volume_mm3: f64,
+    pub overlap_moment_mm4: DVec3,
+    /// Every solid triangle belongs to a closed shell, so the per-shell integrals are exact.
+    pub all_shells_closed: bool,
     filled: Vec<u64>,
 }
 
@@ -37,8 +44,16 @@ impl Solid {
         // One empty cell of margin on every side, so pieces never touch the grid's edge.
         let origin = lo - DVec3::splat(cell_mm);
         let dims = ((hi - lo) / cell_mm).ceil().as_uvec3().to_array().map(|n| n as usize + 2);
-        let mut solid =
-            Solid { origin, cell_mm, dims, scale, filled: vec![0; (dims[0] * dims[1] * dims[2]).div_ceil(64)] };
+        let mut solid = Solid {
+            origin,
+            cell_mm,
+            dims,
+            scale,
+            overlap_volume_mm3: 0.0,
+            overlap_moment_mm4: DVec3::ZERO,
+            all_shells_closed: true,
+            filled: vec![0; (dims[0] * dims[1] * dims[2]).div_ceil(64)],
+        };
         solid.fill(model);
         solid
     }
@@ -116,6 +131,7 @@ impl Solid {
         let mut crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
         let mut open_crossings: Vec<Vec<f64>> = vec![Vec::new(); columns];
         let mut open_triangles = Vec::new();
+        self.all_shells_closed = closed.iter().all(|c| *c);
         for (t, tri) in triangles.iter().enumerate() {
             let is_open = !closed[shell_of[t] as usize];
             if is_open {
@@ -145,6 +161,11 @@ impl Solid {
                 }
                 if winding != 0 {
                     self.set([i, j, k]);
+                }
+                if winding > 1 {
+                    let excess = f64::from(winding - 1) * self.cell_mm.powi(3);
+                    self.overlap_volume_mm3 += excess;
+                    self.overlap_moment_mm4 += excess * self.centre([i, j, k]);
                 }
             }
         }

@@ -1,42 +1,12 @@
 //! Connectedness on synthetic models in the Blocks OBJ layout (one `o` per primitive, corners never
 //! shared across primitives, a `vn` per face, a `vt` per corner), one model unit a millimetre.
 
-use printready_core::PrintProfile;
 use printready_core::connectedness::{self, Connectedness, WeakJointKind};
-use printready_core::import::{ImportOptions, load_bytes};
 use printready_core::solid::Solid;
+mod common;
+
+use common::{cuboid, load};
 use std::f64::consts::PI;
-use std::fmt::Write;
-
-/// Writes primitives given as polygons (lists of corners, counter-clockwise from outside).
-fn blocks_obj(primitives: &[Vec<Vec<[f64; 3]>>]) -> String {
-    let mut out = String::new();
-    let (mut v, mut vt) = (0, 0);
-    for (p, faces) in primitives.iter().enumerate() {
-        writeln!(out, "o primitive{p}").unwrap();
-        for (n, face) in faces.iter().enumerate() {
-            for c in face {
-                writeln!(out, "v {} {} {}", c[0], c[1], c[2]).unwrap();
-                writeln!(out, "vt 0 0").unwrap();
-            }
-            writeln!(out, "vn 0 1 0").unwrap();
-            let corners: Vec<String> =
-                (0..face.len()).map(|k| format!("{}/{}/{}", v + k + 1, vt + k + 1, n + 1)).collect();
-            writeln!(out, "f {}", corners.join(" ")).unwrap();
-            v += face.len();
-            vt += face.len();
-        }
-    }
-    out
-}
-
-fn cuboid(min: [f64; 3], size: [f64; 3]) -> Vec<Vec<[f64; 3]>> {
-    let c = |i: usize| [0, 1, 2].map(|a| min[a] + size[a] * ((i >> a) & 1) as f64);
-    [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]
-        .iter()
-        .map(|q| q.iter().map(|&i| c(i)).collect())
-        .collect()
-}
 
 /// A Blocks brush stroke: rings along a path joined by quads, each ring also closed by the hidden
 /// polygon Blocks keeps, so every ring edge carries three triangles.
@@ -77,10 +47,7 @@ fn brush_tube(path: &[[f64; 3]], radius: f64) -> Vec<Vec<[f64; 3]>> {
 }
 
 fn analyse(primitives: &[Vec<Vec<[f64; 3]>>]) -> Connectedness {
-    let text = blocks_obj(primitives);
-    let loaded = load_bytes(text.as_bytes(), "test.obj", &ImportOptions::default()).unwrap();
-    let model = loaded.model;
-    let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+    let (model, profile) = load(primitives);
     let solid = Solid::build(&model, &profile);
     let result = connectedness::analyse(&model, &solid, &profile);
     let again = connectedness::analyse(&model, &Solid::build(&model, &profile), &profile);
