@@ -41,6 +41,27 @@ pub struct Balance {
     pub estimators_disagree: bool,
 }
 
+impl Balance {
+    /// One line for a person: does it stand, and by how much.
+    pub fn summary(&self, min_tip_angle_deg: f64) -> String {
+        let [a, b] = self.tip_edge_mm;
+        let edge = format!(
+            "the edge from ({:.1}, {:.1}, {:.1}) to ({:.1}, {:.1}, {:.1}) mm",
+            a[0], a[1], a[2], b[0], b[1], b[2]
+        );
+        if self.approved {
+            format!("stands: it must tilt {:.1} degrees over {edge} to fall", self.tip_angle_deg)
+        } else if self.margin_mm <= 0.0 {
+            format!("falls over {edge}: its centre of mass is {:.1} mm outside what it stands on", -self.margin_mm)
+        } else {
+            format!(
+                "falls at a touch: a tilt of {:.1} degrees over {edge} tips it (at least {min_tip_angle_deg} wanted)",
+                self.tip_angle_deg
+            )
+        }
+    }
+}
+
 /// Centre of mass by the area-weighted centroids of the faces, millimetres, internal frame.
 pub fn surface_com(model: &Model, scale: f64) -> DVec3 {
     let (mut sum, mut area) = (DVec3::ZERO, 0.0);

@@ -1,5 +1,6 @@
 //! The JSON report of `check` (its schema is `schema/report.schema.json`) and its human summary.
 
+use crate::balance::{self, Balance};
 use crate::connectedness::{self, Connectedness};
 use crate::import::{ImportError, Loaded};
 use crate::model::{Cleanup, Model};
@@ -61,10 +62,15 @@ pub struct ModelReport {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub connectedness: Option<Connectedness>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    pub balance: Option<Balance>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub error: Option<ErrorInfo>,
     pub warnings: Vec<String>,
     /// Every analysis approves.
     pub approved: bool,
+    /// The profile's, for the summary.
+    #[serde(skip)]
+    pub min_tip_angle_deg: f64,
 }
 
 impl ModelReport {
@@ -73,11 +79,14 @@ impl ModelReport {
             Ok(loaded) => {
                 let solid = Solid::build(&loaded.model, profile);
                 let connectedness = connectedness::analyse(&loaded.model, &solid, profile);
+                let balance = balance::analyse(&loaded.model, &solid, profile);
                 ModelReport {
                     file: file.to_owned(),
                     model: Some(ModelFacts::new(&loaded.model, profile)),
-                    approved: connectedness.approved,
+                    approved: connectedness.approved && balance.approved,
                     connectedness: Some(connectedness),
+                    balance: Some(balance),
+                    min_tip_angle_deg: profile.min_tip_angle_deg,
                     error: None,
                     warnings: loaded.warnings.clone(),
                 }
@@ -86,6 +95,8 @@ impl ModelReport {
                 file: file.to_owned(),
                 model: None,
                 connectedness: None,
+                balance: None,
+                min_tip_angle_deg: profile.min_tip_angle_deg,
                 error: Some(ErrorInfo { message: e.message.clone(), line: e.line }),
                 warnings: Vec::new(),
                 approved: false,
@@ -131,6 +142,9 @@ impl ModelReport {
         }
         if let Some(c) = &self.connectedness {
             out += &format!("  connectedness: {}\n", c.summary());
+        }
+        if let Some(b) = &self.balance {
+            out += &format!("  balance: {}\n", b.summary(self.min_tip_angle_deg));
         }
         for w in &self.warnings {
             out += &format!("  warning: {w}\n");
