@@ -146,13 +146,55 @@ pub fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<(usize, f64)>
         .collect()
 }
 
+/// What the model stands on: the plate's height and the hull of the floor contact (internal
+/// frame, millimetres), and the area of its faces on the plate.
+struct Floor {
+    y: f64,
+    hull: Vec<DVec2>,
+    contact_area_mm2: f64,
+}
+
+impl Floor {
+    fn of(model: &Model, scale: f64, profile: &PrintProfile) -> Floor {
+        let y = model.positions.iter().map(|p| p.y * scale).fold(f64::INFINITY, f64::min);
+        let band = y + profile.floor_tolerance_mm;
+        Floor {
+            y,
+            hull: convex_hull(&floor_points(model, scale, band)),
+            contact_area_mm2: contact_area(model, scale, band),
+        }
+    }
+}
+
+/// The first look, which needs no solid: the thesis's surface estimate of the centre of mass over
+/// the floor hull, so the app can show it within a frame and refine it when the solid is built.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FirstLook {
+    pub com_surface_mm: [f64; 3],
+    pub margin_mm: f64,
+    pub tip_angle_deg: f64,
+    pub floor_hull_mm: Vec<[f64; 3]>,
+}
+
+pub fn first_look(model: &Model, profile: &PrintProfile) -> FirstLook {
+    let scale = model.print_scale(profile.target_size_mm);
+    let floor = Floor::of(model, scale, profile);
+    let com = surface_com(model, scale);
+    let (margin, angle, _) = tipping(&floor.hull, DVec2::new(com.x, com.z), com.y - floor.y);
+    let to_file = |p: DVec3| round(model.up.to_file(p).to_array());
+    FirstLook {
+        com_surface_mm: to_file(com),
+        margin_mm: round_to(margin, 1e-3),
+        tip_angle_deg: round_to(angle, 1e-3),
+        floor_hull_mm: floor.hull.iter().map(|p| to_file(DVec3::new(p.x, floor.y, p.y))).collect(),
+    }
+}
+
 /// Runs the balance analysis.
 pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Balance {
     let scale = solid.scale;
-    let floor_y = model.positions.iter().map(|p| p.y * scale).fold(f64::INFINITY, f64::min);
-    let band = floor_y + profile.floor_tolerance_mm;
-    let contact = floor_points(model, scale, band);
-    let hull = convex_hull(&contact);
+    let floor = Floor::of(model, scale, profile);
+    let (floor_y, hull) = (floor.y, &floor.hull);
 
     let com_surface = surface_com(model, scale);
     let (_, com_solid) = solid_volume_and_com(model, solid);
@@ -168,7 +210,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Balance 
     };
     let inertia = inertia_about(solid, &density, com_print, kg_per_mm3);
 
-    let tip = |com: DVec3| tipping(&hull, DVec2::new(com.x, com.z), com.y - floor_y);
+    let tip = |com: DVec3| tipping(hull, DVec2::new(com.x, com.z), com.y - floor_y);
     let (margin, angle, edge) = tip(com_print);
     let (_, surface_angle, _) = tip(com_surface);
     let balanced = |angle: f64| angle >= profile.min_tip_angle_deg;
@@ -184,7 +226,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Balance 
         margin_mm: round_to(margin, 1e-3),
         tip_angle_deg: round_to(angle, 1e-3),
         tip_edge_mm: edge.map(|p| to_file(on_floor(p))),
-        contact_area_mm2: round_to(contact_area(model, scale, band), 1e-3),
+        contact_area_mm2: round_to(floor.contact_area_mm2, 1e-3),
         floor_hull_mm: hull.iter().map(|p| to_file(on_floor(*p))).collect(),
         inertia_print: inertia_file.transpose().to_cols_array_2d(),
         mass_g: round_to(mass_kg * 1000.0, 1e-3),

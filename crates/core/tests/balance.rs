@@ -43,6 +43,16 @@ fn a_cube_stands_at_45_degrees() {
 }
 
 #[test]
+fn the_first_look_needs_no_solid() {
+    let (model, profile) = load(&[cuboid([0.; 3], [20.; 3])]);
+    let look = balance::first_look(&model, &profile);
+    assert!((look.tip_angle_deg - 45.0).abs() < 1e-3 && look.floor_hull_mm.len() == 4);
+    let tower: Vec<_> = (0..5).map(|i| cuboid([12.0 * i as f64, 30.0 * i as f64, 0.], [30.; 3])).collect();
+    let (model, profile) = load(&tower);
+    assert!(balance::first_look(&model, &profile).margin_mm < 0.0);
+}
+
+#[test]
 fn an_l_shape_tips_over_its_narrow_side() {
     // A 40 x 10 x 10 base with a 10 x 40 x 10 upright on its left end: by hand, (12.5, 17.5, 5).
     let b =

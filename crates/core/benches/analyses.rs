@@ -1,10 +1,11 @@
-//! Connectedness on the Blocks corpus models, the Stanford bunny, the ogre, and a generated scene of
-//! 1,000,000 triangles in 10,000 overlapping primitives. Level 1 (as modelled, no solid) and the
-//! whole analysis (solid included) are measured apart.
+//! The analyses on the Blocks corpus models, the Stanford bunny, the ogre, and a generated scene of
+//! 1,000,000 triangles in 10,000 overlapping primitives. What needs no solid (connectedness as
+//! modelled, the balance's first look) and the whole analysis (solid included) are measured apart.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec3;
-use printready_core::connectedness::{analyse, as_modelled};
+use printready_core::balance;
+use printready_core::connectedness::{self, as_modelled};
 use printready_core::import::{ImportOptions, load_path};
 use printready_core::model::{Model, RawMesh};
 use printready_core::solid::Solid;
@@ -57,11 +58,8 @@ fn scene() -> Model {
     Model::from_raw(raw, UpAxis::Y).unwrap()
 }
 
-fn bench(c: &mut Criterion) {
+fn models() -> Vec<(String, Model)> {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
-    let profile = PrintProfile::default();
-    let mut group = c.benchmark_group("connectedness");
-    group.sample_size(10).measurement_time(Duration::from_secs(10));
     let mut models: Vec<(String, Model)> = Vec::new();
     if dir.is_dir() {
         for name in MODELS {
@@ -72,11 +70,29 @@ fn bench(c: &mut Criterion) {
         eprintln!("corpus absent at {}: corpus benchmarks skipped", dir.display());
     }
     models.push(("scene of 10000 prisms".to_owned(), scene()));
+    models
+}
+
+fn bench(c: &mut Criterion) {
+    let profile = PrintProfile::default();
+    let models = models();
+    let mut group = c.benchmark_group("connectedness");
+    group.sample_size(10).measurement_time(Duration::from_secs(10));
     for (name, model) in &models {
         let label = format!("{name} ({} triangles)", model.triangles.len());
         group.bench_function(format!("as modelled {label}"), |b| b.iter(|| as_modelled(model)));
         group.bench_function(format!("whole {label}"), |b| {
-            b.iter(|| analyse(model, &Solid::build(model, &profile), &profile))
+            b.iter(|| connectedness::analyse(model, &Solid::build(model, &profile), &profile))
+        });
+    }
+    group.finish();
+    let mut group = c.benchmark_group("balance");
+    group.sample_size(10).measurement_time(Duration::from_secs(10));
+    for (name, model) in &models {
+        let label = format!("{name} ({} triangles)", model.triangles.len());
+        group.bench_function(format!("first look {label}"), |b| b.iter(|| balance::first_look(model, &profile)));
+        group.bench_function(format!("whole {label}"), |b| {
+            b.iter(|| balance::analyse(model, &Solid::build(model, &profile), &profile))
         });
     }
     group.finish();

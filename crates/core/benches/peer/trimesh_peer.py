@@ -1,6 +1,6 @@
-"""Times trimesh's connectedness (body_count and split) on the models of benches/connectedness.rs,
-to compare with printready's level 1 in the same run: `python3 trimesh_connectedness.py CORPUS_DIR`.
-Prints the median of 10 runs per model, loading excluded."""
+"""Times trimesh on the models of benches/analyses.rs, to compare with printready on the same
+machine: connectedness (body_count, split) and balance (center_mass plus convex_hull).
+`python3 trimesh_peer.py CORPUS_DIR` prints the median of 10 runs per model, loading excluded."""
 import statistics
 import sys
 import time
@@ -34,4 +34,6 @@ for name in MODELS:
 
     body_count = median_ms(mesh, lambda m: m.body_count)
     split = median_ms(mesh, lambda m: m.split(only_watertight=False))
-    print(f"{name.rsplit('/', 1)[-1]} ({len(mesh.faces)} triangles): body_count {body_count:.2f} ms, split {split:.2f} ms")
+    balance = median_ms(mesh, lambda m: (m.center_mass, m.convex_hull))
+    print(f"{name.rsplit('/', 1)[-1]} ({len(mesh.faces)} triangles): body_count {body_count:.2f} ms, "
+          f"split {split:.2f} ms, center_mass + convex_hull {balance:.2f} ms")
