@@ -112,21 +112,36 @@ pub fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<(usize, f64)>
     let vertical_reach = (skin / c).ceil() as usize + 1;
     // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
     let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
+    // Empty cells before each index: how many empty cells a stretch of a row holds, at once, so
+    // the many cells deep inside are passed without a look at each neighbour.
+    let mut empty_before = Vec::with_capacity(solid.cell_count() + 1);
+    empty_before.push(0u32);
+    for &f in &is_filled {
+        empty_before.push(empty_before[empty_before.len() - 1] + u32::from(!f));
+    }
+    let empty_before = &empty_before;
+    let rows = |i: usize, j: usize, k: usize| {
+        let (lo, hi) = (i.saturating_sub(reach as usize), (i + reach as usize).min(dx - 1));
+        let (k_lo, k_hi) = (k.saturating_sub(reach as usize), (k + reach as usize).min(solid.dims[2] - 1));
+        (k_lo..=k_hi).filter(move |&kk| {
+            let row = solid.index([0, j, kk]);
+            empty_before[row + hi + 1] > empty_before[row + lo]
+        })
+    };
     filled
         .iter()
         .map(|&n| {
             let [i, j, k] = solid.cell_at(n);
             // Across the layer: the nearest empty cell centre; the surface lies half a cell short of it.
             let mut nearest = f64::INFINITY;
-            for dk in -reach..=reach {
+            for kk in rows(i, j, k) {
                 for di in -reach..=reach {
-                    let (ii, kk) = (i as isize + di, k as isize + dk);
-                    if ii < 0 || kk < 0 || ii >= dx as isize || kk >= solid.dims[2] as isize {
+                    let ii = i as isize + di;
+                    if ii < 0 || ii >= dx as isize || is_filled[solid.index([ii as usize, j, kk])] {
                         continue;
                     }
-                    if !is_filled[solid.index([ii as usize, j, kk as usize])] {
-                        nearest = nearest.min(((di * di + dk * dk) as f64).sqrt() * c);
-                    }
+                    let dk = kk as f64 - k as f64;
+                    nearest = nearest.min(((di * di) as f64 + dk * dk).sqrt() * c);
                 }
             }
             let wall_part = part(nearest - c / 2.0, wall);
