@@ -66,6 +66,23 @@ fn a_model_in_two_pieces_is_rejected_and_says_where() {
 }
 
 #[test]
+fn a_model_that_falls_is_rejected_with_the_edge_it_tips_over() {
+    let out = printready(&["check", "--json", "--size-mm", "150", &asset("leaning-tower.obj")]);
+    assert_eq!(out.status.code(), Some(1));
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    let balance = &json["models"][0]["balance"];
+    assert_eq!(balance["approved"], false);
+    assert!(balance["margin_mm"].as_f64().unwrap() < 0.0);
+    // Five 30 mm cubes, each 12 mm further: the centre of mass is at x = 39, over the foot's edge x = 30.
+    assert_eq!(balance["com_solid_mm"][0], 39.0);
+    assert_eq!(balance["tip_edge_mm"][0][0], 30.0);
+    let text = String::from_utf8_lossy(&printready(&["check", "--size-mm", "150", &asset("leaning-tower.obj")]).stdout)
+        .into_owned();
+    assert!(text.contains("balance: falls over the edge"), "{text}");
+}
+
+#[test]
 fn unreadable_inputs_are_reported_and_the_rest_still_checked() {
     let dir = tempfile::tempdir().unwrap();
     let broken = dir.path().join("broken.obj");
