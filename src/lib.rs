@@ -5,6 +5,7 @@
 
 mod camera;
 pub mod cli;
+pub mod connectedness;
 pub mod model;
 mod screenshot;
 
@@ -32,7 +33,7 @@ impl Plugin for AppPlugin {
         }))
         .insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
         .insert_resource(model::ModelSource(self.model.clone()))
-        .add_plugins((model::plugin, camera::plugin, screenshot::plugin));
+        .add_plugins((model::plugin, connectedness::plugin, camera::plugin, screenshot::plugin));
         if let Some(path) = &self.screenshot {
             app.insert_resource(screenshot::ScreenshotRequest(path.clone()));
         }

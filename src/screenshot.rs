@@ -1,11 +1,14 @@
-//! The screenshot plugin: `printready --screenshot FILE.png [MODEL]` renders the model, saves one
-//! frame and exits, so what a user sees can be checked without a person at the screen.
+//! The screenshot plugin: `printready --screenshot FILE.png [MODEL]` renders the model, waits for
+//! the analyses to finish, saves one frame and exits, so what a user sees can be checked without a
+//! person at the screen.
 
+use crate::connectedness::ConnectednessAnalysis;
 use bevy::prelude::*;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
 use std::path::PathBuf;
 
-/// Frames to render before the picture is taken: the window, meshes and shadows settle first.
+/// Frames to render, once no analysis is running, before the picture is taken: the window, meshes
+/// and shadows settle first.
 const SETTLE_FRAMES: u32 = 20;
 
 /// Where to save the screenshot; the plugin does nothing without it.
@@ -16,7 +19,15 @@ pub fn plugin(app: &mut App) {
     app.add_systems(Update, take_screenshot.run_if(resource_exists::<ScreenshotRequest>));
 }
 
-fn take_screenshot(mut commands: Commands, request: Res<ScreenshotRequest>, mut frames: Local<u32>) {
+fn take_screenshot(
+    mut commands: Commands,
+    request: Res<ScreenshotRequest>,
+    analysis: Res<ConnectednessAnalysis>,
+    mut frames: Local<u32>,
+) {
+    if analysis.busy() {
+        return;
+    }
     *frames += 1;
     if *frames != SETTLE_FRAMES {
         return;

@@ -2,8 +2,10 @@
 //! binary links all of Bevy.
 
 use bevy::prelude::*;
+use printready::connectedness::{self, ConnectednessAnalysis};
 use printready::model::{self, CurrentModel, LoadStatus, ModelChanged, ModelSource, ModelView};
 use std::path::PathBuf;
+use std::time::Duration;
 
 /// The app without a window: what every plugin test starts from.
 fn create_app(source: PathBuf) -> App {
@@ -12,8 +14,24 @@ fn create_app(source: PathBuf) -> App {
         .init_asset::<Mesh>()
         .init_asset::<StandardMaterial>()
         .insert_resource(ModelSource(source))
-        .add_plugins(model::plugin);
+        .add_plugins((model::plugin, connectedness::plugin));
     app
+}
+
+fn asset(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models").join(name)
+}
+
+/// Updates until the analysis running in the background has finished (at most 20 s).
+fn run_until_idle(app: &mut App) {
+    for _ in 0..2000 {
+        app.update();
+        if !app.world().resource::<ConnectednessAnalysis>().busy() {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    panic!("the analysis did not finish");
 }
 
 fn sent_changes(app: &App) -> Vec<ModelChanged> {
@@ -54,4 +72,34 @@ fn an_unreadable_file_is_reported_and_nothing_panics() {
         }
         other => panic!("{other:?}"),
     }
+}
+
+#[test]
+fn model_changed_gives_a_connectedness_result_and_colours_the_pieces() {
+    let mut app = create_app(asset("edge-towers.obj"));
+    app.update();
+    assert!(app.world().resource::<ConnectednessAnalysis>().busy(), "the analysis runs in the background");
+    run_until_idle(&mut app);
+    let (revision, result) = app.world().resource::<ConnectednessAnalysis>().result.clone().expect("a result");
+    assert_eq!((revision, result.groups), (1, 2));
+
+    let world = app.world_mut();
+    let handle = world.query_filtered::<&Mesh3d, With<ModelView>>().single(world).unwrap().0.clone();
+    let mesh = world.resource::<Assets<Mesh>>().get(&handle).unwrap();
+    let Some(bevy::mesh::VertexAttributeValues::Float32x4(colours)) = mesh.attribute(Mesh::ATTRIBUTE_COLOR) else {
+        panic!("no colours")
+    };
+    let red = |c: &[f32; 4]| c[0] > 0.5 && c[1] < 0.1;
+    let green = |c: &[f32; 4]| c[1] > 0.4 && c[0] < 0.1;
+    assert!(colours.iter().any(red) && colours.iter().any(green), "main piece green, the other red");
+}
+
+#[test]
+fn a_result_for_a_stale_model_is_dropped() {
+    let mut app = create_app(asset("edge-towers.obj"));
+    app.update();
+    // The model changes (a correction, say) while the analysis of revision 1 runs.
+    app.world_mut().resource_mut::<CurrentModel>().revision = 2;
+    run_until_idle(&mut app);
+    assert!(app.world().resource::<ConnectednessAnalysis>().result.is_none());
 }
