@@ -3,6 +3,8 @@
 //! Each feature module exposes `plugin(app)`; the core crate does the geometry, these plugins
 //! turn its results into entities.
 
+pub mod analysis;
+pub mod balance;
 mod camera;
 pub mod cli;
 pub mod connectedness;
@@ -33,7 +35,13 @@ impl Plugin for AppPlugin {
         }))
         .insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
         .insert_resource(model::ModelSource(self.model.clone()))
-        .add_plugins((model::plugin, connectedness::plugin, camera::plugin, screenshot::plugin));
+        .add_plugins((
+            model::plugin,
+            connectedness::plugin,
+            balance::plugin,
+            camera::plugin,
+            screenshot::plugin,
+        ));
         if let Some(path) = &self.screenshot {
             app.insert_resource(screenshot::ScreenshotRequest(path.clone()));
         }

@@ -2,6 +2,7 @@
 //! the analyses to finish, saves one frame and exits, so what a user sees can be checked without a
 //! person at the screen.
 
+use crate::balance::BalanceAnalysis;
 use crate::connectedness::ConnectednessAnalysis;
 use bevy::prelude::*;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
@@ -22,10 +23,11 @@ pub fn plugin(app: &mut App) {
 fn take_screenshot(
     mut commands: Commands,
     request: Res<ScreenshotRequest>,
-    analysis: Res<ConnectednessAnalysis>,
+    connectedness: Res<ConnectednessAnalysis>,
+    balance: Res<BalanceAnalysis>,
     mut frames: Local<u32>,
 ) {
-    if analysis.busy() {
+    if connectedness.busy() || balance.busy() {
         return;
     }
     *frames += 1;

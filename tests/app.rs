@@ -2,6 +2,7 @@
 //! binary links all of Bevy.
 
 use bevy::prelude::*;
+use printready::balance::{self, BalanceAnalysis};
 use printready::connectedness::{self, ConnectednessAnalysis};
 use printready::model::{self, CurrentModel, LoadStatus, ModelChanged, ModelSource, ModelView};
 use std::path::PathBuf;
@@ -14,7 +15,7 @@ fn create_app(source: PathBuf) -> App {
         .init_asset::<Mesh>()
         .init_asset::<StandardMaterial>()
         .insert_resource(ModelSource(source))
-        .add_plugins((model::plugin, connectedness::plugin));
+        .add_plugins((model::plugin, connectedness::plugin, balance::plugin));
     app
 }
 
@@ -22,11 +23,12 @@ fn asset(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models").join(name)
 }
 
-/// Updates until the analysis running in the background has finished (at most 20 s).
+/// Updates until the analyses running in the background have finished (at most 20 s).
 fn run_until_idle(app: &mut App) {
     for _ in 0..2000 {
         app.update();
-        if !app.world().resource::<ConnectednessAnalysis>().busy() {
+        let world = app.world();
+        if !world.resource::<ConnectednessAnalysis>().busy() && !world.resource::<BalanceAnalysis>().busy() {
             return;
         }
         std::thread::sleep(Duration::from_millis(10));
@@ -102,4 +104,17 @@ fn a_result_for_a_stale_model_is_dropped() {
     app.world_mut().resource_mut::<CurrentModel>().revision = 2;
     run_until_idle(&mut app);
     assert!(app.world().resource::<ConnectednessAnalysis>().result.is_none());
+}
+
+#[test]
+fn balance_results_follow_the_model() {
+    let mut app = create_app(printready::sample_model_path());
+    run_until_idle(&mut app);
+    let seesaw = app.world().resource::<BalanceAnalysis>().current(1).cloned().expect("a result");
+    assert!(seesaw.approved && seesaw.tip_angle_deg > 5.0);
+
+    let mut app = create_app(asset("leaning-tower.obj"));
+    run_until_idle(&mut app);
+    let tower = app.world().resource::<BalanceAnalysis>().current(1).cloned().expect("a result");
+    assert!(!tower.approved && tower.margin_mm < 0.0);
 }

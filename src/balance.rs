@@ -1,0 +1,65 @@
+//! The balance plugin: on every [`ModelChanged`] the core's balance analysis runs in the
+//! background; its result is drawn on the model: the floor hull in white, the as-printed centre of
+//! mass as a red dot with a line down to the build plate.
+
+use crate::analysis::Analysis;
+use crate::model::{CurrentModel, ModelChanged, ModelView, Profile};
+use bevy::gizmos::config::GizmoConfigStore;
+use bevy::prelude::*;
+use printready_core::balance::{self, Balance};
+use printready_core::solid::Solid;
+
+pub type BalanceAnalysis = Analysis<Balance>;
+
+pub fn plugin(app: &mut App) {
+    app.init_resource::<BalanceAnalysis>()
+        .add_systems(Startup, draw_on_top.run_if(resource_exists::<GizmoConfigStore>))
+        .add_systems(
+            Update,
+            (
+                start_analysis.run_if(on_message::<ModelChanged>),
+                finish_analysis,
+                draw_balance.run_if(resource_exists::<GizmoConfigStore>),
+            )
+                .chain(),
+        );
+}
+
+/// The centre of mass lies inside the model: its dot and line are drawn over it, not hidden.
+fn draw_on_top(mut store: ResMut<GizmoConfigStore>) {
+    store.config_mut::<DefaultGizmoConfigGroup>().0.depth_bias = -1.0;
+}
+
+fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysis: ResMut<BalanceAnalysis>) {
+    let (model, profile) = (current.model.clone(), profile.0.clone());
+    analysis.start(current.revision, move || balance::analyse(&model, &Solid::build(&model, &profile), &profile));
+}
+
+fn finish_analysis(current: Option<Res<CurrentModel>>, mut analysis: ResMut<BalanceAnalysis>) {
+    analysis.finish(current.map(|c| c.revision));
+}
+
+fn draw_balance(
+    current: Option<Res<CurrentModel>>,
+    analysis: Res<BalanceAnalysis>,
+    views: Query<&Transform, With<ModelView>>,
+    mut gizmos: Gizmos,
+) {
+    let Some(current) = current else { return };
+    let Some(result) = analysis.current(current.revision) else { return };
+    let Ok(view) = views.single() else { return };
+    // Report points are millimetres in the file's axes; the view shows millimetres as metres / 1000
+    // from the view's origin, Y up.
+    let world = |p: [f64; 3]| {
+        view.translation + current.model.up.to_internal(bevy::math::DVec3::from_array(p)).as_vec3() / 1000.0
+    };
+    let hull: Vec<Vec3> = result.floor_hull_mm.iter().map(|p| world(*p)).collect();
+    if let Some(first) = hull.first() {
+        gizmos.linestrip(hull.iter().copied().chain(std::iter::once(*first)), Color::WHITE);
+    }
+    let com = world(result.com_print_mm);
+    let floor = hull.first().map_or(com.y, |p| p.y);
+    let radius = (current.model.opened_extent as f32 * view.scale.x / 60.0).max(0.001);
+    gizmos.sphere(Isometry3d::from_translation(com), radius, Color::srgb(0.9, 0.1, 0.1));
+    gizmos.line(com, Vec3::new(com.x, floor, com.z), Color::srgb(0.9, 0.1, 0.1));
+}
