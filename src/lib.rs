@@ -10,6 +10,7 @@ pub mod cli;
 pub mod connectedness;
 pub mod model;
 mod screenshot;
+mod ui;
 
 use bevy::prelude::*;
 use std::path::PathBuf;
@@ -40,6 +41,7 @@ impl Plugin for AppPlugin {
             connectedness::plugin,
             balance::plugin,
             camera::plugin,
+            ui::plugin,
             screenshot::plugin,
         ));
         if let Some(path) = &self.screenshot {

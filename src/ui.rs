@@ -1,0 +1,75 @@
+//! The ui plugin on the flat screen: a panel with the model's name and size and each analysis's
+//! verdict in a line, saying while an analysis is still running.
+
+use crate::balance::BalanceAnalysis;
+use crate::connectedness::ConnectednessAnalysis;
+use crate::model::{CurrentModel, LoadStatus, Profile};
+use bevy::prelude::*;
+use bevy_egui::{EguiContexts, EguiPlugin, EguiPrimaryContextPass, egui};
+
+pub fn plugin(app: &mut App) {
+    app.add_plugins(EguiPlugin::default()).add_systems(EguiPrimaryContextPass, show_panel);
+}
+
+/// A step's line: a mark, its name and what it found.
+fn step(ui: &mut egui::Ui, name: &str, verdict: Option<(bool, String)>) {
+    ui.horizontal_wrapped(|ui| match verdict {
+        Some((approved, text)) => {
+            let (mark, colour) = if approved {
+                ("✔", egui::Color32::from_rgb(60, 190, 80))
+            } else {
+                ("✖", egui::Color32::from_rgb(220, 60, 50))
+            };
+            ui.colored_label(colour, mark);
+            ui.strong(name);
+            ui.label(text);
+        }
+        None => {
+            ui.spinner();
+            ui.strong(name);
+            ui.label("analysing…");
+        }
+    });
+}
+
+fn show_panel(
+    mut contexts: EguiContexts,
+    current: Option<Res<CurrentModel>>,
+    status: Res<LoadStatus>,
+    profile: Res<Profile>,
+    connectedness: Res<ConnectednessAnalysis>,
+    balance: Res<BalanceAnalysis>,
+) -> Result {
+    let ctx = contexts.ctx_mut()?;
+    egui::Window::new("printready")
+        .anchor(egui::Align2::LEFT_TOP, [12.0, 12.0])
+        .resizable(false)
+        .collapsible(false)
+        .default_width(340.0)
+        .show(ctx, |ui| {
+            if let LoadStatus::Failed { path, message } = &*status {
+                ui.colored_label(
+                    egui::Color32::from_rgb(220, 60, 50),
+                    format!("{} cannot be read: {message}", path.display()),
+                );
+            }
+            let Some(current) = current else { return };
+            let name = current.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+            let (lo, hi) = current.model.file_bounds();
+            let size = (hi - lo) * current.model.print_scale(profile.0.target_size_mm);
+            ui.heading(name);
+            ui.label(format!(
+                "{} triangles, {:.0} x {:.0} x {:.0} mm",
+                current.model.triangles.len(),
+                size.x,
+                size.y,
+                size.z
+            ));
+            ui.separator();
+            let revision = current.revision;
+            step(ui, "Connected", connectedness.current(revision).map(|c| (c.approved, c.summary())));
+            let min_angle = profile.0.min_tip_angle_deg;
+            step(ui, "Balanced", balance.current(revision).map(|b| (b.approved, b.summary(min_angle))));
+        });
+    Ok(())
+}
