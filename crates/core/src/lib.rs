@@ -18,6 +18,7 @@ pub mod balance;
 pub mod bvh;
 pub mod connectedness;
 pub mod contact;
+pub mod corrections;
 pub mod export;
 pub mod import;
 pub mod model;
