@@ -25,6 +25,7 @@ pub mod model;
 pub mod profile;
 pub mod report;
 pub mod solid;
+pub mod suggestions;
 pub mod thickness;
 pub mod topology;
 mod weld;
