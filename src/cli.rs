@@ -40,6 +40,8 @@ pub enum Command {
     Check(CheckArgs),
     /// Export a model for the slicer, scaled to its print size.
     Export(ExportArgs),
+    /// Correct a model with the suggested fixes and export it (exit 0 approved, 1 still rejected).
+    Fix(FixArgs),
 }
 
 /// Options every command that reads a model shares.
@@ -83,6 +85,26 @@ pub struct ExportArgs {
     #[command(flatten)]
     pub options: ModelOptions,
 }
+
+#[derive(Args, Debug)]
+pub struct FixArgs {
+    #[arg(value_name = "MODEL")]
+    pub model: PathBuf,
+    /// Apply suggestions until the model is approved or nothing more helps.
+    #[arg(long, required = true)]
+    pub auto: bool,
+    /// Output file: .stl, .3mf or .obj.
+    #[arg(short, long, value_name = "OUT")]
+    pub output: PathBuf,
+    /// ASCII STL instead of binary.
+    #[arg(long)]
+    pub ascii: bool,
+    #[command(flatten)]
+    pub options: ModelOptions,
+}
+
+/// Corrections `fix --auto` makes at most: each joins a piece or raises the model once.
+const MAX_FIXES: usize = 16;
 
 impl ModelOptions {
     /// The profile in force, with `--size-mm` applied.
@@ -146,6 +168,34 @@ pub fn check(args: &CheckArgs) -> ExitCode {
         }
     }
     ExitCode::from(status)
+}
+
+pub fn fix(args: &FixArgs) -> ExitCode {
+    match run_fix(args) {
+        Ok(status) => ExitCode::from(status),
+        Err(message) => {
+            eprintln!("printready: {message}");
+            ExitCode::from(ERROR)
+        }
+    }
+}
+
+fn run_fix(args: &FixArgs) -> Result<u8, String> {
+    let profile = args.options.profile()?;
+    let format = ExportFormat::for_path(&args.output, args.ascii).map_err(|e| e.to_string())?;
+    let file = display(&args.model);
+    let loaded = load_path(&args.model, &args.options.import()).map_err(|e| format!("{file}: cannot be read: {e}"))?;
+    let fixed = printready_core::suggestions::auto_fix(&loaded.model, &profile, MAX_FIXES);
+    for (k, reason) in fixed.done.iter().enumerate() {
+        println!("{}. {reason}", k + 1);
+    }
+    if fixed.done.is_empty() {
+        println!("nothing to correct");
+    }
+    let done = write_export(&fixed.model, &args.output, format, profile.target_size_mm).map_err(|e| e.to_string())?;
+    let verdict = if fixed.approved { "approved" } else { "still rejected: nothing more helps" };
+    println!("{file}: {verdict}; wrote {} ({} triangles)", display(&done.files[0]), done.triangles);
+    Ok(if fixed.approved { OK } else { REJECTED })
 }
 
 pub fn export(args: &ExportArgs) -> ExitCode {

@@ -9,6 +9,7 @@ fn main() -> ExitCode {
     match cli.command {
         Some(Command::Check(args)) => printready::cli::check(&args),
         Some(Command::Export(args)) => printready::cli::export(&args),
+        Some(Command::Fix(args)) => printready::cli::fix(&args),
         None => printready::run_app(cli.model.unwrap_or_else(printready::sample_model_path), cli.screenshot),
     }
 }

@@ -83,6 +83,28 @@ fn a_model_that_falls_is_rejected_with_the_edge_it_tips_over() {
 }
 
 #[test]
+fn fix_auto_makes_the_test_models_printable() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, correction) in
+        [("leaning-tower.obj", "pedestal"), ("overhang.obj", "pedestal"), ("floating-roof.obj", "strut")]
+    {
+        let out_path = dir.path().join(name.replace(".obj", ".stl")).display().to_string();
+        let out = printready(&["fix", &asset(name), "--auto", "-o", &out_path]);
+        let text = String::from_utf8_lossy(&out.stdout).into_owned();
+        assert_eq!(out.status.code(), Some(0), "{name}: {text}{}", String::from_utf8_lossy(&out.stderr));
+        assert!(text.contains(correction) && text.contains("approved"), "{name}: {text}");
+        let check = printready(&["check", "--json", &out_path]);
+        let json = stdout_json(&check);
+        let model = &json["models"][0];
+        assert_eq!(
+            (&model["connectedness"]["approved"], &model["balance"]["approved"]),
+            (&true.into(), &true.into()),
+            "{name}"
+        );
+    }
+}
+
+#[test]
 fn unreadable_inputs_are_reported_and_the_rest_still_checked() {
     let dir = tempfile::tempdir().unwrap();
     let broken = dir.path().join("broken.obj");
