@@ -65,6 +65,9 @@ pub struct CheckArgs {
     /// One JSON document for the whole run instead of the summaries.
     #[arg(long)]
     pub json: bool,
+    /// List the suggested fixes for what is rejected.
+    #[arg(long)]
+    pub suggest: bool,
     #[command(flatten)]
     pub options: ModelOptions,
 }
@@ -142,7 +145,14 @@ pub fn check(args: &CheckArgs) -> ExitCode {
     let reports: Vec<ModelReport> = args
         .models
         .iter()
-        .map(|path| ModelReport::new(&display(path), &load_path(path, &args.options.import()), &profile))
+        .map(|path| {
+            let loaded = load_path(path, &args.options.import());
+            let mut report = ModelReport::new(&display(path), &loaded, &profile);
+            if let (true, Ok(loaded)) = (args.suggest, &loaded) {
+                report.add_suggestions(loaded, &profile);
+            }
+            report
+        })
         .collect();
     let status = reports
         .iter()

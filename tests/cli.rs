@@ -83,6 +83,18 @@ fn a_model_that_falls_is_rejected_with_the_edge_it_tips_over() {
 }
 
 #[test]
+fn check_suggest_lists_fixes_in_the_schema() {
+    let out = printready(&["check", "--json", "--suggest", &asset("floating-roof.obj"), &asset("leaning-tower.obj")]);
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    assert_eq!(json["models"][0]["suggestions"][0]["kind"], "strut");
+    assert_eq!(json["models"][1]["suggestions"][0]["kind"], "pedestal");
+    let text =
+        String::from_utf8_lossy(&printready(&["check", "--suggest", &asset("floating-roof.obj")]).stdout).into_owned();
+    assert!(text.contains("suggestion: a piece floats"), "{text}");
+}
+
+#[test]
 fn fix_auto_makes_the_test_models_printable() {
     let dir = tempfile::tempdir().unwrap();
     for (name, correction) in

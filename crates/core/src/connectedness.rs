@@ -42,7 +42,7 @@ pub struct WeakJoint {
     pub position_mm: [f64; 3],
 }
 
-/// One piece as printed; the list is sorted largest first.
+/// One piece as printed; the list has the pieces on the plate first, each part largest first.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Group {
     pub triangles: usize,
@@ -128,7 +128,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connecte
     // Fragments smaller than the minimum feature (two nozzle widths across) are slivers of
     // rasterisation or of parts too thin to print, not pieces a child would find on the plate.
     let min_cells = ((2.0 * profile.nozzle_mm / solid.cell_mm).powi(3).ceil() as usize).max(1);
-    let pieces = Pieces::of(solid, min_cells);
+    let pieces = Pieces::of(solid, min_cells, profile.floor_tolerance_mm);
     let to_file_mm = |p: DVec3| model.up.to_file(p).to_array();
 
     let floor_cell = pieces.lowest_cell.iter().min().copied().unwrap_or(0);
@@ -334,7 +334,7 @@ fn contacts(model: &Model, component_of: &[usize], components: usize) -> Vec<Con
     list
 }
 
-/// The face-connected pieces of the solid, largest first, with the weak joints between them.
+/// The face-connected pieces of the solid, those on the plate first, with the weak joints between them.
 struct Pieces {
     count: usize,
     /// The piece of each cell, `u32::MAX` where empty.
@@ -371,7 +371,7 @@ fn step(n: usize, offset: isize) -> usize {
 }
 
 impl Pieces {
-    fn of(solid: &Solid, min_cells: usize) -> Pieces {
+    fn of(solid: &Solid, min_cells: usize, floor_tolerance_mm: f64) -> Pieces {
         let faces = face_offsets(solid);
         let filled = solid.filled_indices();
         let mut label = vec![u32::MAX; solid.cell_count()];
@@ -401,10 +401,12 @@ impl Pieces {
             sizes.push(size);
             lowest_cell.push(lowest);
         }
-        // Largest first; of equal ones the lowest (it stands on the plate), then the first found,
-        // so the order is the same on every run.
+        // Those on the plate first (the main piece is one that stands there), largest first; of
+        // equal ones the lowest, then the first found, so the order is the same on every run.
         let mut order: Vec<usize> = (0..sizes.len()).filter(|&p| sizes[p] >= min_cells).collect();
-        order.sort_by_key(|&p| (std::cmp::Reverse(sizes[p]), lowest_cell[p]));
+        let floor = order.iter().map(|&p| lowest_cell[p]).min().unwrap_or(0);
+        let floats = |p: usize| (lowest_cell[p] - floor) as f64 * solid.cell_mm > floor_tolerance_mm;
+        order.sort_by_key(|&p| (floats(p), std::cmp::Reverse(sizes[p]), lowest_cell[p]));
         let mut rank = vec![u32::MAX; sizes.len()];
         for (r, &p) in order.iter().enumerate() {
             rank[p] = r as u32;

@@ -2,10 +2,12 @@
 
 use crate::balance::{self, Balance};
 use crate::connectedness::{self, Connectedness};
+use crate::corrections::Correction;
 use crate::import::{ImportError, Loaded};
 use crate::model::{Cleanup, Model};
 use crate::profile::PrintProfile;
 use crate::solid::Solid;
+use crate::suggestions::{self, Suggestion};
 use serde::Serialize;
 
 /// Facts about the model as read and cleaned.
@@ -63,6 +65,9 @@ pub struct ModelReport {
     pub connectedness: Option<Connectedness>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub balance: Option<Balance>,
+    /// With `check --suggest`: the suggested fixes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub suggestions: Option<Vec<SuggestionReport>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub error: Option<ErrorInfo>,
     pub warnings: Vec<String>,
@@ -84,6 +89,7 @@ impl ModelReport {
                     file: file.to_owned(),
                     model: Some(ModelFacts::new(&loaded.model, profile)),
                     approved: connectedness.approved && balance.approved,
+                    suggestions: None,
                     connectedness: Some(connectedness),
                     balance: Some(balance),
                     min_tip_angle_deg: profile.min_tip_angle_deg,
@@ -96,12 +102,25 @@ impl ModelReport {
                 model: None,
                 connectedness: None,
                 balance: None,
+                suggestions: None,
                 min_tip_angle_deg: profile.min_tip_angle_deg,
                 error: Some(ErrorInfo { message: e.message.clone(), line: e.line }),
                 warnings: Vec::new(),
                 approved: false,
             },
         }
+    }
+
+    /// Adds the suggested fixes for what the analyses rejected.
+    pub fn add_suggestions(&mut self, loaded: &Loaded, profile: &PrintProfile) {
+        let (Some(c), Some(b)) = (&self.connectedness, &self.balance) else { return };
+        let model = &loaded.model;
+        let scale = model.print_scale(profile.target_size_mm);
+        let list = suggestions::suggest(model, c, b, profile)
+            .iter()
+            .filter_map(|s| SuggestionReport::new(s, model, scale))
+            .collect();
+        self.suggestions = Some(list);
     }
 
     /// A few lines for a person: what the model is and what is wrong with it.
@@ -146,10 +165,45 @@ impl ModelReport {
         if let Some(b) = &self.balance {
             out += &format!("  balance: {}\n", b.summary(self.min_tip_angle_deg));
         }
+        for s in self.suggestions.iter().flatten() {
+            out += &format!("  suggestion: {}\n", s.reason());
+        }
         for w in &self.warnings {
             out += &format!("  warning: {w}\n");
         }
         out
+    }
+}
+
+/// A suggested fix in the report: its kind, why, and its parameters in millimetres at print
+/// scale in the file's axes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum SuggestionReport {
+    Strut { reason: String, from_mm: [f64; 3], to_mm: [f64; 3], radius_mm: f64 },
+    Pedestal { reason: String, height_mm: f64 },
+}
+
+impl SuggestionReport {
+    /// The report of a suggested strut or pedestal (the corrections suggestions are made of).
+    fn new(s: &Suggestion, model: &Model, scale: f64) -> Option<Self> {
+        let mm = |p: glam::DVec3| model.up.to_file(p * scale).to_array().map(|x| (x * 1000.0).round() / 1000.0);
+        let reason = s.reason.clone();
+        match s.correction {
+            Correction::AddStrut { from, to, radius } => {
+                Some(SuggestionReport::Strut { reason, from_mm: mm(from), to_mm: mm(to), radius_mm: radius * scale })
+            }
+            Correction::AddPedestal { height } => {
+                Some(SuggestionReport::Pedestal { reason, height_mm: height * scale })
+            }
+            _ => None,
+        }
+    }
+
+    fn reason(&self) -> &str {
+        match self {
+            SuggestionReport::Strut { reason, .. } | SuggestionReport::Pedestal { reason, .. } => reason,
+        }
     }
 }
 
