@@ -181,7 +181,12 @@ pub fn check(args: &CheckArgs) -> ExitCode {
 }
 
 pub fn fix(args: &FixArgs) -> ExitCode {
-    match run_fix(args) {
+    exit_status(run_fix(args))
+}
+
+/// A command's status, or its error said on standard error with status 2.
+fn exit_status(result: Result<u8, String>) -> ExitCode {
+    match result {
         Ok(status) => ExitCode::from(status),
         Err(message) => {
             eprintln!("printready: {message}");
@@ -209,13 +214,7 @@ fn run_fix(args: &FixArgs) -> Result<u8, String> {
 }
 
 pub fn export(args: &ExportArgs) -> ExitCode {
-    match run_export(args) {
-        Ok(status) => ExitCode::from(status),
-        Err(message) => {
-            eprintln!("printready: {message}");
-            ExitCode::from(ERROR)
-        }
-    }
+    exit_status(run_export(args))
 }
 
 fn run_export(args: &ExportArgs) -> Result<u8, String> {

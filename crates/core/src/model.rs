@@ -179,6 +179,18 @@ impl Model {
         self.triangles.iter().filter(|t| !t.sheet).map(|t| t.vertices).collect()
     }
 
+    /// Signed volume of the solid triangles in model units cubed: positive for outward shells.
+    pub fn signed_volume(&self) -> f64 {
+        self.triangles
+            .iter()
+            .filter(|t| !t.sheet)
+            .map(|t| {
+                let [a, b, c] = t.vertices.map(|v| self.positions[v as usize]);
+                a.dot(b.cross(c)) / 6.0
+            })
+            .sum()
+    }
+
     /// Vertex indices of every triangle.
     pub fn triangle_indices(&self) -> Vec<[u32; 3]> {
         self.triangles.iter().map(|t| t.vertices).collect()
@@ -313,24 +325,13 @@ pub(crate) mod tests {
         raw
     }
 
-    fn signed_volume(model: &Model) -> f64 {
-        model
-            .solid_triangles()
-            .iter()
-            .map(|t| {
-                let [a, b, c] = t.map(|i| model.positions[i as usize]);
-                a.dot(b.cross(c)) / 6.0
-            })
-            .sum()
-    }
-
     #[test]
     fn blocks_cube_welds_to_eight_vertices() {
         let model = Model::from_raw(raw_cube(DVec3::ZERO, 1.0), UpAxis::Y).unwrap();
         assert_eq!(model.positions.len(), 8);
         assert_eq!(model.triangles.len(), 12);
         assert!(model.topology().closed);
-        assert!((signed_volume(&model) - 1.0).abs() < 1e-12);
+        assert!((model.signed_volume() - 1.0).abs() < 1e-12);
         assert_eq!(model.cleanup.flipped_shells, 0);
     }
 
@@ -340,7 +341,7 @@ pub(crate) mod tests {
         raw.triangles.iter_mut().for_each(|t| t.swap(1, 2));
         let model = Model::from_raw(raw, UpAxis::Y).unwrap();
         assert_eq!(model.cleanup.flipped_shells, 1);
-        assert!((signed_volume(&model) - 8.0).abs() < 1e-12);
+        assert!((model.signed_volume() - 8.0).abs() < 1e-12);
     }
 
     #[test]
@@ -350,7 +351,7 @@ pub(crate) mod tests {
         let model = Model::from_raw(raw, UpAxis::Y).unwrap();
         assert_eq!(model.cleanup.reoriented_triangles, 1);
         assert_eq!(model.cleanup.flipped_shells, 0);
-        assert!((signed_volume(&model) - 1.0).abs() < 1e-12);
+        assert!((model.signed_volume() - 1.0).abs() < 1e-12);
     }
 
     #[test]
@@ -389,7 +390,7 @@ pub(crate) mod tests {
         let (flo, fhi) = model.file_bounds();
         assert_eq!((flo, fhi), (DVec3::ZERO, DVec3::new(1.0, 2.0, 3.0)));
         assert_eq!(model.opened_extent, 3.0);
-        assert!((signed_volume(&model) - 6.0).abs() < 1e-12, "a rotation keeps the shell outward");
+        assert!((model.signed_volume() - 6.0).abs() < 1e-12, "a rotation keeps the shell outward");
     }
 
     #[test]

@@ -24,26 +24,15 @@ fn floating_roof() -> (Model, PrintProfile) {
     ])
 }
 
-fn signed_volume(model: &Model) -> f64 {
-    model
-        .solid_triangles()
-        .iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|v| model.positions[v as usize]);
-            a.dot(b.cross(c)) / 6.0
-        })
-        .sum()
-}
-
 #[test]
 fn a_pedestal_makes_the_leaning_tower_stand_in_one_piece() {
     let (mut model, profile) = leaning_tower();
-    let before = signed_volume(&model);
+    let before = model.signed_volume();
     let mut history = History::default();
     history.apply(&mut model, Correction::AddPedestal { height: 10.0 }).unwrap();
     assert!(model.topology().closed, "a closed input stays closed");
     // The pedestal's own volume: its footprint hull times its height (and a hair of overlap).
-    assert!(signed_volume(&model) > before, "the pedestal is turned outward");
+    assert!(model.signed_volume() > before, "the pedestal is turned outward");
     let solid = Solid::build(&model, &profile);
     let b = balance::analyse(&model, &solid, &profile);
     assert!(b.approved, "{}", b.summary(profile.min_tip_angle_deg));
