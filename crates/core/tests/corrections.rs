@@ -83,6 +83,17 @@ fn thicken_pushes_a_thin_post_outward() {
     assert!(width(&model) > 0.8, "post top {} mm wide", width(&model));
 }
 
+/// The exact corner coordinates of the triangles `keep` picks, sorted: equal sets of triangles
+/// compare equal whatever their order and numbering.
+fn triangle_coordinates(m: &Model, keep: &dyn Fn(usize) -> bool) -> Vec<[[u64; 3]; 3]> {
+    let mut set: Vec<[[u64; 3]; 3]> = (0..m.triangles.len())
+        .filter(|&t| keep(t))
+        .map(|t| m.triangles[t].vertices.map(|v| m.positions[v as usize].to_array().map(f64::to_bits)))
+        .collect();
+    set.sort();
+    set
+}
+
 #[test]
 fn deleting_a_component_removes_exactly_its_triangles() {
     let (mut model, _) = floating_roof();
@@ -90,18 +101,10 @@ fn deleting_a_component_removes_exactly_its_triangles() {
     let (component_of, count) = connectedness::vertex_components(&model);
     let roof_triangle = model.triangles.iter().position(|t| model.parts[t.part as usize] == "primitive3").unwrap();
     let doomed = component_of[roof_triangle];
-    let corners = |m: &Model, keep: &dyn Fn(usize) -> bool| {
-        let mut set: Vec<[[u64; 3]; 3]> = (0..m.triangles.len())
-            .filter(|&t| keep(t))
-            .map(|t| m.triangles[t].vertices.map(|v| m.positions[v as usize].to_array().map(f64::to_bits)))
-            .collect();
-        set.sort();
-        set
-    };
-    let expected = corners(&model, &|t| component_of[t] != doomed);
+    let expected = triangle_coordinates(&model, &|t| component_of[t] != doomed);
     let mut history = History::default();
     history.apply(&mut model, Correction::DeleteComponent { triangle: roof_triangle }).unwrap();
-    assert_eq!(corners(&model, &|_| true), expected);
+    assert_eq!(triangle_coordinates(&model, &|_| true), expected);
     assert_eq!(connectedness::vertex_components(&model).1, count - 1);
     history.undo(&mut model);
     assert_eq!(model, original);
@@ -161,4 +164,46 @@ proptest! {
         prop_assert_eq!(&model, &original);
         prop_assert_eq!(&restored_model, &original);
     }
+}
+
+#[test]
+fn a_closed_input_stays_closed_through_every_correction() {
+    let (original, _) = load(&[cuboid([0.; 3], [20.; 3]), cuboid([40., 0., 0.], [20.; 3])]);
+    assert!(original.topology().closed);
+    let corrections = [
+        Correction::DeleteComponent { triangle: 0 },
+        Correction::FlattenGround { fraction: 0.2 },
+        Correction::AddPedestal { height: 5.0 },
+        Correction::AddStrut { from: DVec3::new(10.0, 10.0, 10.0), to: DVec3::new(50.0, 10.0, 10.0), radius: 2.0 },
+        Correction::Thicken { centre: DVec3::new(10.0, 20.0, 10.0), radius: 8.0, amount: 1.0 },
+    ];
+    for correction in corrections {
+        let mut model = original.clone();
+        History::default().apply(&mut model, correction.clone()).unwrap();
+        assert!(model.topology().closed, "{correction:?}");
+        assert!(model.signed_volume() > 0.0, "{correction:?}");
+    }
+}
+
+#[test]
+fn deleting_a_component_of_a_blocks_corpus_model() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/corpus/blocks/icosa-foundation__open-blocks/Assets/Mogwai/Design/Models/poly-horse/poly-horse.obj");
+    if !path.is_file() {
+        assert!(std::env::var("CI").is_err(), "corpus missing under CI");
+        eprintln!("corpus absent: test skipped");
+        return;
+    }
+    let original = printready_core::import::load_path(&path, &Default::default()).unwrap().model;
+    let (component_of, count) = connectedness::vertex_components(&original);
+    // The last triangle's component: any will do, this one is not the first.
+    let victim = original.triangles.len() - 1;
+    let expected = triangle_coordinates(&original, &|t| component_of[t] != component_of[victim]);
+    let mut model = original.clone();
+    let mut history = History::default();
+    history.apply(&mut model, Correction::DeleteComponent { triangle: victim }).unwrap();
+    assert_eq!(triangle_coordinates(&model, &|_| true), expected);
+    assert_eq!(connectedness::vertex_components(&model).1, count - 1);
+    history.undo(&mut model);
+    assert_eq!(model, original);
 }
