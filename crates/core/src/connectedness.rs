@@ -13,6 +13,7 @@ use crate::contact::{ContactKind, triangle_contact};
 use crate::model::Model;
 use crate::profile::PrintProfile;
 use crate::solid::{Solid, winding_number};
+use crate::union_find::UnionFind;
 use glam::DVec3;
 use rstar::{AABB, RTree, primitives::GeomWithData, primitives::Rectangle};
 use serde::Serialize;
@@ -193,30 +194,6 @@ fn round_mm(x: f64) -> f64 {
     (x * 1000.0).round() / 1000.0
 }
 
-struct UnionFind(Vec<usize>);
-
-impl UnionFind {
-    fn new(n: usize) -> Self {
-        UnionFind((0..n).collect())
-    }
-    fn find(&mut self, mut x: usize) -> usize {
-        while self.0[x] != x {
-            self.0[x] = self.0[self.0[x]];
-            x = self.0[x];
-        }
-        x
-    }
-    fn union(&mut self, a: usize, b: usize) {
-        let (ra, rb) = (self.find(a), self.find(b));
-        if ra != rb {
-            self.0[ra.max(rb)] = ra.min(rb);
-        }
-    }
-    fn count(&mut self) -> usize {
-        (0..self.0.len()).filter(|&x| self.find(x) == x).count()
-    }
-}
-
 /// Components by shared welded vertices: the component of each triangle, and how many.
 pub fn vertex_components(model: &Model) -> (Vec<usize>, usize) {
     let mut uf = UnionFind::new(model.positions.len());
@@ -224,17 +201,7 @@ pub fn vertex_components(model: &Model) -> (Vec<usize>, usize) {
         uf.union(t.vertices[0] as usize, t.vertices[1] as usize);
         uf.union(t.vertices[0] as usize, t.vertices[2] as usize);
     }
-    let mut numbering = BTreeMap::new();
-    let component_of: Vec<usize> = model
-        .triangles
-        .iter()
-        .map(|t| {
-            let root = uf.find(t.vertices[0] as usize);
-            let next = numbering.len();
-            *numbering.entry(root).or_insert(next)
-        })
-        .collect();
-    (component_of, numbering.len())
+    uf.numbered(model.triangles.iter().map(|t| t.vertices[0] as usize))
 }
 
 /// Each component's triangles in a tree of their own, and the components' boxes in one more, so

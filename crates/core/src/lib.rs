@@ -28,6 +28,7 @@ pub mod solid;
 pub mod suggestions;
 pub mod thickness;
 pub mod topology;
+mod union_find;
 mod weld;
 
 pub use model::Model;

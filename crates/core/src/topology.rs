@@ -1,5 +1,7 @@
 //! Edges and shells of an indexed triangle mesh.
 
+use crate::union_find::UnionFind;
+
 /// Every undirected edge of a mesh with the triangles that use it.
 ///
 /// Built by sorting, so the order is the same on every run.
@@ -78,35 +80,14 @@ impl Topology {
 ///
 /// Returns the shell index of each triangle and the number of shells.
 pub fn shells(table: &EdgeTable, triangle_count: usize) -> (Vec<u32>, usize) {
-    let mut parent: Vec<u32> = (0..triangle_count as u32).collect();
-    fn find(parent: &mut [u32], mut x: u32) -> u32 {
-        while parent[x as usize] != x {
-            parent[x as usize] = parent[parent[x as usize] as usize];
-            x = parent[x as usize];
-        }
-        x
-    }
+    let mut sets = UnionFind::new(triangle_count);
     for edge in table.edges() {
         if let [(_, a, _), (_, b, _)] = edge {
-            let (ra, rb) = (find(&mut parent, *a), find(&mut parent, *b));
-            if ra != rb {
-                parent[ra.max(rb) as usize] = ra.min(rb);
-            }
+            sets.union(*a as usize, *b as usize);
         }
     }
-    let mut shell_of_root = vec![u32::MAX; triangle_count];
-    let mut count = 0;
-    let shell = (0..triangle_count as u32)
-        .map(|t| {
-            let root = find(&mut parent, t) as usize;
-            if shell_of_root[root] == u32::MAX {
-                shell_of_root[root] = count as u32;
-                count += 1;
-            }
-            shell_of_root[root]
-        })
-        .collect();
-    (shell, count)
+    let (shell, count) = sets.numbered(0..triangle_count);
+    (shell.into_iter().map(|s| s as u32).collect(), count)
 }
 
 /// For each shell, whether it is closed: every edge of its triangles is used by exactly two
