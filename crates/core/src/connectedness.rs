@@ -132,17 +132,11 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connecte
     let pieces = Pieces::of(solid, min_cells, profile.floor_tolerance_mm);
     let to_file_mm = |p: DVec3| model.up.to_file(p).to_array();
 
-    let floor_cell = pieces.lowest_cell.iter().min().copied().unwrap_or(0);
-    let floating: Vec<bool> = pieces
-        .lowest_cell
-        .iter()
-        .map(|&j| (j - floor_cell) as f64 * solid.cell_mm > profile.floor_tolerance_mm)
-        .collect();
     let triangle_group = triangle_pieces(model, solid, &pieces);
     let group_list: Vec<Group> = (0..pieces.count)
         .map(|p| Group {
             triangles: triangle_group.iter().filter(|g| **g == Some(p as u32)).count(),
-            floating: floating[p],
+            floating: pieces.floating[p],
             centroid_mm: to_file_mm(pieces.centroid[p]).map(round_mm),
         })
         .collect();
@@ -153,7 +147,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connecte
         .map(|(kind, at)| WeakJoint { kind, position_mm: to_file_mm(at).map(round_mm) })
         .collect();
     let groups = pieces.count;
-    let floating_groups = floating.iter().filter(|f| **f).count();
+    let floating_groups = pieces.floating.iter().filter(|f| **f).count();
     Connectedness {
         approved: groups == 1 && weak_joints.is_empty(),
         components: modelled.components,
@@ -175,8 +169,6 @@ pub struct AsModelled {
     pub contacts: Vec<Contact>,
     /// Components joined by any contact or containment.
     pub groups: usize,
-    /// The component of each triangle.
-    pub component_of: Vec<usize>,
 }
 
 pub fn as_modelled(model: &Model) -> AsModelled {
@@ -186,7 +178,7 @@ pub fn as_modelled(model: &Model) -> AsModelled {
     for c in &contacts {
         groups.union(c.a, c.b);
     }
-    AsModelled { components, groups: groups.count(), contacts, component_of }
+    AsModelled { components, groups: groups.count(), contacts }
 }
 
 /// Positions in the report are rounded to a micrometre: finer is noise at print scale.
@@ -306,7 +298,8 @@ struct Pieces {
     count: usize,
     /// The piece of each cell, `u32::MAX` where empty.
     label: Vec<u32>,
-    lowest_cell: Vec<usize>,
+    /// No cell within the floor tolerance of the lowest piece's lowest cell.
+    floating: Vec<bool>,
     centroid: Vec<DVec3>,
     /// Per pair of pieces: the joint's kind, the sum of its contact points and their number.
     joints: BTreeMap<(u32, u32), (WeakJointKind, DVec3, usize)>,
@@ -381,7 +374,7 @@ impl Pieces {
         filled.iter().for_each(|&n| label[n] = rank[label[n] as usize]);
 
         let count = order.len();
-        let lowest_cell = order.iter().map(|&p| lowest_cell[p]).collect();
+        let floating = order.iter().map(|&p| floats(p)).collect();
         let mut sum = vec![DVec3::ZERO; count];
         let mut cells = vec![0usize; count];
         let mut joints = BTreeMap::new();
@@ -412,7 +405,7 @@ impl Pieces {
             }
         }
         let centroid = (0..count).map(|p| sum[p] / cells[p] as f64).collect();
-        Pieces { count, label, lowest_cell, centroid, joints }
+        Pieces { count, label, floating, centroid, joints }
     }
 }
 
