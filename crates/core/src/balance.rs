@@ -161,23 +161,19 @@ pub fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<(usize, f64)>
         .collect()
 }
 
-/// What the model stands on: the plate's height and the hull of the floor contact (internal
-/// frame, millimetres), and the area of its faces on the plate.
+/// What the model stands on: the plate's height, the top of the floor tolerance band and the hull
+/// of the floor contact (internal frame, millimetres).
 struct Floor {
     y: f64,
+    band: f64,
     hull: Vec<DVec2>,
-    contact_area_mm2: f64,
 }
 
 impl Floor {
     fn of(model: &Model, scale: f64, profile: &PrintProfile) -> Floor {
         let y = model.positions.iter().map(|p| p.y * scale).fold(f64::INFINITY, f64::min);
         let band = y + profile.floor_tolerance_mm;
-        Floor {
-            y,
-            hull: convex_hull(&floor_points(model, scale, band)),
-            contact_area_mm2: contact_area(model, scale, band),
-        }
+        Floor { y, band, hull: convex_hull(&floor_points(model, scale, band)) }
     }
 }
 
@@ -241,7 +237,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Balance 
         margin_mm: round_to(margin, 1e-3),
         tip_angle_deg: round_to(angle, 1e-3),
         tip_edge_mm: edge.map(|p| to_file(on_floor(p))),
-        contact_area_mm2: round_to(floor.contact_area_mm2, 1e-3),
+        contact_area_mm2: round_to(contact_area(model, scale, floor.band), 1e-3),
         floor_hull_mm: hull.iter().map(|p| to_file(on_floor(*p))).collect(),
         inertia_print: inertia_file.transpose().to_cols_array_2d(),
         mass_g: round_to(mass_kg * 1000.0, 1e-3),

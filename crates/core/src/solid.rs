@@ -117,9 +117,9 @@ impl Solid {
     }
 
     fn fill(&mut self, model: &Model) {
-        let triangles: Vec<[DVec3; 3]> =
-            model.solid_triangles().iter().map(|t| t.map(|v| model.positions[v as usize] * self.scale)).collect();
         let indices = model.solid_triangles();
+        let triangles: Vec<[DVec3; 3]> =
+            indices.iter().map(|t| t.map(|v| model.positions[v as usize] * self.scale)).collect();
         let table = EdgeTable::new(&indices);
         let (shell_of, shell_count) = shells(&table, indices.len());
         let closed = closed_shells(&table, &shell_of, shell_count);
