@@ -174,7 +174,7 @@ pub fn check(args: &CheckArgs) -> ExitCode {
         }
     } else {
         for report in &reports {
-            print!("{}", report.summary());
+            print!("{}", report.summary(&profile));
         }
     }
     ExitCode::from(status)
@@ -225,7 +225,7 @@ fn run_export(args: &ExportArgs) -> Result<u8, String> {
     let report = ModelReport::new(&file, &loaded, &profile);
     let loaded = loaded.map_err(|e| format!("{file}: cannot be read: {e}"))?;
     if !report.approved && !args.force {
-        print!("{}", report.summary());
+        print!("{}", report.summary(&profile));
         eprintln!("printready: not exported because the checks reject the model; --force exports it anyway");
         return Ok(REJECTED);
     }

@@ -73,9 +73,6 @@ pub struct ModelReport {
     pub warnings: Vec<String>,
     /// Every analysis approves.
     pub approved: bool,
-    /// The profile's, for the summary.
-    #[serde(skip)]
-    pub min_tip_angle_deg: f64,
 }
 
 impl ModelReport {
@@ -92,7 +89,6 @@ impl ModelReport {
                     suggestions: None,
                     connectedness: Some(connectedness),
                     balance: Some(balance),
-                    min_tip_angle_deg: profile.min_tip_angle_deg,
                     error: None,
                     warnings: loaded.warnings.clone(),
                 }
@@ -103,7 +99,6 @@ impl ModelReport {
                 connectedness: None,
                 balance: None,
                 suggestions: None,
-                min_tip_angle_deg: profile.min_tip_angle_deg,
                 error: Some(ErrorInfo { message: e.message.clone(), line: e.line }),
                 warnings: Vec::new(),
                 approved: false,
@@ -123,8 +118,9 @@ impl ModelReport {
         self.suggestions = Some(list);
     }
 
-    /// A few lines for a person: what the model is and what is wrong with it.
-    pub fn summary(&self) -> String {
+    /// A few lines for a person: what the model is and what is wrong with it, against the profile
+    /// the report was made with.
+    pub fn summary(&self, profile: &PrintProfile) -> String {
         let mut out = String::new();
         let Some(m) = &self.model else {
             let e = self.error.as_ref().map_or_else(String::new, |e| match e.line {
@@ -163,7 +159,7 @@ impl ModelReport {
             out += &format!("  connectedness: {}\n", c.summary());
         }
         if let Some(b) = &self.balance {
-            out += &format!("  balance: {}\n", b.summary(self.min_tip_angle_deg));
+            out += &format!("  balance: {}\n", b.summary(profile.min_tip_angle_deg));
         }
         for s in self.suggestions.iter().flatten() {
             out += &format!("  suggestion: {}\n", s.reason());
