@@ -87,7 +87,7 @@ impl Correction {
                 let hull = convex_hull(&footprint);
                 // The top sinks a hair into the model so the two are one solid, not touching faces.
                 let top = lo.y + height * 1e-3;
-                Ok(append(model, "pedestal", &outward(prism(&hull, lo.y - height, top))))
+                Ok(append(model, "pedestal", &prism(&hull, lo.y - height, top)))
             }
             Correction::AddStrut { from, to, radius } => {
                 positive(radius, "strut radius")?;
@@ -96,7 +96,7 @@ impl Correction {
                     return Err(CorrectionError::ZeroLength);
                 }
                 let along = axis.normalize();
-                Ok(append(model, "strut", &outward(cylinder(from - along * radius, to + along * radius, radius))))
+                Ok(append(model, "strut", &cylinder(from - along * radius, to + along * radius, radius)))
             }
             Correction::Thicken { centre, radius, amount } => {
                 positive(radius, "thicken radius")?;
@@ -231,12 +231,10 @@ fn vertex_normals(model: &Model) -> Vec<DVec3> {
     normals.iter().map(|n| n.normalize_or_zero()).collect()
 }
 
-/// A closed prism over a convex polygon from `bottom` to `top` (wound one way throughout; see
-/// [`outward`]).
-fn prism(polygon: &[DVec2], bottom: f64, top: f64) -> (Vec<DVec3>, Vec<[u32; 3]>) {
-    let n = polygon.len() as u32;
-    let mut positions: Vec<DVec3> = polygon.iter().map(|p| DVec3::new(p.x, bottom, p.y)).collect();
-    positions.extend(polygon.iter().map(|p| DVec3::new(p.x, top, p.y)));
+/// A closed solid between two rings of as many points (a convex section and its copy moved along
+/// an axis): the band joining them and a fan over each, turned outward.
+fn closed_between(bottom: Vec<DVec3>, top: Vec<DVec3>) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+    let n = bottom.len() as u32;
     let mut triangles = Vec::new();
     for k in 0..n {
         let m = (k + 1) % n;
@@ -247,33 +245,27 @@ fn prism(polygon: &[DVec2], bottom: f64, top: f64) -> (Vec<DVec3>, Vec<[u32; 3]>
         triangles.push([0, k + 1, k]);
         triangles.push([n, n + k, n + k + 1]);
     }
-    (positions, triangles)
+    outward((bottom.into_iter().chain(top).collect(), triangles))
 }
 
-/// A closed cylinder of `STRUT_SIDES` sides from `a` to `b` (wound one way throughout; see
-/// [`outward`]).
+/// A closed prism over a convex polygon in (x, z) from `bottom` to `top`.
+fn prism(polygon: &[DVec2], bottom: f64, top: f64) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+    let at = |y: f64| polygon.iter().map(|p| DVec3::new(p.x, y, p.y)).collect();
+    closed_between(at(bottom), at(top))
+}
+
+/// A closed cylinder of `STRUT_SIDES` sides from `a` to `b`.
 fn cylinder(a: DVec3, b: DVec3, radius: f64) -> (Vec<DVec3>, Vec<[u32; 3]>) {
-    let axis = (b - a).normalize();
-    let (u, w) = axis.any_orthonormal_pair();
-    let n = STRUT_SIDES;
+    let (u, w) = (b - a).normalize().any_orthonormal_pair();
     let ring = |centre: DVec3| {
-        (0..n).map(move |k| {
-            let t = std::f64::consts::TAU * f64::from(k) / f64::from(n);
-            centre + (u * t.cos() + w * t.sin()) * radius
-        })
+        (0..STRUT_SIDES)
+            .map(|k| {
+                let t = std::f64::consts::TAU * f64::from(k) / f64::from(STRUT_SIDES);
+                centre + (u * t.cos() + w * t.sin()) * radius
+            })
+            .collect()
     };
-    let positions: Vec<DVec3> = ring(a).chain(ring(b)).collect();
-    let mut triangles = Vec::new();
-    for k in 0..n {
-        let m = (k + 1) % n;
-        triangles.push([k, m, n + m]);
-        triangles.push([k, n + m, n + k]);
-    }
-    for k in 1..n - 1 {
-        triangles.push([0, k + 1, k]);
-        triangles.push([n, n + k, n + k + 1]);
-    }
-    (positions, triangles)
+    closed_between(ring(a), ring(b))
 }
 
 /// Every correction applied, with undo and redo, and a revision that increases with every change
