@@ -24,6 +24,7 @@ pub mod import;
 pub mod model;
 pub mod profile;
 pub mod report;
+pub mod sections;
 pub mod solid;
 pub mod suggestions;
 pub mod thickness;
