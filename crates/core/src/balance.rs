@@ -9,6 +9,7 @@
 //! before it passes over an edge of the hull.
 
 use crate::model::Model;
+use crate::numbers::{round_point, round_to};
 use crate::profile::PrintProfile;
 use crate::solid::Solid;
 use glam::{DMat3, DVec2, DVec3};
@@ -192,7 +193,7 @@ pub fn first_look(model: &Model, profile: &PrintProfile) -> FirstLook {
     let floor = Floor::of(model, scale, profile);
     let com = surface_com(model, scale);
     let (margin, angle, _) = tipping(&floor.hull, DVec2::new(com.x, com.z), com.y - floor.y);
-    let to_file = |p: DVec3| round(model.up.to_file(p).to_array());
+    let to_file = |p: DVec3| round_point(model.up.to_file(p).to_array());
     FirstLook {
         com_surface_mm: to_file(com),
         margin_mm: round_to(margin, 1e-3),
@@ -225,7 +226,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Balance 
     let (margin, angle, edge) = tip(com_print);
     let (_, surface_angle, _) = tip(com_surface);
     let balanced = |angle: f64| angle >= profile.min_tip_angle_deg;
-    let to_file = |p: DVec3| round(model.up.to_file(p).to_array());
+    let to_file = |p: DVec3| round_point(model.up.to_file(p).to_array());
     let on_floor = |p: DVec2| DVec3::new(p.x, floor_y, p.y);
     let r = DMat3::from_cols(model.up.to_file(DVec3::X), model.up.to_file(DVec3::Y), model.up.to_file(DVec3::Z));
     let inertia_file = r * inertia * r.transpose();
@@ -243,14 +244,6 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Balance 
         mass_g: round_to(mass_kg * 1000.0, 1e-3),
         estimators_disagree: balanced(angle) != balanced(surface_angle),
     }
-}
-
-fn round_to(x: f64, step: f64) -> f64 {
-    (x / step).round() * step
-}
-
-fn round(p: [f64; 3]) -> [f64; 3] {
-    p.map(|x| round_to(x, 1e-3))
 }
 
 /// Every vertex in the band and every point where an edge crosses its top, projected on the plate.

@@ -11,6 +11,7 @@
 use crate::bvh::TriangleTree;
 use crate::contact::{ContactKind, triangle_contact};
 use crate::model::Model;
+use crate::numbers::round_point;
 use crate::profile::PrintProfile;
 use crate::solid::{Solid, winding_number};
 use crate::union_find::UnionFind;
@@ -137,14 +138,14 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connecte
         .map(|p| Group {
             triangles: triangle_group.iter().filter(|g| **g == Some(p as u32)).count(),
             floating: pieces.floating[p],
-            centroid_mm: to_file_mm(pieces.centroid[p]).map(round_mm),
+            centroid_mm: round_point(to_file_mm(pieces.centroid[p])),
         })
         .collect();
     let contacts_between_pieces = pieces.joints.values().map(|(kind, sum, n)| (*kind, *sum / *n as f64));
     let necks = necks(solid, &pieces, profile.nozzle_mm, min_cells).into_iter().map(|at| (WeakJointKind::Neck, at));
     let weak_joints: Vec<WeakJoint> = contacts_between_pieces
         .chain(necks)
-        .map(|(kind, at)| WeakJoint { kind, position_mm: to_file_mm(at).map(round_mm) })
+        .map(|(kind, at)| WeakJoint { kind, position_mm: round_point(to_file_mm(at)) })
         .collect();
     let groups = pieces.count;
     let floating_groups = pieces.floating.iter().filter(|f| **f).count();
@@ -182,9 +183,6 @@ pub fn as_modelled(model: &Model) -> AsModelled {
 }
 
 /// Positions in the report are rounded to a micrometre: finer is noise at print scale.
-fn round_mm(x: f64) -> f64 {
-    (x * 1000.0).round() / 1000.0
-}
 
 /// Components by shared welded vertices: the component of each triangle, and how many.
 pub fn vertex_components(model: &Model) -> (Vec<usize>, usize) {

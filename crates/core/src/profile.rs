@@ -37,6 +37,15 @@ pub struct PrintProfile {
     pub strength_between_layers_mpa: f64,
     /// A model is balanced when it must be tilted at least this much to fall.
     pub min_tip_angle_deg: f64,
+    /// How many times its own weight each hanging part must carry: the peak deceleration, in g, of
+    /// a drop from table height. Falling 750 mm the print reaches 3.8 m/s; on a hard floor it stops
+    /// within the few millimetres its corner crushes and its parts flex, taken as 5 mm, so the
+    /// deceleration is 750 / 5 = 150 times gravity. An estimate, not a measurement: lower it for
+    /// prints that are only handled, raise it for a floor of stone.
+    pub drop_factor: f64,
+    /// Spacing of the planes the strength analysis cuts along each axis, before it refines
+    /// around the weakest place.
+    pub section_spacing_mm: f64,
     /// Points this close to the lowest point touch the build plate (about three layers).
     pub floor_tolerance_mm: f64,
     /// Cell of the solid at print scale: one nozzle width, the printer forms nothing finer.
@@ -59,6 +68,8 @@ impl Default for PrintProfile {
             strength_in_plane_mpa: 50.0,
             strength_between_layers_mpa: 25.0,
             min_tip_angle_deg: 5.0,
+            drop_factor: 150.0,
+            section_spacing_mm: 2.0,
             floor_tolerance_mm: 0.5,
             solid_cell_mm: 0.4,
             max_solid_cells: 16_000_000,
@@ -99,6 +110,8 @@ impl PrintProfile {
             ("strength_in_plane_mpa", self.strength_in_plane_mpa),
             ("strength_between_layers_mpa", self.strength_between_layers_mpa),
             ("solid_cell_mm", self.solid_cell_mm),
+            ("drop_factor", self.drop_factor),
+            ("section_spacing_mm", self.section_spacing_mm),
         ];
         for (name, value) in positive {
             if !(value.is_finite() && value > 0.0) {

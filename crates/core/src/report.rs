@@ -183,7 +183,7 @@ pub enum SuggestionReport {
 impl SuggestionReport {
     /// The report of a suggested strut or pedestal (the corrections suggestions are made of).
     fn new(s: &Suggestion, model: &Model, scale: f64) -> Option<Self> {
-        let mm = |p: glam::DVec3| model.up.to_file(p * scale).to_array().map(|x| (x * 1000.0).round() / 1000.0);
+        let mm = |p: glam::DVec3| crate::numbers::round_point(model.up.to_file(p * scale).to_array());
         let reason = s.reason.clone();
         match s.correction {
             Correction::AddStrut { from, to, radius } => {

@@ -100,6 +100,9 @@ impl Section {
 pub struct Slicer<'a> {
     positions: &'a [DVec3],
     triangles: &'a [[u32; 3]],
+    /// A vertex this close to a plane lies on it: planes placed by arithmetic (on a grid's cell
+    /// boundaries) miss a face at a round coordinate by a rounding error.
+    on_plane: f64,
 }
 
 /// A point where the plane crosses a mesh edge, named by the edge's vertices (lower first).
@@ -114,7 +117,10 @@ struct Segment {
 
 impl<'a> Slicer<'a> {
     pub fn new(positions: &'a [DVec3], triangles: &'a [[u32; 3]]) -> Self {
-        Slicer { positions, triangles }
+        let (lo, hi) =
+            positions.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let on_plane = if lo.x <= hi.x { 1e-9 * (hi - lo).length() } else { 0.0 };
+        Slicer { positions, triangles, on_plane }
     }
 
     /// The section of the mesh by one plane, testing every triangle.
@@ -132,6 +138,7 @@ impl<'a> Slicer<'a> {
         for (t, tri) in self.triangles.iter().enumerate() {
             let h = tri.map(|v| self.positions[v as usize][axis]);
             let (lo, hi) = (h[0].min(h[1]).min(h[2]), h[0].max(h[1]).max(h[2]));
+            let (lo, hi) = (lo - self.on_plane, hi + self.on_plane);
             for k in sorted.partition_point(|&o| o < lo)..sorted.partition_point(|&o| o <= hi) {
                 candidates[order[k]].push(t);
             }
@@ -155,9 +162,14 @@ impl<'a> Slicer<'a> {
     fn above(&self, v: u32, cut: Cut) -> bool {
         let h = self.positions[v as usize][cut.axis] - cut.offset;
         match cut.side {
-            Side::Above => h > 0.0,
-            Side::Below => h >= 0.0,
+            Side::Above => h > self.on_plane,
+            Side::Below => h >= -self.on_plane,
         }
+    }
+
+    /// Whether some vertex lies on the plane, so that the cuts looking either way differ.
+    pub fn touches_vertex(&self, axis: usize, offset: f64) -> bool {
+        self.positions.iter().any(|p| (p[axis] - offset).abs() <= self.on_plane)
     }
 
     fn crossing(&self, (a, b): Node, cut: Cut) -> [f64; 2] {

@@ -7,7 +7,7 @@
 //! to the inward normal: on a plate every ray then gives the plate's thickness, where a plain
 //! average of lengths would overstate it.
 
-use crate::bvh::TriangleTree;
+use crate::bvh::{Hit, TriangleTree};
 use crate::model::Model;
 use crate::profile::PrintProfile;
 use glam::DVec3;
@@ -86,8 +86,12 @@ pub fn measure(model: &Model, profile: &PrintProfile) -> ThicknessField {
     ThicknessField { samples, triangle_min_mm, min_feature_mm: 2.0 * profile.nozzle_mm }
 }
 
-/// The median over a cone of rays of the projected distance to where each ray leaves the solid.
+/// The median over a cone of rays of the projected distance to where each ray leaves the solid;
+/// none where the face is hidden inside another part (just outside it is still solid).
 fn thickness_at(tree: &TriangleTree, p: DVec3, inward: DVec3) -> Option<f64> {
+    if winding(tree, p - inward * 1e-6, -inward) > 0 {
+        return None;
+    }
     // Start a hair inside, so the ray does not meet its own triangle.
     let origin = p + inward * 1e-6;
     let (side, up) = inward.any_orthonormal_pair();
@@ -112,7 +116,7 @@ fn thickness_at(tree: &TriangleTree, p: DVec3, inward: DVec3) -> Option<f64> {
 fn exit_distance(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> Option<f64> {
     const SAME_PLACE_MM: f64 = 1e-6;
     let hits = tree.ray_hits(origin, direction);
-    let mut winding: i64 = hits.iter().map(|h| if h.exits { 1 } else { -1 }).sum();
+    let mut winding = winding_of(&hits);
     if winding <= 0 {
         return None; // the origin is not inside a closed surface
     }
@@ -124,6 +128,15 @@ fn exit_distance(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> Option
         }
     }
     None
+}
+
+/// The winding number of the solid's surface about a point: exits minus entries along any ray.
+fn winding(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> i64 {
+    winding_of(&tree.ray_hits(origin, direction))
+}
+
+fn winding_of(hits: &[Hit]) -> i64 {
+    hits.iter().map(|h| if h.exits { 1 } else { -1 }).sum()
 }
 
 impl ThicknessField {

@@ -15,11 +15,14 @@ impl UnionFind {
         x
     }
 
-    pub fn union(&mut self, a: usize, b: usize) {
+    /// Joins the sets of `a` and `b`; when they were apart, returns the root kept and the root
+    /// joined to it, so a caller can merge what it keeps per set.
+    pub fn union(&mut self, a: usize, b: usize) -> Option<(usize, usize)> {
         let (ra, rb) = (self.find(a), self.find(b));
-        if ra != rb {
+        (ra != rb).then(|| {
             self.0[ra.max(rb)] = ra.min(rb);
-        }
+            (ra.min(rb), ra.max(rb))
+        })
     }
 
     /// How many sets there are.

@@ -1,0 +1,11 @@
+//! Rounding of reported figures: reports give millimetres to the micrometre, so that the same
+//! model gives the same text on every machine.
+
+pub(crate) fn round_to(x: f64, step: f64) -> f64 {
+    (x / step).round() * step
+}
+
+/// A point in millimetres, to the micrometre.
+pub(crate) fn round_point(p: [f64; 3]) -> [f64; 3] {
+    p.map(|x| round_to(x, 1e-3))
+}

@@ -1,0 +1,498 @@
+//! Strength: does the print survive handling and a drop from table height (thesis chapter 4.5,
+//! and beyond it)?
+//!
+//! Three parts. The thesis's weakness detector runs as a baseline ([`crate::thesis_weakness`]):
+//! reported, not judged by. Walls thinner than the minimum feature come from the thickness field
+//! ([`crate::thickness`]). Section loads follow Umetani and Schmidt 2013: the solid is cut by planes
+//! along each axis; each region of a cut carries the piece of the solid that hangs on it (the
+//! piece beyond the cut, attached to the region, that does not reach the build plate), that
+//! piece's as-printed weight times the profile's drop factor acts at its centre of mass, and the
+//! largest normal stress N/A + M c/I over the region, against the strength across layers for a
+//! horizontal cut and along them otherwise, gives a safety factor. Regions that hold up the same
+//! piece (a table's legs) carry it together, as one section. After a first pass at the profile's
+//! spacing the search cuts every cell boundary around the weakest place, so a joint's root is not
+//! missed between planes.
+//!
+//! The verdict: no thin region, and a safety factor of at least 1 everywhere.
+
+use crate::balance::print_density;
+use crate::model::Model;
+use crate::numbers::{round_point, round_to};
+use crate::profile::PrintProfile;
+use crate::sections::{Cut, Region, Section, Side, Slicer, in_plane_axes};
+use crate::solid::Solid;
+use crate::thesis_weakness::{self, ThesisWeakness};
+use crate::thickness;
+use crate::union_find::UnionFind;
+use glam::{DVec2, DVec3};
+use serde::Serialize;
+
+const GRAVITY: f64 = 9.81;
+/// The weakest sections the report lists.
+const REPORTED_SECTIONS: usize = 5;
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Strength {
+    pub approved: bool,
+    pub thesis: ThesisWeakness,
+    /// The thinnest wall measured; none where nothing was (a model of sheets only).
+    pub min_thickness_mm: Option<f64>,
+    pub thin_regions: Vec<ThinSpot>,
+    /// Over every section that carries a hanging piece; none where nothing hangs.
+    pub min_safety_factor: Option<f64>,
+    /// Weakest first, each a different place.
+    pub weakest_sections: Vec<WeakSection>,
+    pub drop_factor: f64,
+    /// Every region that carries a load, internal frame: for the app's colours and section viewer.
+    #[serde(skip)]
+    pub loads: Vec<SectionLoad>,
+}
+
+/// A wall thinner than the minimum feature, the file's axes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ThinSpot {
+    pub position_mm: [f64; 3],
+    pub thickness_mm: f64,
+}
+
+/// A section in the report: which plane, in the file's axes, and how close it comes to breaking.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WeakSection {
+    pub axis: &'static str,
+    pub offset_mm: f64,
+    pub area_mm2: f64,
+    pub safety_factor: f64,
+    /// The region's centroid.
+    pub position_mm: [f64; 3],
+    pub stress_mpa: f64,
+    /// The hanging piece's weight times the drop factor.
+    pub load_n: f64,
+}
+
+/// One region of a cut with the load it carries, millimetres, internal frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SectionLoad {
+    pub cut: Cut,
+    pub area_mm2: f64,
+    pub centroid_mm: DVec3,
+    /// Mass of the hanging piece, grams, and its centre of mass.
+    pub hanging_mass_g: f64,
+    pub hanging_com_mm: DVec3,
+    pub load_n: f64,
+    /// The largest normal stress over the region, tension or compression.
+    pub stress_mpa: f64,
+    pub safety_factor: f64,
+}
+
+impl Strength {
+    /// One line for a person.
+    pub fn summary(&self) -> String {
+        let mut problems = Vec::new();
+        if let Some(thin) = self.thin_regions.first() {
+            let [x, y, z] = thin.position_mm;
+            problems.push(format!(
+                "{} place(s) too thin to print, the thinnest {:.2} mm near ({x:.1}, {y:.1}, {z:.1}) mm",
+                self.thin_regions.len(),
+                self.thin_regions.iter().map(|t| t.thickness_mm).fold(f64::INFINITY, f64::min)
+            ));
+        }
+        if let Some(weak) = self.weakest_sections.first().filter(|w| w.safety_factor < 1.0) {
+            let [x, y, z] = weak.position_mm;
+            problems.push(format!(
+                "would break in a drop at {} = {:.1} mm near ({x:.1}, {y:.1}, {z:.1}) mm, where it holds only {:.0}% of the load",
+                weak.axis,
+                weak.offset_mm,
+                weak.safety_factor * 100.0
+            ));
+        }
+        if problems.is_empty() {
+            match self.min_safety_factor {
+                Some(f) => format!("strong: it survives a drop with a safety factor of {f:.1}"),
+                None => "strong: nothing hangs on a thin part".to_owned(),
+            }
+        } else {
+            problems.join("; ")
+        }
+    }
+}
+
+/// Runs the strength analysis.
+pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
+    let thesis = thesis_weakness::analyse(model);
+    let field = thickness::measure(model, profile);
+    let mut loads = section_loads(model, solid, profile);
+    loads.sort_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor));
+
+    let to_file = |p: DVec3| round_point(model.up.to_file(p).to_array());
+    let thin_regions: Vec<ThinSpot> = field
+        .thin_regions()
+        .iter()
+        .map(|r| ThinSpot { position_mm: to_file(r.position_mm), thickness_mm: round_to(r.thickness_mm, 1e-3) })
+        .collect();
+    let mut weakest: Vec<&SectionLoad> = Vec::new();
+    for load in &loads {
+        let apart = |w: &&SectionLoad| {
+            w.cut.axis != load.cut.axis
+                || (w.centroid_mm - load.centroid_mm).length() > 2.0 * profile.section_spacing_mm
+        };
+        if weakest.len() < REPORTED_SECTIONS && weakest.iter().all(apart) {
+            weakest.push(load);
+        }
+    }
+    let weakest_sections = weakest.iter().map(|l| weak_section(l, model)).collect();
+    let min_safety_factor = loads.first().map(|l| round_to(l.safety_factor, 1e-3));
+    Strength {
+        approved: thin_regions.is_empty() && min_safety_factor.is_none_or(|f| f >= 1.0),
+        thesis,
+        min_thickness_mm: field.min_thickness_mm().map(|t| round_to(t, 1e-3)),
+        thin_regions,
+        min_safety_factor,
+        weakest_sections,
+        drop_factor: profile.drop_factor,
+        loads,
+    }
+}
+
+fn weak_section(load: &SectionLoad, model: &Model) -> WeakSection {
+    // The cut's axis in the file: the up-axis turn is a rotation, so it is one file axis, maybe reversed.
+    let mut normal = DVec3::ZERO;
+    normal[load.cut.axis] = 1.0;
+    let file_normal = model.up.to_file(normal).to_array();
+    let axis = (0..3).find(|&a| file_normal[a] != 0.0).unwrap_or(load.cut.axis);
+    let position = model.up.to_file(load.centroid_mm);
+    WeakSection {
+        axis: ["x", "y", "z"][axis],
+        offset_mm: round_to(position[axis], 1e-3),
+        area_mm2: round_to(load.area_mm2, 1e-3),
+        safety_factor: round_to(load.safety_factor, 1e-3),
+        position_mm: round_point(position.to_array()),
+        stress_mpa: round_to(load.stress_mpa, 1e-4),
+        load_n: round_to(load.load_n, 1e-4),
+    }
+}
+
+/// Every loaded region of the cuts along all three axes, looking both ways, refined around the
+/// weakest place of each axis and side.
+pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> Vec<SectionLoad> {
+    let positions: Vec<DVec3> = model.positions.iter().map(|p| *p * solid.scale).collect();
+    let triangles = model.solid_triangles();
+    let slicer = Slicer::new(&positions, &triangles);
+    let grid = MassGrid::new(solid, profile, positions.iter().map(|p| p.y).fold(f64::INFINITY, f64::min));
+    let tasks: Vec<(usize, Side)> = (0..3).flat_map(|axis| [(axis, Side::Above), (axis, Side::Below)]).collect();
+    crate::parallel::map(&tasks, |&(axis, side)| {
+        let pieces = PiecesBeyond::sweep(&grid, axis, side);
+        let boundaries = solid.dims[axis];
+        let step = ((profile.section_spacing_mm / solid.cell_mm).round() as usize).max(1);
+        let evaluate = |ks: &[usize]| -> Vec<(usize, SectionLoad)> {
+            let offsets: Vec<f64> = ks.iter().map(|&k| solid.origin[axis] + k as f64 * solid.cell_mm).collect();
+            let sections = slicer.sections(axis, &offsets, side);
+            ks.iter().zip(sections).flat_map(|(&k, section)| loads_on(&section, k, &pieces, &grid, profile)).collect()
+        };
+        let coarse: Vec<usize> = (step / 2..boundaries).step_by(step).filter(|&k| k > 0).collect();
+        let mut found = evaluate(&coarse);
+        if let Some(&(k, _)) = found.iter().min_by(|a, b| a.1.safety_factor.total_cmp(&b.1.safety_factor)) {
+            let around: Vec<usize> = (k.saturating_sub(step - 1).max(1)..(k + step).min(boundaries))
+                .filter(|j| !coarse.contains(j))
+                .collect();
+            found.extend(evaluate(&around));
+        }
+        found.into_iter().map(|(_, l)| l).collect::<Vec<_>>()
+    })
+    .into_iter()
+    .flatten()
+    .collect()
+}
+
+/// The loaded regions of one cut at cell boundary `k`: regions grouped by the piece they hold up,
+/// each group one section.
+fn loads_on(
+    section: &Section,
+    k: usize,
+    pieces: &PiecesBeyond,
+    grid: &MassGrid,
+    profile: &PrintProfile,
+) -> Vec<(usize, SectionLoad)> {
+    let cut = section.cut;
+    // The first layer of cells beyond the plane.
+    let layer = match cut.side {
+        Side::Above => k,
+        Side::Below => k - 1,
+    };
+    let mut groups: Vec<(u32, Vec<&Region>)> = Vec::new();
+    for region in &section.regions {
+        let Some(id) = pieces.piece_at(grid, layer, region, cut) else { continue };
+        match groups.iter_mut().find(|(g, _)| *g == id) {
+            Some((_, members)) => members.push(region),
+            None => groups.push((id, vec![region])),
+        }
+    }
+    let strength = if cut.axis == 1 { profile.strength_between_layers_mpa } else { profile.strength_in_plane_mpa };
+    let mut out = Vec::new();
+    for (id, regions) in groups {
+        let piece = pieces.layers[layer][id as usize];
+        if piece.on_floor || piece.mass_g <= 0.0 {
+            continue; // the build plate holds it up, not this section
+        }
+        let load_n = piece.mass_g * 1e-3 * GRAVITY * profile.drop_factor;
+        let com = piece.moment / piece.mass_g;
+        let stress = Stress::new(&regions, cut, load_n, com);
+        for region in regions {
+            let stress_mpa = stress.largest_on(region);
+            out.push((
+                k,
+                SectionLoad {
+                    cut,
+                    area_mm2: region.area,
+                    centroid_mm: section.point(region.centroid),
+                    hanging_mass_g: piece.mass_g,
+                    hanging_com_mm: com,
+                    load_n,
+                    stress_mpa,
+                    safety_factor: if stress_mpa > 0.0 { strength / stress_mpa } else { f64::INFINITY },
+                },
+            ));
+        }
+    }
+    out
+}
+
+/// The normal stress over a section carrying a downward load at a point: σ = N/A + a u + b w about
+/// the section's centroid, with (a, b) from the bending moment and the second moments of area.
+struct Stress {
+    centroid: DVec2,
+    axial: f64,
+    gradient: DVec2,
+}
+
+impl Stress {
+    fn new(regions: &[&Region], cut: Cut, load_n: f64, at: DVec3) -> Stress {
+        let area: f64 = regions.iter().map(|r| r.area).sum();
+        let centroid = regions.iter().map(|r| r.centroid * r.area).sum::<DVec2>() / area;
+        // Second moments of the whole section about its centroid (parallel axes).
+        let (mut i_uu, mut i_ww, mut i_uw) = (0.0, 0.0, 0.0);
+        for r in regions {
+            let d = r.centroid - centroid;
+            i_uu += r.i_uu + r.area * d.x * d.x;
+            i_ww += r.i_ww + r.area * d.y * d.y;
+            i_uw += r.i_uw + r.area * d.x * d.y;
+        }
+        let (u, w) = in_plane_axes(cut.axis);
+        let mut origin = [0.0; 3];
+        origin[cut.axis] = cut.offset;
+        origin[u] = centroid.x;
+        origin[w] = centroid.y;
+        let force = DVec3::new(0.0, -load_n, 0.0);
+        let moment = (at - DVec3::from_array(origin)).cross(force);
+        // The section's normal points toward the hanging piece. Balancing the piece: the normal
+        // force is the load along it, and the stresses' moments give
+        //   ∫σ u dA = -s M·e_w,  ∫σ w dA = s M·e_u,  with s the normal's sign along the axis.
+        let s = cut.side.sign();
+        let axial = s * force[cut.axis] / area;
+        let (m_u, m_w) = (-s * moment[w], s * moment[u]);
+        let det = i_uu * i_ww - i_uw * i_uw;
+        let gradient = if det > 0.0 {
+            DVec2::new((m_u * i_ww - m_w * i_uw) / det, (m_w * i_uu - m_u * i_uw) / det)
+        } else {
+            DVec2::ZERO
+        };
+        Stress { centroid, axial, gradient }
+    }
+
+    /// The largest stress magnitude over a region: the stress is linear, so at a corner.
+    fn largest_on(&self, region: &Region) -> f64 {
+        region
+            .contours
+            .iter()
+            .flatten()
+            .map(|&p| (self.axial + self.gradient.dot(p - self.centroid)).abs())
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The solid's filled cells with their as-printed masses, numbered compactly.
+struct MassGrid<'a> {
+    solid: &'a Solid,
+    /// Each cell's number among the filled ones; `u32::MAX` where empty.
+    number: Vec<u32>,
+    /// The grid index of each filled cell.
+    cells: Vec<usize>,
+    mass_g: Vec<f64>,
+    /// Cells whose centre is within the floor tolerance of the model's lowest point.
+    floor_y: f64,
+}
+
+impl<'a> MassGrid<'a> {
+    fn new(solid: &'a Solid, profile: &PrintProfile, lowest_y: f64) -> Self {
+        let density = print_density(solid, profile);
+        let g_per_cell = profile.density_g_cm3 * 1e-3 * solid.cell_mm.powi(3);
+        let mut number = vec![u32::MAX; solid.cell_count()];
+        for (k, &(n, _)) in density.iter().enumerate() {
+            number[n] = k as u32;
+        }
+        MassGrid {
+            solid,
+            number,
+            cells: density.iter().map(|&(n, _)| n).collect(),
+            mass_g: density.iter().map(|&(_, f)| f * g_per_cell).collect(),
+            floor_y: lowest_y + profile.floor_tolerance_mm,
+        }
+    }
+}
+
+/// What hangs on a cut: mass, first moment of mass (g mm), and whether it reaches the build plate.
+#[derive(Clone, Copy, Debug, Default)]
+struct Piece {
+    mass_g: f64,
+    moment: DVec3,
+    on_floor: bool,
+}
+
+impl Piece {
+    fn add(&mut self, other: Piece) {
+        self.mass_g += other.mass_g;
+        self.moment += other.moment;
+        self.on_floor |= other.on_floor;
+    }
+}
+
+/// The connected pieces of the solid beyond every cell boundary along one axis, looking toward
+/// one side, from one sweep that adds the layers one by one to a union-find.
+struct PiecesBeyond {
+    axis: usize,
+    /// For each filled cell: the number, within its layer's list, of the piece that holds it
+    /// when its layer is the first beyond the cut.
+    piece_of: Vec<u32>,
+    /// For each layer: the pieces of all the layers from it onward.
+    layers: Vec<Vec<Piece>>,
+}
+
+impl PiecesBeyond {
+    fn sweep(grid: &MassGrid, axis: usize, side: Side) -> PiecesBeyond {
+        let solid = grid.solid;
+        let dims = solid.dims;
+        let stride = [1, dims[0], dims[0] * dims[1]];
+        let (u, w) = in_plane_axes(axis);
+        // Filled cells by layer (counting sort).
+        let mut by_layer: Vec<Vec<u32>> = vec![Vec::new(); dims[axis]];
+        for (c, &n) in grid.cells.iter().enumerate() {
+            by_layer[solid.cell_at(n)[axis]].push(c as u32);
+        }
+        let order: Vec<usize> = match side {
+            Side::Above => (0..dims[axis]).rev().collect(),
+            Side::Below => (0..dims[axis]).collect(),
+        };
+        let mut sets = UnionFind::new(grid.cells.len());
+        let mut totals: Vec<Piece> = grid
+            .cells
+            .iter()
+            .zip(&grid.mass_g)
+            .map(|(&n, &m)| {
+                let centre = solid.centre(solid.cell_at(n));
+                Piece { mass_g: m, moment: centre * m, on_floor: centre.y < grid.floor_y }
+            })
+            .collect();
+        let mut piece_of = vec![0u32; grid.cells.len()];
+        let mut layers = vec![Vec::new(); dims[axis]];
+        let mut seen_in = vec![usize::MAX; grid.cells.len()];
+        let mut local = vec![0u32; grid.cells.len()];
+        for (step, &layer) in order.iter().enumerate() {
+            // Join each new cell to its filled neighbours already added: the two before it in its
+            // own layer and the one in the layer added before.
+            let previous = if step == 0 { None } else { Some(order[step - 1]) };
+            for &c in &by_layer[layer] {
+                let n = grid.cells[c as usize];
+                let cell = solid.cell_at(n);
+                let mut neighbours = [None; 3];
+                if cell[u] > 0 {
+                    neighbours[0] = Some(n - stride[u]);
+                }
+                if cell[w] > 0 {
+                    neighbours[1] = Some(n - stride[w]);
+                }
+                if let Some(p) = previous {
+                    neighbours[2] = Some(if p > layer { n + stride[axis] } else { n - stride[axis] });
+                }
+                for m in neighbours.into_iter().flatten() {
+                    let other = grid.number[m];
+                    if other == u32::MAX {
+                        continue;
+                    }
+                    if let Some((kept, joined)) = sets.union(c as usize, other as usize) {
+                        let moved = totals[joined];
+                        totals[kept].add(moved);
+                    }
+                }
+            }
+            for &c in &by_layer[layer] {
+                let root = sets.find(c as usize);
+                if seen_in[root] != layer {
+                    seen_in[root] = layer;
+                    local[root] = layers[layer].len() as u32;
+                    layers[layer].push(totals[root]);
+                }
+                piece_of[c as usize] = local[root];
+            }
+        }
+        PiecesBeyond { axis, piece_of, layers }
+    }
+
+    /// The piece that a region of the cut holds up: the one holding the filled cells of the first
+    /// layer beyond it whose centres lie in the region (a region narrower than a cell takes the
+    /// filled cell nearest its centroid).
+    fn piece_at(&self, grid: &MassGrid, layer: usize, region: &Region, cut: Cut) -> Option<u32> {
+        let solid = grid.solid;
+        let (u, w) = in_plane_axes(self.axis);
+        let (lo, hi) = region
+            .contours
+            .iter()
+            .flatten()
+            .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let to_index = |x: f64, a: usize| ((x - solid.origin[a]) / solid.cell_mm - 0.5).round();
+        let range = |a: usize, lo: f64, hi: f64| {
+            let first = to_index(lo, a).max(0.0) as usize;
+            let last = (to_index(hi, a).max(0.0) as usize).min(solid.dims[a] - 1);
+            first..=last
+        };
+        let filled_at = |iu: usize, iw: usize| {
+            let mut cell = [0; 3];
+            cell[cut.axis] = layer;
+            cell[u] = iu;
+            cell[w] = iw;
+            let number = grid.number[solid.index(cell)];
+            (number != u32::MAX).then_some(number)
+        };
+        let centre = |i: usize, a: usize| solid.origin[a] + (i as f64 + 0.5) * solid.cell_mm;
+        for iu in range(u, lo.x, hi.x) {
+            for iw in range(w, lo.y, hi.y) {
+                if let Some(n) = filled_at(iu, iw)
+                    && inside(region, DVec2::new(centre(iu, u), centre(iw, w)))
+                {
+                    return Some(self.piece_of[n as usize]);
+                }
+            }
+        }
+        let c = region.centroid;
+        let near = |a: usize, x: f64| range(a, x - solid.cell_mm, x + solid.cell_mm);
+        near(u, c.x)
+            .flat_map(|iu| near(w, c.y).map(move |iw| (iu, iw)))
+            .filter_map(|(iu, iw)| {
+                filled_at(iu, iw).map(|n| (n, (DVec2::new(centre(iu, u), centre(iw, w)) - c).length()))
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(n, _)| self.piece_of[n as usize])
+    }
+}
+
+/// Whether a point lies in a region (even-odd over its outline and holes).
+fn inside(region: &Region, p: DVec2) -> bool {
+    let mut odd = false;
+    for contour in &region.contours {
+        for (k, &a) in contour.iter().enumerate() {
+            let b = contour[(k + 1) % contour.len()];
+            if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+                odd = !odd;
+            }
+        }
+    }
+    odd
+}

@@ -1,0 +1,222 @@
+//! Strength: section loads against beam theory, thin walls, and the thesis's baseline detector.
+
+mod common;
+
+use common::{blocks_obj, cuboid, load};
+use printready_core::import::{ImportOptions, load_bytes, load_path};
+use printready_core::solid::Solid;
+use printready_core::strength::{self, SectionLoad};
+use printready_core::{Model, PrintProfile, thesis_weakness};
+use std::f64::consts::TAU;
+use std::path::Path;
+
+const G_PER_MM3: f64 = 1.24e-3;
+
+fn asset(name: &str) -> Model {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/models").join(name);
+    load_path(&path, &ImportOptions::default()).unwrap().model
+}
+
+/// Prints at the model's own size, solid throughout (so its weight is its volume times the
+/// density), with cells of 0.5 mm that put every face of the test models on a cell boundary.
+fn solid_profile(model: &Model) -> PrintProfile {
+    PrintProfile { target_size_mm: model.opened_extent, infill: 1.0, solid_cell_mm: 0.5, ..PrintProfile::default() }
+}
+
+fn loads(model: &Model, profile: &PrintProfile) -> Vec<SectionLoad> {
+    let solid = Solid::build(model, profile);
+    let mut loads = strength::section_loads(model, &solid, profile);
+    loads.sort_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor));
+    loads
+}
+
+fn weight_n(volume_mm3: f64, profile: &PrintProfile) -> f64 {
+    volume_mm3 * G_PER_MM3 * 1e-3 * 9.81 * profile.drop_factor
+}
+
+/// The load on the arm's root: the cut along z at 40 mm looking toward the arm.
+fn at_root(loads: &[SectionLoad]) -> &SectionLoad {
+    loads.iter().find(|l| l.cut.axis == 2 && (l.cut.offset - 40.0).abs() < 1e-6 && l.cut.side.sign() > 0.0).unwrap()
+}
+
+fn close(actual: f64, expected: f64, tolerance: f64) -> bool {
+    (actual - expected).abs() <= tolerance * expected.abs()
+}
+
+#[test]
+fn a_square_cantilever_under_its_own_weight_meets_the_beam_formula_at_its_root() {
+    let model = asset("cantilever.obj");
+    let profile = solid_profile(&model);
+    let loads = loads(&model, &profile);
+    let root = at_root(&loads);
+    // sigma = M c / I with M = W L / 2, c = 5, I = 10^4 / 12.
+    let expected = weight_n(10.0 * 10.0 * 80.0, &profile) * 40.0 * 5.0 / (1e4 / 12.0);
+    assert!(close(root.stress_mpa, expected, 0.02), "{} MPa at the root, beam formula {expected}", root.stress_mpa);
+    assert!((loads[0].centroid_mm.z - 40.0).abs() < 1e-6, "the weakest section is at {:?}", loads[0].cut);
+    assert!((root.area_mm2 - 100.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_loaded_square_cantilever_meets_the_beam_formula_at_its_root() {
+    let model = asset("cantilever-loaded.obj");
+    let profile = solid_profile(&model);
+    let loads = loads(&model, &profile);
+    let root = at_root(&loads);
+    // The arm's weight at half its length and the 20 mm block's at 90 mm from the root.
+    let moment = weight_n(8000.0, &profile) * 40.0 + weight_n(8000.0, &profile) * 90.0;
+    let expected = moment * 5.0 / (1e4 / 12.0);
+    assert!(close(root.stress_mpa, expected, 0.02), "{} MPa at the root, beam formula {expected}", root.stress_mpa);
+    assert!((loads[0].centroid_mm.z - 40.0).abs() < 1e-6, "the weakest section is at {:?}", loads[0].cut);
+}
+
+/// A 40 mm cube with a 32-sided round arm of radius 5 along z, a corner at the top.
+fn round_cantilever(with_block: bool) -> Model {
+    let n = 32;
+    let ring = |z: f64| -> Vec<[f64; 3]> {
+        (0..n)
+            .map(|k| (TAU * k as f64 / n as f64, z))
+            .map(|(a, z)| [20.0 + 5.0 * a.cos(), 20.0 + 5.0 * a.sin(), z])
+            .collect()
+    };
+    let (near, far) = (ring(40.0), ring(120.0));
+    let mut arm: Vec<Vec<[f64; 3]>> =
+        (0..n).map(|k| vec![near[k], near[(k + 1) % n], far[(k + 1) % n], far[k]]).collect();
+    arm.push(near.iter().rev().copied().collect());
+    arm.push(far.clone());
+    let mut primitives = vec![cuboid([0.0; 3], [40.0; 3]), arm];
+    if with_block {
+        primitives.push(cuboid([10.0, 10.0, 120.0], [20.0; 3]));
+    }
+    load_bytes(blocks_obj(&primitives).as_bytes(), "round.obj", &ImportOptions::default()).unwrap().model
+}
+
+#[test]
+fn a_round_cantilever_meets_the_beam_formula_at_its_root() {
+    let (n, r) = (32.0, 5.0);
+    // The regular polygon's own area and second moment of area.
+    let area = n / 2.0 * r * r * (TAU / n).sin();
+    let i = n * r.powi(4) / 24.0 * (2.0 + (TAU / n).cos()) * (TAU / n).sin();
+    for with_block in [false, true] {
+        let model = round_cantilever(with_block);
+        let profile = solid_profile(&model);
+        let loads = loads(&model, &profile);
+        let root = at_root(&loads);
+        assert!(close(root.area_mm2, area, 1e-9), "{} against {area}", root.area_mm2);
+        // The solid's cells approximate the round arm's weight; the beam formula takes the
+        // weight and lever the analysis found, and the weight must be the polygon's to 3%.
+        let arm_g = area * 80.0 * G_PER_MM3;
+        let expected_g = if with_block { arm_g + 8000.0 * G_PER_MM3 } else { arm_g };
+        assert!(close(root.hanging_mass_g, expected_g, 0.03), "{} g against {expected_g}", root.hanging_mass_g);
+        let lever = root.hanging_com_mm.z - 40.0;
+        let expected = root.load_n * lever * r / i;
+        assert!(close(root.stress_mpa, expected, 0.02), "{} MPa against {expected}", root.stress_mpa);
+        assert!((loads[0].centroid_mm.z - 40.0).abs() < 1e-6, "the weakest section is at {:?}", loads[0].cut);
+    }
+}
+
+#[test]
+fn a_column_carries_the_weight_above_each_cut_over_its_area() {
+    let (model, _) = load(&[cuboid([0.0; 3], [10.0, 60.0, 10.0])]);
+    let profile = solid_profile(&model);
+    let loads = loads(&model, &profile);
+    let horizontal: Vec<&SectionLoad> = loads.iter().filter(|l| l.cut.axis == 1).collect();
+    assert!(horizontal.len() > 10);
+    for l in horizontal {
+        let above = 60.0 - l.cut.offset;
+        let expected = weight_n(100.0 * above, &profile) / 100.0;
+        assert!(close(l.stress_mpa, expected, 1e-6), "at y = {}: {} against {expected}", l.cut.offset, l.stress_mpa);
+    }
+}
+
+fn plate(thickness: f64) -> (Model, PrintProfile) {
+    let (model, profile) = load(&[cuboid([0.0; 3], [40.0, thickness, 40.0])]);
+    (model, profile)
+}
+
+#[test]
+fn plates_are_measured_to_five_hundredths_and_only_the_thinnest_is_flagged() {
+    for thickness in [0.4, 1.2, 2.0] {
+        let (model, profile) = plate(thickness);
+        let solid = Solid::build(&model, &profile);
+        let report = strength::analyse(&model, &solid, &profile);
+        let measured = report.min_thickness_mm.unwrap();
+        assert!((measured - thickness).abs() <= 0.05, "{thickness} mm plate measured {measured}");
+        assert_eq!(!report.thin_regions.is_empty(), thickness < 0.8, "{thickness} mm: {:?}", report.thin_regions);
+        assert_eq!(report.approved, thickness >= 0.8);
+    }
+}
+
+#[test]
+fn the_thin_post_is_flagged_at_the_post() {
+    let model = asset("thin-post.obj");
+    let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+    let solid = Solid::build(&model, &profile);
+    let report = strength::analyse(&model, &solid, &profile);
+    assert!(!report.approved);
+    assert!(!report.thin_regions.is_empty());
+    for spot in &report.thin_regions {
+        let [x, y, z] = spot.position_mm;
+        assert!((x - 30.0).abs() < 1.0 && (z - 30.0).abs() < 1.0 && (5.0..=65.0).contains(&y), "{spot:?}");
+        assert!((spot.thickness_mm - 0.4).abs() <= 0.05, "{spot:?}");
+    }
+}
+
+#[test]
+fn the_thesis_detector_marks_a_sharp_spike() {
+    // A 20 mm block with an upright blade on it whose edge is a spike of 15 degrees in every
+    // horizontal cut: a triangular prism, base 10 wide, 38 long, 20 high.
+    let corners = [[5.0, 5.0], [10.0, 43.0], [15.0, 5.0]]; // x, z: counterclockwise about +y
+    let at = |c: [f64; 2], y: f64| [c[0], y, c[1]];
+    let mut blade: Vec<Vec<[f64; 3]>> = (0..3)
+        .map(|k| (corners[k], corners[(k + 1) % 3]))
+        .map(|(p, q)| vec![at(p, 20.0), at(q, 20.0), at(q, 40.0), at(p, 40.0)])
+        .collect();
+    blade.push(corners.iter().map(|&c| at(c, 40.0)).collect());
+    blade.push(corners.iter().rev().map(|&c| at(c, 20.0)).collect());
+    let (model, _) = load(&[cuboid([0.0; 3], [20.0; 3]), blade]);
+    let weakness = thesis_weakness::analyse(&model);
+    let (edge, rest): (Vec<usize>, Vec<usize>) =
+        (0..model.positions.len()).partition(|&v| model.positions[v].z == 43.0);
+    let edge_min = edge.iter().map(|&v| weakness.vertex_weakness[v]).fold(f64::INFINITY, f64::min);
+    let rest_max = rest.iter().map(|&v| weakness.vertex_weakness[v]).fold(0.0, f64::max);
+    assert!(edge_min > 1.0 && edge_min > 10.0 * rest_max, "the blade's edge {edge_min}, elsewhere at most {rest_max}");
+    let edge_max = edge.iter().map(|&v| weakness.vertex_weakness[v]).fold(0.0, f64::max);
+    assert!((weakness.max_weakness - edge_max).abs() < 1e-6);
+    // Far under the thesis's rejection threshold: one sharp edge does not reject a model.
+    assert!(weakness.approved);
+}
+
+#[test]
+fn the_thesis_detector_takes_a_thin_gap_for_a_thin_wall() {
+    // One closed shell: a 100 x 40 x 40 block with a slot 0.3 wide and 30 deep down its middle,
+    // the U-shaped profile (x, y) in five rectangles extruded 40 along z.
+    let (xs, ys) = ([0.0, 49.85, 50.15, 100.0], [0.0, 10.0, 40.0]);
+    let p = |i: usize, j: usize, z: f64| [xs[i], ys[j], z];
+    let cells = [(0, 0), (1, 0), (2, 0), (0, 1), (2, 1)];
+    let mut faces: Vec<Vec<[f64; 3]>> = Vec::new();
+    for (i, j) in cells {
+        faces.push(vec![p(i, j, 40.0), p(i + 1, j, 40.0), p(i + 1, j + 1, 40.0), p(i, j + 1, 40.0)]);
+        faces.push(vec![p(i, j, 0.0), p(i, j + 1, 0.0), p(i + 1, j + 1, 0.0), p(i + 1, j, 0.0)]);
+    }
+    // The profile's outline, counterclockwise, each edge extruded outward.
+    let outline = [(0, 0), (1, 0), (2, 0), (3, 0), (3, 1), (3, 2), (2, 2), (2, 1), (1, 1), (1, 2), (0, 2), (0, 1)];
+    for k in 0..outline.len() {
+        let ((i, j), (m, n)) = (outline[k], outline[(k + 1) % outline.len()]);
+        faces.push(vec![p(i, j, 0.0), p(m, n, 0.0), p(m, n, 40.0), p(i, j, 40.0)]);
+    }
+    let (with_slot, profile) = load(&[faces]);
+    assert!(with_slot.topology().closed);
+    let (without, _) = load(&[cuboid([0.0; 3], [100.0, 40.0, 40.0])]);
+    let slot = thesis_weakness::analyse(&with_slot);
+    let plain = thesis_weakness::analyse(&without);
+    // The baseline sees the slot's two walls 0.003 apart (normalised) as a thin place ...
+    let on_slot = (0..with_slot.positions.len())
+        .filter(|&v| (with_slot.positions[v].x - 50.0).abs() < 0.2 && with_slot.positions[v].y > 10.0)
+        .map(|v| slot.vertex_weakness[v])
+        .fold(0.0, f64::max);
+    // (a point beside the corner of a finely cut face scores a little too, as the method does)
+    assert!(on_slot > 1.0 && on_slot > 5.0 * plain.max_weakness, "slot {on_slot}, plain block {}", plain.max_weakness);
+    // ... where the walls either side are 49.85 mm thick: the thickness field finds nothing thin.
+    let solid = Solid::build(&with_slot, &profile);
+    assert!(strength::analyse(&with_slot, &solid, &profile).thin_regions.is_empty());
+}
