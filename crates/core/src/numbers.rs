@@ -2,7 +2,8 @@
 //! model gives the same text on every machine.
 
 pub(crate) fn round_to(x: f64, step: f64) -> f64 {
-    (x / step).round() * step
+    // Adding zero turns -0 into 0, which reads better in a report.
+    (x / step).round() * step + 0.0
 }
 
 /// A point in millimetres, to the micrometre.

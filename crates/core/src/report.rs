@@ -7,6 +7,7 @@ use crate::import::{ImportError, Loaded};
 use crate::model::{Cleanup, Model};
 use crate::profile::PrintProfile;
 use crate::solid::Solid;
+use crate::strength::{self, Strength};
 use crate::suggestions::{self, Suggestion};
 use serde::Serialize;
 
@@ -65,6 +66,8 @@ pub struct ModelReport {
     pub connectedness: Option<Connectedness>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub balance: Option<Balance>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub strength: Option<Strength>,
     /// With `check --suggest`: the suggested fixes.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub suggestions: Option<Vec<SuggestionReport>>,
@@ -82,13 +85,15 @@ impl ModelReport {
                 let solid = Solid::build(&loaded.model, profile);
                 let connectedness = connectedness::analyse(&loaded.model, &solid, profile);
                 let balance = balance::analyse(&loaded.model, &solid, profile);
+                let strength = strength::analyse(&loaded.model, &solid, profile);
                 ModelReport {
                     file: file.to_owned(),
                     model: Some(ModelFacts::new(&loaded.model, profile)),
-                    approved: connectedness.approved && balance.approved,
+                    approved: connectedness.approved && balance.approved && strength.approved,
                     suggestions: None,
                     connectedness: Some(connectedness),
                     balance: Some(balance),
+                    strength: Some(strength),
                     error: None,
                     warnings: loaded.warnings.clone(),
                 }
@@ -98,6 +103,7 @@ impl ModelReport {
                 model: None,
                 connectedness: None,
                 balance: None,
+                strength: None,
                 suggestions: None,
                 error: Some(ErrorInfo { message: e.message.clone(), line: e.line }),
                 warnings: Vec::new(),
@@ -160,6 +166,9 @@ impl ModelReport {
         }
         if let Some(b) = &self.balance {
             out += &format!("  balance: {}\n", b.summary(profile.min_tip_angle_deg));
+        }
+        if let Some(s) = &self.strength {
+            out += &format!("  strength: {}\n", s.summary());
         }
         for s in self.suggestions.iter().flatten() {
             out += &format!("  suggestion: {}\n", s.reason());

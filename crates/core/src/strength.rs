@@ -238,6 +238,9 @@ fn loads_on(
         let stress = Stress::new(&regions, cut, load_n, com);
         for region in regions {
             let stress_mpa = stress.largest_on(region);
+            if stress_mpa <= 0.0 {
+                continue; // the piece hangs straight over the region's centroid and pulls it evenly: nothing limits
+            }
             out.push((
                 k,
                 SectionLoad {
@@ -248,7 +251,7 @@ fn loads_on(
                     hanging_com_mm: com,
                     load_n,
                     stress_mpa,
-                    safety_factor: if stress_mpa > 0.0 { strength / stress_mpa } else { f64::INFINITY },
+                    safety_factor: strength / stress_mpa,
                 },
             ));
         }

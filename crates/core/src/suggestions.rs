@@ -113,15 +113,18 @@ pub struct AutoFix {
     pub approved: bool,
 }
 
-/// Applies the first suggestion, re-analyses, and again, until connectedness and balance approve
-/// or nothing more is suggested (at most `max_steps` corrections).
+/// Applies the first suggestion, re-analyses, and again, until every analysis approves or nothing
+/// more is suggested (at most `max_steps` corrections). Strength has no suggestions yet, so a
+/// model too weak to print stays rejected.
 pub fn auto_fix(model: &Model, profile: &PrintProfile, max_steps: usize) -> AutoFix {
     let mut fixed = AutoFix { model: model.clone(), history: History::default(), done: Vec::new(), approved: false };
     for _ in 0..=max_steps {
         let solid = Solid::build(&fixed.model, profile);
         let connectedness = crate::connectedness::analyse(&fixed.model, &solid, profile);
         let balance = balance::analyse(&fixed.model, &solid, profile);
-        fixed.approved = connectedness.approved && balance.approved;
+        fixed.approved = connectedness.approved
+            && balance.approved
+            && crate::strength::analyse(&fixed.model, &solid, profile).approved;
         if fixed.approved || fixed.done.len() == max_steps {
             break;
         }
@@ -170,6 +173,11 @@ mod tests {
         let profile = PrintProfile { target_size_mm: 45.0, ..PrintProfile::default() };
         let fixed = auto_fix(&model, &profile, 4);
         assert!(fixed.done.first().is_some_and(|r| r.contains("strut")), "{:?}", fixed.done);
-        assert!(fixed.approved, "{:?}", fixed.done);
+        let solid = Solid::build(&fixed.model, &profile);
+        assert!(crate::connectedness::analyse(&fixed.model, &solid, &profile).approved);
+        // The shortest strut joins the cubes' nearest corners, where it must bend to hold the
+        // upper cube: strength rejects it in a drop.
+        let strength = crate::strength::analyse(&fixed.model, &solid, &profile);
+        assert!(!fixed.approved && !strength.approved, "{:?}", strength.weakest_sections);
     }
 }
