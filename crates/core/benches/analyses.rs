@@ -1,6 +1,8 @@
-//! The analyses on the Blocks corpus models, the Stanford bunny, the ogre, and a generated scene of
-//! 1,000,000 triangles in 10,000 overlapping primitives. What needs no solid (connectedness as
-//! modelled, the balance's first look) and the whole analysis (solid included) are measured apart.
+//! The analyses on the Blocks corpus models, the Stanford bunny, the ogre, and generated scenes of
+//! overlapping primitives (1,000,000 triangles for connectedness and balance, 100,000 for
+//! strength). What needs no solid (connectedness as modelled, the balance's first look) and the
+//! whole analysis (solid included) are measured apart; strength by its three parts, and whole
+//! given the solid the analyses share.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec3;
@@ -10,6 +12,7 @@ use printready_core::import::{ImportOptions, load_path};
 use printready_core::model::{Model, RawMesh};
 use printready_core::solid::Solid;
 use printready_core::{PrintProfile, axes::UpAxis};
+use printready_core::{strength, thesis_weakness, thickness};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -23,8 +26,8 @@ const MODELS: &[&str] = &[
     "alecjacobson__common-3d-test-models/data/ogre.obj",
 ];
 
-/// 10,000 closed prisms of 26 sides (100 triangles each) scattered so that many overlap.
-fn scene() -> Model {
+/// Closed prisms of 26 sides (100 triangles each) scattered in a 100 mm cube so that many overlap.
+fn scene(prisms: usize) -> Model {
     let mut raw = RawMesh::default();
     let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
     let mut random = move || {
@@ -34,7 +37,7 @@ fn scene() -> Model {
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
     let sides = 26;
-    for _ in 0..10_000 {
+    for _ in 0..prisms {
         let centre = DVec3::new(random(), random(), random()) * 100.0;
         let (radius, height) = (1.0 + 2.0 * random(), 2.0 + 6.0 * random());
         let base = raw.positions.len() as u32;
@@ -69,9 +72,11 @@ fn models() -> Vec<(String, Model)> {
     } else {
         eprintln!("corpus absent at {}: corpus benchmarks skipped", dir.display());
     }
-    models.push(("scene of 10000 prisms".to_owned(), scene()));
+    models.push(("scene of 10000 prisms".to_owned(), scene(10_000)));
     models
 }
+
+const STRENGTH_MODELS: &[&str] = &["sign.obj", "stanford-bunny.obj"];
 
 fn bench(c: &mut Criterion) {
     let profile = PrintProfile::default();
@@ -93,6 +98,22 @@ fn bench(c: &mut Criterion) {
         group.bench_function(format!("first look {label}"), |b| b.iter(|| balance::first_look(model, &profile)));
         group.bench_function(format!("whole {label}"), |b| {
             b.iter(|| balance::analyse(model, &Solid::build(model, &profile), &profile))
+        });
+    }
+    group.finish();
+    let mut group = c.benchmark_group("strength");
+    group.sample_size(10).measurement_time(Duration::from_secs(10));
+    let scene = ("scene of 1000 prisms".to_owned(), scene(1_000));
+    for (name, model) in models.iter().filter(|(n, _)| STRENGTH_MODELS.contains(&n.as_str())).chain([&scene]) {
+        let label = format!("{name} ({} triangles)", model.triangles.len());
+        let solid = Solid::build(model, &profile);
+        group.bench_function(format!("thesis baseline {label}"), |b| b.iter(|| thesis_weakness::analyse(model)));
+        group.bench_function(format!("thickness {label}"), |b| b.iter(|| thickness::measure(model, &profile)));
+        group.bench_function(format!("section loads {label}"), |b| {
+            b.iter(|| strength::section_loads(model, &solid, &profile))
+        });
+        group.bench_function(format!("whole given the solid {label}"), |b| {
+            b.iter(|| strength::analyse(model, &solid, &profile))
         });
     }
     group.finish();

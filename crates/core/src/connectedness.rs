@@ -182,8 +182,6 @@ pub fn as_modelled(model: &Model) -> AsModelled {
     AsModelled { components, groups: groups.count(), contacts }
 }
 
-/// Positions in the report are rounded to a micrometre: finer is noise at print scale.
-
 /// Components by shared welded vertices: the component of each triangle, and how many.
 pub fn vertex_components(model: &Model) -> (Vec<usize>, usize) {
     let mut uf = UnionFind::new(model.positions.len());

@@ -179,8 +179,9 @@ pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> Ve
     let slicer = Slicer::new(&positions, &triangles);
     let grid = MassGrid::new(solid, profile, positions.iter().map(|p| p.y).fold(f64::INFINITY, f64::min));
     let tasks: Vec<(usize, Side)> = (0..3).flat_map(|axis| [(axis, Side::Above), (axis, Side::Below)]).collect();
+    let runs = crate::parallel::map(&[0, 1, 2], |&axis| Runs::new(&grid, axis));
     crate::parallel::map(&tasks, |&(axis, side)| {
-        let pieces = PiecesBeyond::sweep(&grid, axis, side);
+        let pieces = PiecesBeyond::sweep(&runs[axis], side);
         let boundaries = solid.dims[axis];
         let step = ((profile.section_spacing_mm / solid.cell_mm).round() as usize).max(1);
         let evaluate = |ks: &[usize]| -> Vec<(usize, SectionLoad)> {
@@ -220,7 +221,7 @@ fn loads_on(
     };
     let mut groups: Vec<(u32, Vec<&Region>)> = Vec::new();
     for region in &section.regions {
-        let Some(id) = pieces.piece_at(grid, layer, region, cut) else { continue };
+        let Some(id) = pieces.piece_at(grid, layer, region) else { continue };
         match groups.iter_mut().find(|(g, _)| *g == id) {
             Some((_, members)) => members.push(region),
             None => groups.push((id, vec![region])),
@@ -358,93 +359,183 @@ impl Piece {
     }
 }
 
-/// The connected pieces of the solid beyond every cell boundary along one axis, looking toward
-/// one side, from one sweep that adds the layers one by one to a union-find.
-struct PiecesBeyond {
+/// A run of filled cells along a row of one layer: cells `start..end` along the run axis.
+#[derive(Clone, Copy)]
+struct Run {
+    row: u32,
+    start: u32,
+    end: u32,
+    piece: Piece,
+}
+
+/// The solid's filled cells as runs, layer by layer along one axis: far fewer than cells, so the
+/// sweeps join runs rather than cells.
+struct Runs {
     axis: usize,
-    /// For each filled cell: the number, within its layer's list, of the piece that holds it
-    /// when its layer is the first beyond the cut.
+    /// The in-layer axis runs go along, and the one rows are counted along.
+    run_axis: usize,
+    row_axis: usize,
+    /// Runs of layer `l` are `runs[layer_start[l]..layer_start[l + 1]]`, by row, then start.
+    layer_start: Vec<usize>,
+    runs: Vec<Run>,
+}
+
+impl Runs {
+    fn new(grid: &MassGrid, axis: usize) -> Runs {
+        let solid = grid.solid;
+        let (u, w) = in_plane_axes(axis);
+        // Runs along x where the layers allow it: those cells lie next to each other in memory.
+        let (run_axis, row_axis) = if w == 0 { (w, u) } else { (u, w) };
+        let stride = [1, solid.dims[0], solid.dims[0] * solid.dims[1]];
+        let mut layer_start = vec![0];
+        let mut runs = Vec::new();
+        for layer in 0..solid.dims[axis] {
+            for row in 0..solid.dims[row_axis] {
+                let first = layer * stride[axis] + row * stride[row_axis];
+                let mut open: Option<Run> = None;
+                for along in 0..=solid.dims[run_axis] {
+                    let number = if along < solid.dims[run_axis] {
+                        grid.number[first + along * stride[run_axis]]
+                    } else {
+                        u32::MAX
+                    };
+                    if number == u32::MAX {
+                        runs.extend(open.take());
+                        continue;
+                    }
+                    let n = grid.cells[number as usize];
+                    let mass = grid.mass_g[number as usize];
+                    let centre = solid.centre(solid.cell_at(n));
+                    let cell = Piece { mass_g: mass, moment: centre * mass, on_floor: centre.y < grid.floor_y };
+                    match &mut open {
+                        Some(run) => {
+                            run.end += 1;
+                            run.piece.add(cell);
+                        }
+                        None => {
+                            open =
+                                Some(Run { row: row as u32, start: along as u32, end: along as u32 + 1, piece: cell })
+                        }
+                    }
+                }
+            }
+            layer_start.push(runs.len());
+        }
+        Runs { axis, run_axis, row_axis, layer_start, runs }
+    }
+
+    fn layer(&self, layer: usize) -> std::ops::Range<usize> {
+        self.layer_start[layer]..self.layer_start[layer + 1]
+    }
+
+    /// The run holding a cell of a layer, by its row and place along the run axis.
+    fn run_at(&self, layer: usize, row: usize, along: usize) -> Option<usize> {
+        let range = self.layer(layer);
+        let runs = &self.runs[range.clone()];
+        let k = runs.partition_point(|r| (r.row as usize, r.start as usize) <= (row, along));
+        (k > 0 && runs[k - 1].row as usize == row && along < runs[k - 1].end as usize).then(|| range.start + k - 1)
+    }
+}
+
+/// Calls `join` for every pair of runs, one from each list, that share a cell along the run axis
+/// (each list of one row, by start).
+fn overlapping(a: std::ops::Range<usize>, b: std::ops::Range<usize>, runs: &[Run], mut join: impl FnMut(usize, usize)) {
+    let (mut i, mut j) = (a.start, b.start);
+    while i < a.end && j < b.end {
+        let (x, y) = (runs[i], runs[j]);
+        if x.start < y.end && y.start < x.end {
+            join(i, j);
+        }
+        if x.end <= y.end { i += 1 } else { j += 1 }
+    }
+}
+
+/// Joins the pieces of two runs, adding up what the piece kept holds.
+fn join(sets: &mut UnionFind, totals: &mut [Piece], a: usize, b: usize) {
+    if let Some((kept, joined)) = sets.union(a, b) {
+        let moved = totals[joined];
+        totals[kept].add(moved);
+    }
+}
+
+/// The rows of a layer's runs: for each row, its runs' range.
+fn rows(runs: &[Run], range: std::ops::Range<usize>) -> Vec<(u32, std::ops::Range<usize>)> {
+    let mut out: Vec<(u32, std::ops::Range<usize>)> = Vec::new();
+    for k in range {
+        match out.last_mut() {
+            Some((row, r)) if *row == runs[k].row => r.end = k + 1,
+            _ => out.push((runs[k].row, k..k + 1)),
+        }
+    }
+    out
+}
+
+/// The connected pieces of the solid beyond every cell boundary along one axis, looking toward
+/// one side, from one sweep that adds the layers one by one to a union-find of runs.
+struct PiecesBeyond<'r> {
+    runs: &'r Runs,
+    /// For each run: the number, within its layer's list, of the piece that holds it when its
+    /// layer is the first beyond the cut.
     piece_of: Vec<u32>,
     /// For each layer: the pieces of all the layers from it onward.
     layers: Vec<Vec<Piece>>,
 }
 
-impl PiecesBeyond {
-    fn sweep(grid: &MassGrid, axis: usize, side: Side) -> PiecesBeyond {
-        let solid = grid.solid;
-        let dims = solid.dims;
-        let stride = [1, dims[0], dims[0] * dims[1]];
-        let (u, w) = in_plane_axes(axis);
-        // Filled cells by layer (counting sort).
-        let mut by_layer: Vec<Vec<u32>> = vec![Vec::new(); dims[axis]];
-        for (c, &n) in grid.cells.iter().enumerate() {
-            by_layer[solid.cell_at(n)[axis]].push(c as u32);
-        }
+impl<'r> PiecesBeyond<'r> {
+    fn sweep(runs: &'r Runs, side: Side) -> PiecesBeyond<'r> {
+        let count = runs.layer_start.len() - 1;
         let order: Vec<usize> = match side {
-            Side::Above => (0..dims[axis]).rev().collect(),
-            Side::Below => (0..dims[axis]).collect(),
+            Side::Above => (0..count).rev().collect(),
+            Side::Below => (0..count).collect(),
         };
-        let mut sets = UnionFind::new(grid.cells.len());
-        let mut totals: Vec<Piece> = grid
-            .cells
-            .iter()
-            .zip(&grid.mass_g)
-            .map(|(&n, &m)| {
-                let centre = solid.centre(solid.cell_at(n));
-                Piece { mass_g: m, moment: centre * m, on_floor: centre.y < grid.floor_y }
-            })
-            .collect();
-        let mut piece_of = vec![0u32; grid.cells.len()];
-        let mut layers = vec![Vec::new(); dims[axis]];
-        let mut seen_in = vec![usize::MAX; grid.cells.len()];
-        let mut local = vec![0u32; grid.cells.len()];
-        for (step, &layer) in order.iter().enumerate() {
-            // Join each new cell to its filled neighbours already added: the two before it in its
-            // own layer and the one in the layer added before.
-            let previous = if step == 0 { None } else { Some(order[step - 1]) };
-            for &c in &by_layer[layer] {
-                let n = grid.cells[c as usize];
-                let cell = solid.cell_at(n);
-                let mut neighbours = [None; 3];
-                if cell[u] > 0 {
-                    neighbours[0] = Some(n - stride[u]);
-                }
-                if cell[w] > 0 {
-                    neighbours[1] = Some(n - stride[w]);
-                }
-                if let Some(p) = previous {
-                    neighbours[2] = Some(if p > layer { n + stride[axis] } else { n - stride[axis] });
-                }
-                for m in neighbours.into_iter().flatten() {
-                    let other = grid.number[m];
-                    if other == u32::MAX {
-                        continue;
-                    }
-                    if let Some((kept, joined)) = sets.union(c as usize, other as usize) {
-                        let moved = totals[joined];
-                        totals[kept].add(moved);
-                    }
+        let all = &runs.runs;
+        let mut sets = UnionFind::new(all.len());
+        let mut totals: Vec<Piece> = all.iter().map(|r| r.piece).collect();
+        let mut piece_of = vec![0u32; all.len()];
+        let mut layers = vec![Vec::new(); count];
+        let mut seen_in = vec![usize::MAX; all.len()];
+        let mut local = vec![0u32; all.len()];
+        let mut previous_rows: Vec<(u32, std::ops::Range<usize>)> = Vec::new();
+        for &layer in &order {
+            let current_rows = rows(all, runs.layer(layer));
+            // Within the layer: runs of neighbouring rows that overlap.
+            for pair in current_rows.windows(2) {
+                if pair[1].0 == pair[0].0 + 1 {
+                    overlapping(pair[0].1.clone(), pair[1].1.clone(), all, |a, b| join(&mut sets, &mut totals, a, b));
                 }
             }
-            for &c in &by_layer[layer] {
-                let root = sets.find(c as usize);
+            // With the layer added before: runs of the same row that overlap.
+            let mut p = 0;
+            for (row, range) in &current_rows {
+                while p < previous_rows.len() && previous_rows[p].0 < *row {
+                    p += 1;
+                }
+                if p < previous_rows.len() && previous_rows[p].0 == *row {
+                    overlapping(range.clone(), previous_rows[p].1.clone(), all, |a, b| {
+                        join(&mut sets, &mut totals, a, b)
+                    });
+                }
+            }
+            for k in runs.layer(layer) {
+                let root = sets.find(k);
                 if seen_in[root] != layer {
                     seen_in[root] = layer;
                     local[root] = layers[layer].len() as u32;
                     layers[layer].push(totals[root]);
                 }
-                piece_of[c as usize] = local[root];
+                piece_of[k] = local[root];
             }
+            previous_rows = current_rows;
         }
-        PiecesBeyond { axis, piece_of, layers }
+        PiecesBeyond { runs, piece_of, layers }
     }
 
     /// The piece that a region of the cut holds up: the one holding the filled cells of the first
     /// layer beyond it whose centres lie in the region (a region narrower than a cell takes the
     /// filled cell nearest its centroid).
-    fn piece_at(&self, grid: &MassGrid, layer: usize, region: &Region, cut: Cut) -> Option<u32> {
+    fn piece_at(&self, grid: &MassGrid, layer: usize, region: &Region) -> Option<u32> {
         let solid = grid.solid;
-        let (u, w) = in_plane_axes(self.axis);
+        let (u, w) = in_plane_axes(self.runs.axis);
         let (lo, hi) = region
             .contours
             .iter()
@@ -456,21 +547,20 @@ impl PiecesBeyond {
             let last = (to_index(hi, a).max(0.0) as usize).min(solid.dims[a] - 1);
             first..=last
         };
-        let filled_at = |iu: usize, iw: usize| {
+        let piece_of_cell = |iu: usize, iw: usize| {
             let mut cell = [0; 3];
-            cell[cut.axis] = layer;
             cell[u] = iu;
             cell[w] = iw;
-            let number = grid.number[solid.index(cell)];
-            (number != u32::MAX).then_some(number)
+            let run = self.runs.run_at(layer, cell[self.runs.row_axis], cell[self.runs.run_axis])?;
+            Some(self.piece_of[run])
         };
         let centre = |i: usize, a: usize| solid.origin[a] + (i as f64 + 0.5) * solid.cell_mm;
         for iu in range(u, lo.x, hi.x) {
             for iw in range(w, lo.y, hi.y) {
-                if let Some(n) = filled_at(iu, iw)
+                if let Some(piece) = piece_of_cell(iu, iw)
                     && inside(region, DVec2::new(centre(iu, u), centre(iw, w)))
                 {
-                    return Some(self.piece_of[n as usize]);
+                    return Some(piece);
                 }
             }
         }
@@ -479,10 +569,10 @@ impl PiecesBeyond {
         near(u, c.x)
             .flat_map(|iu| near(w, c.y).map(move |iw| (iu, iw)))
             .filter_map(|(iu, iw)| {
-                filled_at(iu, iw).map(|n| (n, (DVec2::new(centre(iu, u), centre(iw, w)) - c).length()))
+                piece_of_cell(iu, iw).map(|piece| (piece, (DVec2::new(centre(iu, u), centre(iw, w)) - c).length()))
             })
             .min_by(|a, b| a.1.total_cmp(&b.1))
-            .map(|(n, _)| self.piece_of[n as usize])
+            .map(|(piece, _)| piece)
     }
 }
 

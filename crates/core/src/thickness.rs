@@ -20,7 +20,7 @@ const CONE_ANGLE_DEG: f64 = 20.0;
 /// Samples are spread this far apart on the surface (millimetres at print scale), or farther
 /// for a model so large the count would pass the cap.
 const SAMPLE_SPACING_MM: f64 = 2.0;
-const MAX_SAMPLES: f64 = 200_000.0;
+const MAX_SAMPLES: f64 = 30_000.0;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ThicknessSample {
@@ -47,6 +47,8 @@ pub struct ThicknessField {
     pub triangle_min_mm: Vec<f64>,
     /// Two nozzle widths: anything thinner the printer cannot form reliably.
     pub min_feature_mm: f64,
+    /// How far apart the samples are.
+    pub spacing_mm: f64,
 }
 
 /// Measures the thickness field of `model` at the profile's print scale.
@@ -59,7 +61,12 @@ pub fn measure(model: &Model, profile: &PrintProfile) -> ThicknessField {
     let spacing = SAMPLE_SPACING_MM.max((area / MAX_SAMPLES).sqrt());
     let tree = TriangleTree::new(corners, 0.0);
 
-    let mut samples = Vec::new();
+    // Where to measure: a lattice on each triangle large enough to hold samples at the spacing,
+    // and on smaller triangles one sample at the centroid for each spacing squared of area they
+    // add up to (in file order, where neighbours mostly follow each other), so a finely divided
+    // surface is not measured more densely than a coarse one.
+    let mut sites = Vec::new();
+    let mut small_area = 0.0;
     for (k, &[a, b, c]) in tree.triangles.iter().enumerate() {
         let normal = (b - a).cross(c - a);
         let tri_area = normal.length() / 2.0;
@@ -67,23 +74,44 @@ pub fn measure(model: &Model, profile: &PrintProfile) -> ThicknessField {
             continue;
         }
         let inward = -normal.normalize();
+        if tri_area < spacing * spacing {
+            small_area += tri_area;
+            if small_area >= spacing * spacing {
+                small_area -= spacing * spacing;
+                sites.push(((a + b + c) / 3.0, inward, solid[k]));
+            }
+            continue;
+        }
         // A lattice of L * (L + 1) / 2 points at the centres of the triangle's sub-triangles.
         let levels = ((2.0 * tri_area / (spacing * spacing)).sqrt().ceil() as usize).clamp(1, 64);
         for i in 0..levels {
             for j in 0..levels - i {
                 let (u, v) = ((i as f64 + 1.0 / 3.0) / levels as f64, (j as f64 + 1.0 / 3.0) / levels as f64);
-                let p = a + (b - a) * u + (c - a) * v;
-                if let Some(thickness_mm) = thickness_at(&tree, p, inward) {
-                    samples.push(ThicknessSample { position_mm: p, triangle: solid[k], thickness_mm });
-                }
+                sites.push((a + (b - a) * u + (c - a) * v, inward, solid[k]));
             }
         }
     }
+    let chunks: Vec<&[(DVec3, DVec3, usize)]> = sites.chunks(1024).collect();
+    let samples: Vec<ThicknessSample> = crate::parallel::map(&chunks, |chunk| {
+        chunk
+            .iter()
+            .filter_map(|&(position_mm, inward, triangle)| {
+                thickness_at(&tree, position_mm, inward).map(|thickness_mm| ThicknessSample {
+                    position_mm,
+                    triangle,
+                    thickness_mm,
+                })
+            })
+            .collect::<Vec<_>>()
+    })
+    .into_iter()
+    .flatten()
+    .collect();
     let mut triangle_min_mm = vec![f64::INFINITY; model.triangles.len()];
     for s in &samples {
         triangle_min_mm[s.triangle] = triangle_min_mm[s.triangle].min(s.thickness_mm);
     }
-    ThicknessField { samples, triangle_min_mm, min_feature_mm: 2.0 * profile.nozzle_mm }
+    ThicknessField { samples, triangle_min_mm, min_feature_mm: 2.0 * profile.nozzle_mm, spacing_mm: spacing }
 }
 
 /// The median over a cone of rays of the projected distance to where each ray leaves the solid;
@@ -150,7 +178,7 @@ impl ThicknessField {
         let thin: Vec<&ThicknessSample> =
             self.samples.iter().filter(|s| s.thickness_mm < self.min_feature_mm).collect();
         // Cells of twice the sample spacing: samples in touching cells are one region.
-        let cell = 2.0 * SAMPLE_SPACING_MM;
+        let cell = 2.0 * self.spacing_mm;
         let key = |p: DVec3| (p / cell).floor().as_i64vec3().to_array();
         let mut cells: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
         for (i, s) in thin.iter().enumerate() {
