@@ -10,6 +10,7 @@ use printready_core::balance;
 use printready_core::connectedness::{self, as_modelled};
 use printready_core::import::{ImportOptions, load_path};
 use printready_core::model::{Model, RawMesh};
+use printready_core::sections::{Side, Slicer};
 use printready_core::solid::Solid;
 use printready_core::{PrintProfile, axes::UpAxis};
 use printready_core::{strength, thesis_weakness, thickness};
@@ -78,6 +79,23 @@ fn models() -> Vec<(String, Model)> {
 
 const STRENGTH_MODELS: &[&str] = &["sign.obj", "stanford-bunny.obj"];
 
+/// The sections of the strength analysis's first pass, every `section_spacing_mm` at print
+/// scale along each axis, with their regions: the planes `benches/peer/trimesh_peer.py` gives
+/// trimesh's `section_multiplane`.
+fn default_sections(model: &Model, profile: &PrintProfile) -> usize {
+    let triangles = model.solid_triangles();
+    let slicer = Slicer::new(&model.positions, &triangles);
+    let (lo, hi) = model.bounds();
+    let step = profile.section_spacing_mm / model.print_scale(profile.target_size_mm);
+    (0..3)
+        .map(|axis| {
+            let count = ((hi[axis] - lo[axis]) / step - 0.5).ceil().max(0.0) as usize;
+            let offsets: Vec<f64> = (0..count).map(|i| lo[axis] + (i as f64 + 0.5) * step).collect();
+            slicer.sections(axis, &offsets, Side::Above).iter().map(|s| s.regions.len()).sum::<usize>()
+        })
+        .sum()
+}
+
 fn bench(c: &mut Criterion) {
     let profile = PrintProfile::default();
     let models = models();
@@ -109,6 +127,7 @@ fn bench(c: &mut Criterion) {
         let solid = Solid::build(model, &profile);
         group.bench_function(format!("thesis baseline {label}"), |b| b.iter(|| thesis_weakness::analyse(model)));
         group.bench_function(format!("thickness {label}"), |b| b.iter(|| thickness::measure(model, &profile)));
+        group.bench_function(format!("sections {label}"), |b| b.iter(|| default_sections(model, &profile)));
         group.bench_function(format!("section loads {label}"), |b| {
             b.iter(|| strength::section_loads(model, &solid, &profile))
         });
