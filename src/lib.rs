@@ -10,6 +10,7 @@ pub mod cli;
 pub mod connectedness;
 pub mod model;
 mod screenshot;
+pub mod strength;
 mod ui;
 
 use bevy::prelude::*;
@@ -40,6 +41,7 @@ impl Plugin for AppPlugin {
             model::plugin,
             connectedness::plugin,
             balance::plugin,
+            strength::plugin,
             camera::plugin,
             ui::plugin,
             screenshot::plugin,

@@ -4,6 +4,7 @@
 
 use crate::balance::BalanceAnalysis;
 use crate::connectedness::ConnectednessAnalysis;
+use crate::strength::StrengthAnalysis;
 use bevy::prelude::*;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
 use std::path::PathBuf;
@@ -25,9 +26,10 @@ fn take_screenshot(
     request: Res<ScreenshotRequest>,
     connectedness: Res<ConnectednessAnalysis>,
     balance: Res<BalanceAnalysis>,
+    strength: Res<StrengthAnalysis>,
     mut frames: Local<u32>,
 ) {
-    if connectedness.busy() || balance.busy() {
+    if connectedness.busy() || balance.busy() || strength.busy() {
         return;
     }
     *frames += 1;

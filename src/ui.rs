@@ -4,6 +4,7 @@
 use crate::balance::BalanceAnalysis;
 use crate::connectedness::ConnectednessAnalysis;
 use crate::model::{CurrentModel, LoadStatus, Profile};
+use crate::strength::StrengthAnalysis;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, EguiPlugin, EguiPrimaryContextPass, egui};
 
@@ -39,6 +40,7 @@ fn show_panel(
     profile: Res<Profile>,
     connectedness: Res<ConnectednessAnalysis>,
     balance: Res<BalanceAnalysis>,
+    strength: Res<StrengthAnalysis>,
 ) -> Result {
     let ctx = contexts.ctx_mut()?;
     egui::Window::new("printready")
@@ -70,6 +72,7 @@ fn show_panel(
             step(ui, "Connected", connectedness.current(revision).map(|c| (c.approved, c.summary())));
             let min_angle = profile.0.min_tip_angle_deg;
             step(ui, "Balanced", balance.current(revision).map(|b| (b.approved, b.summary(min_angle))));
+            step(ui, "Strong", strength.current(revision).map(|s| (s.approved, s.summary())));
         });
     Ok(())
 }

@@ -5,6 +5,7 @@ use bevy::prelude::*;
 use printready::balance::{self, BalanceAnalysis};
 use printready::connectedness::{self, ConnectednessAnalysis};
 use printready::model::{self, CurrentModel, LoadStatus, ModelChanged, ModelSource, ModelView};
+use printready::strength::{self, StrengthAnalysis};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -15,7 +16,7 @@ fn create_app(source: PathBuf) -> App {
         .init_asset::<Mesh>()
         .init_asset::<StandardMaterial>()
         .insert_resource(ModelSource(source))
-        .add_plugins((model::plugin, connectedness::plugin, balance::plugin));
+        .add_plugins((model::plugin, connectedness::plugin, balance::plugin, strength::plugin));
     app
 }
 
@@ -28,7 +29,10 @@ fn run_until_idle(app: &mut App) {
     for _ in 0..2000 {
         app.update();
         let world = app.world();
-        if !world.resource::<ConnectednessAnalysis>().busy() && !world.resource::<BalanceAnalysis>().busy() {
+        let busy = world.resource::<ConnectednessAnalysis>().busy()
+            || world.resource::<BalanceAnalysis>().busy()
+            || world.resource::<StrengthAnalysis>().busy();
+        if !busy {
             return;
         }
         std::thread::sleep(Duration::from_millis(10));
@@ -117,4 +121,17 @@ fn balance_results_follow_the_model() {
     run_until_idle(&mut app);
     let tower = app.world().resource::<BalanceAnalysis>().current(1).cloned().expect("a result");
     assert!(!tower.approved && tower.margin_mm < 0.0);
+}
+
+#[test]
+fn strength_results_follow_the_model() {
+    let mut app = create_app(printready::sample_model_path());
+    run_until_idle(&mut app);
+    let seesaw = app.world().resource::<StrengthAnalysis>().current(1).cloned().expect("a result");
+    assert!(seesaw.approved, "{}", seesaw.summary());
+
+    let mut app = create_app(asset("thin-post.obj"));
+    run_until_idle(&mut app);
+    let post = app.world().resource::<StrengthAnalysis>().current(1).cloned().expect("a result");
+    assert!(!post.approved && !post.thin_regions.is_empty(), "{}", post.summary());
 }

@@ -128,8 +128,18 @@ fn thickness_at(tree: &TriangleTree, p: DVec3, inward: DVec3) -> Option<f64> {
         let a = std::f64::consts::TAU * k as f64 / CONE_RAYS as f64;
         inward * cos + (side * a.cos() + up * a.sin()) * sin
     }));
-    let mut lengths: Vec<f64> =
-        directions.filter_map(|d| exit_distance(tree, origin, d).map(|length| length * d.dot(inward))).collect();
+    // Only rays that leave through a face turned roughly away from the sample's own (within 60
+    // degrees of opposite) cross a wall; near an acute edge the others leave through the next face,
+    // and would make a corner look thin.
+    let across = |t: usize| {
+        let [a, b, c] = tree.triangles[t];
+        (b - a).cross(c - a).normalize_or_zero().dot(inward) > 0.5
+    };
+    let mut lengths: Vec<f64> = directions
+        .filter_map(|d| {
+            exit_distance(tree, origin, d).filter(|&(_, t)| across(t)).map(|(length, _)| length * d.dot(inward))
+        })
+        .collect();
     if lengths.is_empty() {
         return None;
     }
@@ -141,7 +151,7 @@ fn thickness_at(tree: &TriangleTree, p: DVec3, inward: DVec3) -> Option<f64> {
 /// count of exits minus entries along the whole ray, and each hit moves it by one. Hits at the
 /// same place count together, so passing from one primitive into another that touches it face
 /// to face is not leaving the solid.
-fn exit_distance(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> Option<f64> {
+fn exit_distance(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> Option<(f64, usize)> {
     const SAME_PLACE_MM: f64 = 1e-6;
     let hits = tree.ray_hits(origin, direction);
     let mut winding = winding_of(&hits);
@@ -152,7 +162,7 @@ fn exit_distance(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> Option
         winding += if h.exits { -1 } else { 1 };
         let last_here = hits.get(k + 1).is_none_or(|next| next.distance - h.distance > SAME_PLACE_MM);
         if winding == 0 && last_here {
-            return Some(h.distance);
+            return Some((h.distance, h.triangle));
         }
     }
     None
