@@ -106,50 +106,48 @@ pub fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<(usize, f64)>
     let wall = f64::from(profile.perimeters) * profile.line_width_mm;
     let skin = f64::from(profile.top_bottom_layers) * profile.layer_height_mm;
     let filled = solid.filled_indices();
-    let mut is_filled = vec![false; solid.cell_count()];
-    filled.iter().for_each(|&n| is_filled[n] = true);
-    let [dx, dy, _] = solid.dims;
-    let reach = (wall / c).ceil() as isize + 1;
+    let [_, dy, dz] = solid.dims;
+    let reach = (wall / c).ceil() as usize + 1;
     let vertical_reach = (skin / c).ceil() as usize + 1;
     // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
     let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
-    // Empty cells before each index: how many empty cells a stretch of a row holds, at once, so
-    // the many cells deep inside are passed without a look at each neighbour.
-    let mut empty_before = Vec::with_capacity(solid.cell_count() + 1);
-    empty_before.push(0u32);
-    for &f in &is_filled {
-        empty_before.push(empty_before[empty_before.len() - 1] + u32::from(!f));
+    // Along x, each cell's distance in cells to the nearest empty cell of its row (0 when empty,
+    // capped past the reach): filled cells come in index order, so rows of x come as runs.
+    let far = (reach + 1) as u8;
+    let mut along_x = vec![0u8; solid.cell_count()];
+    let mut k = 0;
+    while k < filled.len() {
+        let mut end = k + 1;
+        while end < filled.len() && filled[end] == filled[end - 1] + 1 {
+            end += 1;
+        }
+        // Cells filled[k]..=filled[end - 1] are one run; the cells just outside it are empty
+        // (the grid's margin is empty, so a run never wraps onto the next row).
+        for (offset, &n) in filled[k..end].iter().enumerate() {
+            let to_empty = (offset + 1).min(end - k - offset);
+            along_x[n] = to_empty.min(far as usize) as u8;
+        }
+        k = end;
     }
-    let empty_before = &empty_before;
-    let rows = |i: usize, j: usize, k: usize| {
-        let (lo, hi) = (i.saturating_sub(reach as usize), (i + reach as usize).min(dx - 1));
-        let (k_lo, k_hi) = (k.saturating_sub(reach as usize), (k + reach as usize).min(solid.dims[2] - 1));
-        (k_lo..=k_hi).filter(move |&kk| {
-            let row = solid.index([0, j, kk]);
-            empty_before[row + hi + 1] > empty_before[row + lo]
-        })
-    };
     filled
         .iter()
         .map(|&n| {
             let [i, j, k] = solid.cell_at(n);
-            // Across the layer: the nearest empty cell centre; the surface lies half a cell short of it.
+            // Across the layer: the nearest empty cell centre over the rows of z within reach (exact
+            // Euclidean distance from the distances along x); the surface lies half a cell short of it.
             let mut nearest = f64::INFINITY;
-            for kk in rows(i, j, k) {
-                for di in -reach..=reach {
-                    let ii = i as isize + di;
-                    if ii < 0 || ii >= dx as isize || is_filled[solid.index([ii as usize, j, kk])] {
-                        continue;
-                    }
+            for kk in k.saturating_sub(reach)..=(k + reach).min(dz - 1) {
+                let dx = along_x[solid.index([i, j, kk])];
+                if dx < far {
                     let dk = kk as f64 - k as f64;
-                    nearest = nearest.min(((di * di) as f64 + dk * dk).sqrt() * c);
+                    nearest = nearest.min((f64::from(dx) * f64::from(dx) + dk * dk).sqrt() * c);
                 }
             }
             let wall_part = part(nearest - c / 2.0, wall);
             let mut vertical = f64::INFINITY;
             for d in 1..=vertical_reach {
-                let up = j + d < dy && !is_filled[solid.index([i, j + d, k])];
-                let down = j >= d && !is_filled[solid.index([i, j - d, k])];
+                let up = j + d < dy && !solid.is_filled([i, j + d, k]);
+                let down = j >= d && !solid.is_filled([i, j - d, k]);
                 if up || down {
                     vertical = d as f64 * c;
                     break;

@@ -316,8 +316,6 @@ impl Stress {
 /// The solid's filled cells with their as-printed masses, numbered compactly.
 struct MassGrid<'a> {
     solid: &'a Solid,
-    /// Each cell's number among the filled ones; `u32::MAX` where empty.
-    number: Vec<u32>,
     /// The grid index of each filled cell.
     cells: Vec<usize>,
     mass_g: Vec<f64>,
@@ -329,13 +327,8 @@ impl<'a> MassGrid<'a> {
     fn new(solid: &'a Solid, profile: &PrintProfile, lowest_y: f64) -> Self {
         let density = print_density(solid, profile);
         let g_per_cell = profile.density_g_cm3 * 1e-3 * solid.cell_mm.powi(3);
-        let mut number = vec![u32::MAX; solid.cell_count()];
-        for (k, &(n, _)) in density.iter().enumerate() {
-            number[n] = k as u32;
-        }
         MassGrid {
             solid,
-            number,
             cells: density.iter().map(|&(n, _)| n).collect(),
             mass_g: density.iter().map(|&(_, f)| f * g_per_cell).collect(),
             floor_y: lowest_y + profile.floor_tolerance_mm,
@@ -384,44 +377,45 @@ impl Runs {
     fn new(grid: &MassGrid, axis: usize) -> Runs {
         let solid = grid.solid;
         let (u, w) = in_plane_axes(axis);
-        // Runs along x where the layers allow it: those cells lie next to each other in memory.
+        // Runs along x where the layers allow it, rows along the other axis. The filled cells come
+        // in index order (z, then y, then x); sorted stably by their layer they come by layer, row
+        // and place along the run, for each of the three axes.
         let (run_axis, row_axis) = if w == 0 { (w, u) } else { (u, w) };
-        let stride = [1, solid.dims[0], solid.dims[0] * solid.dims[1]];
-        let mut layer_start = vec![0];
-        let mut runs = Vec::new();
+        let coordinates: Vec<[usize; 3]> = grid.cells.iter().map(|&n| solid.cell_at(n)).collect();
+        let mut layer_start = vec![0usize; solid.dims[axis] + 1];
+        for c in &coordinates {
+            layer_start[c[axis] + 1] += 1;
+        }
+        for l in 0..solid.dims[axis] {
+            layer_start[l + 1] += layer_start[l];
+        }
+        let mut next = layer_start.clone();
+        let mut order = vec![0usize; coordinates.len()];
+        for (k, c) in coordinates.iter().enumerate() {
+            order[next[c[axis]]] = k;
+            next[c[axis]] += 1;
+        }
+        let mut runs: Vec<Run> = Vec::new();
+        let mut run_start = vec![0usize; solid.dims[axis] + 1];
         for layer in 0..solid.dims[axis] {
-            for row in 0..solid.dims[row_axis] {
-                let first = layer * stride[axis] + row * stride[row_axis];
-                let mut open: Option<Run> = None;
-                for along in 0..=solid.dims[run_axis] {
-                    let number = if along < solid.dims[run_axis] {
-                        grid.number[first + along * stride[run_axis]]
-                    } else {
-                        u32::MAX
-                    };
-                    if number == u32::MAX {
-                        runs.extend(open.take());
-                        continue;
+            for &k in &order[layer_start[layer]..layer_start[layer + 1]] {
+                let c = coordinates[k];
+                let centre = solid.centre(c);
+                let mass = grid.mass_g[k];
+                let cell = Piece { mass_g: mass, moment: centre * mass, on_floor: centre.y < grid.floor_y };
+                let (row, along) = (c[row_axis] as u32, c[run_axis] as u32);
+                let in_layer = runs.len() > run_start[layer];
+                match runs.last_mut() {
+                    Some(run) if in_layer && run.row == row && run.end == along => {
+                        run.end += 1;
+                        run.piece.add(cell);
                     }
-                    let n = grid.cells[number as usize];
-                    let mass = grid.mass_g[number as usize];
-                    let centre = solid.centre(solid.cell_at(n));
-                    let cell = Piece { mass_g: mass, moment: centre * mass, on_floor: centre.y < grid.floor_y };
-                    match &mut open {
-                        Some(run) => {
-                            run.end += 1;
-                            run.piece.add(cell);
-                        }
-                        None => {
-                            open =
-                                Some(Run { row: row as u32, start: along as u32, end: along as u32 + 1, piece: cell })
-                        }
-                    }
+                    _ => runs.push(Run { row, start: along, end: along + 1, piece: cell }),
                 }
             }
-            layer_start.push(runs.len());
+            run_start[layer + 1] = runs.len();
         }
-        Runs { axis, run_axis, row_axis, layer_start, runs }
+        Runs { axis, run_axis, row_axis, layer_start: run_start, runs }
     }
 
     fn layer(&self, layer: usize) -> std::ops::Range<usize> {
