@@ -42,10 +42,15 @@ impl TriangleTree {
 
     /// Every triangle the ray from `origin` along unit `direction` meets, nearest first.
     pub fn ray_hits(&self, origin: DVec3, direction: DVec3) -> Vec<Hit> {
+        self.ray_hits_within(origin, direction, f64::INFINITY)
+    }
+
+    /// The triangles the ray meets no farther than `length` from its origin, nearest first.
+    pub fn ray_hits_within(&self, origin: DVec3, direction: DVec3, length: f64) -> Vec<Hit> {
         let inverse = direction.recip();
         let mut hits: Vec<Hit> = self
             .tree
-            .locate_with_selection_function(RayBoxes { origin, inverse })
+            .locate_with_selection_function(RayBoxes { origin, inverse, length })
             .filter_map(|b| {
                 let [p, q, r] = self.triangles[b.data];
                 ray_triangle(origin, direction, p, q, r).map(|(distance, exits)| Hit {
@@ -54,6 +59,7 @@ impl TriangleTree {
                     exits,
                 })
             })
+            .filter(|h| h.distance <= length)
             .collect();
         hits.sort_by(|a, b| a.distance.total_cmp(&b.distance));
         hits
@@ -63,26 +69,27 @@ impl TriangleTree {
 struct RayBoxes {
     origin: DVec3,
     inverse: DVec3,
+    length: f64,
 }
 
 impl SelectionFunction<TriangleBox> for RayBoxes {
     fn should_unpack_parent(&self, envelope: &AABB<[f64; 3]>) -> bool {
-        ray_meets_box(self.origin, self.inverse, envelope)
+        ray_meets_box(self.origin, self.inverse, self.length, envelope)
     }
 
     fn should_unpack_leaf(&self, leaf: &TriangleBox) -> bool {
-        ray_meets_box(self.origin, self.inverse, &leaf.envelope())
+        ray_meets_box(self.origin, self.inverse, self.length, &leaf.envelope())
     }
 }
 
-/// The slab test: does the ray meet the box at a distance of zero or more?
-fn ray_meets_box(origin: DVec3, inverse: DVec3, envelope: &AABB<[f64; 3]>) -> bool {
+/// The slab test: does the ray meet the box at a distance from zero to `length`?
+fn ray_meets_box(origin: DVec3, inverse: DVec3, length: f64, envelope: &AABB<[f64; 3]>) -> bool {
     let (lo, hi) = (DVec3::from_array(envelope.lower()), DVec3::from_array(envelope.upper()));
     let (t1, t2) = ((lo - origin) * inverse, (hi - origin) * inverse);
     // NaN (a zero direction component on a slab face) is skipped by min/max.
     let near = t1.min(t2).max_element();
     let far = t1.max(t2).min_element();
-    far >= near.max(0.0)
+    far >= near.max(0.0) && near <= length
 }
 
 /// Möller-Trumbore: the distance to the triangle, and whether the ray runs along its normal.

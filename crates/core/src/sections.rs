@@ -103,6 +103,8 @@ pub struct Slicer<'a> {
     /// A vertex this close to a plane lies on it: planes placed by arithmetic (on a grid's cell
     /// boundaries) miss a face at a round coordinate by a rounding error.
     on_plane: f64,
+    /// The vertices' coordinates along each axis, sorted.
+    sorted: [Vec<f64>; 3],
 }
 
 /// A point where the plane crosses a mesh edge, named by the edge's vertices (lower first).
@@ -120,7 +122,12 @@ impl<'a> Slicer<'a> {
         let (lo, hi) =
             positions.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
         let on_plane = if lo.x <= hi.x { 1e-9 * (hi - lo).length() } else { 0.0 };
-        Slicer { positions, triangles, on_plane }
+        let sorted = std::array::from_fn(|axis| {
+            let mut along: Vec<f64> = positions.iter().map(|p| p[axis]).collect();
+            along.sort_by(f64::total_cmp);
+            along
+        });
+        Slicer { positions, triangles, on_plane, sorted }
     }
 
     /// The section of the mesh by one plane, testing every triangle.
@@ -169,7 +176,8 @@ impl<'a> Slicer<'a> {
 
     /// Whether some vertex lies on the plane, so that the cuts looking either way differ.
     pub fn touches_vertex(&self, axis: usize, offset: f64) -> bool {
-        self.positions.iter().any(|p| (p[axis] - offset).abs() <= self.on_plane)
+        let along = &self.sorted[axis];
+        along.get(along.partition_point(|&x| x < offset - self.on_plane)).is_some_and(|&x| x <= offset + self.on_plane)
     }
 
     fn crossing(&self, (a, b): Node, cut: Cut) -> [f64; 2] {

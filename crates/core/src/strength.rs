@@ -118,9 +118,16 @@ impl Strength {
 
 /// Runs the strength analysis.
 pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
-    let thesis = thesis_weakness::analyse(model);
-    let field = thickness::measure(model, profile);
-    let mut loads = section_loads(model, solid, profile);
+    // The three parts at once: each spreads over the cores, and together they leave none idle
+    // while one of them finishes its last task.
+    let (thesis, field, mut loads) = std::thread::scope(|scope| {
+        let thesis = scope.spawn(|| thesis_weakness::analyse(model));
+        let field = scope.spawn(|| thickness::measure(model, profile));
+        let loads = section_loads(model, solid, profile);
+        let thesis = thesis.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        let field = field.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        (thesis, field, loads)
+    });
     loads.sort_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor));
 
     let to_file = |p: DVec3| round_point(model.up.to_file(p).to_array());
@@ -178,24 +185,42 @@ pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> Ve
     let triangles = model.solid_triangles();
     let slicer = Slicer::new(&positions, &triangles);
     let grid = MassGrid::new(solid, profile, positions.iter().map(|p| p.y).fold(f64::INFINITY, f64::min));
-    let tasks: Vec<(usize, Side)> = (0..3).flat_map(|axis| [(axis, Side::Above), (axis, Side::Below)]).collect();
+    let step = ((profile.section_spacing_mm / solid.cell_mm).round() as usize).max(1);
+    let offset = |axis: usize, k: usize| solid.origin[axis] + k as f64 * solid.cell_mm;
+    // The first pass's cuts, once per axis: looking the other way differs only where a vertex
+    // lies on the plane.
+    let first_pass = crate::parallel::map(&[0, 1, 2], |&axis| {
+        let ks: Vec<usize> = (step / 2..solid.dims[axis]).step_by(step).filter(|&k| k > 0).collect();
+        let offsets: Vec<f64> = ks.iter().map(|&k| offset(axis, k)).collect();
+        let above = slicer.sections(axis, &offsets, Side::Above);
+        let mut below: Vec<Section> = above
+            .iter()
+            .map(|s| Section { cut: Cut { side: Side::Below, ..s.cut }, regions: s.regions.clone() })
+            .collect();
+        let touching: Vec<usize> = (0..ks.len()).filter(|&i| slicer.touches_vertex(axis, offsets[i])).collect();
+        let touching_offsets: Vec<f64> = touching.iter().map(|&i| offsets[i]).collect();
+        for (i, section) in touching.into_iter().zip(slicer.sections(axis, &touching_offsets, Side::Below)) {
+            below[i] = section;
+        }
+        (ks, above, below)
+    });
     let runs = crate::parallel::map(&[0, 1, 2], |&axis| Runs::new(&grid, axis));
+    let tasks: Vec<(usize, Side)> = (0..3).flat_map(|axis| [(axis, Side::Above), (axis, Side::Below)]).collect();
     crate::parallel::map(&tasks, |&(axis, side)| {
         let pieces = PiecesBeyond::sweep(&runs[axis], side);
-        let boundaries = solid.dims[axis];
-        let step = ((profile.section_spacing_mm / solid.cell_mm).round() as usize).max(1);
-        let evaluate = |ks: &[usize]| -> Vec<(usize, SectionLoad)> {
-            let offsets: Vec<f64> = ks.iter().map(|&k| solid.origin[axis] + k as f64 * solid.cell_mm).collect();
-            let sections = slicer.sections(axis, &offsets, side);
-            ks.iter().zip(sections).flat_map(|(&k, section)| loads_on(&section, k, &pieces, &grid, profile)).collect()
+        let (ks, above, below) = &first_pass[axis];
+        let sections = if side == Side::Above { above } else { below };
+        let loads = |ks: &[usize], sections: &[Section]| -> Vec<(usize, SectionLoad)> {
+            ks.iter().zip(sections).flat_map(|(&k, section)| loads_on(section, k, &pieces, &grid, profile)).collect()
         };
-        let coarse: Vec<usize> = (step / 2..boundaries).step_by(step).filter(|&k| k > 0).collect();
-        let mut found = evaluate(&coarse);
+        let mut found = loads(ks, sections);
+        // Then every cell boundary around the weakest cut of the first pass.
         if let Some(&(k, _)) = found.iter().min_by(|a, b| a.1.safety_factor.total_cmp(&b.1.safety_factor)) {
-            let around: Vec<usize> = (k.saturating_sub(step - 1).max(1)..(k + step).min(boundaries))
-                .filter(|j| !coarse.contains(j))
+            let around: Vec<usize> = (k.saturating_sub(step - 1).max(1)..(k + step).min(solid.dims[axis]))
+                .filter(|j| !ks.contains(j))
                 .collect();
-            found.extend(evaluate(&around));
+            let offsets: Vec<f64> = around.iter().map(|&k| offset(axis, k)).collect();
+            found.extend(loads(&around, &slicer.sections(axis, &offsets, side)));
         }
         found.into_iter().map(|(_, l)| l).collect::<Vec<_>>()
     })
@@ -316,23 +341,28 @@ impl Stress {
 /// The solid's filled cells with their as-printed masses, numbered compactly.
 struct MassGrid<'a> {
     solid: &'a Solid,
-    /// The grid index of each filled cell.
-    cells: Vec<usize>,
-    mass_g: Vec<f64>,
-    /// Cells whose centre is within the floor tolerance of the model's lowest point.
-    floor_y: f64,
+    /// Each filled cell's place in the grid, in index order, and what it weighs.
+    cells: Vec<[usize; 3]>,
+    pieces: Vec<Piece>,
 }
 
 impl<'a> MassGrid<'a> {
+    /// `lowest_y`: the model's lowest point; cells whose centre is within the floor tolerance of it
+    /// stand on the build plate.
     fn new(solid: &'a Solid, profile: &PrintProfile, lowest_y: f64) -> Self {
         let density = print_density(solid, profile);
         let g_per_cell = profile.density_g_cm3 * 1e-3 * solid.cell_mm.powi(3);
-        MassGrid {
-            solid,
-            cells: density.iter().map(|&(n, _)| n).collect(),
-            mass_g: density.iter().map(|&(_, f)| f * g_per_cell).collect(),
-            floor_y: lowest_y + profile.floor_tolerance_mm,
-        }
+        let floor_y = lowest_y + profile.floor_tolerance_mm;
+        let cells: Vec<[usize; 3]> = density.iter().map(|&(n, _)| solid.cell_at(n)).collect();
+        let pieces = cells
+            .iter()
+            .zip(&density)
+            .map(|(&cell, &(_, fill))| {
+                let (centre, mass_g) = (solid.centre(cell), fill * g_per_cell);
+                Piece { mass_g, moment: centre * mass_g, on_floor: centre.y < floor_y }
+            })
+            .collect();
+        MassGrid { solid, cells, pieces }
     }
 }
 
@@ -381,9 +411,9 @@ impl Runs {
         // in index order (z, then y, then x); sorted stably by their layer they come by layer, row
         // and place along the run, for each of the three axes.
         let (run_axis, row_axis) = if w == 0 { (w, u) } else { (u, w) };
-        let coordinates: Vec<[usize; 3]> = grid.cells.iter().map(|&n| solid.cell_at(n)).collect();
+        let coordinates = &grid.cells;
         let mut layer_start = vec![0usize; solid.dims[axis] + 1];
-        for c in &coordinates {
+        for c in coordinates {
             layer_start[c[axis] + 1] += 1;
         }
         for l in 0..solid.dims[axis] {
@@ -399,10 +429,7 @@ impl Runs {
         let mut run_start = vec![0usize; solid.dims[axis] + 1];
         for layer in 0..solid.dims[axis] {
             for &k in &order[layer_start[layer]..layer_start[layer + 1]] {
-                let c = coordinates[k];
-                let centre = solid.centre(c);
-                let mass = grid.mass_g[k];
-                let cell = Piece { mass_g: mass, moment: centre * mass, on_floor: centre.y < grid.floor_y };
+                let (c, cell) = (coordinates[k], grid.pieces[k]);
                 let (row, along) = (c[row_axis] as u32, c[run_axis] as u32);
                 let in_layer = runs.len() > run_start[layer];
                 match runs.last_mut() {

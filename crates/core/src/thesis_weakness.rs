@@ -20,7 +20,7 @@
 
 use crate::model::Model;
 use serde::Serialize;
-use std::collections::{HashMap, HashSet, VecDeque};
+use std::collections::{HashMap, VecDeque};
 use std::f64::consts::FRAC_1_SQRT_2;
 
 /// Table 4.2.
@@ -58,8 +58,11 @@ pub fn analyse(model: &Model) -> ThesisWeakness {
     if longest > 0.0 {
         let positions: Vec<[f64; 3]> = model.positions.iter().map(|p| ((*p - lo) / longest).to_array()).collect();
         let triangles: Vec<[u32; 3]> = model.triangles.iter().map(|t| t.vertices).collect();
-        let per_axis = crate::parallel::map(&[0, 1, 2], |&axis| axis_weakness(&positions, &triangles, axis));
-        for w in per_axis {
+        // Each axis's cuts in four interleaved shares, so that every core has work to the end.
+        let tasks: Vec<(usize, usize)> = (0..3).flat_map(|axis| (0..SHARES).map(move |share| (axis, share))).collect();
+        let per_task =
+            crate::parallel::map(&tasks, |&(axis, share)| cuts_weakness(&positions, &triangles, axis, share));
+        for w in per_task {
             weakness.iter_mut().zip(w).for_each(|(total, w)| *total += w);
         }
     }
@@ -73,8 +76,11 @@ pub fn analyse(model: &Model) -> ThesisWeakness {
     }
 }
 
-/// The weakness the cuts along one axis give each vertex.
-fn axis_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize) -> Vec<f64> {
+const SHARES: usize = 4;
+
+/// The weakness that one share of the cuts along an axis (those numbered `share` modulo
+/// [`SHARES`]) gives each vertex.
+fn cuts_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize, share: usize) -> Vec<f64> {
     let extent = positions.iter().map(|p| p[axis]).fold(0.0, f64::max);
     // count = (highest - lowest) / crossSectionDistance, cuts at lowest + i * distance.
     let count = (extent / CROSS_SECTION_DISTANCE) as usize;
@@ -84,8 +90,10 @@ fn axis_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize) ->
         let (lo, hi) = (h[0].min(h[1]).min(h[2]), h[0].max(h[1]).max(h[2]));
         let first = (lo / CROSS_SECTION_DISTANCE).floor().max(0.0) as usize;
         let last = ((hi / CROSS_SECTION_DISTANCE).ceil() as usize).min(count);
-        for cut in per_cut.iter_mut().take(last).skip(first) {
-            cut.push(t);
+        for (i, cut) in per_cut.iter_mut().enumerate().take(last).skip(first) {
+            if i % SHARES == share {
+                cut.push(t);
+            }
         }
     }
     // In-plane axes as the thesis walks them: "lowest" is y for cuts along x and z, z along y.
@@ -95,14 +103,14 @@ fn axis_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize) ->
         _ => (0, 1),
     };
     let mut weakness = vec![0.0; positions.len()];
-    for (i, candidates) in per_cut.iter().enumerate() {
+    for (i, candidates) in per_cut.iter().enumerate().skip(share).step_by(SHARES) {
         let height = i as f64 * CROSS_SECTION_DISTANCE;
         // Points are told apart by position (to a billionth of the model, past rounding), as the
         // thesis's graph is a set of points: where the cut passes through a vertex, the crossings
         // of its edges are one point.
         let mut points: Vec<Crossing> = Vec::new();
         let mut number: HashMap<[i64; 2], usize> = HashMap::new();
-        let mut graph: HashMap<usize, Vec<usize>> = HashMap::new();
+        let mut graph: Vec<Vec<usize>> = Vec::new();
         let mut node = |(a, b): (u32, u32)| {
             let (pa, pb) = (positions[a as usize], positions[b as usize]);
             let t = (height - pa[axis]) / (pb[axis] - pa[axis]);
@@ -110,9 +118,11 @@ fn axis_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize) ->
             let at = [along(right), along(up)];
             *number.entry(at.map(|x| (x * 1e9).round() as i64)).or_insert_with(|| {
                 points.push(Crossing { at, edge: (a, b), t });
+                graph.push(Vec::new());
                 points.len() - 1
             })
         };
+        let mut edges = Vec::new();
         for &t in candidates {
             let tri = triangles[t];
             let above = tri.map(|v| positions[v as usize][axis] > height);
@@ -121,9 +131,12 @@ fn axis_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize) ->
             if let [a, b] = crossed[..]
                 && a != b
             {
-                graph.entry(a).or_default().push(b);
-                graph.entry(b).or_default().push(a);
+                edges.push((a, b));
             }
+        }
+        for (a, b) in edges {
+            graph[a].push(b);
+            graph[b].push(a);
         }
         for part in connected_parts(&graph) {
             let outline = find_outline(&graph, &part, |n| points[n].at);
@@ -140,20 +153,20 @@ fn axis_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize) ->
 }
 
 /// The connected parts of a cut's graph (the thesis's FindConnectedGraph), in a fixed order.
-fn connected_parts(graph: &HashMap<usize, Vec<usize>>) -> Vec<Vec<usize>> {
-    let mut nodes: Vec<usize> = graph.keys().copied().collect();
-    nodes.sort_unstable();
-    let mut seen = HashSet::new();
+fn connected_parts(graph: &[Vec<usize>]) -> Vec<Vec<usize>> {
+    let mut seen = vec![false; graph.len()];
     let mut parts = Vec::new();
-    for start in nodes {
-        if !seen.insert(start) {
+    for start in 0..graph.len() {
+        if seen[start] || graph[start].is_empty() {
             continue;
         }
+        seen[start] = true;
         let mut part = vec![start];
         let mut queue = VecDeque::from([start]);
         while let Some(n) = queue.pop_front() {
-            for &m in &graph[&n] {
-                if seen.insert(m) {
+            for &m in &graph[n] {
+                if !seen[m] {
+                    seen[m] = true;
                     part.push(m);
                     queue.push_back(m);
                 }
@@ -166,7 +179,7 @@ fn connected_parts(graph: &HashMap<usize, Vec<usize>>) -> Vec<Vec<usize>> {
 
 /// The thesis's FindOutline: from the lowest point, with the previous point one unit to its
 /// right, always on to the neighbour at the largest clockwise angle.
-fn find_outline(graph: &HashMap<usize, Vec<usize>>, part: &[usize], point: impl Fn(usize) -> [f64; 2]) -> Vec<usize> {
+fn find_outline(graph: &[Vec<usize>], part: &[usize], point: impl Fn(usize) -> [f64; 2]) -> Vec<usize> {
     let start = *part
         .iter()
         .min_by(|&&a, &&b| {
@@ -183,7 +196,7 @@ fn find_outline(graph: &HashMap<usize, Vec<usize>>, part: &[usize], point: impl 
     loop {
         let c = point(current);
         let back = [previous[0] - c[0], previous[1] - c[1]];
-        let next = graph[&current].iter().copied().max_by(|&a, &b| {
+        let next = graph[current].iter().copied().max_by(|&a, &b| {
             let angle = |n: usize| {
                 let p = point(n);
                 clockwise_angle(back, [p[0] - c[0], p[1] - c[1]])

@@ -7,7 +7,7 @@
 //! to the inward normal: on a plate every ray then gives the plate's thickness, where a plain
 //! average of lengths would overstate it.
 
-use crate::bvh::{Hit, TriangleTree};
+use crate::bvh::TriangleTree;
 use crate::model::Model;
 use crate::profile::PrintProfile;
 use glam::DVec3;
@@ -21,6 +21,9 @@ const CONE_ANGLE_DEG: f64 = 20.0;
 /// for a model so large the count would pass the cap.
 const SAMPLE_SPACING_MM: f64 = 2.0;
 const MAX_SAMPLES: f64 = 30_000.0;
+/// Rays look this far for the far side of a wall: thicker than this, a wall is no concern, and
+/// short rays pass few triangles.
+const MAX_THICKNESS_MM: f64 = 20.0;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ThicknessSample {
@@ -147,17 +150,14 @@ fn thickness_at(tree: &TriangleTree, p: DVec3, inward: DVec3) -> Option<f64> {
     Some(lengths[lengths.len() / 2])
 }
 
-/// How far the ray goes before it leaves the solid: the winding number at the origin is the
-/// count of exits minus entries along the whole ray, and each hit moves it by one. Hits at the
-/// same place count together, so passing from one primitive into another that touches it face
-/// to face is not leaving the solid.
+/// How far the ray goes before it leaves the solid, if it does within [`MAX_THICKNESS_MM`], and
+/// through which triangle. The origin lies just inside one outer face, so its winding number is 1;
+/// each hit moves it by one, and hits at the same place count together, so passing from one
+/// primitive into another that touches it face to face is not leaving the solid.
 fn exit_distance(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> Option<(f64, usize)> {
     const SAME_PLACE_MM: f64 = 1e-6;
-    let hits = tree.ray_hits(origin, direction);
-    let mut winding = winding_of(&hits);
-    if winding <= 0 {
-        return None; // the origin is not inside a closed surface
-    }
+    let hits = tree.ray_hits_within(origin, direction, MAX_THICKNESS_MM);
+    let mut winding = 1;
     for (k, h) in hits.iter().enumerate() {
         winding += if h.exits { -1 } else { 1 };
         let last_here = hits.get(k + 1).is_none_or(|next| next.distance - h.distance > SAME_PLACE_MM);
@@ -170,11 +170,7 @@ fn exit_distance(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> Option
 
 /// The winding number of the solid's surface about a point: exits minus entries along any ray.
 fn winding(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> i64 {
-    winding_of(&tree.ray_hits(origin, direction))
-}
-
-fn winding_of(hits: &[Hit]) -> i64 {
-    hits.iter().map(|h| if h.exits { 1 } else { -1 }).sum()
+    tree.ray_hits(origin, direction).iter().map(|h| if h.exits { 1 } else { -1 }).sum()
 }
 
 impl ThicknessField {
