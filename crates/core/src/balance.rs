@@ -129,35 +129,35 @@ pub fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<(usize, f64)>
         }
         k = end;
     }
-    filled
-        .iter()
-        .map(|&n| {
-            let [i, j, k] = solid.cell_at(n);
-            // Across the layer: the nearest empty cell centre over the rows of z within reach (exact
-            // Euclidean distance from the distances along x); the surface lies half a cell short of it.
-            let mut nearest = f64::INFINITY;
-            for kk in k.saturating_sub(reach)..=(k + reach).min(dz - 1) {
-                let dx = along_x[solid.index([i, j, kk])];
-                if dx < far {
-                    let dk = kk as f64 - k as f64;
-                    nearest = nearest.min((f64::from(dx) * f64::from(dx) + dk * dk).sqrt() * c);
-                }
+    let chunks: Vec<&[usize]> = filled.chunks(1 << 16).collect();
+    let along_x = &along_x;
+    let density_of = |n: usize| {
+        let [i, j, k] = solid.cell_at(n);
+        // Across the layer: the nearest empty cell centre over the rows of z within reach (exact
+        // Euclidean distance from the distances along x); the surface lies half a cell short of it.
+        let mut nearest = f64::INFINITY;
+        for kk in k.saturating_sub(reach)..=(k + reach).min(dz - 1) {
+            let dx = along_x[solid.index([i, j, kk])];
+            if dx < far {
+                let dk = kk as f64 - k as f64;
+                nearest = nearest.min((f64::from(dx) * f64::from(dx) + dk * dk).sqrt() * c);
             }
-            let wall_part = part(nearest - c / 2.0, wall);
-            let mut vertical = f64::INFINITY;
-            for d in 1..=vertical_reach {
-                let up = j + d < dy && !solid.is_filled([i, j + d, k]);
-                let down = j >= d && !solid.is_filled([i, j - d, k]);
-                if up || down {
-                    vertical = d as f64 * c;
-                    break;
-                }
+        }
+        let wall_part = part(nearest - c / 2.0, wall);
+        let mut vertical = f64::INFINITY;
+        for d in 1..=vertical_reach {
+            let up = j + d < dy && !solid.is_filled([i, j + d, k]);
+            let down = j >= d && !solid.is_filled([i, j - d, k]);
+            if up || down {
+                vertical = d as f64 * c;
+                break;
             }
-            let skin_part = part(vertical - c / 2.0, skin);
-            let shell = wall_part.max(skin_part);
-            (n, shell + (1.0 - shell) * profile.infill)
-        })
-        .collect()
+        }
+        let skin_part = part(vertical - c / 2.0, skin);
+        let shell = wall_part.max(skin_part);
+        (n, shell + (1.0 - shell) * profile.infill)
+    };
+    crate::parallel::map(&chunks, |chunk| chunk.iter().map(|&n| density_of(n)).collect::<Vec<_>>()).concat()
 }
 
 /// What the model stands on: the plate's height, the top of the floor tolerance band and the hull

@@ -204,7 +204,7 @@ pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> Ve
         }
         (ks, above, below)
     });
-    let runs = crate::parallel::map(&[0, 1, 2], |&axis| Runs::new(&grid, axis));
+    let runs = Runs::of(&grid);
     let tasks: Vec<(usize, Side)> = (0..3).flat_map(|axis| [(axis, Side::Above), (axis, Side::Below)]).collect();
     crate::parallel::map(&tasks, |&(axis, side)| {
         let pieces = PiecesBeyond::sweep(&runs[axis], side);
@@ -341,28 +341,31 @@ impl Stress {
 /// The solid's filled cells with their as-printed masses, numbered compactly.
 struct MassGrid<'a> {
     solid: &'a Solid,
-    /// Each filled cell's place in the grid, in index order, and what it weighs.
-    cells: Vec<[usize; 3]>,
-    pieces: Vec<Piece>,
+    /// Each filled cell's grid index, in index order, and how much of it the printer fills.
+    density: Vec<(usize, f64)>,
+    grams_per_cell: f64,
+    /// Cells whose centre lies below this stand on the build plate.
+    floor_y: f64,
 }
 
 impl<'a> MassGrid<'a> {
     /// `lowest_y`: the model's lowest point; cells whose centre is within the floor tolerance of it
     /// stand on the build plate.
     fn new(solid: &'a Solid, profile: &PrintProfile, lowest_y: f64) -> Self {
-        let density = print_density(solid, profile);
-        let g_per_cell = profile.density_g_cm3 * 1e-3 * solid.cell_mm.powi(3);
-        let floor_y = lowest_y + profile.floor_tolerance_mm;
-        let cells: Vec<[usize; 3]> = density.iter().map(|&(n, _)| solid.cell_at(n)).collect();
-        let pieces = cells
-            .iter()
-            .zip(&density)
-            .map(|(&cell, &(_, fill))| {
-                let (centre, mass_g) = (solid.centre(cell), fill * g_per_cell);
-                Piece { mass_g, moment: centre * mass_g, on_floor: centre.y < floor_y }
-            })
-            .collect();
-        MassGrid { solid, cells, pieces }
+        MassGrid {
+            solid,
+            density: print_density(solid, profile),
+            grams_per_cell: profile.density_g_cm3 * 1e-3 * solid.cell_mm.powi(3),
+            floor_y: lowest_y + profile.floor_tolerance_mm,
+        }
+    }
+
+    /// The `k`th filled cell's place in the grid and what it weighs.
+    fn cell(&self, k: usize) -> ([usize; 3], Piece) {
+        let (n, fill) = self.density[k];
+        let cell = self.solid.cell_at(n);
+        let (centre, mass_g) = (self.solid.centre(cell), fill * self.grams_per_cell);
+        (cell, Piece { mass_g, moment: centre * mass_g, on_floor: centre.y < self.floor_y })
     }
 }
 
@@ -404,45 +407,84 @@ struct Runs {
 }
 
 impl Runs {
+    /// The runs for each of the three axes. Runs go along x where the layers allow it (along y
+    /// for layers across x), rows along the remaining axis.
+    fn of(grid: &MassGrid) -> [Runs; 3] {
+        let [across_x, along_z] = crate::parallel::map(&[0, 2], |&axis| Runs::new(grid, axis))
+            .try_into()
+            .unwrap_or_else(|_| unreachable!("two axes, two results"));
+        let across_y = along_z.regrouped(grid.solid.dims[1]);
+        [across_x, across_y, along_z]
+    }
+
     fn new(grid: &MassGrid, axis: usize) -> Runs {
         let solid = grid.solid;
         let (u, w) = in_plane_axes(axis);
-        // Runs along x where the layers allow it, rows along the other axis. The filled cells come
-        // in index order (z, then y, then x); sorted stably by their layer they come by layer, row
-        // and place along the run, for each of the three axes.
         let (run_axis, row_axis) = if w == 0 { (w, u) } else { (u, w) };
-        let coordinates = &grid.cells;
-        let mut layer_start = vec![0usize; solid.dims[axis] + 1];
-        for c in coordinates {
-            layer_start[c[axis] + 1] += 1;
-        }
-        for l in 0..solid.dims[axis] {
-            layer_start[l + 1] += layer_start[l];
-        }
-        let mut next = layer_start.clone();
-        let mut order = vec![0usize; coordinates.len()];
-        for (k, c) in coordinates.iter().enumerate() {
-            order[next[c[axis]]] = k;
-            next[c[axis]] += 1;
-        }
-        let mut runs: Vec<Run> = Vec::new();
-        let mut run_start = vec![0usize; solid.dims[axis] + 1];
-        for layer in 0..solid.dims[axis] {
-            for &k in &order[layer_start[layer]..layer_start[layer + 1]] {
-                let (c, cell) = (coordinates[k], grid.pieces[k]);
-                let (row, along) = (c[row_axis] as u32, c[run_axis] as u32);
-                let in_layer = runs.len() > run_start[layer];
-                match runs.last_mut() {
-                    Some(run) if in_layer && run.row == row && run.end == along => {
-                        run.end += 1;
-                        run.piece.add(cell);
-                    }
-                    _ => runs.push(Run { row, start: along, end: along + 1, piece: cell }),
-                }
+        let dims = solid.dims;
+        // The filled cells come in index order: z, then y, then x, which is already by layer, row
+        // and place along the run for layers across z; for layers across x they are sorted stably
+        // by their layer first.
+        let order: Vec<u32> = if axis == 2 {
+            (0..grid.density.len() as u32).collect()
+        } else {
+            let layer_of = |n: usize| n % dims[0];
+            let mut next = vec![0usize; dims[0] + 1];
+            for &(n, _) in &grid.density {
+                next[layer_of(n) + 1] += 1;
             }
-            run_start[layer + 1] = runs.len();
+            for l in 0..dims[0] {
+                next[l + 1] += next[l];
+            }
+            let mut order = vec![0u32; grid.density.len()];
+            for (k, &(n, _)) in grid.density.iter().enumerate() {
+                order[next[layer_of(n)]] = k as u32;
+                next[layer_of(n)] += 1;
+            }
+            order
+        };
+        let mut runs: Vec<Run> = Vec::new();
+        let mut layer_start = vec![0usize; dims[axis] + 1];
+        let mut layer = 0;
+        for &k in &order {
+            let (c, cell) = grid.cell(k as usize);
+            while layer < c[axis] {
+                layer += 1;
+                layer_start[layer] = runs.len();
+            }
+            let (row, along) = (c[row_axis] as u32, c[run_axis] as u32);
+            let in_layer = runs.len() > layer_start[layer];
+            match runs.last_mut() {
+                Some(run) if in_layer && run.row == row && run.end == along => {
+                    run.end += 1;
+                    run.piece.add(cell);
+                }
+                _ => runs.push(Run { row, start: along, end: along + 1, piece: cell }),
+            }
         }
-        Runs { axis, run_axis, row_axis, layer_start: run_start, runs }
+        layer_start[layer + 1..].fill(runs.len());
+        Runs { axis, run_axis, row_axis, layer_start, runs }
+    }
+
+    /// The runs along x of layers across z, regrouped as the runs of the `layers` layers across
+    /// y: the same runs, with their row (y) as the layer and their layer (z) as the row.
+    fn regrouped(&self, layers: usize) -> Runs {
+        let mut next = vec![0usize; layers + 1];
+        for r in &self.runs {
+            next[r.row as usize + 1] += 1;
+        }
+        for l in 0..layers {
+            next[l + 1] += next[l];
+        }
+        let layer_start = next.clone();
+        let mut runs = vec![Run { row: 0, start: 0, end: 0, piece: Piece::default() }; self.runs.len()];
+        for z in 0..self.layer_start.len() - 1 {
+            for r in &self.runs[self.layer(z)] {
+                runs[next[r.row as usize]] = Run { row: z as u32, ..*r };
+                next[r.row as usize] += 1;
+            }
+        }
+        Runs { axis: 1, run_axis: 0, row_axis: 2, layer_start, runs }
     }
 
     fn layer(&self, layer: usize) -> std::ops::Range<usize> {
