@@ -10,3 +10,13 @@ pub(crate) fn round_to(x: f64, step: f64) -> f64 {
 pub(crate) fn round_point(p: [f64; 3]) -> [f64; 3] {
     p.map(|x| round_to(x, 1e-3))
 }
+
+/// A figure that spans many orders of magnitude (a safety factor, a stress), to four significant
+/// digits.
+pub(crate) fn round_significant(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let scale = 10f64.powi(3 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
+}

@@ -17,7 +17,7 @@
 
 use crate::balance::print_density;
 use crate::model::Model;
-use crate::numbers::{round_point, round_to};
+use crate::numbers::{round_point, round_significant, round_to};
 use crate::profile::PrintProfile;
 use crate::sections::{Cut, Region, Section, Side, Slicer, in_plane_axes};
 use crate::solid::Solid;
@@ -147,7 +147,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength
         }
     }
     let weakest_sections = weakest.iter().map(|l| weak_section(l, model)).collect();
-    let min_safety_factor = loads.first().map(|l| round_to(l.safety_factor, 1e-3));
+    let min_safety_factor = loads.first().map(|l| round_significant(l.safety_factor));
     Strength {
         approved: thin_regions.is_empty() && min_safety_factor.is_none_or(|f| f >= 1.0),
         thesis,
@@ -171,10 +171,10 @@ fn weak_section(load: &SectionLoad, model: &Model) -> WeakSection {
         axis: ["x", "y", "z"][axis],
         offset_mm: round_to(position[axis], 1e-3),
         area_mm2: round_to(load.area_mm2, 1e-3),
-        safety_factor: round_to(load.safety_factor, 1e-3),
+        safety_factor: round_significant(load.safety_factor),
         position_mm: round_point(position.to_array()),
-        stress_mpa: round_to(load.stress_mpa, 1e-4),
-        load_n: round_to(load.load_n, 1e-4),
+        stress_mpa: round_significant(load.stress_mpa),
+        load_n: round_significant(load.load_n),
     }
 }
 

@@ -110,3 +110,27 @@ fn every_corpus_model_matches_trimesh() {
     }
     assert!(failures.is_empty(), "{} mismatches:\n{}", failures.len(), failures.join("\n"));
 }
+
+/// Strength on every corpus model: it finishes, every figure is finite, every thin region is
+/// under the minimum feature, and the weakest sections come weakest first.
+#[test]
+fn every_corpus_model_gets_a_sound_strength_report() {
+    let Some(dir) = corpus_dir() else { return };
+    let expected: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("expected.json")).unwrap()).unwrap();
+    let profile = PrintProfile::default();
+    for (name, facts) in expected["models"].as_object().unwrap() {
+        let up: UpAxis = facts["up"].as_str().unwrap().parse().unwrap();
+        let model = load_path(&dir.join(name), &ImportOptions { up: Some(up) }).unwrap().model;
+        let solid = printready_core::solid::Solid::build(&model, &profile);
+        let report = printready_core::strength::analyse(&model, &solid, &profile);
+        let min_feature = 2.0 * profile.nozzle_mm;
+        assert!(report.thin_regions.iter().all(|t| t.thickness_mm <= min_feature), "{name}");
+        assert!(report.min_thickness_mm.is_none_or(|t| t.is_finite() && t >= 0.0), "{name}");
+        let factors: Vec<f64> = report.weakest_sections.iter().map(|w| w.safety_factor).collect();
+        assert!(factors.iter().all(|f| f.is_finite() && *f > 0.0), "{name}: {factors:?}");
+        assert!(factors.windows(2).all(|w| w[0] <= w[1]), "{name}: {factors:?}");
+        assert_eq!(report.min_safety_factor, factors.first().copied(), "{name}");
+        assert!(report.thesis.max_weakness.is_finite(), "{name}");
+        assert_eq!(report.approved, report.thin_regions.is_empty() && factors.first().is_none_or(|&f| f >= 1.0));
+    }
+}
