@@ -24,7 +24,7 @@
 use glam::{DVec2, DVec3};
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::float::simplify::SimplifyShape;
-use std::collections::HashMap;
+use foldhash::{HashMap, HashMapExt};
 
 /// Which side of the plane a cut looks at: its section is that of the material just beyond the
 /// plane on that side, so a plane on the face between a cube and an arm sees the arm's root when

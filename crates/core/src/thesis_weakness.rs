@@ -20,7 +20,10 @@
 
 use crate::model::Model;
 use serde::Serialize;
-use std::collections::{HashMap, VecDeque};
+// foldhash: the points of a cut are hashed by the million, and SipHash's protection against
+// crafted keys buys nothing here.
+use foldhash::{HashMap, HashMapExt};
+use std::collections::VecDeque;
 use std::f64::consts::FRAC_1_SQRT_2;
 
 /// Table 4.2.
