@@ -21,10 +21,10 @@
 //! assert!((section.regions[0].area - 1.0).abs() < 1e-12);
 //! ```
 
+use foldhash::{HashMap, HashMapExt};
 use glam::{DVec2, DVec3};
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::float::simplify::SimplifyShape;
-use foldhash::{HashMap, HashMapExt};
 
 /// Which side of the plane a cut looks at: its section is that of the material just beyond the
 /// plane on that side, so a plane on the face between a cube and an arm sees the arm's root when
