@@ -114,10 +114,10 @@ impl ModelReport {
 
     /// Adds the suggested fixes for what the analyses rejected.
     pub fn add_suggestions(&mut self, loaded: &Loaded, profile: &PrintProfile) {
-        let (Some(c), Some(b)) = (&self.connectedness, &self.balance) else { return };
+        let (Some(c), Some(b), Some(s)) = (&self.connectedness, &self.balance, &self.strength) else { return };
         let model = &loaded.model;
         let scale = model.print_scale(profile.target_size_mm);
-        let list = suggestions::suggest(model, c, b, profile)
+        let list = suggestions::suggest(model, c, b, s, profile)
             .iter()
             .filter_map(|s| SuggestionReport::new(s, model, scale))
             .collect();

@@ -1,5 +1,6 @@
 //! Suggested fixes from the analyses, each a ready correction: the shortest strut that joins
-//! each separate piece to the main one, and the lowest pedestal that makes the model stand.
+//! each separate piece to the main one, the lowest pedestal that makes the model stand, and a
+//! strut through the weakest section that makes the model survive a drop.
 
 use crate::balance::{self, Balance};
 use crate::connectedness::Connectedness;
@@ -7,9 +8,13 @@ use crate::corrections::{Correction, History};
 use crate::model::Model;
 use crate::profile::PrintProfile;
 use crate::solid::Solid;
+use crate::strength::{self, Strength};
 use glam::DVec3;
 use rstar::RTree;
 use rstar::primitives::GeomWithData;
+
+/// The radius of a strut a child can hold without snapping it, millimetres at print scale.
+const STRUT_RADIUS_MM: f64 = 1.5;
 
 /// A correction with the reason it is offered, in a child's words.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,16 +24,25 @@ pub struct Suggestion {
 }
 
 /// Suggestions for what the analyses reject: struts first (a piece apart cannot be balanced),
-/// then a pedestal.
+/// then a pedestal, then, for a model that is connected and stands, a strut through the place
+/// that would break.
 pub fn suggest(
     model: &Model,
     connectedness: &Connectedness,
     balance: &Balance,
+    strength: &Strength,
     profile: &PrintProfile,
 ) -> Vec<Suggestion> {
     let mut out = struts(model, connectedness, profile);
     if !balance.approved
         && let Some(s) = pedestal(model, profile)
+    {
+        out.push(s);
+    }
+    // One piece, perhaps held by a neck: the strut through the weakest place thickens the neck too.
+    if out.is_empty()
+        && connectedness.groups == 1
+        && let Some(s) = reinforcement(model, strength, profile)
     {
         out.push(s);
     }
@@ -55,24 +69,83 @@ fn struts(model: &Model, connectedness: &Connectedness, profile: &PrintProfile) 
     }
     let scale = model.print_scale(profile.target_size_mm);
     // Two nozzle widths is the thinnest that prints; a strut a child can hold is thicker.
-    let radius_mm = (2.0 * profile.nozzle_mm).max(1.5);
+    let radius_mm = (2.0 * profile.nozzle_mm).max(STRUT_RADIUS_MM);
     let main: Vec<GeomWithData<[f64; 3], ()>> =
         group_points(model, connectedness, 0).into_iter().map(|p| GeomWithData::new(p.to_array(), ())).collect();
+    let main_centre = main.iter().map(|p| DVec3::from_array(*p.geom())).sum::<DVec3>() / main.len().max(1) as f64;
     let tree = RTree::bulk_load(main);
     (1..connectedness.groups as u32)
         .filter_map(|g| {
-            let (from, to) = group_points(model, connectedness, g)
-                .into_iter()
-                .filter_map(|p| tree.nearest_neighbor(p.to_array()).map(|q| (p, DVec3::from_array(*q.geom()))))
+            let points = group_points(model, connectedness, g);
+            let (mut from, mut to) = points
+                .iter()
+                .filter_map(|&p| tree.nearest_neighbor(p.to_array()).map(|q| (p, DVec3::from_array(*q.geom()))))
                 .min_by(|a, b| a.0.distance(a.1).total_cmp(&b.0.distance(b.1)))?;
+            // Pieces that touch (along an edge, at a point) get a strut across the joint, from
+            // one piece into the other, two radii each way.
+            let radius = radius_mm / scale;
+            if from.distance(to) < 2.0 * radius {
+                let centre = points.iter().sum::<DVec3>() / points.len() as f64;
+                let across = (main_centre - centre).normalize_or(DVec3::Y);
+                let joint = (from + to) / 2.0;
+                (from, to) = (joint - across * 2.0 * radius, joint + across * 2.0 * radius);
+            }
             let length_mm = from.distance(to) * scale;
             let why = if connectedness.group_list[g as usize].floating { "floats" } else { "stands apart" };
             Some(Suggestion {
                 reason: format!("a piece {why}: a {length_mm:.1} mm strut joins it to the main one"),
-                correction: Correction::AddStrut { from, to, radius: radius_mm / scale },
+                correction: Correction::AddStrut { from, to, radius },
             })
         })
         .collect()
+}
+
+/// A strut along the weakest cut's normal through its region, thick enough that a round section
+/// would hold half again the load, and long enough (4 mm each way, doubled up to the whole model)
+/// that no section of the model is left too weak: the shortest that does, or failing that the one
+/// that leaves the model strongest, if it is stronger than before.
+fn reinforcement(model: &Model, strength: &Strength, profile: &PrintProfile) -> Option<Suggestion> {
+    let weakest = strength.loads.first().filter(|l| l.safety_factor < 1.0)?;
+    let scale = model.print_scale(profile.target_size_mm);
+    let mut normal = DVec3::ZERO;
+    normal[weakest.cut.axis] = 1.0;
+    // A round section's stress falls with the cube of its radius.
+    let equivalent_radius = (weakest.area_mm2 / std::f64::consts::PI).sqrt();
+    let radius_mm = (equivalent_radius * (1.5 / weakest.safety_factor).cbrt()).max(STRUT_RADIUS_MM);
+    let (lo, hi) = model.bounds();
+    let (lo, hi) = (lo[weakest.cut.axis] * scale, hi[weakest.cut.axis] * scale);
+    let centre = weakest.centroid_mm[weakest.cut.axis];
+    let extent = hi - lo;
+    let mut best: Option<(f64, Suggestion)> = None;
+    let mut half = 4.0;
+    loop {
+        // The strut's ends sink a radius into what they meet: keep them inside the model, so it
+        // never pokes out under the model's foot.
+        let (from, to) = ((centre - half).max(lo + radius_mm), (centre + half).min(hi - radius_mm));
+        let end = |at: f64| (weakest.centroid_mm + normal * (at - centre)) / scale;
+        let correction = Correction::AddStrut { from: end(from), to: end(to), radius: radius_mm / scale };
+        let mut trial = model.clone();
+        if History::default().apply(&mut trial, correction.clone()).is_ok() {
+            let result = strength::analyse(&trial, &Solid::build(&trial, profile), profile);
+            let factor = result.min_safety_factor.unwrap_or(f64::INFINITY);
+            if best.as_ref().is_none_or(|(f, _)| factor > *f) {
+                let reason = format!(
+                    "it would break in a drop where it is thinnest across: a {:.1} mm thick strut {:.0} mm long through it makes it hold",
+                    2.0 * radius_mm,
+                    to - from
+                );
+                best = Some((factor, Suggestion { reason, correction }));
+            }
+            if factor >= 1.0 {
+                break;
+            }
+        }
+        if half >= extent {
+            break;
+        }
+        half *= 2.0;
+    }
+    best.filter(|(f, _)| *f > weakest.safety_factor).map(|(_, s)| s)
 }
 
 /// The lowest pedestal, in whole millimetres at print scale and no higher than the model, that
@@ -114,21 +187,21 @@ pub struct AutoFix {
 }
 
 /// Applies the first suggestion, re-analyses, and again, until every analysis approves or nothing
-/// more is suggested (at most `max_steps` corrections). Strength has no suggestions yet, so a
-/// model too weak to print stays rejected.
+/// more is suggested (at most `max_steps` corrections).
 pub fn auto_fix(model: &Model, profile: &PrintProfile, max_steps: usize) -> AutoFix {
     let mut fixed = AutoFix { model: model.clone(), history: History::default(), done: Vec::new(), approved: false };
     for _ in 0..=max_steps {
         let solid = Solid::build(&fixed.model, profile);
         let connectedness = crate::connectedness::analyse(&fixed.model, &solid, profile);
         let balance = balance::analyse(&fixed.model, &solid, profile);
-        fixed.approved = connectedness.approved
-            && balance.approved
-            && crate::strength::analyse(&fixed.model, &solid, profile).approved;
+        let strength = strength::analyse(&fixed.model, &solid, profile);
+        fixed.approved = connectedness.approved && balance.approved && strength.approved;
         if fixed.approved || fixed.done.len() == max_steps {
             break;
         }
-        let Some(first) = suggest(&fixed.model, &connectedness, &balance, profile).into_iter().next() else { break };
+        let Some(first) = suggest(&fixed.model, &connectedness, &balance, &strength, profile).into_iter().next() else {
+            break;
+        };
         if fixed.history.apply(&mut fixed.model, first.correction).is_err() {
             break;
         }
@@ -173,11 +246,10 @@ mod tests {
         let profile = PrintProfile { target_size_mm: 45.0, ..PrintProfile::default() };
         let fixed = auto_fix(&model, &profile, 4);
         assert!(fixed.done.first().is_some_and(|r| r.contains("strut")), "{:?}", fixed.done);
-        let solid = Solid::build(&fixed.model, &profile);
-        assert!(crate::connectedness::analyse(&fixed.model, &solid, &profile).approved);
         // The shortest strut joins the cubes' nearest corners, where it must bend to hold the
-        // upper cube: strength rejects it in a drop.
-        let strength = crate::strength::analyse(&fixed.model, &solid, &profile);
-        assert!(!fixed.approved && !strength.approved, "{:?}", strength.weakest_sections);
+        // upper cube and would break in a drop: a thicker strut through it follows.
+        assert_eq!(fixed.done.len(), 2, "{:?}", fixed.done);
+        assert!(fixed.done[1].contains("would break in a drop"), "{:?}", fixed.done);
+        assert!(fixed.approved, "{:?}", fixed.done);
     }
 }

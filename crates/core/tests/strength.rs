@@ -220,3 +220,15 @@ fn the_thesis_detector_takes_a_thin_gap_for_a_thin_wall() {
     let solid = Solid::build(&with_slot, &profile);
     assert!(strength::analyse(&with_slot, &solid, &profile).thin_regions.is_empty());
 }
+
+#[test]
+fn a_strut_along_the_thin_post_makes_it_strong() {
+    let model = asset("thin-post.obj");
+    let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+    let fixed = printready_core::suggestions::auto_fix(&model, &profile, 4);
+    assert!(fixed.approved, "{:?}", fixed.done);
+    // The strut stays inside the model's height: it still stands on its base.
+    assert_eq!(fixed.model.bounds().0.y, model.bounds().0.y);
+    assert_eq!(fixed.done.len(), 1, "{:?}", fixed.done);
+    assert!(fixed.done[0].contains("would break in a drop"), "{:?}", fixed.done);
+}

@@ -1,0 +1,80 @@
+//! Every suggested fix improves the verdict it was made for: a strut joins a piece (one group
+//! fewer), a pedestal makes the model stand, a strut through the weakest place raises the lowest
+//! safety factor. On the bundled test models in every run; on the corpus with `--ignored`
+//! (`cargo make suggestions`), which prints the counts.
+
+use printready_core::corrections::{Correction, History};
+use printready_core::import::{ImportOptions, load_path};
+use printready_core::solid::Solid;
+use printready_core::suggestions::suggest;
+use printready_core::{Model, PrintProfile, balance, connectedness, strength};
+use std::path::{Path, PathBuf};
+
+#[derive(Default, Debug)]
+struct Tally {
+    made: usize,
+    improved: usize,
+    failed: Vec<String>,
+}
+
+/// Applies the model's first suggestion, if any, and says whether it improved its verdict.
+fn check(name: &str, model: &Model, profile: &PrintProfile, tally: &mut Tally) {
+    let solid = Solid::build(model, profile);
+    let c = connectedness::analyse(model, &solid, profile);
+    let b = balance::analyse(model, &solid, profile);
+    let s = strength::analyse(model, &solid, profile);
+    let Some(first) = suggest(model, &c, &b, &s, profile).into_iter().next() else { return };
+    let mut fixed = model.clone();
+    History::default().apply(&mut fixed, first.correction.clone()).unwrap();
+    let solid = Solid::build(&fixed, profile);
+    let improved = if first.reason.contains("would break") {
+        let after = strength::analyse(&fixed, &solid, profile).min_safety_factor.unwrap_or(f64::INFINITY);
+        after > s.min_safety_factor.unwrap_or(f64::INFINITY)
+    } else if matches!(first.correction, Correction::AddPedestal { .. }) {
+        balance::analyse(&fixed, &solid, profile).approved
+    } else {
+        connectedness::analyse(&fixed, &solid, profile).groups < c.groups
+    };
+    tally.made += 1;
+    if improved {
+        tally.improved += 1;
+    } else {
+        tally.failed.push(format!("{name}: {}", first.reason));
+    }
+}
+
+#[test]
+fn every_suggestion_for_the_test_models_improves_its_verdict() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/models");
+    let mut tally = Tally::default();
+    let mut names: Vec<PathBuf> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+    names.sort();
+    for path in names.iter().filter(|p| p.extension().is_some_and(|e| e == "obj")) {
+        let model = load_path(path, &ImportOptions::default()).unwrap().model;
+        let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+        check(&path.display().to_string(), &model, &profile, &mut tally);
+    }
+    eprintln!("test models: {} of {} suggestions improved their verdict", tally.improved, tally.made);
+    assert!(tally.made >= 5, "{tally:?}");
+    assert!(tally.failed.is_empty(), "{:?}", tally.failed);
+}
+
+#[test]
+#[ignore = "minutes: every corpus model's analyses, suggestions and re-analyses (cargo make suggestions)"]
+fn suggestions_for_the_corpus_improve_their_verdicts() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
+    let expected: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("expected.json")).expect("the corpus")).unwrap();
+    let profile = PrintProfile::default();
+    let mut tally = Tally::default();
+    for (name, facts) in expected["models"].as_object().unwrap() {
+        let up = facts["up"].as_str().unwrap().parse().unwrap();
+        let model = load_path(&dir.join(name), &ImportOptions { up: Some(up) }).unwrap().model;
+        check(name, &model, &profile, &mut tally);
+    }
+    eprintln!("corpus: {} of {} suggestions improved their verdict", tally.improved, tally.made);
+    for f in &tally.failed {
+        eprintln!("  not improved: {f}");
+    }
+    assert!(tally.failed.is_empty());
+}
