@@ -108,7 +108,7 @@ impl Strength {
         if problems.is_empty() {
             match self.min_safety_factor {
                 Some(f) => format!("strong: it survives a drop with a safety factor of {f:.1}"),
-                None => "strong: nothing hangs on a thin part".to_owned(),
+                None => "strong: no part of it hangs on another".to_owned(),
             }
         } else {
             problems.join("; ")
