@@ -97,26 +97,24 @@ fn check_suggest_lists_fixes_in_the_schema() {
 #[test]
 fn fix_auto_makes_the_test_models_printable() {
     let dir = tempfile::tempdir().unwrap();
-    // The roof's shortest strut joins it at one corner, where it would snap in a drop: the
-    // strength check keeps that model rejected (exit 1) once it is connected and stands.
-    for (name, correction, approved) in [
-        ("leaning-tower.obj", "pedestal", true),
-        ("overhang.obj", "pedestal", true),
-        ("floating-roof.obj", "strut", false),
+    // The roof's shortest strut joins it at one corner, where it would snap in a drop: a thicker
+    // strut through that place follows.
+    for (name, corrections) in [
+        ("leaning-tower.obj", &["pedestal"][..]),
+        ("overhang.obj", &["pedestal"]),
+        ("floating-roof.obj", &["joins it to the main one", "would break in a drop"]),
     ] {
         let out_path = dir.path().join(name.replace(".obj", ".stl")).display().to_string();
         let out = printready(&["fix", &asset(name), "--auto", "-o", &out_path]);
         let text = String::from_utf8_lossy(&out.stdout).into_owned();
-        let expected = if approved { 0 } else { 1 };
-        assert_eq!(out.status.code(), Some(expected), "{name}: {text}{}", String::from_utf8_lossy(&out.stderr));
-        let verdict = if approved { ": approved" } else { ": still rejected" };
-        assert!(text.contains(correction) && text.contains(verdict), "{name}: {text}");
+        assert_eq!(out.status.code(), Some(0), "{name}: {text}{}", String::from_utf8_lossy(&out.stderr));
+        assert!(corrections.iter().all(|c| text.contains(c)) && text.contains(": approved"), "{name}: {text}");
         let check = printready(&["check", "--json", &out_path]);
         let json = stdout_json(&check);
         let model = &json["models"][0];
         assert_eq!(
             (&model["connectedness"]["approved"], &model["balance"]["approved"], &model["strength"]["approved"]),
-            (&true.into(), &true.into(), &approved.into()),
+            (&true.into(), &true.into(), &true.into()),
             "{name}"
         );
     }
