@@ -7,7 +7,6 @@ use crate::model::{CurrentModel, ModelChanged, ModelView, Profile};
 use bevy::gizmos::config::GizmoConfigStore;
 use bevy::prelude::*;
 use printready_core::balance::{self, Balance};
-use printready_core::solid::Solid;
 
 pub type BalanceAnalysis = Analysis<Balance>;
 
@@ -31,8 +30,8 @@ fn draw_on_top(mut store: ResMut<GizmoConfigStore>) {
 }
 
 fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysis: ResMut<BalanceAnalysis>) {
-    let (model, profile) = (current.model.clone(), profile.0.clone());
-    analysis.start(current.revision, move || balance::analyse(&model, &Solid::build(&model, &profile), &profile));
+    let (model, profile, solid) = (current.model.clone(), profile.0.clone(), current.solid.clone());
+    analysis.start(current.revision, move || balance::analyse(&model, solid.get(&model, &profile), &profile));
 }
 
 fn finish_analysis(current: Option<Res<CurrentModel>>, mut analysis: ResMut<BalanceAnalysis>) {

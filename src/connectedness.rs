@@ -5,7 +5,6 @@ use crate::analysis::Analysis;
 use crate::model::{CurrentModel, ModelChanged, ModelView, Profile};
 use bevy::prelude::*;
 use printready_core::connectedness::{self, Connectedness};
-use printready_core::solid::Solid;
 
 pub type ConnectednessAnalysis = Analysis<Connectedness>;
 
@@ -15,8 +14,8 @@ pub fn plugin(app: &mut App) {
 }
 
 fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysis: ResMut<ConnectednessAnalysis>) {
-    let (model, profile) = (current.model.clone(), profile.0.clone());
-    analysis.start(current.revision, move || connectedness::analyse(&model, &Solid::build(&model, &profile), &profile));
+    let (model, profile, solid) = (current.model.clone(), profile.0.clone(), current.solid.clone());
+    analysis.start(current.revision, move || connectedness::analyse(&model, solid.get(&model, &profile), &profile));
 }
 
 fn finish_analysis(

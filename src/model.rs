@@ -5,8 +5,10 @@ use bevy::asset::RenderAssetUsages;
 use bevy::mesh::PrimitiveTopology;
 use bevy::prelude::*;
 use printready_core::import::{ImportOptions, load_path};
+use printready_core::solid::Solid;
 use printready_core::{Model, PrintProfile};
 use std::path::PathBuf;
+use std::sync::{Arc, OnceLock};
 
 pub fn plugin(app: &mut App) {
     app.add_message::<ModelChanged>()
@@ -31,6 +33,24 @@ pub struct CurrentModel {
     pub model: Model,
     pub revision: u64,
     pub path: PathBuf,
+    /// The solid of this revision, built once by whichever analysis needs it first.
+    pub solid: SharedSolid,
+}
+
+/// One solid per model revision, shared by the analyses running in the background: the first to
+/// ask builds it, the others wait for it rather than build their own.
+#[derive(Clone, Debug, Default)]
+pub struct SharedSolid(Arc<OnceLock<Solid>>);
+
+impl SharedSolid {
+    pub fn get(&self, model: &Model, profile: &PrintProfile) -> &Solid {
+        self.0.get_or_init(|| Solid::build(model, profile))
+    }
+
+    /// The solid, once an analysis has built it.
+    pub fn built(&self) -> Option<&Solid> {
+        self.0.get()
+    }
 }
 
 /// Sent whenever [`CurrentModel`] changes.
@@ -72,7 +92,12 @@ fn load_model_source(
                 warn!("{}: {w}", source.0.display());
             }
             *status = LoadStatus::Loaded { warnings: loaded.warnings };
-            commands.insert_resource(CurrentModel { model: loaded.model, revision, path: source.0.clone() });
+            commands.insert_resource(CurrentModel {
+                model: loaded.model,
+                revision,
+                path: source.0.clone(),
+                solid: SharedSolid::default(),
+            });
             changed.write(ModelChanged { revision });
         }
         Err(e) => {

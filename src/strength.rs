@@ -6,7 +6,6 @@
 use crate::analysis::Analysis;
 use crate::model::{CurrentModel, ModelChanged, ModelView, Profile};
 use bevy::prelude::*;
-use printready_core::solid::Solid;
 use printready_core::strength::{self, Strength};
 
 pub type StrengthAnalysis = Analysis<Strength>;
@@ -24,8 +23,8 @@ pub fn plugin(app: &mut App) {
 }
 
 fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysis: ResMut<StrengthAnalysis>) {
-    let (model, profile) = (current.model.clone(), profile.0.clone());
-    analysis.start(current.revision, move || strength::analyse(&model, &Solid::build(&model, &profile), &profile));
+    let (model, profile, solid) = (current.model.clone(), profile.0.clone(), current.solid.clone());
+    analysis.start(current.revision, move || strength::analyse(&model, solid.get(&model, &profile), &profile));
 }
 
 fn finish_analysis(current: Option<Res<CurrentModel>>, mut analysis: ResMut<StrengthAnalysis>) {

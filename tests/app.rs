@@ -135,3 +135,14 @@ fn strength_results_follow_the_model() {
     let post = app.world().resource::<StrengthAnalysis>().current(1).cloned().expect("a result");
     assert!(!post.approved && !post.thin_regions.is_empty(), "{}", post.summary());
 }
+
+#[test]
+fn the_analyses_of_a_revision_share_one_solid() {
+    let mut app = create_app(asset("thin-post.obj"));
+    run_until_idle(&mut app);
+    let current = app.world().resource::<CurrentModel>();
+    // Nothing but the analyses builds it: three ran, one solid is there.
+    let solid = current.solid.built().expect("the analyses built the solid");
+    assert!(solid.filled_cells() > 0);
+    assert!(app.world().resource::<StrengthAnalysis>().current(current.revision).is_some());
+}
