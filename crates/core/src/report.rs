@@ -187,6 +187,7 @@ impl ModelReport {
 pub enum SuggestionReport {
     Strut { reason: String, from_mm: [f64; 3], to_mm: [f64; 3], radius_mm: f64 },
     Pedestal { reason: String, height_mm: f64 },
+    FlattenGround { reason: String, fraction: f64 },
 }
 
 impl SuggestionReport {
@@ -201,13 +202,16 @@ impl SuggestionReport {
             Correction::AddPedestal { height } => {
                 Some(SuggestionReport::Pedestal { reason, height_mm: height * scale })
             }
+            Correction::FlattenGround { fraction } => Some(SuggestionReport::FlattenGround { reason, fraction }),
             _ => None,
         }
     }
 
     fn reason(&self) -> &str {
         match self {
-            SuggestionReport::Strut { reason, .. } | SuggestionReport::Pedestal { reason, .. } => reason,
+            SuggestionReport::Strut { reason, .. }
+            | SuggestionReport::Pedestal { reason, .. }
+            | SuggestionReport::FlattenGround { reason, .. } => reason,
         }
     }
 }

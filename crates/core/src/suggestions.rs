@@ -34,10 +34,9 @@ pub fn suggest(
     profile: &PrintProfile,
 ) -> Vec<Suggestion> {
     let mut out = struts(model, connectedness, profile);
-    if !balance.approved
-        && let Some(s) = pedestal(model, profile)
-    {
-        out.push(s);
+    if !balance.approved {
+        out.extend(pedestal(model, profile));
+        out.extend(flatten(model, profile));
     }
     // One piece, perhaps held by a neck: the strut through the weakest place thickens the neck too.
     if out.is_empty()
@@ -148,6 +147,24 @@ fn reinforcement(model: &Model, strength: &Strength, profile: &PrintProfile) -> 
     best.filter(|(f, _)| *f > weakest.safety_factor).map(|(_, s)| s)
 }
 
+/// The least flattening of the model's foot, in steps of 5% of its height up to half of it, that
+/// makes the model stand: the alternative to a pedestal that keeps the model's height.
+fn flatten(model: &Model, profile: &PrintProfile) -> Option<Suggestion> {
+    (1..=10).map(|step| f64::from(step) / 20.0).find_map(|fraction| {
+        let correction = Correction::FlattenGround { fraction };
+        let mut trial = model.clone();
+        let stands = History::default().apply(&mut trial, correction.clone()).is_ok()
+            && balance::analyse(&trial, &Solid::build(&trial, profile), profile).approved;
+        stands.then(|| Suggestion {
+            reason: format!(
+                "it would fall over: flattening the bottom {:.0}% of its height gives it a foot to stand on",
+                fraction * 100.0
+            ),
+            correction,
+        })
+    })
+}
+
 /// The lowest pedestal, in whole millimetres at print scale and no higher than the model, that
 /// makes the model stand: doubled until one does, then halved back (a higher pedestal lowers the
 /// centre of mass, so it never stands less).
@@ -238,6 +255,21 @@ mod tests {
         assert!(fixed.approved, "{:?}", fixed.done);
         assert_eq!(fixed.done.len(), 1);
         assert!(fixed.done[0].contains("pedestal"), "{:?}", fixed.done);
+    }
+
+    #[test]
+    fn the_overhang_can_stand_on_a_flattened_foot_instead() {
+        let model =
+            boxes(&[(DVec3::ZERO, DVec3::splat(20.0)), (DVec3::new(0.0, 20.0, 0.0), DVec3::new(60.0, 20.0, 20.0))]);
+        let profile = PrintProfile { target_size_mm: 60.0, ..PrintProfile::default() };
+        let flat = flatten(&model, &profile).expect("a flattened foot that stands");
+        let Correction::FlattenGround { fraction } = flat.correction else { panic!("{flat:?}") };
+        // Up to the foot's top (half the height) the foot shrinks to nothing and the box stands on
+        // its whole underside; less leaves it on the foot.
+        assert_eq!(fraction, 0.5, "{}", flat.reason);
+        let mut fixed = model.clone();
+        History::default().apply(&mut fixed, flat.correction).unwrap();
+        assert!(balance::analyse(&fixed, &Solid::build(&fixed, &profile), &profile).approved);
     }
 
     #[test]
