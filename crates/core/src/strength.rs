@@ -90,9 +90,12 @@ impl Strength {
         let mut problems = Vec::new();
         if let Some(thin) = self.thin_regions.first() {
             let [x, y, z] = thin.position_mm;
+            let places = match self.thin_regions.len() {
+                1 => "1 place is".to_owned(),
+                n => format!("{n} places are"),
+            };
             problems.push(format!(
-                "{} place(s) too thin to print, the thinnest {:.2} mm near ({x:.1}, {y:.1}, {z:.1}) mm",
-                self.thin_regions.len(),
+                "{places} too thin to print, the thinnest {:.2} mm near ({x:.1}, {y:.1}, {z:.1}) mm",
                 self.thin_regions.iter().map(|t| t.thickness_mm).fold(f64::INFINITY, f64::min)
             ));
         }
