@@ -2,8 +2,11 @@
 //! result type, starts it on the async compute pool on every `ModelChanged`, and takes the result
 //! only if it is for the model still current.
 
+use crate::model::CurrentModel;
 use bevy::prelude::*;
 use bevy::tasks::{AsyncComputeTaskPool, Task, futures::check_ready};
+use printready_core::solid::Solid;
+use printready_core::{Model, PrintProfile};
 
 /// The analysis in progress, if any, and the latest result with the revision it is for.
 #[derive(Resource)]
@@ -28,6 +31,17 @@ impl<T: Send + 'static> Analysis<T> {
     /// is already stale.
     pub fn start(&mut self, revision: u64, work: impl FnOnce() -> T + Send + 'static) {
         self.running = Some((revision, AsyncComputeTaskPool::get().spawn(async move { work() })));
+    }
+
+    /// Starts one of the core's analyses on the current model and the solid its revision shares.
+    pub fn start_on(
+        &mut self,
+        current: &CurrentModel,
+        profile: &PrintProfile,
+        analyse: fn(&Model, &Solid, &PrintProfile) -> T,
+    ) {
+        let (model, profile, solid) = (current.model.clone(), profile.clone(), current.solid.clone());
+        self.start(current.revision, move || analyse(&model, solid.get(&model, &profile), &profile));
     }
 
     /// Takes a finished result if it is for `current` (dropped if not); true when one was taken.

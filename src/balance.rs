@@ -30,8 +30,7 @@ fn draw_on_top(mut store: ResMut<GizmoConfigStore>) {
 }
 
 fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysis: ResMut<BalanceAnalysis>) {
-    let (model, profile, solid) = (current.model.clone(), profile.0.clone(), current.solid.clone());
-    analysis.start(current.revision, move || balance::analyse(&model, solid.get(&model, &profile), &profile));
+    analysis.start_on(&current, &profile.0, balance::analyse);
 }
 
 fn finish_analysis(current: Option<Res<CurrentModel>>, mut analysis: ResMut<BalanceAnalysis>) {

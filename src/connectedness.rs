@@ -14,8 +14,7 @@ pub fn plugin(app: &mut App) {
 }
 
 fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysis: ResMut<ConnectednessAnalysis>) {
-    let (model, profile, solid) = (current.model.clone(), profile.0.clone(), current.solid.clone());
-    analysis.start(current.revision, move || connectedness::analyse(&model, solid.get(&model, &profile), &profile));
+    analysis.start_on(&current, &profile.0, connectedness::analyse);
 }
 
 fn finish_analysis(

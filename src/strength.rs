@@ -23,8 +23,7 @@ pub fn plugin(app: &mut App) {
 }
 
 fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysis: ResMut<StrengthAnalysis>) {
-    let (model, profile, solid) = (current.model.clone(), profile.0.clone(), current.solid.clone());
-    analysis.start(current.revision, move || strength::analyse(&model, solid.get(&model, &profile), &profile));
+    analysis.start_on(&current, &profile.0, strength::analyse);
 }
 
 fn finish_analysis(current: Option<Res<CurrentModel>>, mut analysis: ResMut<StrengthAnalysis>) {
