@@ -2,7 +2,8 @@
 //! overlapping primitives (1,000,000 triangles for connectedness and balance, 100,000 for
 //! strength). What needs no solid (connectedness as modelled, the balance's first look) and the
 //! whole analysis (solid included) are measured apart; strength by its three parts, and whole
-//! given the solid the analyses share.
+//! given the solid the analyses share (its print density, which balance computes too, is kept in
+//! the solid after the first run).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec3;

@@ -98,68 +98,6 @@ pub fn solid_volume_and_com(model: &Model, solid: &Solid) -> (f64, DVec3) {
     (volume, if volume > 0.0 { moment / volume } else { DVec3::ZERO })
 }
 
-/// How much of each filled cell the printer fills, 0..1: walls (perimeters x line width, measured
-/// across each layer) and top and bottom skins (layers x layer height, measured up and down) are
-/// solid, the rest is infill. A cell partly in the wall counts by the part that is.
-pub fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<(usize, f64)> {
-    let c = solid.cell_mm;
-    let wall = f64::from(profile.perimeters) * profile.line_width_mm;
-    let skin = f64::from(profile.top_bottom_layers) * profile.layer_height_mm;
-    let filled = solid.filled_indices();
-    let [_, dy, dz] = solid.dims;
-    let reach = (wall / c).ceil() as usize + 1;
-    let vertical_reach = (skin / c).ceil() as usize + 1;
-    // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
-    let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
-    // Along x, each cell's distance in cells to the nearest empty cell of its row (0 when empty,
-    // capped past the reach): filled cells come in index order, so rows of x come as runs.
-    let far = (reach + 1) as u8;
-    let mut along_x = vec![0u8; solid.cell_count()];
-    let mut k = 0;
-    while k < filled.len() {
-        let mut end = k + 1;
-        while end < filled.len() && filled[end] == filled[end - 1] + 1 {
-            end += 1;
-        }
-        // Cells filled[k]..=filled[end - 1] are one run; the cells just outside it are empty
-        // (the grid's margin is empty, so a run never wraps onto the next row).
-        for (offset, &n) in filled[k..end].iter().enumerate() {
-            let to_empty = (offset + 1).min(end - k - offset);
-            along_x[n] = to_empty.min(far as usize) as u8;
-        }
-        k = end;
-    }
-    let chunks: Vec<&[usize]> = filled.chunks(1 << 16).collect();
-    let along_x = &along_x;
-    let density_of = |n: usize| {
-        let [i, j, k] = solid.cell_at(n);
-        // Across the layer: the nearest empty cell centre over the rows of z within reach (exact
-        // Euclidean distance from the distances along x); the surface lies half a cell short of it.
-        let mut nearest = f64::INFINITY;
-        for kk in k.saturating_sub(reach)..=(k + reach).min(dz - 1) {
-            let dx = along_x[solid.index([i, j, kk])];
-            if dx < far {
-                let dk = kk as f64 - k as f64;
-                nearest = nearest.min((f64::from(dx) * f64::from(dx) + dk * dk).sqrt() * c);
-            }
-        }
-        let wall_part = part(nearest - c / 2.0, wall);
-        let mut vertical = f64::INFINITY;
-        for d in 1..=vertical_reach {
-            let up = j + d < dy && !solid.is_filled([i, j + d, k]);
-            let down = j >= d && !solid.is_filled([i, j - d, k]);
-            if up || down {
-                vertical = d as f64 * c;
-                break;
-            }
-        }
-        let skin_part = part(vertical - c / 2.0, skin);
-        let shell = wall_part.max(skin_part);
-        (n, shell + (1.0 - shell) * profile.infill)
-    };
-    crate::parallel::map(&chunks, |chunk| chunk.iter().map(|&n| density_of(n)).collect::<Vec<_>>()).concat()
-}
-
 /// What the model stands on: the plate's height, the top of the floor tolerance band and the hull
 /// of the floor contact (internal frame, millimetres).
 struct Floor {
@@ -208,7 +146,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Balance 
 
     let com_surface = surface_com(model, scale);
     let (_, com_solid) = solid_volume_and_com(model, solid);
-    let density = print_density(solid, profile);
+    let density = solid.print_density();
     let cell_volume = solid.cell_mm.powi(3);
     let kg_per_mm3 = profile.density_g_cm3 * 1e-6;
     let mass_kg: f64 = density.iter().map(|(_, f)| f * cell_volume * kg_per_mm3).sum();
@@ -218,7 +156,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Balance 
     } else {
         com_solid
     };
-    let inertia = inertia_about(solid, &density, com_print, kg_per_mm3);
+    let inertia = inertia_about(solid, density, com_print, kg_per_mm3);
 
     let tip = |com: DVec3| tipping(hull, DVec2::new(com.x, com.z), com.y - floor_y);
     let (margin, angle, edge) = tip(com_print);

@@ -10,6 +10,7 @@ use crate::model::Model;
 use crate::profile::PrintProfile;
 use crate::topology::{EdgeTable, closed_shells, shells};
 use glam::{DVec2, DVec3};
+use std::sync::OnceLock;
 
 /// An occupancy grid in millimetres at print scale, in the internal Y-up frame.
 #[derive(Clone, Debug)]
@@ -29,6 +30,10 @@ pub struct Solid {
     /// Every solid triangle belongs to a closed shell, so the per-shell integrals are exact.
     pub all_shells_closed: bool,
     filled: Vec<u64>,
+    /// The profile it was built for: its walls, skins and infill give the print density.
+    profile: PrintProfile,
+    /// Computed by the first analysis that needs it (balance and strength both do).
+    print_density: OnceLock<Vec<(usize, f64)>>,
 }
 
 /// A cell's integer position in the grid.
@@ -53,6 +58,8 @@ impl Solid {
             overlap_moment_mm4: DVec3::ZERO,
             all_shells_closed: true,
             filled: vec![0; (dims[0] * dims[1] * dims[2]).div_ceil(64)],
+            profile: profile.clone(),
+            print_density: OnceLock::new(),
         };
         solid.fill(model);
         solid
@@ -100,6 +107,12 @@ impl Solid {
 
     pub fn volume_mm3(&self) -> f64 {
         self.filled_cells() as f64 * self.cell_mm.powi(3)
+    }
+
+    /// Each filled cell's grid index, in index order, with how much of it the printer fills (walls
+    /// and skins solid, infill inside) for the profile the solid was built for.
+    pub fn print_density(&self) -> &[(usize, f64)] {
+        self.print_density.get_or_init(|| print_density(self, &self.profile))
     }
 
     /// The index of every filled cell, in index order. Filled cells never lie on the grid's edge:
@@ -312,6 +325,68 @@ pub fn winding_number(triangles: &[[DVec3; 3]], p: DVec3) -> f64 {
         total += 2.0 * numerator.atan2(denominator);
     }
     total / (4.0 * std::f64::consts::PI)
+}
+
+/// How much of each filled cell the printer fills, 0..1: walls (perimeters x line width, measured
+/// across each layer) and top and bottom skins (layers x layer height, measured up and down) are
+/// solid, the rest is infill. A cell partly in the wall counts by the part that is.
+fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<(usize, f64)> {
+    let c = solid.cell_mm;
+    let wall = f64::from(profile.perimeters) * profile.line_width_mm;
+    let skin = f64::from(profile.top_bottom_layers) * profile.layer_height_mm;
+    let filled = solid.filled_indices();
+    let [_, dy, dz] = solid.dims;
+    let reach = (wall / c).ceil() as usize + 1;
+    let vertical_reach = (skin / c).ceil() as usize + 1;
+    // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
+    let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
+    // Along x, each cell's distance in cells to the nearest empty cell of its row (0 when empty,
+    // capped past the reach): filled cells come in index order, so rows of x come as runs.
+    let far = (reach + 1) as u8;
+    let mut along_x = vec![0u8; solid.cell_count()];
+    let mut k = 0;
+    while k < filled.len() {
+        let mut end = k + 1;
+        while end < filled.len() && filled[end] == filled[end - 1] + 1 {
+            end += 1;
+        }
+        // Cells filled[k]..=filled[end - 1] are one run; the cells just outside it are empty
+        // (the grid's margin is empty, so a run never wraps onto the next row).
+        for (offset, &n) in filled[k..end].iter().enumerate() {
+            let to_empty = (offset + 1).min(end - k - offset);
+            along_x[n] = to_empty.min(far as usize) as u8;
+        }
+        k = end;
+    }
+    let chunks: Vec<&[usize]> = filled.chunks(1 << 16).collect();
+    let along_x = &along_x;
+    let density_of = |n: usize| {
+        let [i, j, k] = solid.cell_at(n);
+        // Across the layer: the nearest empty cell centre over the rows of z within reach (exact
+        // Euclidean distance from the distances along x); the surface lies half a cell short of it.
+        let mut nearest = f64::INFINITY;
+        for kk in k.saturating_sub(reach)..=(k + reach).min(dz - 1) {
+            let dx = along_x[solid.index([i, j, kk])];
+            if dx < far {
+                let dk = kk as f64 - k as f64;
+                nearest = nearest.min((f64::from(dx) * f64::from(dx) + dk * dk).sqrt() * c);
+            }
+        }
+        let wall_part = part(nearest - c / 2.0, wall);
+        let mut vertical = f64::INFINITY;
+        for d in 1..=vertical_reach {
+            let up = j + d < dy && !solid.is_filled([i, j + d, k]);
+            let down = j >= d && !solid.is_filled([i, j - d, k]);
+            if up || down {
+                vertical = d as f64 * c;
+                break;
+            }
+        }
+        let skin_part = part(vertical - c / 2.0, skin);
+        let shell = wall_part.max(skin_part);
+        (n, shell + (1.0 - shell) * profile.infill)
+    };
+    crate::parallel::map(&chunks, |chunk| chunk.iter().map(|&n| density_of(n)).collect::<Vec<_>>()).concat()
 }
 
 #[cfg(test)]

@@ -15,7 +15,6 @@
 //!
 //! The verdict: no thin region, and a safety factor of at least 1 everywhere.
 
-use crate::balance::print_density;
 use crate::model::Model;
 use crate::numbers::{round_point, round_significant, round_to};
 use crate::profile::PrintProfile;
@@ -345,7 +344,7 @@ impl Stress {
 struct MassGrid<'a> {
     solid: &'a Solid,
     /// Each filled cell's grid index, in index order, and how much of it the printer fills.
-    density: Vec<(usize, f64)>,
+    density: &'a [(usize, f64)],
     grams_per_cell: f64,
     /// Cells whose centre lies below this stand on the build plate.
     floor_y: f64,
@@ -357,7 +356,7 @@ impl<'a> MassGrid<'a> {
     fn new(solid: &'a Solid, profile: &PrintProfile, lowest_y: f64) -> Self {
         MassGrid {
             solid,
-            density: print_density(solid, profile),
+            density: solid.print_density(),
             grams_per_cell: profile.density_g_cm3 * 1e-3 * solid.cell_mm.powi(3),
             floor_y: lowest_y + profile.floor_tolerance_mm,
         }
@@ -433,7 +432,7 @@ impl Runs {
         } else {
             let layer_of = |n: usize| n % dims[0];
             let mut next = vec![0usize; dims[0] + 1];
-            for &(n, _) in &grid.density {
+            for &(n, _) in grid.density {
                 next[layer_of(n) + 1] += 1;
             }
             for l in 0..dims[0] {
