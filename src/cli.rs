@@ -2,9 +2,10 @@
 //! whole class's folder at once.
 
 use clap::{Args, Parser, Subcommand};
+use printready_core::Model;
 use printready_core::PrintProfile;
 use printready_core::axes::UpAxis;
-use printready_core::export::{ExportFormat, export as write_export};
+use printready_core::export::{ExportFormat, Exported, export as export_shells, export_solid};
 use printready_core::import::{ImportOptions, load_path};
 use printready_core::report::{CheckReport, ModelReport};
 use std::path::{Path, PathBuf};
@@ -85,6 +86,9 @@ pub struct ExportArgs {
     /// Export even when the checks reject the model.
     #[arg(long)]
     pub force: bool,
+    /// Write the union of all shells as one closed surface, so the slicer has nothing to repair.
+    #[arg(long)]
+    pub solid: bool,
     #[command(flatten)]
     pub options: ModelOptions,
 }
@@ -102,6 +106,9 @@ pub struct FixArgs {
     /// ASCII STL instead of binary.
     #[arg(long)]
     pub ascii: bool,
+    /// Write the shells as modelled, overlapping, instead of their union as one closed surface.
+    #[arg(long)]
+    pub shells: bool,
     #[command(flatten)]
     pub options: ModelOptions,
 }
@@ -207,10 +214,37 @@ fn run_fix(args: &FixArgs) -> Result<u8, String> {
     if fixed.done.is_empty() {
         println!("nothing to correct");
     }
-    let done = write_export(&fixed.model, &args.output, format, profile.target_size_mm).map_err(|e| e.to_string())?;
+    let done = write(&fixed.model, &args.output, format, &profile, !args.shells)?;
     let verdict = if fixed.approved { "approved" } else { "still rejected: nothing more helps" };
     println!("{file}: {verdict}; wrote {} ({} triangles)", display(&done.files[0]), done.triangles);
     Ok(if fixed.approved { OK } else { REJECTED })
+}
+
+/// Exports `model` at the profile's size, as one solid or as its shells, saying what was repaired.
+fn write(
+    model: &Model,
+    path: &Path,
+    format: ExportFormat,
+    profile: &PrintProfile,
+    solid: bool,
+) -> Result<Exported, String> {
+    let done = if solid {
+        export_solid(model, path, format, profile)
+    } else {
+        export_shells(model, path, format, profile.target_size_mm)
+    }
+    .map_err(|e| e.to_string())?;
+    match done.holes_filled {
+        0 => {}
+        1 => println!("closed 1 hole in the surface"),
+        n => println!("closed {n} holes in the surface"),
+    }
+    match done.specks_left_out {
+        0 => {}
+        1 => println!("left out 1 speck too small to print"),
+        n => println!("left out {n} specks too small to print"),
+    }
+    Ok(done)
 }
 
 pub fn export(args: &ExportArgs) -> ExitCode {
@@ -229,7 +263,7 @@ fn run_export(args: &ExportArgs) -> Result<u8, String> {
         eprintln!("printready: not exported because the checks reject the model; --force exports it anyway");
         return Ok(REJECTED);
     }
-    let done = write_export(&loaded.model, &args.output, format, profile.target_size_mm).map_err(|e| e.to_string())?;
+    let done = write(&loaded.model, &args.output, format, &profile, args.solid)?;
     let names: Vec<String> = done.files.iter().map(|p| display(p)).collect();
     println!(
         "wrote {}: {} triangles, {:.1} x {:.1} x {:.1} mm",

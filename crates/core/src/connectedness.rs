@@ -129,7 +129,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connecte
     let modelled = as_modelled(model);
     // Fragments smaller than the minimum feature (two nozzle widths across) are slivers of
     // rasterisation or of parts too thin to print, not pieces a child would find on the plate.
-    let min_cells = ((2.0 * profile.nozzle_mm / solid.cell_mm).powi(3).ceil() as usize).max(1);
+    let min_cells = ((profile.min_feature_mm() / solid.cell_mm).powi(3).ceil() as usize).max(1);
     let pieces = Pieces::of(solid, min_cells, profile.floor_tolerance_mm);
     let to_file_mm = |p: DVec3| model.up.to_file(p).to_array();
 

@@ -33,6 +33,7 @@ pub mod suggestions;
 pub mod thesis_weakness;
 pub mod thickness;
 pub mod topology;
+pub mod union;
 mod union_find;
 mod weld;
 

@@ -106,6 +106,18 @@ pub struct Model {
 impl Model {
     /// Welds, cleans and turns a raw mesh into the internal frame, as DESIGN.md's conventions say.
     pub fn from_raw(raw: RawMesh, up: UpAxis) -> Result<Model, BuildError> {
+        let mut model = Self::cleaned(raw, up)?;
+        model.orient_shells();
+        Ok(model)
+    }
+
+    /// As [`Model::from_raw`] for a mesh whose orientation is already right, voids turned inward
+    /// included (a boolean's output): welds and cleans, but turns no triangle.
+    pub fn from_oriented_raw(raw: RawMesh, up: UpAxis) -> Result<Model, BuildError> {
+        Self::cleaned(raw, up)
+    }
+
+    fn cleaned(raw: RawMesh, up: UpAxis) -> Result<Model, BuildError> {
         let count = raw.positions.len();
         let mut used = vec![false; count];
         for (t, tri) in raw.triangles.iter().enumerate() {
@@ -168,10 +180,7 @@ impl Model {
         if parts.is_empty() {
             parts.push("model".to_owned());
         }
-        let mut model =
-            Model { positions, triangles, parts, materials: raw.materials, unit: raw.unit, up, opened_extent, cleanup };
-        model.orient_shells();
-        Ok(model)
+        Ok(Model { positions, triangles, parts, materials: raw.materials, unit: raw.unit, up, opened_extent, cleanup })
     }
 
     /// Vertex indices of the triangles that form the solid (sheets left out).

@@ -87,6 +87,11 @@ pub enum ProfileError {
 }
 
 impl PrintProfile {
+    /// The thinnest wall or smallest piece that prints: two lines of the nozzle side by side.
+    pub fn min_feature_mm(&self) -> f64 {
+        2.0 * self.nozzle_mm
+    }
+
     /// Parses a TOML profile and checks that its values make sense.
     pub fn from_toml(text: &str) -> Result<Self, String> {
         let profile: PrintProfile = toml::from_str(text).map_err(|e| e.to_string().trim_end().to_owned())?;

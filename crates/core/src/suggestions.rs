@@ -68,7 +68,7 @@ fn struts(model: &Model, connectedness: &Connectedness, profile: &PrintProfile) 
     }
     let scale = model.print_scale(profile.target_size_mm);
     // Two nozzle widths is the thinnest that prints; a strut a child can hold is thicker.
-    let radius_mm = (2.0 * profile.nozzle_mm).max(STRUT_RADIUS_MM);
+    let radius_mm = profile.min_feature_mm().max(STRUT_RADIUS_MM);
     let main: Vec<GeomWithData<[f64; 3], ()>> =
         group_points(model, connectedness, 0).into_iter().map(|p| GeomWithData::new(p.to_array(), ())).collect();
     let main_centre = main.iter().map(|p| DVec3::from_array(*p.geom())).sum::<DVec3>() / main.len().max(1) as f64;

@@ -114,7 +114,7 @@ pub fn measure(model: &Model, profile: &PrintProfile) -> ThicknessField {
     for s in &samples {
         triangle_min_mm[s.triangle] = triangle_min_mm[s.triangle].min(s.thickness_mm);
     }
-    ThicknessField { samples, triangle_min_mm, min_feature_mm: 2.0 * profile.nozzle_mm, spacing_mm: spacing }
+    ThicknessField { samples, triangle_min_mm, min_feature_mm: profile.min_feature_mm(), spacing_mm: spacing }
 }
 
 /// The median over a cone of rays of the projected distance to where each ray leaves the solid;

@@ -1,9 +1,15 @@
 use super::PrintMesh;
-use glam::DVec3;
+use glam::Vec3;
 use std::io::{self, Write};
 
-fn normal([a, b, c]: [DVec3; 3]) -> DVec3 {
-    (b - a).cross(c - a).normalize_or_zero()
+/// The facets as the file keeps them, normal first: corners rounded to 32 bits, the normal of the
+/// rounded corners (what admesh checks it against), and no triangle that rounding collapses.
+fn facets<'a>(mesh: &'a PrintMesh) -> impl Iterator<Item = [Vec3; 4]> + 'a {
+    mesh.triangles.iter().filter_map(|&t| {
+        let [a, b, c] = mesh.corners(t).map(|p| p.as_vec3());
+        let normal = (b.as_dvec3() - a.as_dvec3()).cross(c.as_dvec3() - a.as_dvec3()).normalize_or_zero();
+        (a != b && b != c && c != a).then_some([normal.as_vec3(), a, b, c])
+    })
 }
 
 pub(super) fn write_binary(mesh: &PrintMesh, w: &mut impl Write) -> io::Result<()> {
@@ -11,14 +17,11 @@ pub(super) fn write_binary(mesh: &PrintMesh, w: &mut impl Write) -> io::Result<(
     let title = b"binary STL written by printready";
     header[..title.len()].copy_from_slice(title);
     w.write_all(&header)?;
-    let count = u32::try_from(mesh.triangles.len()).map_err(io::Error::other)?;
+    let count = u32::try_from(facets(mesh).count()).map_err(io::Error::other)?;
     w.write_all(&count.to_le_bytes())?;
-    for &t in &mesh.triangles {
-        let corners = mesh.corners(t);
-        for v in std::iter::once(normal(corners)).chain(corners) {
-            for x in v.to_array() {
-                w.write_all(&(x as f32).to_le_bytes())?;
-            }
+    for facet in facets(mesh) {
+        for x in facet.iter().flat_map(|v| v.to_array()) {
+            w.write_all(&x.to_le_bytes())?;
         }
         w.write_all(&[0, 0])?;
     }
@@ -27,13 +30,11 @@ pub(super) fn write_binary(mesh: &PrintMesh, w: &mut impl Write) -> io::Result<(
 
 pub(super) fn write_ascii(mesh: &PrintMesh, w: &mut impl Write) -> io::Result<()> {
     writeln!(w, "solid printready")?;
-    for &t in &mesh.triangles {
-        let corners = mesh.corners(t);
-        let n = normal(corners);
+    for [n, corners @ ..] in facets(mesh) {
         writeln!(w, "  facet normal {:e} {:e} {:e}\n    outer loop", n.x, n.y, n.z)?;
         for p in corners {
             // f32 precision, as a binary STL keeps, written so it reads back exactly.
-            writeln!(w, "      vertex {:e} {:e} {:e}", p.x as f32, p.y as f32, p.z as f32)?;
+            writeln!(w, "      vertex {:e} {:e} {:e}", p.x, p.y, p.z)?;
         }
         writeln!(w, "    endloop\n  endfacet")?;
     }
