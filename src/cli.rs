@@ -234,15 +234,8 @@ fn write(
         export_shells(model, path, format, profile.target_size_mm)
     }
     .map_err(|e| e.to_string())?;
-    match done.holes_filled {
-        0 => {}
-        1 => println!("closed 1 hole in the surface"),
-        n => println!("closed {n} holes in the surface"),
-    }
-    match done.specks_left_out {
-        0 => {}
-        1 => println!("left out 1 speck too small to print"),
-        n => println!("left out {n} specks too small to print"),
+    for sentence in done.repairs.sentences() {
+        println!("{sentence}");
     }
     Ok(done)
 }

@@ -117,6 +117,72 @@ fn fix_auto_makes_the_test_models_printable() {
             (&true.into(), &true.into(), &true.into()),
             "{name}"
         );
+        assert_slicer_needs_no_repair(&out_path);
+    }
+}
+
+/// A Blocks model of the shared corpus beside the project, or `None` (said) when it is absent.
+fn blocks_model(relative: &str) -> Option<PathBuf> {
+    let corpus = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus");
+    if corpus.is_dir() {
+        return Some(corpus.join("blocks/icosa-foundation__open-blocks/Assets").join(relative));
+    }
+    assert!(std::env::var("CI").is_err(), "corpus missing at {} under CI", corpus.display());
+    eprintln!("corpus absent at {}: skipped", corpus.display());
+    None
+}
+
+/// Runs a tool that checks meshes, or `None` (said) when it is not installed; `.ci/run` installs both.
+fn mesh_tool(program: &str, args: &[&str]) -> Option<String> {
+    match Command::new(program).args(args).output() {
+        Ok(out) => Some(String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr)),
+        Err(_) => {
+            assert!(std::env::var("CI").is_err(), "{program} missing under CI");
+            eprintln!("{program} not installed: its check skipped");
+            None
+        }
+    }
+}
+
+/// admesh finds nothing to repair in the STL file and PrusaSlicer reads one manifold part.
+fn assert_slicer_needs_no_repair(stl: &str) {
+    if let Some(report) = mesh_tool("admesh", &[stl]) {
+        let figure = |label: &str| -> Option<u64> {
+            let line = report.lines().find(|l| l.trim_start().starts_with(label))?;
+            line.split(':').nth(1)?.split_whitespace().next()?.parse().ok()
+        };
+        for label in [
+            "Degenerate facets",
+            "Edges fixed",
+            "Facets removed",
+            "Facets added",
+            "Facets reversed",
+            "Backwards edges",
+            "Normals fixed",
+        ] {
+            assert_eq!(figure(label), Some(0), "{stl}: admesh {label}\n{report}");
+        }
+        assert_eq!(figure("Number of parts"), Some(1), "{stl}\n{report}");
+    }
+    if let Some(info) = mesh_tool("prusa-slicer", &["--info", stl]) {
+        let value = |key: &str| info.lines().find_map(|l| l.strip_prefix(key)?.trim().strip_prefix('=').map(str::trim));
+        assert_eq!((value("manifold"), value("number_of_parts")), (Some("yes"), Some("1")), "{stl}\n{info}");
+    }
+}
+
+#[test]
+fn export_solid_of_blocks_models_leaves_the_slicer_nothing_to_repair() {
+    let dir = tempfile::tempdir().unwrap();
+    for model in [
+        "Mogwai/Design/Models/poly-robopup/poly-robopup.obj",
+        "Mogwai/Design/Models/poly-gameboy/poly-gameboy.obj",
+        "Resources/Tutorial/TutorialBillboard/sign.obj",
+    ] {
+        let Some(path) = blocks_model(model) else { return };
+        let stl = dir.path().join(path.file_name().unwrap()).with_extension("stl").display().to_string();
+        let out = printready(&["export", "--solid", "--force", &path.display().to_string(), "-o", &stl]);
+        assert_eq!(out.status.code(), Some(0), "{model}: {}", String::from_utf8_lossy(&out.stderr));
+        assert_slicer_needs_no_repair(&stl);
     }
 }
 

@@ -34,6 +34,7 @@
 //! ```
 
 use crate::axes::UpAxis;
+use crate::bvh::TriangleTree;
 use crate::model::{Model, RawMesh};
 use crate::profile::PrintProfile;
 use crate::union_find::UnionFind;
@@ -61,16 +62,61 @@ pub enum UnionError {
 pub struct Union {
     /// One closed manifold surface per separate body, with the input's materials, parts and scale.
     pub model: Model,
+    pub repairs: Repairs,
+}
+
+/// What the union had to change besides uniting.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Repairs {
     /// Holes in the surface (loops of open edges left after the T-junctions) closed with a patch.
     pub holes_filled: usize,
+    /// Pairs of bodies a hairline apart, joined as the slicer would join them.
+    pub gaps_closed: usize,
     /// Bodies left out because they are smaller than a cube of the minimum feature: slivers where
     /// two faces nearly coincide, which no printer can make.
     pub specks_left_out: usize,
+    /// Hollows sealed inside the model, filled: nobody sees them, and a slicer takes each for a part.
+    pub hollows_filled: usize,
 }
+
+impl Repairs {
+    /// One plain sentence per kind of repair made.
+    pub fn sentences(&self) -> Vec<String> {
+        let said = |n: usize, one: &str, many: &str| match n {
+            0 => None,
+            1 => Some(one.to_owned()),
+            n => Some(many.replace("{n}", &n.to_string())),
+        };
+        [
+            said(self.holes_filled, "closed 1 hole in the surface", "closed {n} holes in the surface"),
+            said(
+                self.gaps_closed,
+                "joined 1 pair of pieces a hairline apart",
+                "joined {n} pairs of pieces a hairline apart",
+            ),
+            said(self.specks_left_out, "left out 1 speck too small to print", "left out {n} specks too small to print"),
+            said(self.hollows_filled, "filled 1 hollow sealed inside", "filled {n} hollows sealed inside"),
+        ]
+        .into_iter()
+        .flatten()
+        .collect()
+    }
+}
+
+/// Bodies closer than this at print size are joined. PrusaSlicer closes gaps up to twice its
+/// slice closing radius (0.049 mm) in every layer anyway; closing them in the file makes the
+/// slicer see one part, as the connectedness analysis does.
+const HAIRLINE_GAP_MM: f64 = 0.1;
+
+/// How far a corner moved across a hairline gap goes into the other body, so the two overlap.
+const GAP_OVERLAP_MM: f64 = 0.02;
+
+/// Triangles of a mesh with the input triangle each lies on.
+type Triangles = Vec<([u32; 3], usize)>;
 
 /// The union of every shell of `model` (sheets left out, as in the solid) at `profile`'s size.
 pub fn union_of_shells(model: &Model, profile: &PrintProfile) -> Result<Union, UnionError> {
-    let mut triangles: Vec<([u32; 3], usize)> = (0..model.triangles.len())
+    let mut triangles: Triangles = (0..model.triangles.len())
         .filter(|&t| !model.triangles[t].sheet)
         .map(|t| (model.triangles[t].vertices, t))
         .collect();
@@ -81,31 +127,27 @@ pub fn union_of_shells(model: &Model, profile: &PrintProfile) -> Result<Union, U
     split_at_t_junctions(&positions, &mut triangles);
     let holes_filled = fill_holes(&mut positions, &mut triangles);
 
-    let mesh = MeshGL64 {
-        num_prop: 3,
-        vert_properties: positions.iter().flat_map(|p| p.to_array()).collect(),
-        tri_verts: triangles.iter().flat_map(|(v, _)| v.map(u64::from)).collect(),
-        face_id: triangles.iter().map(|&(_, source)| source as u64).collect(),
-        ..MeshGL64::default()
-    };
-    let soup = Manifold::from_mesh_gl64_robust(&mesh);
-    check(&soup)?;
-    // Shells are already turned outward, so the material is where the winding number is positive.
-    let united = soup.rebuild_solid(WindingRule::Positive);
-    check(&united)?;
-    let out = united.get_mesh_gl64(-1);
-
     let scale = model.print_scale(profile.target_size_mm);
-    let stride = out.num_prop as usize;
-    let positions: Vec<DVec3> =
-        out.vert_properties.chunks_exact(stride).map(|p| DVec3::new(p[0], p[1], p[2])).collect();
-    let mut triangles: Vec<([u32; 3], usize)> = out
-        .tri_verts
-        .chunks_exact(3)
-        .zip(&out.face_id)
-        .map(|(t, &source)| ([t[0], t[1], t[2]].map(|v| v as u32), source as usize))
-        .collect();
-    let specks_left_out = leave_out_specks(&positions, &mut triangles, (profile.min_feature_mm() / scale).powi(3));
+    let smallest = (profile.min_feature_mm() / scale).powi(3);
+    let (mut positions, mut triangles) = unite(&positions, &triangles)?;
+    let mut bodies = Bodies::of(&positions, &triangles);
+    let gaps_closed = close_hairline_gaps(
+        &mut positions,
+        &triangles,
+        &bodies,
+        smallest,
+        HAIRLINE_GAP_MM / scale,
+        GAP_OVERLAP_MM / scale,
+    );
+    if gaps_closed > 0 {
+        (positions, triangles) = unite(&positions, &triangles)?;
+        bodies = Bodies::of(&positions, &triangles);
+    }
+    let specks_left_out = bodies.volume.iter().filter(|&&v| (0.0..smallest).contains(&v)).count();
+    let hollows_filled = bodies.volume.iter().filter(|&&v| v < 0.0).count();
+    let mut body = bodies.of_triangle.iter();
+    triangles.retain(|_| body.next().is_some_and(|&b| bodies.volume[b] >= smallest));
+
     let raw = RawMesh {
         positions,
         // Every output triangle names the input triangle it lies on.
@@ -125,26 +167,138 @@ pub fn union_of_shells(model: &Model, profile: &PrintProfile) -> Result<Union, U
     let mut united = Model::from_oriented_raw(raw, UpAxis::Y).map_err(|e| UnionError::Engine(e.to_string()))?;
     united.up = model.up;
     united.opened_extent = model.opened_extent;
-    Ok(Union { model: united, holes_filled, specks_left_out })
+    Ok(Union { model: united, repairs: Repairs { holes_filled, gaps_closed, specks_left_out, hollows_filled } })
 }
 
-/// Leaves out the bodies (triangles joined through their corners) of less than `smallest` volume,
-/// or enclosing a void that small; returns how many.
-fn leave_out_specks(positions: &[DVec3], triangles: &mut Vec<([u32; 3], usize)>, smallest: f64) -> usize {
-    let mut corners = UnionFind::new(positions.len());
-    for ([a, b, c], _) in triangles.iter() {
-        corners.union(*a as usize, *b as usize);
-        corners.union(*b as usize, *c as usize);
+/// The union of a closed triangle soup, by the robust engine: every triangle of the result
+/// still names the input triangle it lies on.
+fn unite(positions: &[DVec3], triangles: &Triangles) -> Result<(Vec<DVec3>, Triangles), UnionError> {
+    let mesh = MeshGL64 {
+        num_prop: 3,
+        vert_properties: positions.iter().flat_map(|p| p.to_array()).collect(),
+        tri_verts: triangles.iter().flat_map(|(v, _)| v.map(u64::from)).collect(),
+        face_id: triangles.iter().map(|&(_, source)| source as u64).collect(),
+        ..MeshGL64::default()
+    };
+    let soup = Manifold::from_mesh_gl64_robust(&mesh);
+    check(&soup)?;
+    // Shells are turned outward, so the material is where the winding number is positive.
+    let united = soup.rebuild_solid(WindingRule::Positive);
+    check(&united)?;
+    let out = united.get_mesh_gl64(-1);
+    let stride = out.num_prop as usize;
+    let positions = out.vert_properties.chunks_exact(stride).map(|p| DVec3::new(p[0], p[1], p[2])).collect();
+    let triangles = out
+        .tri_verts
+        .chunks_exact(3)
+        .zip(&out.face_id)
+        .map(|(t, &source)| ([t[0], t[1], t[2]].map(|v| v as u32), source as usize))
+        .collect();
+    Ok((positions, triangles))
+}
+
+/// The separate bodies of a union: triangles joined through their corners.
+struct Bodies {
+    of_triangle: Vec<usize>,
+    /// Signed: a hollow's inward surface has a negative volume.
+    volume: Vec<f64>,
+}
+
+impl Bodies {
+    fn of(positions: &[DVec3], triangles: &Triangles) -> Bodies {
+        let mut corners = UnionFind::new(positions.len());
+        for ([a, b, c], _) in triangles {
+            corners.union(*a as usize, *b as usize);
+            corners.union(*b as usize, *c as usize);
+        }
+        let (of_triangle, count) = corners.numbered(triangles.iter().map(|([a, _, _], _)| *a as usize));
+        let mut volume = vec![0.0; count];
+        for (([a, b, c], _), &body) in triangles.iter().zip(&of_triangle) {
+            let [a, b, c] = [a, b, c].map(|&v| positions[v as usize]);
+            volume[body] += a.dot(b.cross(c)) / 6.0;
+        }
+        Bodies { of_triangle, volume }
     }
-    let (body, bodies) = corners.numbered(triangles.iter().map(|([a, _, _], _)| *a as usize));
-    let mut volume = vec![0.0; bodies];
-    for (([a, b, c], _), &of) in triangles.iter().zip(&body) {
-        let [a, b, c] = [a, b, c].map(|&v| positions[v as usize]);
-        volume[of] += a.dot(b.cross(c)) / 6.0;
+}
+
+/// Moves every corner of a body that lies within `gap` of another body (of at least `smallest`
+/// volume) `overlap` into it. Returns how many pairs of bodies now overlap.
+fn close_hairline_gaps(
+    positions: &mut [DVec3],
+    triangles: &Triangles,
+    bodies: &Bodies,
+    smallest: f64,
+    gap: f64,
+    overlap: f64,
+) -> usize {
+    let solid: Vec<usize> =
+        (0..triangles.len()).filter(|&t| bodies.volume[bodies.of_triangle[t]] >= smallest).collect();
+    if solid.iter().map(|&t| bodies.of_triangle[t]).collect::<std::collections::BTreeSet<_>>().len() < 2 {
+        return 0;
     }
-    let mut body = body.into_iter();
-    triangles.retain(|_| volume[body.next().unwrap_or_default()].abs() >= smallest);
-    volume.iter().filter(|v| v.abs() < smallest).count()
+    let corners_of = |t: usize| triangles[t].0.map(|v| positions[v as usize]);
+    let tree = TriangleTree::new(solid.iter().map(|&t| corners_of(t)).collect(), gap);
+    let mut body_of_corner = vec![usize::MAX; positions.len()];
+    for &t in &solid {
+        for v in triangles[t].0 {
+            body_of_corner[v as usize] = bodies.of_triangle[t];
+        }
+    }
+    let mut moves = Vec::new();
+    let mut joined = std::collections::BTreeSet::new();
+    for (v, &body) in body_of_corner.iter().enumerate() {
+        if body == usize::MAX {
+            continue;
+        }
+        let p = positions[v];
+        let nearest = tree
+            .near(p, p)
+            .filter(|&k| bodies.of_triangle[solid[k]] != body)
+            .map(|k| (k, closest_point_on_triangle(p, tree.triangles[k])))
+            .min_by(|(_, a), (_, b)| a.distance(p).total_cmp(&b.distance(p)));
+        if let Some((k, q)) = nearest.filter(|(_, q)| q.distance(p) <= gap && q.distance(p) > 0.0) {
+            moves.push((v, q + (q - p).normalize() * overlap));
+            let other = bodies.of_triangle[solid[k]];
+            joined.insert((body.min(other), body.max(other)));
+        }
+    }
+    for (v, to) in moves {
+        positions[v] = to;
+    }
+    joined.len()
+}
+
+/// The point of triangle `[a, b, c]` nearest to `p` (Ericson, Real-Time Collision Detection 5.1.5).
+fn closest_point_on_triangle(p: DVec3, [a, b, c]: [DVec3; 3]) -> DVec3 {
+    let (ab, ac, ap) = (b - a, c - a, p - a);
+    let (d1, d2) = (ab.dot(ap), ac.dot(ap));
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return a;
+    }
+    let bp = p - b;
+    let (d3, d4) = (ab.dot(bp), ac.dot(bp));
+    if d3 >= 0.0 && d4 <= d3 {
+        return b;
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        return a + ab * (d1 / (d1 - d3));
+    }
+    let cp = p - c;
+    let (d5, d6) = (ab.dot(cp), ac.dot(cp));
+    if d6 >= 0.0 && d5 <= d6 {
+        return c;
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        return a + ac * (d2 / (d2 - d6));
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0 {
+        return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    }
+    let denominator = 1.0 / (va + vb + vc);
+    a + ab * (vb * denominator) + ac * (vc * denominator)
 }
 
 fn check(manifold: &Manifold) -> Result<(), UnionError> {
@@ -348,5 +502,64 @@ mod tests {
         assert_eq!(fill_holes(&mut positions, &mut triangles), 1);
         assert!(open_edges(&triangles).is_empty());
         assert_eq!(positions.len(), 9, "a fan around the hole's centre");
+    }
+
+    /// Boxes as closed outward shells, each `(low corner, size)`.
+    fn boxes(boxes: &[(DVec3, DVec3)]) -> Model {
+        let mut raw = RawMesh::default();
+        for &(lo, size) in boxes {
+            let first = raw.positions.len() as u32;
+            raw.positions.extend(
+                (0..8).map(|i| lo + size * DVec3::new((i & 1) as f64, (i >> 1 & 1) as f64, (i >> 2 & 1) as f64)),
+            );
+            for [a, b, c, d] in [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]] {
+                raw.triangles.extend([[a, b, c], [a, c, d]].map(|t| t.map(|v| first + v)));
+            }
+        }
+        Model::from_raw(raw, UpAxis::Y).unwrap()
+    }
+
+    fn body_count(model: &Model) -> usize {
+        let triangles = model.triangle_indices();
+        crate::topology::shells(&crate::topology::EdgeTable::new(&triangles), triangles.len()).1
+    }
+
+    fn united(model: &Model) -> Union {
+        let union = union_of_shells(model, &PrintProfile::default()).unwrap();
+        let topology = union.model.topology();
+        assert!(topology.closed && topology.nonmanifold_edges == 0, "{topology:?}");
+        union
+    }
+
+    #[test]
+    fn pieces_a_hairline_apart_are_joined_and_farther_ones_are_not() {
+        // 2 units across make 100 mm: 50 mm per unit.
+        let apart = |gap: f64| boxes(&[(DVec3::ZERO, DVec3::ONE), (DVec3::new(1.0 + gap, 0.0, 0.0), DVec3::ONE)]);
+        let near = united(&apart(0.0005));
+        assert_eq!(near.repairs.gaps_closed, 1, "0.025 mm apart");
+        assert_eq!(body_count(&near.model), 1);
+        let far = united(&apart(0.01));
+        assert_eq!(far.repairs.gaps_closed, 0, "0.5 mm apart");
+        assert_eq!(body_count(&far.model), 2);
+        assert!((far.model.signed_volume() - 2.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_sealed_hollow_is_filled_and_a_speck_left_out() {
+        // Six walls 0.2 thick around a hollow, and a speck 0.01 across (0.5 mm at 50 mm per unit).
+        let (t, w) = (0.2, 2.0);
+        let model = boxes(&[
+            (DVec3::ZERO, DVec3::new(w, w, t)),
+            (DVec3::new(0.0, 0.0, w - t), DVec3::new(w, w, t)),
+            (DVec3::ZERO, DVec3::new(w, t, w)),
+            (DVec3::new(0.0, w - t, 0.0), DVec3::new(w, t, w)),
+            (DVec3::ZERO, DVec3::new(t, w, w)),
+            (DVec3::new(w - t, 0.0, 0.0), DVec3::new(t, w, w)),
+            (DVec3::splat(-1.0), DVec3::splat(0.01)),
+        ]);
+        let union = united(&model);
+        assert_eq!(union.repairs.hollows_filled, 1);
+        assert_eq!(union.repairs.specks_left_out, 1);
+        assert!((union.model.signed_volume() - w * w * w).abs() < 1e-9, "the box is solid");
     }
 }

@@ -8,7 +8,7 @@ mod threemf;
 use crate::axes::UpAxis;
 use crate::model::Model;
 use crate::profile::PrintProfile;
-use crate::union::{UnionError, union_of_shells};
+use crate::union::{Repairs, UnionError, union_of_shells};
 use glam::DVec3;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -58,10 +58,8 @@ pub struct Exported {
     pub triangles: usize,
     /// The size of the print in millimetres, in the exported file's axes.
     pub size_mm: DVec3,
-    /// Holes in the surface closed, and specks too small to print left out, to make a solid export
-    /// (always 0 otherwise).
-    pub holes_filled: usize,
-    pub specks_left_out: usize,
+    /// What a solid export changed to make one closed surface (nothing otherwise).
+    pub repairs: Repairs,
 }
 
 /// Positions and triangles as they go into the file: millimetres, in the file's axes.
@@ -108,7 +106,7 @@ pub fn export(model: &Model, path: &Path, format: ExportFormat, size_mm: f64) ->
         .iter()
         .flat_map(|&t| mesh.corners(t))
         .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(p), hi.max(p)));
-    Ok(Exported { files, triangles: mesh.triangles.len(), size_mm: hi - lo, holes_filled: 0, specks_left_out: 0 })
+    Ok(Exported { files, triangles: mesh.triangles.len(), size_mm: hi - lo, repairs: Repairs::default() })
 }
 
 /// Writes the union of all shells of `model` as one closed manifold mesh ([`crate::union`]), so a
@@ -121,7 +119,7 @@ pub fn export_solid(
 ) -> Result<Exported, ExportError> {
     let union = union_of_shells(model, profile)?;
     let done = export(&union.model, path, format, profile.target_size_mm)?;
-    Ok(Exported { holes_filled: union.holes_filled, specks_left_out: union.specks_left_out, ..done })
+    Ok(Exported { repairs: union.repairs, ..done })
 }
 
 /// Writes into a temporary file beside `path` and renames it over `path` only when complete, so a

@@ -1,13 +1,15 @@
 use super::PrintMesh;
-use glam::Vec3;
+use glam::{DVec3, Vec3};
 use std::io::{self, Write};
 
 /// The facets as the file keeps them, normal first: corners rounded to 32 bits, the normal of the
-/// rounded corners (what admesh checks it against), and no triangle that rounding collapses.
+/// rounded corners as admesh checks it (edges in 32 bits, zero for a sliver of no measurable
+/// area), and no triangle that rounding collapses.
 fn facets<'a>(mesh: &'a PrintMesh) -> impl Iterator<Item = [Vec3; 4]> + 'a {
     mesh.triangles.iter().filter_map(|&t| {
         let [a, b, c] = mesh.corners(t).map(|p| p.as_vec3());
-        let normal = (b.as_dvec3() - a.as_dvec3()).cross(c.as_dvec3() - a.as_dvec3()).normalize_or_zero();
+        let cross = (b - a).as_dvec3().cross((c - a).as_dvec3());
+        let normal = if cross.length() < 1e-12 { DVec3::ZERO } else { cross.normalize() };
         (a != b && b != c && c != a).then_some([normal.as_vec3(), a, b, c])
     })
 }
