@@ -3,7 +3,7 @@
 //! strength). What needs no solid (connectedness as modelled, the balance's first look) and the
 //! whole analysis (solid included) are measured apart; strength by its three parts, and whole
 //! given the solid the analyses share (its print density, which balance computes too, is kept in
-//! the solid after the first run).
+//! the solid after the first run). The solid export's union on two Blocks models.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec3;
@@ -13,6 +13,7 @@ use printready_core::import::{ImportOptions, load_path};
 use printready_core::model::{Model, RawMesh};
 use printready_core::sections::{Side, Slicer};
 use printready_core::solid::Solid;
+use printready_core::union::union_of_shells;
 use printready_core::{PrintProfile, axes::UpAxis};
 use printready_core::{strength, thesis_weakness, thickness};
 use std::path::PathBuf;
@@ -80,6 +81,10 @@ fn models() -> Vec<(String, Model)> {
 
 const STRENGTH_MODELS: &[&str] = &["sign.obj", "stanford-bunny.obj"];
 
+/// Blocks models whose unions need the repairs: T-junctions and holes (robopup), a hairline gap
+/// (sign) and sealed hollows (both).
+const SOLID_MODELS: &[&str] = &["sign.obj", "poly-robopup.obj"];
+
 /// The sections of the strength analysis's first pass, every `section_spacing_mm` at print
 /// scale along each axis, with their regions: the planes `benches/peer/trimesh_peer.py` gives
 /// trimesh's `section_multiplane`.
@@ -135,6 +140,12 @@ fn bench(c: &mut Criterion) {
         group.bench_function(format!("whole given the solid {label}"), |b| {
             b.iter(|| strength::analyse(model, &solid, &profile))
         });
+    }
+    group.finish();
+    let mut group = c.benchmark_group("solid export");
+    group.sample_size(10).measurement_time(Duration::from_secs(20));
+    for (label, model) in models.iter().filter(|(label, _)| SOLID_MODELS.contains(&label.as_str())) {
+        group.bench_function(format!("union of shells {label}"), |b| b.iter(|| union_of_shells(model, &profile)));
     }
     group.finish();
 }
