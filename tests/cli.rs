@@ -84,11 +84,13 @@ fn a_model_that_falls_is_rejected_with_the_edge_it_tips_over() {
 
 #[test]
 fn check_suggest_lists_fixes_in_the_schema() {
-    let out = printready(&["check", "--json", "--suggest", &asset("floating-roof.obj"), &asset("leaning-tower.obj")]);
+    let models = [asset("floating-roof.obj"), asset("leaning-tower.obj"), asset("thin-wall.obj")];
+    let out = printready(&["check", "--json", "--suggest", &models[0], &models[1], &models[2]]);
     let json = stdout_json(&out);
     assert_valid(&json);
     assert_eq!(json["models"][0]["suggestions"][0]["kind"], "strut");
     assert_eq!(json["models"][1]["suggestions"][0]["kind"], "pedestal");
+    assert_eq!(json["models"][2]["suggestions"][0]["kind"], "thicken");
     let text =
         String::from_utf8_lossy(&printready(&["check", "--suggest", &asset("floating-roof.obj")]).stdout).into_owned();
     assert!(text.contains("suggestion: a piece floats"), "{text}");
@@ -103,6 +105,7 @@ fn fix_auto_makes_the_test_models_printable() {
         ("leaning-tower.obj", &["pedestal"][..]),
         ("overhang.obj", &["pedestal"]),
         ("floating-roof.obj", &["joins it to the main one", "would break in a drop"]),
+        ("thin-wall.obj", &["thickening it"]),
     ] {
         let out_path = dir.path().join(name.replace(".obj", ".stl")).display().to_string();
         let out = printready(&["fix", &asset(name), "--auto", "-o", &out_path]);

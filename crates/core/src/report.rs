@@ -188,10 +188,11 @@ pub enum SuggestionReport {
     Strut { reason: String, from_mm: [f64; 3], to_mm: [f64; 3], radius_mm: f64 },
     Pedestal { reason: String, height_mm: f64 },
     FlattenGround { reason: String, fraction: f64 },
+    Thicken { reason: String, centre_mm: [f64; 3], radius_mm: f64, amount_mm: f64 },
 }
 
 impl SuggestionReport {
-    /// The report of a suggested strut or pedestal (the corrections suggestions are made of).
+    /// The report of a suggested correction (deleting a component is never suggested).
     fn new(s: &Suggestion, model: &Model, scale: f64) -> Option<Self> {
         let mm = |p: glam::DVec3| crate::numbers::round_point(model.up.to_file(p * scale).to_array());
         let reason = s.reason.clone();
@@ -203,7 +204,13 @@ impl SuggestionReport {
                 Some(SuggestionReport::Pedestal { reason, height_mm: height * scale })
             }
             Correction::FlattenGround { fraction } => Some(SuggestionReport::FlattenGround { reason, fraction }),
-            _ => None,
+            Correction::Thicken { centre, radius, amount } => Some(SuggestionReport::Thicken {
+                reason,
+                centre_mm: mm(centre),
+                radius_mm: radius * scale,
+                amount_mm: amount * scale,
+            }),
+            Correction::DeleteComponent { .. } => None,
         }
     }
 
@@ -211,7 +218,8 @@ impl SuggestionReport {
         match self {
             SuggestionReport::Strut { reason, .. }
             | SuggestionReport::Pedestal { reason, .. }
-            | SuggestionReport::FlattenGround { reason, .. } => reason,
+            | SuggestionReport::FlattenGround { reason, .. }
+            | SuggestionReport::Thicken { reason, .. } => reason,
         }
     }
 }

@@ -9,6 +9,7 @@ use crate::model::Model;
 use crate::profile::PrintProfile;
 use crate::solid::Solid;
 use crate::strength::{self, Strength};
+use crate::thickness;
 use glam::DVec3;
 use rstar::RTree;
 use rstar::primitives::GeomWithData;
@@ -39,13 +40,55 @@ pub fn suggest(
         out.extend(flatten(model, profile));
     }
     // One piece, perhaps held by a neck: the strut through the weakest place thickens the neck too.
-    if out.is_empty()
-        && connectedness.groups == 1
-        && let Some(s) = reinforcement(model, strength, profile)
-    {
-        out.push(s);
+    if out.is_empty() && connectedness.groups == 1 {
+        out.extend(reinforcement(model, strength, profile).or_else(|| thickening(model, strength, profile)));
     }
     out
+}
+
+/// Thickening around the thinnest wall, by enough that it comes out a quarter above the minimum
+/// feature, over a radius of 4 mm doubled up to the whole model: the smallest that leaves no wall
+/// too thin, or failing that the one that leaves the fewest (then the thickest), if that is better
+/// than before.
+fn thickening(model: &Model, strength: &Strength, profile: &PrintProfile) -> Option<Suggestion> {
+    let thinnest = strength.thin_regions.iter().min_by(|a, b| a.thickness_mm.total_cmp(&b.thickness_mm))?;
+    let scale = model.print_scale(profile.target_size_mm);
+    let centre = model.up.to_internal(DVec3::from_array(thinnest.position_mm)) / scale;
+    // Both faces of the wall move out, so each goes half the way.
+    let amount_mm = (1.25 * profile.min_feature_mm() - thinnest.thickness_mm) / 2.0;
+    let verdict = |field: &thickness::ThicknessField| {
+        let thin = field.thin_regions();
+        (thin.len(), -thin.iter().map(|r| r.thickness_mm).fold(f64::INFINITY, f64::min))
+    };
+    let before = (strength.thin_regions.len(), -thinnest.thickness_mm);
+    let (lo, hi) = model.bounds();
+    let extent_mm = (hi - lo).max_element() * scale;
+    let mut best: Option<((usize, f64), Suggestion)> = None;
+    let mut radius_mm = 4.0;
+    loop {
+        let correction = Correction::Thicken { centre, radius: radius_mm / scale, amount: amount_mm / scale };
+        let mut trial = model.clone();
+        if History::default().apply(&mut trial, correction.clone()).is_ok() {
+            let after = verdict(&thickness::measure(&trial, profile));
+            if best.as_ref().is_none_or(|(b, _)| after < *b) {
+                let reason = format!(
+                    "a wall is {:.1} mm thin, too thin to print: thickening it by {:.1} mm makes it {}",
+                    thinnest.thickness_mm,
+                    2.0 * amount_mm,
+                    if after.0 == 0 { "print" } else { "thicker" }
+                );
+                best = Some((after, Suggestion { reason, correction }));
+            }
+            if after.0 == 0 {
+                break;
+            }
+        }
+        if radius_mm >= extent_mm {
+            break;
+        }
+        radius_mm *= 2.0;
+    }
+    best.filter(|(after, _)| *after < before).map(|(_, s)| s)
 }
 
 /// Points of each printed group: its triangles' corners and centres, model units.

@@ -1,6 +1,6 @@
 //! Every suggested fix improves the verdict it was made for: a strut joins a piece (one group
 //! fewer), a pedestal makes the model stand, a strut through the weakest place raises the lowest
-//! safety factor. On the bundled test models in every run; on the corpus with `--ignored`
+//! safety factor, thickening leaves fewer walls too thin (or the thinnest thicker). On the bundled test models in every run; on the corpus with `--ignored`
 //! (`cargo make suggestions`), which prints the counts.
 
 use printready_core::corrections::{Correction, History};
@@ -30,6 +30,11 @@ fn check(name: &str, model: &Model, profile: &PrintProfile, tally: &mut Tally) {
     let improved = if first.reason.contains("would break") {
         let after = strength::analyse(&fixed, &solid, profile).min_safety_factor.unwrap_or(f64::INFINITY);
         after > s.min_safety_factor.unwrap_or(f64::INFINITY)
+    } else if matches!(first.correction, Correction::Thicken { .. }) {
+        let thin = |s: &strength::Strength| {
+            (s.thin_regions.len(), -s.thin_regions.iter().map(|r| r.thickness_mm).fold(f64::INFINITY, f64::min))
+        };
+        thin(&strength::analyse(&fixed, &solid, profile)) < thin(&s)
     } else if matches!(first.correction, Correction::AddPedestal { .. }) {
         balance::analyse(&fixed, &solid, profile).approved
     } else {
