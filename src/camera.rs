@@ -1,16 +1,28 @@
-//! The camera plugin: a view of the model on the flat screen, framed to its size, with light and
-//! the build plate under it.
+//! The camera plugin: a view of the model on the flat screen, framed to its size when it is
+//! opened, with light and the build plate under it. The right mouse button orbits, the middle one
+//! pans and the wheel zooms.
 
 use crate::model::{CurrentModel, ModelChanged, Profile, display_scale};
+use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
 use bevy::prelude::*;
+use bevy_egui::input::EguiWantsInput;
 
 pub fn plugin(app: &mut App) {
     app.add_systems(Startup, spawn_camera_and_light)
-        .add_systems(Update, frame_model.run_if(on_message::<ModelChanged>));
+        .add_systems(Update, (frame_model.run_if(on_message::<ModelChanged>), orbit_with_mouse, place_camera).chain());
 }
 
-#[derive(Component)]
-struct ViewCamera;
+/// The camera looks at `target` from `distance` away, turned `yaw` about the vertical and raised
+/// `pitch` above the horizon (radians).
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+struct ViewCamera {
+    target: Vec3,
+    distance: f32,
+    yaw: f32,
+    pitch: f32,
+    /// Framed to a model already: corrections keep the view the child chose.
+    framed: bool,
+}
 
 /// The build plate: a 25 cm square, larger than any print the target size allows by default.
 const PLATE_M: f32 = 0.25;
@@ -30,9 +42,8 @@ fn spawn_camera_and_light(
         Transform::from_xyz(0.0, -0.0002, 0.0),
     ));
     commands.spawn((
-        ViewCamera,
+        ViewCamera { target: Vec3::new(0.0, 0.03, 0.0), distance: 0.25, yaw: 0.51, pitch: 0.36, framed: false },
         Camera3d::default(),
-        Transform::from_xyz(0.15, 0.12, 0.2).looking_at(Vec3::new(0.0, 0.03, 0.0), Vec3::Y),
     ));
     commands.spawn((
         DirectionalLight { illuminance: 3000.0, shadow_maps_enabled: true, ..default() },
@@ -41,20 +52,53 @@ fn spawn_camera_and_light(
     commands.insert_resource(GlobalAmbientLight { brightness: 150.0, ..default() });
 }
 
-/// Points the camera at the model from the front and above, far enough to see all of it.
-fn frame_model(
-    current: Res<CurrentModel>,
-    profile: Res<Profile>,
-    mut cameras: Query<&mut Transform, With<ViewCamera>>,
-) {
+/// Frames the model when it is first shown: from the front and above, far enough to see all of it.
+fn frame_model(current: Res<CurrentModel>, profile: Res<Profile>, mut cameras: Query<&mut ViewCamera>) {
     let model = &current.model;
     let scale = display_scale(model, &profile.0);
     let (lo, hi) = model.bounds();
     let size = ((hi - lo).as_vec3() * scale).max(Vec3::splat(1e-3));
-    let target = Vec3::new(0.0, size.y / 2.0, 0.0);
-    let distance = size.length() * 1.3;
-    for mut transform in &mut cameras {
-        *transform = Transform::from_translation(target + Vec3::new(0.45, 0.35, 0.8).normalize() * distance)
-            .looking_at(target, Vec3::Y);
+    for mut view in cameras.iter_mut().filter(|v| !v.framed) {
+        *view = ViewCamera {
+            target: Vec3::new(0.0, size.y / 2.0, 0.0),
+            distance: size.length() * 1.3,
+            framed: true,
+            ..*view
+        };
+    }
+}
+
+fn orbit_with_mouse(
+    buttons: Option<Res<ButtonInput<MouseButton>>>,
+    motion: Option<Res<AccumulatedMouseMotion>>,
+    scroll: Option<Res<AccumulatedMouseScroll>>,
+    panel: Option<Res<EguiWantsInput>>,
+    mut cameras: Query<(&mut ViewCamera, &Transform)>,
+) {
+    let (Some(buttons), Some(motion), Some(scroll)) = (buttons, motion, scroll) else { return };
+    if panel.is_some_and(|p| p.wants_any_pointer_input()) {
+        return;
+    }
+    for (mut view, transform) in &mut cameras {
+        if buttons.pressed(MouseButton::Right) {
+            view.yaw -= motion.delta.x * 0.01;
+            view.pitch = (view.pitch + motion.delta.y * 0.01).clamp(-0.2, 1.5);
+        }
+        if buttons.pressed(MouseButton::Middle) {
+            let pan = (transform.right() * -motion.delta.x + transform.up() * motion.delta.y) * view.distance * 0.002;
+            view.target += pan;
+        }
+        let notches = match scroll.unit {
+            MouseScrollUnit::Line => scroll.delta.y,
+            MouseScrollUnit::Pixel => scroll.delta.y / 40.0,
+        };
+        view.distance = (view.distance * 0.9f32.powf(notches)).clamp(0.02, 2.0);
+    }
+}
+
+fn place_camera(mut cameras: Query<(&ViewCamera, &mut Transform), Changed<ViewCamera>>) {
+    for (view, mut transform) in &mut cameras {
+        let from = Vec3::new(view.yaw.sin() * view.pitch.cos(), view.pitch.sin(), view.yaw.cos() * view.pitch.cos());
+        *transform = Transform::from_translation(view.target + from * view.distance).looking_at(view.target, Vec3::Y);
     }
 }

@@ -8,9 +8,13 @@ pub mod balance;
 mod camera;
 pub mod cli;
 pub mod connectedness;
+pub mod controllers;
+pub mod history;
 pub mod model;
 mod screenshot;
 pub mod strength;
+pub mod suggestions;
+pub mod tools;
 mod ui;
 
 use bevy::prelude::*;
@@ -42,6 +46,10 @@ impl Plugin for AppPlugin {
             connectedness::plugin,
             balance::plugin,
             strength::plugin,
+            suggestions::plugin,
+            history::plugin,
+            controllers::plugin,
+            tools::plugin,
             camera::plugin,
             ui::plugin,
             screenshot::plugin,

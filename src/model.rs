@@ -2,8 +2,10 @@
 //! shows it as a flat-shaded mesh in its material colours at print size.
 
 use bevy::asset::RenderAssetUsages;
+use bevy::math::DVec3;
 use bevy::mesh::PrimitiveTopology;
 use bevy::prelude::*;
+use printready_core::bvh::TriangleTree;
 use printready_core::import::{ImportOptions, load_path};
 use printready_core::solid::Solid;
 use printready_core::{Model, PrintProfile};
@@ -77,6 +79,46 @@ pub enum LoadStatus {
 #[derive(Component)]
 pub struct ModelView;
 
+/// Where the shown model sits in the world: the model's coordinates times `scale` plus `offset`
+/// (it stands on the floor, centred over the origin), and its triangles to pick with a pointer.
+#[derive(Resource)]
+pub struct ModelPlacement {
+    pub offset: Vec3,
+    pub scale: f32,
+    pub surface: TriangleTree,
+}
+
+impl ModelPlacement {
+    pub fn new(model: &Model, profile: &PrintProfile) -> Self {
+        let scale = display_scale(model, profile);
+        let (lo, hi) = model.bounds();
+        let centre = ((lo + hi) / 2.0).as_vec3();
+        let offset = Vec3::new(-centre.x, -lo.y as f32, -centre.z) * scale;
+        let corners = model.triangles.iter().map(|t| t.vertices.map(|v| model.positions[v as usize])).collect();
+        ModelPlacement { offset, scale, surface: TriangleTree::new(corners, 0.0) }
+    }
+
+    pub fn to_model(&self, world: Vec3) -> DVec3 {
+        ((world - self.offset) / self.scale).as_dvec3()
+    }
+
+    pub fn to_world(&self, model: DVec3) -> Vec3 {
+        model.as_vec3() * self.scale + self.offset
+    }
+
+    /// Where a ray in the world first meets the model, in world coordinates, and the triangle.
+    pub fn pick(&self, ray: Ray3d) -> Option<(Vec3, usize)> {
+        let hit = self.surface.ray_hits(self.to_model(ray.origin), ray.direction.as_dvec3()).into_iter().next()?;
+        Some((ray.origin + *ray.direction * hit.distance as f32 * self.scale, hit.triangle))
+    }
+
+    /// The triangle nearest to a point in the world, within `within` metres.
+    pub fn nearest_triangle(&self, world: Vec3, within: f32) -> Option<usize> {
+        let within = f64::from(within / self.scale);
+        self.surface.nearest_where(self.to_model(world), within, |_| true).map(|(t, _)| t)
+    }
+}
+
 fn load_model_source(
     mut commands: Commands,
     source: Option<Res<ModelSource>>,
@@ -146,11 +188,9 @@ fn show_model(
         commands.entity(view).despawn();
     }
     let model = &current.model;
-    let scale = display_scale(model, &profile.0);
-    // Stand the model on the floor (y = 0), centred over the origin.
-    let (lo, hi) = model.bounds();
-    let centre = ((lo + hi) / 2.0).as_vec3();
-    let offset = Vec3::new(-centre.x, -lo.y as f32, -centre.z) * scale;
+    let placement = ModelPlacement::new(model, &profile.0);
+    let transform = Transform::from_translation(placement.offset).with_scale(Vec3::splat(placement.scale));
+    commands.insert_resource(placement);
     commands.spawn((
         ModelView,
         Mesh3d(meshes.add(build_mesh(model))),
@@ -161,6 +201,6 @@ fn show_model(
             cull_mode: None,
             ..default()
         })),
-        Transform::from_translation(offset).with_scale(Vec3::splat(scale)),
+        transform,
     ));
 }

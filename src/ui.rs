@@ -1,15 +1,31 @@
-//! The ui plugin on the flat screen: a panel with the model's name and size and each analysis's
-//! verdict in a line, saying while an analysis is still running.
+//! The ui plugin on the flat screen: a panel with the model's name and size, each analysis's
+//! verdict in a line (saying while one is still running), the suggested fixes as buttons, the
+//! tools, and undo and redo (also Ctrl+Z and Ctrl+Y).
 
 use crate::balance::BalanceAnalysis;
 use crate::connectedness::ConnectednessAnalysis;
+use crate::history::{Corrections, Edit};
 use crate::model::{CurrentModel, LoadStatus, Profile};
 use crate::strength::StrengthAnalysis;
+use crate::suggestions::SuggestionsAnalysis;
+use crate::tools::Tool;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, EguiPlugin, EguiPrimaryContextPass, egui};
 
 pub fn plugin(app: &mut App) {
-    app.add_plugins(EguiPlugin::default()).add_systems(EguiPrimaryContextPass, show_panel);
+    app.add_plugins(EguiPlugin::default())
+        .add_systems(EguiPrimaryContextPass, show_panel)
+        .add_systems(Update, undo_keys);
+}
+
+fn undo_keys(keys: Res<ButtonInput<KeyCode>>, mut edits: MessageWriter<Edit>) {
+    let control = keys.any_pressed([KeyCode::ControlLeft, KeyCode::ControlRight]);
+    let shift = keys.any_pressed([KeyCode::ShiftLeft, KeyCode::ShiftRight]);
+    if control && keys.just_pressed(KeyCode::KeyZ) {
+        edits.write(if shift { Edit::Redo } else { Edit::Undo });
+    } else if control && keys.just_pressed(KeyCode::KeyY) {
+        edits.write(Edit::Redo);
+    }
 }
 
 /// A step's line: a mark, its name and what it found.
@@ -41,6 +57,10 @@ fn show_panel(
     connectedness: Res<ConnectednessAnalysis>,
     balance: Res<BalanceAnalysis>,
     strength: Res<StrengthAnalysis>,
+    suggestions: Res<SuggestionsAnalysis>,
+    corrections: Res<Corrections>,
+    mut tool: ResMut<Tool>,
+    mut edits: MessageWriter<Edit>,
 ) -> Result {
     let ctx = contexts.ctx_mut()?;
     egui::Window::new("printready")
@@ -73,6 +93,48 @@ fn show_panel(
             let min_angle = profile.0.min_tip_angle_deg;
             step(ui, "Balanced", balance.current(revision).map(|b| (b.approved, b.summary(min_angle))));
             step(ui, "Strong", strength.current(revision).map(|s| (s.approved, s.summary())));
+
+            match suggestions.current(revision) {
+                Some(offered) if !offered.is_empty() => {
+                    ui.separator();
+                    ui.strong("Fix it");
+                    for suggestion in offered {
+                        if ui.button(&suggestion.reason).clicked() {
+                            edits.write(Edit::Apply(suggestion.correction.clone()));
+                        }
+                    }
+                }
+                Some(_) => {}
+                None if suggestions.busy() => {
+                    ui.horizontal(|ui| {
+                        ui.spinner();
+                        ui.label("looking for fixes…");
+                    });
+                }
+                None => {}
+            }
+
+            ui.separator();
+            ui.horizontal(|ui| {
+                ui.label("Tool:");
+                ui.selectable_value(&mut *tool, Tool::Strut, "Strut")
+                    .on_hover_text("press on the model, drag to where the strut should end, let go");
+                ui.selectable_value(&mut *tool, Tool::Thicken, "Thicken")
+                    .on_hover_text("hold the button on a thin place: the longer, the thicker");
+                ui.selectable_value(&mut *tool, Tool::Delete, "Delete piece")
+                    .on_hover_text("click a piece to remove it");
+            });
+            ui.horizontal(|ui| {
+                if ui.add_enabled(corrections.history.can_undo(), egui::Button::new("⟲ Undo")).clicked() {
+                    edits.write(Edit::Undo);
+                }
+                if ui.add_enabled(corrections.history.can_redo(), egui::Button::new("⟳ Redo")).clicked() {
+                    edits.write(Edit::Redo);
+                }
+            });
+            if let Some(refused) = &corrections.refused {
+                ui.colored_label(egui::Color32::from_rgb(220, 60, 50), format!("That did not work: {refused}"));
+            }
         });
     Ok(())
 }

@@ -4,8 +4,12 @@
 use bevy::prelude::*;
 use printready::balance::{self, BalanceAnalysis};
 use printready::connectedness::{self, ConnectednessAnalysis};
-use printready::model::{self, CurrentModel, LoadStatus, ModelChanged, ModelSource, ModelView};
+use printready::controllers::Controller;
+use printready::history::{self, Corrections, Edit};
+use printready::model::{self, CurrentModel, LoadStatus, ModelChanged, ModelPlacement, ModelSource, ModelView};
 use printready::strength::{self, StrengthAnalysis};
+use printready::suggestions::{self, SuggestionsAnalysis};
+use printready::tools::{self, StrutPreview, Tool};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -16,7 +20,8 @@ fn create_app(source: PathBuf) -> App {
         .init_asset::<Mesh>()
         .init_asset::<StandardMaterial>()
         .insert_resource(ModelSource(source))
-        .add_plugins((model::plugin, connectedness::plugin, balance::plugin, strength::plugin));
+        .add_plugins((model::plugin, connectedness::plugin, balance::plugin, strength::plugin))
+        .add_plugins((suggestions::plugin, history::plugin, tools::plugin));
     app
 }
 
@@ -24,15 +29,19 @@ fn asset(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models").join(name)
 }
 
-/// Updates until the analyses running in the background have finished (at most 20 s).
+/// Updates until the analyses running in the background have finished, and one more frame has
+/// started none (suggestions start once the three analyses are in); at most 20 s.
 fn run_until_idle(app: &mut App) {
+    let mut idle_frames = 0;
     for _ in 0..2000 {
         app.update();
         let world = app.world();
         let busy = world.resource::<ConnectednessAnalysis>().busy()
             || world.resource::<BalanceAnalysis>().busy()
-            || world.resource::<StrengthAnalysis>().busy();
-        if !busy {
+            || world.resource::<StrengthAnalysis>().busy()
+            || world.resource::<SuggestionsAnalysis>().busy();
+        idle_frames = if busy { 0 } else { idle_frames + 1 };
+        if idle_frames == 2 {
             return;
         }
         std::thread::sleep(Duration::from_millis(10));
@@ -145,4 +154,91 @@ fn the_analyses_of_a_revision_share_one_solid() {
     let solid = current.solid.built().expect("the analyses built the solid");
     assert!(solid.filled_cells() > 0);
     assert!(app.world().resource::<StrengthAnalysis>().current(current.revision).is_some());
+}
+
+/// A point on the model's surface in the world: the centre of the first triangle of `part`.
+fn on_part(app: &App, part: &str) -> Vec3 {
+    let current = app.world().resource::<CurrentModel>();
+    let model = &current.model;
+    let t = model.triangles.iter().find(|t| model.parts[t.part as usize] == part).expect("the part");
+    let centre = t.vertices.iter().map(|&v| model.positions[v as usize]).sum::<bevy::math::DVec3>() / 3.0;
+    app.world().resource::<ModelPlacement>().to_world(centre)
+}
+
+/// Moves the controller's tip to `at` with its trigger as given, and updates twice (the tool
+/// writes the edit, the history applies it).
+fn drive(app: &mut App, controller: Entity, at: Vec3, trigger: bool) {
+    let mut entity = app.world_mut().entity_mut(controller);
+    entity.get_mut::<Transform>().unwrap().translation = at;
+    entity.get_mut::<Controller>().unwrap().trigger = trigger;
+    app.update();
+    app.update();
+}
+
+#[test]
+fn a_controller_draws_a_strut_and_undo_takes_it_back() {
+    let mut app = create_app(printready::sample_model_path());
+    app.update();
+    let original = app.world().resource::<CurrentModel>().model.clone();
+    let controller = app.world_mut().spawn(Controller::default()).id();
+    let (from, to) = (on_part(&app, "fulcrum"), on_part(&app, "board"));
+
+    drive(&mut app, controller, from, true);
+    drive(&mut app, controller, (from + to) / 2.0, true);
+    let world = app.world_mut();
+    assert_eq!(world.query_filtered::<(), With<StrutPreview>>().iter(world).count(), 1, "the strut is previewed");
+    drive(&mut app, controller, to, false);
+
+    let current = app.world().resource::<CurrentModel>();
+    assert_eq!(current.revision, 2);
+    assert!(current.model.triangles.len() > original.triangles.len(), "the strut is in the model");
+    assert_eq!(current.model.parts.len(), original.parts.len() + 1);
+    let world = app.world_mut();
+    assert_eq!(world.query_filtered::<(), With<StrutPreview>>().iter(world).count(), 0);
+
+    app.world_mut().write_message(Edit::Undo);
+    app.update();
+    let current = app.world().resource::<CurrentModel>();
+    assert_eq!((current.revision, &current.model), (3, &original), "undo restores the model exactly");
+    assert!(app.world().resource::<Corrections>().history.can_redo());
+}
+
+#[test]
+fn a_click_with_the_delete_tool_removes_the_piece() {
+    let mut app = create_app(asset("floating-roof.obj"));
+    app.update();
+    let before = app.world().resource::<CurrentModel>().model.triangles.len();
+    *app.world_mut().resource_mut::<Tool>() = Tool::Delete;
+    let controller = app.world_mut().spawn(Controller::default()).id();
+    let roof = on_part(&app, "roof");
+    drive(&mut app, controller, roof, true);
+    drive(&mut app, controller, roof, false);
+    let model = &app.world().resource::<CurrentModel>().model;
+    assert_eq!(model.triangles.len(), before - 12, "the roof's box is gone");
+    assert!(!model.triangles.iter().any(|t| model.parts[t.part as usize] == "roof"));
+}
+
+#[test]
+fn a_press_away_from_the_model_does_nothing() {
+    let mut app = create_app(printready::sample_model_path());
+    app.update();
+    let controller = app.world_mut().spawn(Controller::default()).id();
+    let board = on_part(&app, "board");
+    drive(&mut app, controller, Vec3::new(1.0, 1.0, 1.0), true);
+    drive(&mut app, controller, board, false);
+    assert_eq!(app.world().resource::<CurrentModel>().revision, 1);
+}
+
+#[test]
+fn suggestions_follow_the_analyses_and_one_click_applies_one() {
+    let mut app = create_app(asset("floating-roof.obj"));
+    run_until_idle(&mut app);
+    let offered = app.world().resource::<SuggestionsAnalysis>().current(1).cloned().expect("suggestions");
+    let strut = offered.first().expect("a strut for the roof").correction.clone();
+    app.world_mut().write_message(Edit::Apply(strut));
+    run_until_idle(&mut app);
+    let revision = app.world().resource::<CurrentModel>().revision;
+    assert_eq!(revision, 2);
+    let connected = app.world().resource::<ConnectednessAnalysis>().current(revision).cloned().expect("a result");
+    assert_eq!(connected.groups, 1, "the roof is joined");
 }

@@ -1,5 +1,5 @@
 //! A bounding-volume hierarchy over a model's triangles: an R-tree (the `rstar` crate) of their
-//! boxes, queried by box (contacts) or by ray (thickness).
+//! boxes, queried by box (contacts), by ray (thickness, picking) or for the nearest point.
 
 use glam::DVec3;
 use rstar::{AABB, RTree, RTreeObject, SelectionFunction, primitives::GeomWithData, primitives::Rectangle};
@@ -38,6 +38,15 @@ impl TriangleTree {
     /// Triangles whose boxes overlap the box of triangle `t`.
     pub fn near(&self, lo: DVec3, hi: DVec3) -> impl Iterator<Item = usize> + '_ {
         self.tree.locate_in_envelope_intersecting(AABB::from_corners(lo.to_array(), hi.to_array())).map(|b| b.data)
+    }
+
+    /// The nearest point to `p` within `within` on a triangle that `keep` accepts, and its triangle.
+    pub fn nearest_where(&self, p: DVec3, within: f64, keep: impl Fn(usize) -> bool) -> Option<(usize, DVec3)> {
+        self.near(p - within, p + within)
+            .filter(|&t| keep(t))
+            .map(|t| (t, closest_point_on_triangle(p, self.triangles[t])))
+            .filter(|(_, q)| q.distance(p) <= within)
+            .min_by(|(_, a), (_, b)| a.distance(p).total_cmp(&b.distance(p)))
     }
 
     /// Every triangle the ray from `origin` along unit `direction` meets, nearest first.
@@ -113,6 +122,39 @@ fn ray_triangle(origin: DVec3, direction: DVec3, a: DVec3, b: DVec3, c: DVec3) -
     let t = e2.dot(q) / det;
     // det < 0: the ray runs along the normal e1 x e2, out of the triangle's solid.
     (t > 0.0).then_some((t, det < 0.0))
+}
+
+/// The point of triangle `[a, b, c]` nearest to `p` (Ericson, Real-Time Collision Detection 5.1.5).
+fn closest_point_on_triangle(p: DVec3, [a, b, c]: [DVec3; 3]) -> DVec3 {
+    let (ab, ac, ap) = (b - a, c - a, p - a);
+    let (d1, d2) = (ab.dot(ap), ac.dot(ap));
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return a;
+    }
+    let bp = p - b;
+    let (d3, d4) = (ab.dot(bp), ac.dot(bp));
+    if d3 >= 0.0 && d4 <= d3 {
+        return b;
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        return a + ab * (d1 / (d1 - d3));
+    }
+    let cp = p - c;
+    let (d5, d6) = (ab.dot(cp), ac.dot(cp));
+    if d6 >= 0.0 && d5 <= d6 {
+        return c;
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        return a + ac * (d2 / (d2 - d6));
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0 {
+        return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    }
+    let denominator = 1.0 / (va + vb + vc);
+    a + ab * (vb * denominator) + ac * (vc * denominator)
 }
 
 #[cfg(test)]

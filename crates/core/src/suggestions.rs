@@ -15,7 +15,7 @@ use rstar::RTree;
 use rstar::primitives::GeomWithData;
 
 /// The radius of a strut a child can hold without snapping it, millimetres at print scale.
-const STRUT_RADIUS_MM: f64 = 1.5;
+pub const STRUT_RADIUS_MM: f64 = 1.5;
 
 /// A correction with the reason it is offered, in a child's words.
 #[derive(Clone, Debug, PartialEq)]

@@ -237,7 +237,7 @@ fn close_hairline_gaps(
         return 0;
     }
     let corners_of = |t: usize| triangles[t].0.map(|v| positions[v as usize]);
-    let tree = TriangleTree::new(solid.iter().map(|&t| corners_of(t)).collect(), gap);
+    let tree = TriangleTree::new(solid.iter().map(|&t| corners_of(t)).collect(), 0.0);
     let mut body_of_corner = vec![usize::MAX; positions.len()];
     for &t in &solid {
         for v in triangles[t].0 {
@@ -251,12 +251,8 @@ fn close_hairline_gaps(
             continue;
         }
         let p = positions[v];
-        let nearest = tree
-            .near(p, p)
-            .filter(|&k| bodies.of_triangle[solid[k]] != body)
-            .map(|k| (k, closest_point_on_triangle(p, tree.triangles[k])))
-            .min_by(|(_, a), (_, b)| a.distance(p).total_cmp(&b.distance(p)));
-        if let Some((k, q)) = nearest.filter(|(_, q)| q.distance(p) <= gap && q.distance(p) > 0.0) {
+        let nearest = tree.nearest_where(p, gap, |k| bodies.of_triangle[solid[k]] != body);
+        if let Some((k, q)) = nearest.filter(|(_, q)| q.distance(p) > 0.0) {
             moves.push((v, q + (q - p).normalize() * overlap));
             let other = bodies.of_triangle[solid[k]];
             joined.insert((body.min(other), body.max(other)));
@@ -266,39 +262,6 @@ fn close_hairline_gaps(
         positions[v] = to;
     }
     joined.len()
-}
-
-/// The point of triangle `[a, b, c]` nearest to `p` (Ericson, Real-Time Collision Detection 5.1.5).
-fn closest_point_on_triangle(p: DVec3, [a, b, c]: [DVec3; 3]) -> DVec3 {
-    let (ab, ac, ap) = (b - a, c - a, p - a);
-    let (d1, d2) = (ab.dot(ap), ac.dot(ap));
-    if d1 <= 0.0 && d2 <= 0.0 {
-        return a;
-    }
-    let bp = p - b;
-    let (d3, d4) = (ab.dot(bp), ac.dot(bp));
-    if d3 >= 0.0 && d4 <= d3 {
-        return b;
-    }
-    let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        return a + ab * (d1 / (d1 - d3));
-    }
-    let cp = p - c;
-    let (d5, d6) = (ab.dot(cp), ac.dot(cp));
-    if d6 >= 0.0 && d5 <= d6 {
-        return c;
-    }
-    let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        return a + ac * (d2 / (d2 - d6));
-    }
-    let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0 {
-        return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-    }
-    let denominator = 1.0 / (va + vb + vc);
-    a + ab * (vb * denominator) + ac * (vc * denominator)
 }
 
 fn check(manifold: &Manifold) -> Result<(), UnionError> {

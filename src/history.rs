@@ -1,0 +1,58 @@
+//! The history plugin: applies corrections to the current model, undoes and redoes them, and
+//! sends [`ModelChanged`] with a new revision after each, so the analyses run again.
+
+use crate::model::{CurrentModel, ModelChanged, SharedSolid};
+use bevy::prelude::*;
+use printready_core::corrections::{Correction, History};
+
+pub fn plugin(app: &mut App) {
+    app.add_message::<Edit>().init_resource::<Corrections>().add_systems(Update, apply_edits);
+}
+
+/// A change to the model asked for by a tool, a button or a key.
+#[derive(Message, Clone, Debug, PartialEq)]
+pub enum Edit {
+    Apply(Correction),
+    Undo,
+    Redo,
+}
+
+/// The corrections made to the current model, and why the last one asked for could not be made.
+#[derive(Resource, Default)]
+pub struct Corrections {
+    pub history: History,
+    pub refused: Option<String>,
+}
+
+fn apply_edits(
+    mut edits: MessageReader<Edit>,
+    current: Option<ResMut<CurrentModel>>,
+    mut corrections: ResMut<Corrections>,
+    mut changed: MessageWriter<ModelChanged>,
+) {
+    let Some(mut current) = current else { return };
+    let mut any = false;
+    for edit in edits.read() {
+        let Corrections { history, refused } = &mut *corrections;
+        let done = match edit.clone() {
+            Edit::Apply(correction) => match history.apply(&mut current.model, correction) {
+                Ok(()) => true,
+                Err(e) => {
+                    *refused = Some(e.to_string());
+                    false
+                }
+            },
+            Edit::Undo => history.undo(&mut current.model),
+            Edit::Redo => history.redo(&mut current.model),
+        };
+        if done {
+            *refused = None;
+        }
+        any |= done;
+    }
+    if any {
+        current.revision += 1;
+        current.solid = SharedSolid::default();
+        changed.write(ModelChanged { revision: current.revision });
+    }
+}
