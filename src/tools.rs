@@ -6,6 +6,7 @@
 use crate::controllers::Controller;
 use crate::history::Edit;
 use crate::model::{CurrentModel, ModelPlacement, Profile};
+use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use printready_core::corrections::Correction;
 use printready_core::suggestions::STRUT_RADIUS_MM;
@@ -42,17 +43,23 @@ pub struct Gesture {
     pub tip: Vec3,
 }
 
+/// The model the tools work on, where it is shown, and the profile its sizes come from.
+#[derive(SystemParam)]
+struct Target<'w> {
+    current: Option<Res<'w, CurrentModel>>,
+    placement: Option<Res<'w, ModelPlacement>>,
+    profile: Res<'w, Profile>,
+}
+
 fn use_tools(
     mut commands: Commands,
     time: Res<Time>,
     tool: Res<Tool>,
-    current: Option<Res<CurrentModel>>,
-    placement: Option<Res<ModelPlacement>>,
-    profile: Res<Profile>,
+    target: Target,
     mut controllers: Query<(Entity, &Controller, &Transform, Option<&mut Gesture>)>,
     mut edits: MessageWriter<Edit>,
 ) {
-    let (Some(current), Some(placement)) = (current, placement) else { return };
+    let (Some(current), Some(placement), profile) = (target.current, target.placement, target.profile) else { return };
     // Metres in the world per millimetre of print.
     let metres_per_mm = 1e-3;
     let model_units_per_mm = f64::from(metres_per_mm / placement.scale);

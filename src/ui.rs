@@ -9,6 +9,7 @@ use crate::model::{CurrentModel, LoadStatus, Profile};
 use crate::strength::StrengthAnalysis;
 use crate::suggestions::SuggestionsAnalysis;
 use crate::tools::Tool;
+use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, EguiPlugin, EguiPrimaryContextPass, egui};
 
@@ -49,18 +50,30 @@ fn step(ui: &mut egui::Ui, name: &str, verdict: Option<(bool, String)>) {
     });
 }
 
+/// What the analyses of the current model say.
+#[derive(SystemParam)]
+struct Analyses<'w> {
+    connectedness: Res<'w, ConnectednessAnalysis>,
+    balance: Res<'w, BalanceAnalysis>,
+    strength: Res<'w, StrengthAnalysis>,
+    suggestions: Res<'w, SuggestionsAnalysis>,
+}
+
+/// The corrections made, the tool in hand, and the way to ask for more.
+#[derive(SystemParam)]
+struct Editing<'w> {
+    corrections: Res<'w, Corrections>,
+    tool: ResMut<'w, Tool>,
+    edits: MessageWriter<'w, Edit>,
+}
+
 fn show_panel(
     mut contexts: EguiContexts,
     current: Option<Res<CurrentModel>>,
     status: Res<LoadStatus>,
     profile: Res<Profile>,
-    connectedness: Res<ConnectednessAnalysis>,
-    balance: Res<BalanceAnalysis>,
-    strength: Res<StrengthAnalysis>,
-    suggestions: Res<SuggestionsAnalysis>,
-    corrections: Res<Corrections>,
-    mut tool: ResMut<Tool>,
-    mut edits: MessageWriter<Edit>,
+    analyses: Analyses,
+    mut editing: Editing,
 ) -> Result {
     let ctx = contexts.ctx_mut()?;
     egui::Window::new("printready")
@@ -89,6 +102,8 @@ fn show_panel(
             ));
             ui.separator();
             let revision = current.revision;
+            let Analyses { connectedness, balance, strength, suggestions } = &analyses;
+            let Editing { corrections, tool, edits } = &mut editing;
             step(ui, "Connected", connectedness.current(revision).map(|c| (c.approved, c.summary())));
             let min_angle = profile.0.min_tip_angle_deg;
             step(ui, "Balanced", balance.current(revision).map(|b| (b.approved, b.summary(min_angle))));
@@ -117,11 +132,11 @@ fn show_panel(
             ui.separator();
             ui.horizontal(|ui| {
                 ui.label("Tool:");
-                ui.selectable_value(&mut *tool, Tool::Strut, "Strut")
+                ui.selectable_value(&mut **tool, Tool::Strut, "Strut")
                     .on_hover_text("press on the model, drag to where the strut should end, let go");
-                ui.selectable_value(&mut *tool, Tool::Thicken, "Thicken")
+                ui.selectable_value(&mut **tool, Tool::Thicken, "Thicken")
                     .on_hover_text("hold the button on a thin place: the longer, the thicker");
-                ui.selectable_value(&mut *tool, Tool::Delete, "Delete piece")
+                ui.selectable_value(&mut **tool, Tool::Delete, "Delete piece")
                     .on_hover_text("click a piece to remove it");
             });
             ui.horizontal(|ui| {
