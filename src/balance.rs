@@ -1,9 +1,10 @@
 //! The balance plugin: on every [`ModelChanged`] the core's balance analysis runs in the
-//! background; its result is drawn on the model: the floor hull in white, the as-printed centre of
+//! background; at the balance step its result is drawn on the model: the floor hull in white, the as-printed centre of
 //! mass as a red dot with a line down to the build plate.
 
 use crate::analysis::Analysis;
 use crate::model::{CurrentModel, ModelChanged, ModelView, Profile};
+use crate::stepper::Step;
 use bevy::gizmos::config::GizmoConfigStore;
 use bevy::prelude::*;
 use printready_core::balance::{self, Balance};
@@ -18,7 +19,7 @@ pub fn plugin(app: &mut App) {
             (
                 start_analysis.run_if(on_message::<ModelChanged>),
                 finish_analysis,
-                draw_balance.run_if(resource_exists::<GizmoConfigStore>),
+                draw_balance.run_if(resource_exists::<GizmoConfigStore>.and_then(resource_equals(Step::Balance))),
             )
                 .chain(),
         );

@@ -1,6 +1,7 @@
 //! The command line: `check` and `export` run the same core as the app, so a teacher can check a
 //! whole class's folder at once.
 
+use crate::stepper::Step;
 use clap::{Args, Parser, Subcommand};
 use printready_core::Model;
 use printready_core::PrintProfile;
@@ -33,6 +34,9 @@ pub struct Cli {
     /// Render the model, save one frame to this PNG file and exit.
     #[arg(long, value_name = "FILE.png")]
     pub screenshot: Option<PathBuf>,
+    /// The step to open at: import, connectedness, balance, strength or export.
+    #[arg(long, value_name = "STEP")]
+    pub step: Option<Step>,
 }
 
 #[derive(Subcommand, Debug)]

@@ -9,9 +9,11 @@ mod camera;
 pub mod cli;
 pub mod connectedness;
 pub mod controllers;
+pub mod export;
 pub mod history;
 pub mod model;
 mod screenshot;
+pub mod stepper;
 pub mod strength;
 pub mod suggestions;
 pub mod tools;
@@ -31,6 +33,8 @@ pub struct AppPlugin {
     pub model: PathBuf,
     /// Save one frame to this file and exit (`--screenshot`).
     pub screenshot: Option<PathBuf>,
+    /// The step to open at (`--step`), so a screenshot can show any step's view.
+    pub step: stepper::Step,
 }
 
 impl Plugin for AppPlugin {
@@ -48,21 +52,24 @@ impl Plugin for AppPlugin {
             strength::plugin,
             suggestions::plugin,
             history::plugin,
+            stepper::plugin,
+            export::plugin,
             controllers::plugin,
             tools::plugin,
             camera::plugin,
             ui::plugin,
             screenshot::plugin,
         ));
+        app.insert_resource(self.step);
         if let Some(path) = &self.screenshot {
             app.insert_resource(screenshot::ScreenshotRequest(path.clone()));
         }
     }
 }
 
-/// Opens the window with `model` and runs until it is closed (or the screenshot is saved).
-pub fn run_app(model: PathBuf, screenshot: Option<PathBuf>) -> ExitCode {
-    match App::new().add_plugins(AppPlugin { model, screenshot }).run() {
+/// Opens the window with `model` at `step` and runs until it is closed (or the screenshot is saved).
+pub fn run_app(model: PathBuf, screenshot: Option<PathBuf>, step: stepper::Step) -> ExitCode {
+    match App::new().add_plugins(AppPlugin { model, screenshot, step }).run() {
         AppExit::Success => ExitCode::SUCCESS,
         AppExit::Error(code) => ExitCode::from(code.get()),
     }

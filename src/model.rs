@@ -154,20 +154,31 @@ pub fn display_scale(model: &Model, profile: &PrintProfile) -> f32 {
     (model.print_scale(profile.target_size_mm) / 1000.0) as f32
 }
 
+/// Each triangle's material colour (light grey without one), as the mesh's vertex colours take it.
+pub fn own_colours(model: &Model) -> Vec<[f32; 4]> {
+    model
+        .triangles
+        .iter()
+        .map(|t| {
+            let [r, g, b] =
+                t.material.and_then(|m| model.materials.get(m as usize)).map_or([0.75, 0.75, 0.78], |m| m.color);
+            [r, g, b, 1.0]
+        })
+        .collect()
+}
+
 /// A flat-shaded mesh: three corners per triangle, each with the face normal and its colour.
 pub fn build_mesh(model: &Model) -> Mesh {
     let n = model.triangles.len() * 3;
     let (mut positions, mut normals, mut colors) =
         (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
-    for tri in &model.triangles {
+    for (tri, colour) in model.triangles.iter().zip(own_colours(model)) {
         let [a, b, c] = tri.vertices.map(|v| model.positions[v as usize].as_vec3());
         let normal = (b - a).cross(c - a).normalize_or_zero().to_array();
-        let [r, g, bl] =
-            tri.material.and_then(|m| model.materials.get(m as usize)).map_or([0.75, 0.75, 0.78], |m| m.color);
         for p in [a, b, c] {
             positions.push(p.to_array());
             normals.push(normal);
-            colors.push([r, g, bl, 1.0]);
+            colors.push(colour);
         }
     }
     Mesh::new(PrimitiveTopology::TriangleList, RenderAssetUsages::default())

@@ -1,10 +1,11 @@
 //! The screenshot plugin: `printready --screenshot FILE.png [MODEL]` renders the model, waits for
-//! the analyses to finish, saves one frame and exits, so what a user sees can be checked without a
+//! the analyses and the suggested fixes to finish, saves one frame and exits, so what a user sees can be checked without a
 //! person at the screen.
 
 use crate::balance::BalanceAnalysis;
 use crate::connectedness::ConnectednessAnalysis;
 use crate::strength::StrengthAnalysis;
+use crate::suggestions::SuggestionsAnalysis;
 use bevy::prelude::*;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
 use std::path::PathBuf;
@@ -27,9 +28,12 @@ fn take_screenshot(
     connectedness: Res<ConnectednessAnalysis>,
     balance: Res<BalanceAnalysis>,
     strength: Res<StrengthAnalysis>,
+    suggestions: Res<SuggestionsAnalysis>,
     mut frames: Local<u32>,
 ) {
-    if connectedness.busy() || balance.busy() || strength.busy() {
+    // Suggestions start once the analyses are in, so a frame between them resets the count.
+    if connectedness.busy() || balance.busy() || strength.busy() || suggestions.busy() {
+        *frames = 0;
         return;
     }
     *frames += 1;

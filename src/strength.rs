@@ -1,10 +1,11 @@
 //! The strength plugin: on every [`ModelChanged`] the core's strength analysis runs in the
-//! background; its result is drawn on the model: each wall too thin to print as an orange dot,
-//! and the weakest section as a ring on its cut, red where it would break in a drop, white where
-//! it holds.
+//! background; at the strength step its result is drawn on the model: each wall too thin to print
+//! as an orange dot, and the weakest section as a ring on its cut, red where it would break in a
+//! drop, white where it holds.
 
 use crate::analysis::Analysis;
 use crate::model::{CurrentModel, ModelChanged, ModelView, Profile};
+use crate::stepper::Step;
 use bevy::prelude::*;
 use printready_core::strength::{self, Strength};
 
@@ -16,7 +17,9 @@ pub fn plugin(app: &mut App) {
         (
             start_analysis.run_if(on_message::<ModelChanged>),
             finish_analysis,
-            draw_strength.run_if(resource_exists::<bevy::gizmos::config::GizmoConfigStore>),
+            draw_strength.run_if(
+                resource_exists::<bevy::gizmos::config::GizmoConfigStore>.and_then(resource_equals(Step::Strength)),
+            ),
         )
             .chain(),
     );

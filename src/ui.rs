@@ -1,17 +1,21 @@
-//! The ui plugin on the flat screen: a panel with the model's name and size, each analysis's
-//! verdict in a line (saying while one is still running), the suggested fixes as buttons, the
-//! tools, and undo and redo (also Ctrl+Z and Ctrl+Y).
+//! The ui plugin on the flat screen: a panel with the model's name and size, the five steps (each
+//! marked approved, rejected or still being analysed), the current step's verdict in plain words
+//! with its suggested fixes as buttons and the way on, the tools, undo and redo (also Ctrl+Z and
+//! Ctrl+Y), and for the teacher an "export anyway".
 
 use crate::balance::BalanceAnalysis;
 use crate::connectedness::ConnectednessAnalysis;
+use crate::export::{ExportPrint, PrintExport, print_path};
 use crate::history::{Corrections, Edit};
 use crate::model::{CurrentModel, LoadStatus, Profile};
+use crate::stepper::{GoTo, Step, Verdicts};
 use crate::strength::StrengthAnalysis;
 use crate::suggestions::SuggestionsAnalysis;
 use crate::tools::Tool;
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, EguiPlugin, EguiPrimaryContextPass, egui};
+use printready_core::suggestions::Concern;
 
 pub fn plugin(app: &mut App) {
     app.add_plugins(EguiPlugin::default())
@@ -29,49 +33,57 @@ fn undo_keys(keys: Res<ButtonInput<KeyCode>>, mut edits: MessageWriter<Edit>) {
     }
 }
 
-/// A step's line: a mark, its name and what it found.
-fn step(ui: &mut egui::Ui, name: &str, verdict: Option<(bool, String)>) {
-    ui.horizontal_wrapped(|ui| match verdict {
-        Some((approved, text)) => {
-            let (mark, colour) = if approved {
-                ("✔", egui::Color32::from_rgb(60, 190, 80))
-            } else {
-                ("✖", egui::Color32::from_rgb(220, 60, 50))
-            };
-            ui.colored_label(colour, mark);
-            ui.strong(name);
-            ui.label(text);
-        }
-        None => {
-            ui.spinner();
-            ui.strong(name);
-            ui.label("analysing…");
-        }
-    });
+const GREEN: egui::Color32 = egui::Color32::from_rgb(60, 190, 80);
+const RED: egui::Color32 = egui::Color32::from_rgb(220, 60, 50);
+
+/// A mark for a verdict: approved, rejected, or a spinner while it is worked out.
+fn mark(ui: &mut egui::Ui, verdict: Option<bool>) {
+    match verdict {
+        Some(true) => ui.colored_label(GREEN, "✔"),
+        Some(false) => ui.colored_label(RED, "✖"),
+        None => ui.spinner(),
+    };
 }
 
 /// What the analyses of the current model say.
 #[derive(SystemParam)]
 struct Analyses<'w> {
+    profile: Res<'w, Profile>,
     connectedness: Res<'w, ConnectednessAnalysis>,
     balance: Res<'w, BalanceAnalysis>,
     strength: Res<'w, StrengthAnalysis>,
     suggestions: Res<'w, SuggestionsAnalysis>,
 }
 
-/// The corrections made, the tool in hand, and the way to ask for more.
+impl Analyses<'_> {
+    /// The step's verdict in words, once its analysis is in.
+    fn summary(&self, step: Step, revision: u64) -> Option<String> {
+        match step {
+            Step::Connectedness => self.connectedness.current(revision).map(|c| c.summary()),
+            Step::Balance => self.balance.current(revision).map(|b| b.summary(self.profile.0.min_tip_angle_deg)),
+            Step::Strength => self.strength.current(revision).map(|s| s.summary()),
+            Step::Import | Step::Export => None,
+        }
+    }
+}
+
+/// The corrections made, the tool in hand, and the ways to ask for more.
 #[derive(SystemParam)]
 struct Editing<'w> {
     corrections: Res<'w, Corrections>,
     tool: ResMut<'w, Tool>,
     edits: MessageWriter<'w, Edit>,
+    steps: MessageWriter<'w, GoTo>,
+    exports: MessageWriter<'w, ExportPrint>,
+    export: Res<'w, PrintExport>,
 }
 
 fn show_panel(
     mut contexts: EguiContexts,
     current: Option<Res<CurrentModel>>,
     status: Res<LoadStatus>,
-    profile: Res<Profile>,
+    step: Res<Step>,
+    verdicts: Verdicts,
     analyses: Analyses,
     mut editing: Editing,
 ) -> Result {
@@ -83,15 +95,12 @@ fn show_panel(
         .default_width(340.0)
         .show(ctx, |ui| {
             if let LoadStatus::Failed { path, message } = &*status {
-                ui.colored_label(
-                    egui::Color32::from_rgb(220, 60, 50),
-                    format!("{} cannot be read: {message}", path.display()),
-                );
+                ui.colored_label(RED, format!("{} cannot be read: {message}", path.display()));
             }
             let Some(current) = current else { return };
             let name = current.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
             let (lo, hi) = current.model.file_bounds();
-            let size = (hi - lo) * current.model.print_scale(profile.0.target_size_mm);
+            let size = (hi - lo) * current.model.print_scale(analyses.profile.0.target_size_mm);
             ui.heading(name);
             ui.label(format!(
                 "{} triangles, {:.0} x {:.0} x {:.0} mm",
@@ -101,55 +110,147 @@ fn show_panel(
                 size.z
             ));
             ui.separator();
-            let revision = current.revision;
-            let Analyses { connectedness, balance, strength, suggestions } = &analyses;
-            let Editing { corrections, tool, edits } = &mut editing;
-            step(ui, "Connected", connectedness.current(revision).map(|c| (c.approved, c.summary())));
-            let min_angle = profile.0.min_tip_angle_deg;
-            step(ui, "Balanced", balance.current(revision).map(|b| (b.approved, b.summary(min_angle))));
-            step(ui, "Strong", strength.current(revision).map(|s| (s.approved, s.summary())));
-
-            match suggestions.current(revision) {
-                Some(offered) if !offered.is_empty() => {
-                    ui.separator();
-                    ui.strong("Fix it");
-                    for suggestion in offered {
-                        if ui.button(&suggestion.reason).clicked() {
-                            edits.write(Edit::Apply(suggestion.correction.clone()));
-                        }
+            for (number, s) in Step::ALL.into_iter().enumerate() {
+                ui.horizontal(|ui| {
+                    if s == Step::Export {
+                        ui.label("  ");
+                    } else {
+                        mark(ui, verdicts.of(s));
                     }
-                }
-                Some(_) => {}
-                None if suggestions.busy() => {
-                    ui.horizontal(|ui| {
-                        ui.spinner();
-                        ui.label("looking for fixes…");
+                    let open = s <= *step || verdicts.open(s);
+                    let label = format!("{}. {}", number + 1, s.name());
+                    if ui.add_enabled(open, egui::Button::selectable(s == *step, label)).clicked() {
+                        editing.steps.write(GoTo(s));
+                    }
+                });
+            }
+            ui.separator();
+            let revision = current.revision;
+            match *step {
+                Step::Import => {
+                    ui.label(match verdicts.of(Step::Import) {
+                        Some(true) => "Your model is in. Next we check that it prints in one piece.",
+                        _ => "Open a model to begin.",
                     });
                 }
-                None => {}
+                Step::Export => export_step(ui, &current, &mut editing),
+                analysed => {
+                    ui.horizontal_wrapped(|ui| {
+                        mark(ui, verdicts.of(analysed));
+                        ui.label(analyses.summary(analysed, revision).unwrap_or_else(|| "checking…".to_owned()));
+                    });
+                    fixes(ui, analysed, revision, &analyses, &mut editing);
+                    tools(ui, &mut editing);
+                }
             }
-
-            ui.separator();
-            ui.horizontal(|ui| {
-                ui.label("Tool:");
-                ui.selectable_value(&mut **tool, Tool::Strut, "Strut")
-                    .on_hover_text("press on the model, drag to where the strut should end, let go");
-                ui.selectable_value(&mut **tool, Tool::Thicken, "Thicken")
-                    .on_hover_text("hold the button on a thin place: the longer, the thicker");
-                ui.selectable_value(&mut **tool, Tool::Delete, "Delete piece")
-                    .on_hover_text("click a piece to remove it");
-            });
-            ui.horizontal(|ui| {
-                if ui.add_enabled(corrections.history.can_undo(), egui::Button::new("⟲ Undo")).clicked() {
-                    edits.write(Edit::Undo);
+            if let Some(next) = step.next() {
+                ui.add_space(6.0);
+                let button = egui::Button::new(format!("Next: {} ▶", next.name()));
+                if ui.add_enabled(verdicts.of(*step) == Some(true), button).clicked() {
+                    editing.steps.write(GoTo(next));
                 }
-                if ui.add_enabled(corrections.history.can_redo(), egui::Button::new("⟳ Redo")).clicked() {
-                    edits.write(Edit::Redo);
-                }
-            });
-            if let Some(refused) = &corrections.refused {
-                ui.colored_label(egui::Color32::from_rgb(220, 60, 50), format!("That did not work: {refused}"));
+            }
+            if *step != Step::Export && !verdicts.open(Step::Export) {
+                ui.separator();
+                ui.collapsing("For the teacher", |ui| {
+                    ui.colored_label(
+                        RED,
+                        "The checks reject this model: the print may come out in pieces, fall over or break.",
+                    );
+                    if ui.button("Export anyway").clicked() {
+                        editing.exports.write(ExportPrint);
+                    }
+                    export_result(ui, &current, &editing);
+                });
             }
         });
     Ok(())
+}
+
+/// The current step's suggested fixes as buttons, or a spinner while they are worked out.
+fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, analyses: &Analyses, editing: &mut Editing) {
+    let concern = match step {
+        Step::Connectedness => Concern::Connectedness,
+        Step::Balance => Concern::Balance,
+        _ => Concern::Strength,
+    };
+    match analyses.suggestions.current(revision) {
+        Some(offered) => {
+            let offered: Vec<_> = offered.iter().filter(|s| s.concern == concern).collect();
+            if !offered.is_empty() {
+                ui.strong("Fix it");
+            }
+            for suggestion in offered {
+                if ui.button(&suggestion.reason).clicked() {
+                    editing.edits.write(Edit::Apply(suggestion.correction.clone()));
+                }
+            }
+        }
+        None if analyses.suggestions.busy() => {
+            ui.horizontal(|ui| {
+                ui.spinner();
+                ui.label("looking for fixes…");
+            });
+        }
+        None => {}
+    }
+}
+
+fn tools(ui: &mut egui::Ui, editing: &mut Editing) {
+    ui.separator();
+    ui.horizontal(|ui| {
+        ui.label("Tool:");
+        let tool = &mut *editing.tool;
+        ui.selectable_value(tool, Tool::Strut, "Strut")
+            .on_hover_text("press on the model, drag to where the strut should end, let go");
+        ui.selectable_value(tool, Tool::Thicken, "Thicken")
+            .on_hover_text("hold the button on a thin place: the longer, the thicker");
+        ui.selectable_value(tool, Tool::Delete, "Delete piece").on_hover_text("click a piece to remove it");
+    });
+    ui.horizontal(|ui| {
+        let history = &editing.corrections.history;
+        if ui.add_enabled(history.can_undo(), egui::Button::new("⟲ Undo")).clicked() {
+            editing.edits.write(Edit::Undo);
+        }
+        if ui.add_enabled(history.can_redo(), egui::Button::new("⟳ Redo")).clicked() {
+            editing.edits.write(Edit::Redo);
+        }
+    });
+    if let Some(refused) = &editing.corrections.refused {
+        ui.colored_label(RED, format!("That did not work: {refused}"));
+    }
+}
+
+fn export_step(ui: &mut egui::Ui, current: &CurrentModel, editing: &mut Editing) {
+    ui.label("Every check is happy: your model is ready to print.");
+    let file = print_path(&current.path);
+    let name = file.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    if ui.button(format!("Save {name} for the printer")).clicked() {
+        editing.exports.write(ExportPrint);
+    }
+    export_result(ui, current, editing);
+}
+
+/// What the last export of this revision did, or a spinner while it runs.
+fn export_result(ui: &mut egui::Ui, current: &CurrentModel, editing: &Editing) {
+    if editing.export.busy() {
+        ui.horizontal(|ui| {
+            ui.spinner();
+            ui.label("saving…");
+        });
+    }
+    match editing.export.current(current.revision) {
+        Some(Ok(done)) => {
+            let folder = done.files[0].parent().map_or_else(String::new, |p| p.display().to_string());
+            let name = done.files[0].file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+            ui.colored_label(GREEN, format!("Saved {name} in {folder}"));
+            for repair in done.repairs.sentences() {
+                ui.label(format!("(it {repair})"));
+            }
+        }
+        Some(Err(message)) => {
+            ui.colored_label(RED, format!("Not saved: {message}"));
+        }
+        None => {}
+    }
 }

@@ -5,8 +5,10 @@ use bevy::prelude::*;
 use printready::balance::{self, BalanceAnalysis};
 use printready::connectedness::{self, ConnectednessAnalysis};
 use printready::controllers::Controller;
+use printready::export::{self, ExportPrint, PrintExport};
 use printready::history::{self, Corrections, Edit};
 use printready::model::{self, CurrentModel, LoadStatus, ModelChanged, ModelPlacement, ModelSource, ModelView};
+use printready::stepper::{self, GoTo, Step};
 use printready::strength::{self, StrengthAnalysis};
 use printready::suggestions::{self, SuggestionsAnalysis};
 use printready::tools::{self, StrutPreview, Tool};
@@ -21,7 +23,7 @@ fn create_app(source: PathBuf) -> App {
         .init_asset::<StandardMaterial>()
         .insert_resource(ModelSource(source))
         .add_plugins((model::plugin, connectedness::plugin, balance::plugin, strength::plugin))
-        .add_plugins((suggestions::plugin, history::plugin, tools::plugin));
+        .add_plugins((suggestions::plugin, history::plugin, tools::plugin, stepper::plugin, export::plugin));
     app
 }
 
@@ -92,6 +94,7 @@ fn an_unreadable_file_is_reported_and_nothing_panics() {
 #[test]
 fn model_changed_gives_a_connectedness_result_and_colours_the_pieces() {
     let mut app = create_app(asset("edge-towers.obj"));
+    app.insert_resource(Step::Connectedness);
     app.update();
     assert!(app.world().resource::<ConnectednessAnalysis>().busy(), "the analysis runs in the background");
     run_until_idle(&mut app);
@@ -241,4 +244,47 @@ fn suggestions_follow_the_analyses_and_one_click_applies_one() {
     assert_eq!(revision, 2);
     let connected = app.world().resource::<ConnectednessAnalysis>().current(revision).cloned().expect("a result");
     assert_eq!(connected.groups, 1, "the roof is joined");
+}
+
+#[test]
+fn the_stepper_refuses_a_rejected_step_and_advances_on_an_approved_one() {
+    let mut app = create_app(asset("floating-roof.obj"));
+    run_until_idle(&mut app);
+    let go_to = |app: &mut App, step: Step| {
+        app.world_mut().write_message(GoTo(step));
+        app.update();
+        *app.world().resource::<Step>()
+    };
+    assert_eq!(go_to(&mut app, Step::Connectedness), Step::Connectedness, "the import approves");
+    assert_eq!(go_to(&mut app, Step::Balance), Step::Connectedness, "the roof floats: no way on");
+    assert_eq!(go_to(&mut app, Step::Export), Step::Connectedness);
+    assert_eq!(go_to(&mut app, Step::Import), Step::Import, "going back is always allowed");
+
+    let mut app = create_app(printready::sample_model_path());
+    run_until_idle(&mut app);
+    for step in [Step::Connectedness, Step::Balance, Step::Strength, Step::Export] {
+        assert_eq!(go_to(&mut app, step), step, "the seesaw passes every check");
+    }
+}
+
+#[test]
+fn export_saves_the_print_beside_the_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = dir.path().join("seesaw.obj");
+    std::fs::copy(printready::sample_model_path(), &model).unwrap();
+    std::fs::copy(printready::sample_model_path().with_extension("mtl"), model.with_extension("mtl")).unwrap();
+    let mut app = create_app(model);
+    app.update();
+    app.world_mut().write_message(ExportPrint);
+    app.update();
+    for _ in 0..2000 {
+        if !app.world().resource::<PrintExport>().busy() {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+        app.update();
+    }
+    let done = app.world().resource::<PrintExport>().current(1).cloned().expect("an export").expect("saved");
+    assert_eq!(done.files, vec![dir.path().join("seesaw-print.stl")]);
+    assert!(done.files[0].is_file());
 }

@@ -22,6 +22,15 @@ pub const STRUT_RADIUS_MM: f64 = 1.5;
 pub struct Suggestion {
     pub reason: String,
     pub correction: Correction,
+    /// The analysis whose verdict it is made to improve.
+    pub concern: Concern,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Concern {
+    Connectedness,
+    Balance,
+    Strength,
 }
 
 /// Suggestions for what the analyses reject: struts first (a piece apart cannot be balanced),
@@ -77,7 +86,7 @@ fn thickening(model: &Model, strength: &Strength, profile: &PrintProfile) -> Opt
                     2.0 * amount_mm,
                     if after.0 == 0 { "print" } else { "thicker" }
                 );
-                best = Some((after, Suggestion { reason, correction }));
+                best = Some((after, Suggestion { reason, correction, concern: Concern::Strength }));
             }
             if after.0 == 0 {
                 break;
@@ -137,6 +146,7 @@ fn struts(model: &Model, connectedness: &Connectedness, profile: &PrintProfile) 
             Some(Suggestion {
                 reason: format!("a piece {why}: a {length_mm:.1} mm strut joins it to the main one"),
                 correction: Correction::AddStrut { from, to, radius },
+                concern: Concern::Connectedness,
             })
         })
         .collect()
@@ -176,7 +186,7 @@ fn reinforcement(model: &Model, strength: &Strength, profile: &PrintProfile) -> 
                     2.0 * radius_mm,
                     to - from
                 );
-                best = Some((factor, Suggestion { reason, correction }));
+                best = Some((factor, Suggestion { reason, correction, concern: Concern::Strength }));
             }
             if factor >= 1.0 {
                 break;
@@ -204,6 +214,7 @@ fn flatten(model: &Model, profile: &PrintProfile) -> Option<Suggestion> {
                 fraction * 100.0
             ),
             correction,
+            concern: Concern::Balance,
         })
     })
 }
@@ -235,6 +246,7 @@ fn pedestal(model: &Model, profile: &PrintProfile) -> Option<Suggestion> {
     Some(Suggestion {
         reason: format!("it would fall over: a {high} mm pedestal under the whole model makes it stand"),
         correction: Correction::AddPedestal { height: f64::from(high) / scale },
+        concern: Concern::Balance,
     })
 }
 

@@ -6,7 +6,7 @@
 use printready_core::corrections::{Correction, History};
 use printready_core::import::{ImportOptions, load_path};
 use printready_core::solid::Solid;
-use printready_core::suggestions::suggest;
+use printready_core::suggestions::{Concern, suggest};
 use printready_core::{Model, PrintProfile, balance, connectedness, strength};
 use std::path::{Path, PathBuf};
 
@@ -27,18 +27,19 @@ fn check(name: &str, model: &Model, profile: &PrintProfile, tally: &mut Tally) {
     let mut fixed = model.clone();
     History::default().apply(&mut fixed, first.correction.clone()).unwrap();
     let solid = Solid::build(&fixed, profile);
-    let improved = if first.reason.contains("would break") {
-        let after = strength::analyse(&fixed, &solid, profile).min_safety_factor.unwrap_or(f64::INFINITY);
-        after > s.min_safety_factor.unwrap_or(f64::INFINITY)
-    } else if matches!(first.correction, Correction::Thicken { .. }) {
-        let thin = |s: &strength::Strength| {
-            (s.thin_regions.len(), -s.thin_regions.iter().map(|r| r.thickness_mm).fold(f64::INFINITY, f64::min))
-        };
-        thin(&strength::analyse(&fixed, &solid, profile)) < thin(&s)
-    } else if matches!(first.correction, Correction::AddPedestal { .. }) {
-        balance::analyse(&fixed, &solid, profile).approved
-    } else {
-        connectedness::analyse(&fixed, &solid, profile).groups < c.groups
+    let improved = match (first.concern, &first.correction) {
+        (Concern::Strength, Correction::Thicken { .. }) => {
+            let thin = |s: &strength::Strength| {
+                (s.thin_regions.len(), -s.thin_regions.iter().map(|r| r.thickness_mm).fold(f64::INFINITY, f64::min))
+            };
+            thin(&strength::analyse(&fixed, &solid, profile)) < thin(&s)
+        }
+        (Concern::Strength, _) => {
+            let after = strength::analyse(&fixed, &solid, profile).min_safety_factor.unwrap_or(f64::INFINITY);
+            after > s.min_safety_factor.unwrap_or(f64::INFINITY)
+        }
+        (Concern::Balance, _) => balance::analyse(&fixed, &solid, profile).approved,
+        (Concern::Connectedness, _) => connectedness::analyse(&fixed, &solid, profile).groups < c.groups,
     };
     tally.made += 1;
     if improved {

@@ -1,0 +1,108 @@
+//! The stepper plugin: the five steps a model goes through (import, connectedness, balance,
+//! strength, export). The panel shows the current step's figures and corrections; the next step
+//! opens only when the current one approves the model, and export needs every step approved unless
+//! the teacher exports anyway.
+
+use crate::balance::BalanceAnalysis;
+use crate::connectedness::ConnectednessAnalysis;
+use crate::model::{CurrentModel, LoadStatus};
+use crate::strength::StrengthAnalysis;
+use bevy::ecs::system::SystemParam;
+use bevy::prelude::*;
+
+pub fn plugin(app: &mut App) {
+    app.init_resource::<Step>().add_message::<GoTo>().add_systems(Update, go_to_step);
+}
+
+/// The step the app is at.
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Step {
+    #[default]
+    Import,
+    Connectedness,
+    Balance,
+    Strength,
+    Export,
+}
+
+impl Step {
+    pub const ALL: [Step; 5] = [Step::Import, Step::Connectedness, Step::Balance, Step::Strength, Step::Export];
+
+    pub fn next(self) -> Option<Step> {
+        Step::ALL.get(self as usize + 1).copied()
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Step::Import => "Import",
+            Step::Connectedness => "One piece",
+            Step::Balance => "Stands up",
+            Step::Strength => "Strong",
+            Step::Export => "Export",
+        }
+    }
+
+    /// The name `--step` takes.
+    pub fn key(self) -> &'static str {
+        match self {
+            Step::Import => "import",
+            Step::Connectedness => "connectedness",
+            Step::Balance => "balance",
+            Step::Strength => "strength",
+            Step::Export => "export",
+        }
+    }
+}
+
+impl std::str::FromStr for Step {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Step, String> {
+        Step::ALL.into_iter().find(|step| step.key() == s).ok_or_else(|| {
+            let keys: Vec<&str> = Step::ALL.iter().map(|step| step.key()).collect();
+            format!("no step '{s}': one of {}", keys.join(", "))
+        })
+    }
+}
+
+/// Asks to go to a step: granted when every step before it approves the current model.
+#[derive(Message, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GoTo(pub Step);
+
+/// Whether each step approves the current model: `None` while it is still being analysed.
+#[derive(SystemParam)]
+pub struct Verdicts<'w> {
+    current: Option<Res<'w, CurrentModel>>,
+    status: Res<'w, LoadStatus>,
+    connectedness: Res<'w, ConnectednessAnalysis>,
+    balance: Res<'w, BalanceAnalysis>,
+    strength: Res<'w, StrengthAnalysis>,
+}
+
+impl Verdicts<'_> {
+    pub fn of(&self, step: Step) -> Option<bool> {
+        let current = self.current.as_ref()?;
+        let revision = current.revision;
+        match step {
+            Step::Import => Some(matches!(*self.status, LoadStatus::Loaded { .. })),
+            Step::Connectedness => self.connectedness.current(revision).map(|c| c.approved),
+            Step::Balance => self.balance.current(revision).map(|b| b.approved),
+            Step::Strength => self.strength.current(revision).map(|s| s.approved),
+            Step::Export => Some(true),
+        }
+    }
+
+    /// Every step before `step` approves the model.
+    pub fn open(&self, step: Step) -> bool {
+        Step::ALL.iter().take_while(|s| **s < step).all(|s| self.of(*s) == Some(true))
+    }
+}
+
+fn go_to_step(mut requests: MessageReader<GoTo>, mut step: ResMut<Step>, verdicts: Verdicts) {
+    for GoTo(wanted) in requests.read() {
+        // Going back is always allowed; going on only past approved steps.
+        if *wanted <= *step || verdicts.open(*wanted) {
+            *step = *wanted;
+        }
+    }
+}
