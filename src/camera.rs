@@ -1,6 +1,6 @@
 //! The camera plugin: a view of the model on the flat screen, framed to its size when it is
-//! opened, with light and the build plate under it. The right mouse button orbits, the middle one
-//! pans and the wheel zooms.
+//! opened, with light and the build plate under it, ruled in 10 mm squares at print size. The
+//! right mouse button orbits, the middle one pans and the wheel zooms.
 
 use crate::model::{CurrentModel, ModelChanged, Profile, display_scale};
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
@@ -9,7 +9,9 @@ use bevy_egui::input::EguiWantsInput;
 
 pub fn plugin(app: &mut App) {
     app.add_systems(Startup, spawn_camera_and_light)
-        .add_systems(Update, (frame_model.run_if(on_message::<ModelChanged>), orbit_with_mouse, place_camera).chain());
+        .add_systems(Update, (frame_model.run_if(on_message::<ModelChanged>), orbit_with_mouse, place_camera).chain())
+        .init_gizmo_group::<PlateGizmos>()
+        .add_systems(Update, draw_grid);
 }
 
 /// The camera looks at `target` from `distance` away, turned `yaw` about the vertical and raised
@@ -26,6 +28,18 @@ struct ViewCamera {
 
 /// The build plate: a 25 cm square, larger than any print the target size allows by default.
 const PLATE_M: f32 = 0.25;
+/// The side of a grid square on the plate: 10 mm, so a child can measure the print.
+pub const GRID_M: f32 = 0.01;
+
+/// The grid's own gizmo group: hidden behind the model, where the balance's marks show through.
+#[derive(Default, Reflect, GizmoConfigGroup)]
+struct PlateGizmos;
+
+fn draw_grid(mut gizmos: Gizmos<PlateGizmos>) {
+    let cells = (PLATE_M / GRID_M).round() as u32;
+    let flat = Isometry3d::new(Vec3::new(0.0, 0.0001, 0.0), Quat::from_rotation_x(-std::f32::consts::FRAC_PI_2));
+    gizmos.grid(flat, UVec2::splat(cells), Vec2::splat(GRID_M), Color::srgba(0.8, 0.82, 0.86, 0.25));
+}
 
 fn spawn_camera_and_light(
     mut commands: Commands,

@@ -103,7 +103,7 @@ fn show_panel(
             let size = (hi - lo) * current.model.print_scale(analyses.profile.0.target_size_mm);
             ui.heading(name);
             ui.label(format!(
-                "{} triangles, {:.0} x {:.0} x {:.0} mm",
+                "{} triangles, {:.0} x {:.0} x {:.0} mm (grid squares are 10 mm)",
                 current.model.triangles.len(),
                 size.x,
                 size.y,
