@@ -1,0 +1,100 @@
+//! The tools: one plugin per correction (`strut`, `thicken`, `delete_component`), each a system over
+//! the core command of that name. All of them use one gesture of any [`Controller`]: press on the
+//! model, move, release. This module follows each controller's gesture and says when one ends.
+
+mod delete_component;
+mod strut;
+mod thicken;
+
+use crate::controllers::Controller;
+use crate::model::{CurrentModel, ModelPlacement, Profile};
+use bevy::ecs::system::SystemParam;
+use bevy::prelude::*;
+
+pub use strut::StrutPreview;
+
+pub fn plugin(app: &mut App) {
+    app.init_resource::<Tool>()
+        .add_message::<GestureEnded>()
+        .add_systems(Update, follow_gestures.before(ToolSystems))
+        .add_plugins((strut::plugin, thicken::plugin, delete_component::plugin));
+}
+
+/// The tool the controllers' triggers use.
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Tool {
+    #[default]
+    Strut,
+    Thicken,
+    Delete,
+}
+
+/// The tools' own systems, which run after the gestures are followed.
+#[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
+struct ToolSystems;
+
+/// How near the model a controller's tip must be for a press to grab it, in metres.
+const REACH_M: f32 = 0.005;
+
+/// A press in progress: where on the model it started, how long it has been held, and where the
+/// controller's tip is now.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct Gesture {
+    pub start: Vec3,
+    pub held_s: f32,
+    pub tip: Vec3,
+}
+
+/// A gesture that has ended: the tool in hand then and the gesture's last state.
+#[derive(Message, Clone, Debug, PartialEq)]
+struct GestureEnded {
+    tool: Tool,
+    gesture: Gesture,
+}
+
+/// The model the tools work on, where it is shown, and the profile its sizes come from.
+#[derive(SystemParam)]
+struct Target<'w> {
+    current: Option<Res<'w, CurrentModel>>,
+    placement: Option<Res<'w, ModelPlacement>>,
+    profile: Res<'w, Profile>,
+}
+
+impl Target<'_> {
+    /// Model units per millimetre of print (the world is in metres).
+    fn model_units_per_mm(&self) -> Option<f64> {
+        self.placement.as_ref().map(|p| f64::from(1e-3 / p.scale))
+    }
+
+    /// Whether a controller's tip is at the model.
+    fn touches(&self, tip: Vec3) -> bool {
+        self.placement.as_ref().is_some_and(|p| p.nearest_triangle(tip, REACH_M).is_some())
+    }
+}
+
+fn follow_gestures(
+    mut commands: Commands,
+    time: Res<Time>,
+    tool: Res<Tool>,
+    target: Target,
+    mut controllers: Query<(Entity, &Controller, &Transform, Option<&mut Gesture>)>,
+    mut ended: MessageWriter<GestureEnded>,
+) {
+    for (entity, controller, transform, gesture) in &mut controllers {
+        let tip = transform.translation;
+        match (controller.trigger, gesture) {
+            (true, None) if target.touches(tip) => {
+                commands.entity(entity).insert(Gesture { start: tip, held_s: 0.0, tip });
+            }
+            (true, Some(mut gesture)) => {
+                gesture.held_s += time.delta_secs();
+                gesture.tip = tip;
+            }
+            (false, Some(gesture)) => {
+                commands.entity(entity).remove::<Gesture>();
+                ended.write(GestureEnded { tool: *tool, gesture: Gesture { tip, ..gesture.clone() } });
+            }
+            _ => {}
+        }
+    }
+}
