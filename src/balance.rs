@@ -3,7 +3,7 @@
 //! mass as a red dot with a line down to the build plate.
 
 use crate::analysis::Analysis;
-use crate::model::{CurrentModel, ModelChanged, ModelView, Profile};
+use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelView, Profile};
 use crate::stepper::Step;
 use bevy::gizmos::config::GizmoConfigStore;
 use bevy::prelude::*;
@@ -16,12 +16,13 @@ pub fn plugin(app: &mut App) {
         .add_systems(Startup, draw_on_top.run_if(resource_exists::<GizmoConfigStore>))
         .add_systems(
             Update,
-            (
-                start_analysis.run_if(on_message::<ModelChanged>),
-                finish_analysis,
-                draw_balance.run_if(resource_exists::<GizmoConfigStore>.and_then(resource_equals(Step::Balance))),
-            )
-                .chain(),
+            (start_analysis.run_if(on_message::<ModelChanged>), finish_analysis).chain().in_set(AppSystems::Analyse),
+        )
+        .add_systems(
+            Update,
+            draw_balance
+                .run_if(resource_exists::<GizmoConfigStore>.and_then(resource_equals(Step::Balance)))
+                .in_set(AppSystems::Show),
         );
 }
 

@@ -2,16 +2,16 @@
 //! opened, with light and the build plate under it, ruled in 10 mm squares at print size. The
 //! right mouse button orbits, the middle one pans and the wheel zooms.
 
-use crate::model::{CurrentModel, ModelChanged, Profile, display_scale};
+use crate::model::{AppSystems, ModelOpened};
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
 use bevy::prelude::*;
 use bevy_egui::input::EguiWantsInput;
 
 pub fn plugin(app: &mut App) {
     app.add_systems(Startup, spawn_camera_and_light)
-        .add_systems(Update, (frame_model.run_if(on_message::<ModelChanged>), orbit_with_mouse, place_camera).chain())
+        .add_systems(Update, (frame_model, orbit_with_mouse, place_camera).chain().in_set(AppSystems::Show))
         .init_gizmo_group::<PlateGizmos>()
-        .add_systems(Update, draw_grid);
+        .add_systems(Update, draw_grid.in_set(AppSystems::Show));
 }
 
 /// The camera looks at `target` from `distance` away, turned `yaw` about the vertical and raised
@@ -22,8 +22,6 @@ struct ViewCamera {
     distance: f32,
     yaw: f32,
     pitch: f32,
-    /// Framed to a model already: corrections keep the view the child chose.
-    framed: bool,
 }
 
 /// The build plate: a 25 cm square, larger than any print the target size allows by default.
@@ -56,7 +54,7 @@ fn spawn_camera_and_light(
         Transform::from_xyz(0.0, -0.0002, 0.0),
     ));
     commands.spawn((
-        ViewCamera { target: Vec3::new(0.0, 0.03, 0.0), distance: 0.25, yaw: 0.51, pitch: 0.36, framed: false },
+        ViewCamera { target: Vec3::new(0.0, 0.03, 0.0), distance: 0.25, yaw: 0.51, pitch: 0.36 },
         Camera3d::default(),
     ));
     commands.spawn((
@@ -66,19 +64,13 @@ fn spawn_camera_and_light(
     commands.insert_resource(GlobalAmbientLight { brightness: 150.0, ..default() });
 }
 
-/// Frames the model when it is first shown: from the front and above, far enough to see all of it.
-fn frame_model(current: Res<CurrentModel>, profile: Res<Profile>, mut cameras: Query<&mut ViewCamera>) {
-    let model = &current.model;
-    let scale = display_scale(model, &profile.0);
-    let (lo, hi) = model.bounds();
-    let size = ((hi - lo).as_vec3() * scale).max(Vec3::splat(1e-3));
-    for mut view in cameras.iter_mut().filter(|v| !v.framed) {
-        *view = ViewCamera {
-            target: Vec3::new(0.0, size.y / 2.0, 0.0),
-            distance: size.length() * 1.3,
-            framed: true,
-            ..*view
-        };
+/// Frames a model when it is opened (corrections keep the view the child chose): from the front
+/// and above, far enough to see all of it.
+fn frame_model(mut opened: MessageReader<ModelOpened>, mut cameras: Query<&mut ViewCamera>) {
+    let Some(ModelOpened { size, .. }) = opened.read().last() else { return };
+    let size = size.max(Vec3::splat(1e-3));
+    for mut view in &mut cameras {
+        *view = ViewCamera { target: Vec3::new(0.0, size.y / 2.0, 0.0), distance: size.length() * 1.3, ..*view };
     }
 }
 

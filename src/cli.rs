@@ -8,6 +8,7 @@ use printready_core::PrintProfile;
 use printready_core::axes::UpAxis;
 use printready_core::export::{ExportFormat, Exported, export as export_shells, export_solid};
 use printready_core::import::{ImportOptions, load_path};
+use printready_core::library::blocks_save_folders;
 use printready_core::report::{CheckReport, ModelReport};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -37,6 +38,34 @@ pub struct Cli {
     /// The step to open at: import, connectedness, balance, strength or export.
     #[arg(long, value_name = "STEP")]
     pub step: Option<Step>,
+    /// The folder of the class's models (Blocks' save folder, or the profile's `models_dir`, otherwise).
+    #[arg(long, value_name = "DIR")]
+    pub models: Option<PathBuf>,
+    /// Print profile (TOML); the defaults are PLA on a 0.4 mm nozzle.
+    #[arg(long, value_name = "FILE")]
+    pub profile: Option<PathBuf>,
+}
+
+/// Opens the app as the command line asks.
+pub fn open_app(cli: Cli) -> ExitCode {
+    let profile = match &cli.profile {
+        Some(path) => match PrintProfile::load(path) {
+            Ok(profile) => profile,
+            Err(e) => return exit_status(Err(e.to_string())),
+        },
+        None => PrintProfile::default(),
+    };
+    let model_folders = match cli.models.or_else(|| profile.models_dir.clone()) {
+        Some(dir) => vec![dir],
+        None => blocks_save_folders(),
+    };
+    crate::run_app(crate::AppPlugin {
+        model: cli.model.unwrap_or_else(crate::sample_model_path),
+        screenshot: cli.screenshot,
+        step: cli.step.unwrap_or_default(),
+        profile,
+        model_folders,
+    })
 }
 
 #[derive(Subcommand, Debug)]

@@ -3,7 +3,7 @@
 //! every other red (the model's own colours at the other steps).
 
 use crate::analysis::Analysis;
-use crate::model::{CurrentModel, ModelChanged, ModelView, Profile, own_colours};
+use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelView, Profile, own_colours};
 use crate::stepper::Step;
 use bevy::prelude::*;
 use printready_core::connectedness::{self, Connectedness};
@@ -11,10 +11,12 @@ use printready_core::connectedness::{self, Connectedness};
 pub type ConnectednessAnalysis = Analysis<Connectedness>;
 
 pub fn plugin(app: &mut App) {
-    app.init_resource::<ConnectednessAnalysis>().add_systems(
-        Update,
-        (start_analysis.run_if(on_message::<ModelChanged>), finish_analysis, colour_pieces).chain(),
-    );
+    app.init_resource::<ConnectednessAnalysis>()
+        .add_systems(
+            Update,
+            (start_analysis.run_if(on_message::<ModelChanged>), finish_analysis).chain().in_set(AppSystems::Analyse),
+        )
+        .add_systems(Update, colour_pieces.in_set(AppSystems::Show));
 }
 
 fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysis: ResMut<ConnectednessAnalysis>) {

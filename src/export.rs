@@ -2,15 +2,16 @@
 //! without repair, in the background (the union takes a second or two), and says where it went.
 
 use crate::analysis::Analysis;
-use crate::model::{CurrentModel, Profile};
+use crate::model::{AppSystems, CurrentModel, Profile};
 use bevy::prelude::*;
 use printready_core::export::{ExportFormat, Exported, export_solid};
 use std::path::{Path, PathBuf};
 
 pub fn plugin(app: &mut App) {
-    app.add_message::<ExportPrint>()
-        .init_resource::<PrintExport>()
-        .add_systems(Update, (start_export.run_if(on_message::<ExportPrint>), finish_export).chain());
+    app.add_message::<ExportPrint>().init_resource::<PrintExport>().add_systems(
+        Update,
+        (start_export.run_if(on_message::<ExportPrint>), finish_export).chain().in_set(AppSystems::Analyse),
+    );
 }
 
 /// Asks to save the current model for the printer.

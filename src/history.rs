@@ -1,12 +1,15 @@
 //! The history plugin: applies corrections to the current model, undoes and redoes them, and
 //! sends [`ModelChanged`] with a new revision after each, so the analyses run again.
 
-use crate::model::{CurrentModel, ModelChanged, SharedSolid};
+use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelOpened, SharedSolid};
 use bevy::prelude::*;
 use printready_core::corrections::{Correction, History};
 
 pub fn plugin(app: &mut App) {
-    app.add_message::<Edit>().init_resource::<Corrections>().add_systems(Update, apply_edits);
+    app.add_message::<Edit>().init_resource::<Corrections>().add_systems(
+        Update,
+        (start_afresh.run_if(on_message::<ModelOpened>), apply_edits).chain().in_set(AppSystems::Change),
+    );
 }
 
 /// A change to the model asked for by a tool, a button or a key.
@@ -22,6 +25,11 @@ pub enum Edit {
 pub struct Corrections {
     pub history: History,
     pub refused: Option<String>,
+}
+
+/// A newly opened model has no corrections to undo.
+fn start_afresh(mut corrections: ResMut<Corrections>) {
+    *corrections = Corrections::default();
 }
 
 fn apply_edits(

@@ -5,6 +5,7 @@
 
 pub mod analysis;
 pub mod balance;
+pub mod browser;
 mod camera;
 pub mod cli;
 pub mod connectedness;
@@ -35,6 +36,9 @@ pub struct AppPlugin {
     pub screenshot: Option<PathBuf>,
     /// The step to open at (`--step`), so a screenshot can show any step's view.
     pub step: stepper::Step,
+    pub profile: printready_core::PrintProfile,
+    /// The class's folders the browser lists.
+    pub model_folders: Vec<PathBuf>,
 }
 
 impl Plugin for AppPlugin {
@@ -45,6 +49,8 @@ impl Plugin for AppPlugin {
         }))
         .insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
         .insert_resource(model::ModelSource(self.model.clone()))
+        .insert_resource(model::Profile(self.profile.clone()))
+        .insert_resource(browser::ModelFolders(self.model_folders.clone()))
         .add_plugins((
             model::plugin,
             connectedness::plugin,
@@ -54,6 +60,7 @@ impl Plugin for AppPlugin {
             history::plugin,
             stepper::plugin,
             export::plugin,
+            browser::plugin,
             controllers::plugin,
             tools::plugin,
             camera::plugin,
@@ -67,9 +74,9 @@ impl Plugin for AppPlugin {
     }
 }
 
-/// Opens the window with `model` at `step` and runs until it is closed (or the screenshot is saved).
-pub fn run_app(model: PathBuf, screenshot: Option<PathBuf>, step: stepper::Step) -> ExitCode {
-    match App::new().add_plugins(AppPlugin { model, screenshot, step }).run() {
+/// Opens the window and runs until it is closed (or the screenshot is saved).
+pub fn run_app(app: AppPlugin) -> ExitCode {
+    match App::new().add_plugins(app).run() {
         AppExit::Success => ExitCode::SUCCESS,
         AppExit::Error(code) => ExitCode::from(code.get()),
     }

@@ -10,10 +10,6 @@ fn main() -> ExitCode {
         Some(Command::Check(args)) => printready::cli::check(&args),
         Some(Command::Export(args)) => printready::cli::export(&args),
         Some(Command::Fix(args)) => printready::cli::fix(&args),
-        None => printready::run_app(
-            cli.model.unwrap_or_else(printready::sample_model_path),
-            cli.screenshot,
-            cli.step.unwrap_or_default(),
-        ),
+        None => printready::cli::open_app(cli),
     }
 }

@@ -1,5 +1,7 @@
-//! The model plugin: loads the model, holds it with its revision, sends [`ModelChanged`], and
-//! shows it as a flat-shaded mesh in its material colours at print size.
+//! The model plugin: opens models (the one named at start, then any [`OpenModel`] asks for), holds
+//! the current one with its revision, sends [`ModelOpened`] and [`ModelChanged`], and shows it as a
+//! flat-shaded mesh in its material colours at print size. A file that cannot be read is reported
+//! and the model in hand is kept.
 
 use bevy::asset::RenderAssetUsages;
 use bevy::math::DVec3;
@@ -14,10 +16,24 @@ use std::sync::{Arc, OnceLock};
 
 pub fn plugin(app: &mut App) {
     app.add_message::<ModelChanged>()
+        .add_message::<ModelOpened>()
+        .add_message::<OpenModel>()
         .init_resource::<Profile>()
         .init_resource::<LoadStatus>()
-        .add_systems(Startup, load_model_source)
-        .add_systems(Update, show_model.run_if(on_message::<ModelChanged>));
+        .configure_sets(Update, (AppSystems::Input, AppSystems::Change, AppSystems::Analyse, AppSystems::Show).chain())
+        .add_systems(Startup, open_model_source)
+        .add_systems(Update, open_models.in_set(AppSystems::Change))
+        .add_systems(Update, show_model.run_if(on_message::<ModelChanged>).in_set(AppSystems::Show));
+}
+
+/// The order of a frame's work, declared once: devices and panels ask for changes, the model is
+/// opened or corrected, analyses start on what changed and take their results, then it is shown.
+#[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum AppSystems {
+    Input,
+    Change,
+    Analyse,
+    Show,
 }
 
 /// The file the app opens at start.
@@ -53,6 +69,19 @@ impl SharedSolid {
     pub fn built(&self) -> Option<&Solid> {
         self.0.get()
     }
+}
+
+/// Asks to open a model file in place of the current one.
+#[derive(Message, Clone, Debug, PartialEq, Eq)]
+pub struct OpenModel(pub PathBuf);
+
+/// Sent when a model file has been opened (before its [`ModelChanged`]): its history starts anew
+/// and the view frames it.
+#[derive(Message, Clone, Debug, PartialEq)]
+pub struct ModelOpened {
+    pub path: PathBuf,
+    /// Its size as shown, in metres.
+    pub size: Vec3,
 }
 
 /// Sent whenever [`CurrentModel`] changes.
@@ -119,32 +148,44 @@ impl ModelPlacement {
     }
 }
 
-fn load_model_source(
+fn open_model_source(source: Option<Res<ModelSource>>, mut open: MessageWriter<OpenModel>) {
+    if let Some(source) = source {
+        open.write(OpenModel(source.0.clone()));
+    }
+}
+
+fn open_models(
     mut commands: Commands,
-    source: Option<Res<ModelSource>>,
+    mut requests: MessageReader<OpenModel>,
     current: Option<Res<CurrentModel>>,
     mut status: ResMut<LoadStatus>,
+    profile: Res<Profile>,
+    mut opened: MessageWriter<ModelOpened>,
     mut changed: MessageWriter<ModelChanged>,
 ) {
-    let Some(source) = source else { return };
+    let Some(OpenModel(path)) = requests.read().last() else { return };
+    // Revisions keep counting across files, so no result of the last file passes for this one's.
     let revision = current.map_or(0, |c| c.revision) + 1;
-    match load_path(&source.0, &ImportOptions::default()) {
+    match load_path(path, &ImportOptions::default()) {
         Ok(loaded) => {
             for w in &loaded.warnings {
-                warn!("{}: {w}", source.0.display());
+                warn!("{}: {w}", path.display());
             }
             *status = LoadStatus::Loaded { warnings: loaded.warnings };
+            let (lo, hi) = loaded.model.bounds();
+            let size = (hi - lo).as_vec3() * display_scale(&loaded.model, &profile.0);
+            opened.write(ModelOpened { path: path.clone(), size });
             commands.insert_resource(CurrentModel {
                 model: loaded.model,
                 revision,
-                path: source.0.clone(),
+                path: path.clone(),
                 solid: SharedSolid::default(),
             });
             changed.write(ModelChanged { revision });
         }
         Err(e) => {
-            error!("{}: cannot be read: {e}", source.0.display());
-            *status = LoadStatus::Failed { path: source.0.clone(), message: e.to_string() };
+            error!("{}: cannot be read: {e}", path.display());
+            *status = LoadStatus::Failed { path: path.clone(), message: e.to_string() };
         }
     }
 }

@@ -4,6 +4,7 @@
 
 use crate::balance::BalanceAnalysis;
 use crate::connectedness::ConnectednessAnalysis;
+use crate::model::AppSystems;
 use crate::strength::StrengthAnalysis;
 use crate::suggestions::SuggestionsAnalysis;
 use bevy::prelude::*;
@@ -19,7 +20,7 @@ const SETTLE_FRAMES: u32 = 20;
 pub struct ScreenshotRequest(pub PathBuf);
 
 pub fn plugin(app: &mut App) {
-    app.add_systems(Update, take_screenshot.run_if(resource_exists::<ScreenshotRequest>));
+    app.add_systems(Update, take_screenshot.run_if(resource_exists::<ScreenshotRequest>).in_set(AppSystems::Show));
 }
 
 fn take_screenshot(

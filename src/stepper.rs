@@ -5,13 +5,16 @@
 
 use crate::balance::BalanceAnalysis;
 use crate::connectedness::ConnectednessAnalysis;
-use crate::model::{CurrentModel, LoadStatus};
+use crate::model::{AppSystems, CurrentModel, LoadStatus, ModelOpened};
 use crate::strength::StrengthAnalysis;
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
+use std::path::PathBuf;
 
 pub fn plugin(app: &mut App) {
-    app.init_resource::<Step>().add_message::<GoTo>().add_systems(Update, go_to_step);
+    app.init_resource::<Step>()
+        .add_message::<GoTo>()
+        .add_systems(Update, (start_over, go_to_step).chain().in_set(AppSystems::Change));
 }
 
 /// The step the app is at.
@@ -95,6 +98,16 @@ impl Verdicts<'_> {
     /// Every step before `step` approves the model.
     pub fn open(&self, step: Step) -> bool {
         Step::ALL.iter().take_while(|s| **s < step).all(|s| self.of(*s) == Some(true))
+    }
+}
+
+/// Another model starts at the import; the same file opened again (saved anew) keeps its step.
+fn start_over(mut opened: MessageReader<ModelOpened>, mut step: ResMut<Step>, mut last: Local<Option<PathBuf>>) {
+    for ModelOpened { path, .. } in opened.read() {
+        if last.as_ref().is_some_and(|l| l != path) {
+            *step = Step::Import;
+        }
+        *last = Some(path.clone());
     }
 }
 

@@ -4,7 +4,7 @@
 //! drop, white where it holds.
 
 use crate::analysis::Analysis;
-use crate::model::{CurrentModel, ModelChanged, ModelView, Profile};
+use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelView, Profile};
 use crate::stepper::Step;
 use bevy::prelude::*;
 use printready_core::strength::{self, Strength};
@@ -12,17 +12,19 @@ use printready_core::strength::{self, Strength};
 pub type StrengthAnalysis = Analysis<Strength>;
 
 pub fn plugin(app: &mut App) {
-    app.init_resource::<StrengthAnalysis>().add_systems(
-        Update,
-        (
-            start_analysis.run_if(on_message::<ModelChanged>),
-            finish_analysis,
-            draw_strength.run_if(
-                resource_exists::<bevy::gizmos::config::GizmoConfigStore>.and_then(resource_equals(Step::Strength)),
-            ),
+    app.init_resource::<StrengthAnalysis>()
+        .add_systems(
+            Update,
+            (start_analysis.run_if(on_message::<ModelChanged>), finish_analysis).chain().in_set(AppSystems::Analyse),
         )
-            .chain(),
-    );
+        .add_systems(
+            Update,
+            draw_strength
+                .run_if(
+                    resource_exists::<bevy::gizmos::config::GizmoConfigStore>.and_then(resource_equals(Step::Strength)),
+                )
+                .in_set(AppSystems::Show),
+        );
 }
 
 fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysis: ResMut<StrengthAnalysis>) {

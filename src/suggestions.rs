@@ -5,7 +5,7 @@
 use crate::analysis::Analysis;
 use crate::balance::BalanceAnalysis;
 use crate::connectedness::ConnectednessAnalysis;
-use crate::model::{CurrentModel, Profile};
+use crate::model::{AppSystems, CurrentModel, Profile};
 use crate::strength::StrengthAnalysis;
 use bevy::prelude::*;
 use printready_core::suggestions::{Suggestion, suggest};
@@ -13,7 +13,8 @@ use printready_core::suggestions::{Suggestion, suggest};
 pub type SuggestionsAnalysis = Analysis<Vec<Suggestion>>;
 
 pub fn plugin(app: &mut App) {
-    app.init_resource::<SuggestionsAnalysis>().add_systems(Update, (start_suggesting, finish_suggesting).chain());
+    app.init_resource::<SuggestionsAnalysis>()
+        .add_systems(Update, (start_suggesting, finish_suggesting).chain().in_set(AppSystems::Analyse));
 }
 
 fn start_suggesting(

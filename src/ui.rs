@@ -4,10 +4,11 @@
 //! Ctrl+Y), and for the teacher an "export anyway".
 
 use crate::balance::BalanceAnalysis;
+use crate::browser::Library;
 use crate::connectedness::ConnectednessAnalysis;
 use crate::export::{ExportPrint, PrintExport, print_path};
 use crate::history::{Corrections, Edit};
-use crate::model::{CurrentModel, LoadStatus, Profile};
+use crate::model::{AppSystems, CurrentModel, LoadStatus, OpenModel, Profile};
 use crate::stepper::{GoTo, Step, Verdicts};
 use crate::strength::StrengthAnalysis;
 use crate::suggestions::SuggestionsAnalysis;
@@ -19,8 +20,8 @@ use printready_core::suggestions::Concern;
 
 pub fn plugin(app: &mut App) {
     app.add_plugins(EguiPlugin::default())
-        .add_systems(EguiPrimaryContextPass, show_panel)
-        .add_systems(Update, undo_keys);
+        .add_systems(EguiPrimaryContextPass, (show_panel, show_models))
+        .add_systems(Update, undo_keys.in_set(AppSystems::Input));
 }
 
 fn undo_keys(keys: Res<ButtonInput<KeyCode>>, mut edits: MessageWriter<Edit>) {
@@ -162,6 +163,52 @@ fn show_panel(
                     }
                     export_result(ui, &current, &editing);
                 });
+            }
+        });
+    Ok(())
+}
+
+/// How many of the newest models the browser lists.
+const MODELS_LISTED: usize = 15;
+
+/// The browser's window: the newest models of the class, a click opens one.
+fn show_models(
+    mut contexts: EguiContexts,
+    library: Res<Library>,
+    current: Option<Res<CurrentModel>>,
+    mut open: MessageWriter<OpenModel>,
+) -> Result {
+    let ctx = contexts.ctx_mut()?;
+    egui::Window::new("Models")
+        .anchor(egui::Align2::RIGHT_TOP, [-12.0, 12.0])
+        .resizable(false)
+        .default_open(false)
+        .show(ctx, |ui| {
+            if library.files.is_empty() {
+                ui.label(
+                    "No models found: open one with printready MODEL, or name the class's folder with --models DIR.",
+                );
+            }
+            let now = std::time::SystemTime::now();
+            for file in library.files.iter().take(MODELS_LISTED) {
+                let name = file.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+                let folder = file
+                    .path
+                    .parent()
+                    .and_then(|p| p.file_name())
+                    .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+                let minutes = now.duration_since(file.modified).map_or(0, |d| d.as_secs() / 60);
+                let age = match minutes {
+                    0 => "just now".to_owned(),
+                    m if m < 120 => format!("{m} min ago"),
+                    m if m < 48 * 60 => format!("{} hours ago", m / 60),
+                    m => format!("{} days ago", m / (24 * 60)),
+                };
+                let is_open = current.as_ref().is_some_and(|c| c.path == file.path);
+                let button = egui::Button::selectable(is_open, format!("{folder}/{name}  ({age})"));
+                if ui.add(button).on_hover_text(file.path.display().to_string()).clicked() && !is_open {
+                    open.write(OpenModel(file.path.clone()));
+                }
             }
         });
     Ok(())

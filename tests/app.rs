@@ -3,6 +3,7 @@
 
 use bevy::prelude::*;
 use printready::balance::{self, BalanceAnalysis};
+use printready::browser::{self, Library};
 use printready::connectedness::{self, ConnectednessAnalysis};
 use printready::controllers::Controller;
 use printready::export::{self, ExportPrint, PrintExport};
@@ -23,7 +24,9 @@ fn create_app(source: PathBuf) -> App {
         .init_asset::<StandardMaterial>()
         .insert_resource(ModelSource(source))
         .add_plugins((model::plugin, connectedness::plugin, balance::plugin, strength::plugin))
-        .add_plugins((suggestions::plugin, history::plugin, tools::plugin, stepper::plugin, export::plugin));
+        .add_plugins((suggestions::plugin, history::plugin, tools::plugin, stepper::plugin, export::plugin))
+        .add_plugins(browser::plugin)
+        .insert_resource(Library::every(Duration::from_millis(1)));
     app
 }
 
@@ -287,4 +290,48 @@ fn export_saves_the_print_beside_the_model() {
     let done = app.world().resource::<PrintExport>().current(1).cloned().expect("an export").expect("saved");
     assert_eq!(done.files, vec![dir.path().join("seesaw-print.stl")]);
     assert!(done.files[0].is_file());
+}
+
+/// Copies a bundled model and its MTL into `dir` under `name`.
+fn copy_model(model: &str, dir: &std::path::Path, name: &str) -> PathBuf {
+    let to = dir.join(name);
+    std::fs::copy(asset(model), &to).unwrap();
+    std::fs::copy(asset(model).with_extension("mtl"), to.with_extension("mtl")).unwrap();
+    to
+}
+
+/// Updates a few times with the clock running, so the browser rescans.
+fn rescan(app: &mut App) {
+    for _ in 0..3 {
+        std::thread::sleep(Duration::from_millis(5));
+        app.update();
+    }
+}
+
+#[test]
+fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
+    let dir = tempfile::tempdir().unwrap();
+    let open = copy_model("seesaw.obj", dir.path(), "seesaw.obj");
+    std::fs::create_dir(dir.path().join(".printready")).unwrap();
+    copy_model("seesaw.obj", &dir.path().join(".printready"), "autosave.obj");
+    let mut app = create_app(open.clone());
+    rescan(&mut app);
+    let listed = |app: &App| -> Vec<PathBuf> {
+        app.world().resource::<Library>().files.iter().map(|f| f.path.clone()).collect()
+    };
+    assert_eq!(listed(&app), vec![open.clone()], "autosaves are not listed");
+
+    std::thread::sleep(Duration::from_millis(20));
+    let tower = copy_model("leaning-tower.obj", dir.path(), "tower.obj");
+    rescan(&mut app);
+    assert_eq!(listed(&app), vec![tower, open.clone()], "newest first");
+
+    // The child saves the open model again in Blocks: it opens again by itself.
+    let revision = app.world().resource::<CurrentModel>().revision;
+    std::thread::sleep(Duration::from_millis(20));
+    std::fs::copy(asset("floating-roof.obj"), &open).unwrap();
+    rescan(&mut app);
+    let current = app.world().resource::<CurrentModel>();
+    assert_eq!((current.path.clone(), current.model.triangles.len()), (open, 48));
+    assert!(current.revision > revision);
 }

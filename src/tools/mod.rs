@@ -7,7 +7,7 @@ mod strut;
 mod thicken;
 
 use crate::controllers::Controller;
-use crate::model::{CurrentModel, ModelPlacement, Profile};
+use crate::model::{AppSystems, CurrentModel, ModelPlacement, Profile};
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 
@@ -16,7 +16,8 @@ pub use strut::StrutPreview;
 pub fn plugin(app: &mut App) {
     app.init_resource::<Tool>()
         .add_message::<GestureEnded>()
-        .add_systems(Update, follow_gestures.before(ToolSystems))
+        .configure_sets(Update, ToolSystems.in_set(AppSystems::Input))
+        .add_systems(Update, follow_gestures.before(ToolSystems).in_set(AppSystems::Input))
         .add_plugins((strut::plugin, thicken::plugin, delete_component::plugin));
 }
 

@@ -21,6 +21,7 @@ pub mod contact;
 pub mod corrections;
 pub mod export;
 pub mod import;
+pub mod library;
 pub mod model;
 mod numbers;
 mod parallel;

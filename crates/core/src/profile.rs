@@ -1,7 +1,7 @@
 //! The print profile: printer, slicer settings and material, loadable from TOML.
 
 use serde::{Deserialize, Serialize};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// How the model will be printed. Every field has a default (PLA on a 0.4 mm nozzle), so a TOML
 /// file names only what differs; an unknown key is an error that names it.
@@ -52,6 +52,8 @@ pub struct PrintProfile {
     pub solid_cell_mm: f64,
     /// Cap on the solid's cells; a larger model gets coarser cells.
     pub max_solid_cells: u64,
+    /// Where the app looks for the class's models, instead of Blocks' usual save folders.
+    pub models_dir: Option<PathBuf>,
 }
 
 impl Default for PrintProfile {
@@ -73,6 +75,7 @@ impl Default for PrintProfile {
             floor_tolerance_mm: 0.5,
             solid_cell_mm: 0.4,
             max_solid_cells: 16_000_000,
+            models_dir: None,
         }
     }
 }
