@@ -70,7 +70,7 @@ fn frame_model(mut opened: MessageReader<ModelOpened>, mut cameras: Query<&mut V
     let Some(ModelOpened { size, .. }) = opened.read().last() else { return };
     let size = size.max(Vec3::splat(1e-3));
     for mut view in &mut cameras {
-        *view = ViewCamera { target: Vec3::new(0.0, size.y / 2.0, 0.0), distance: size.length() * 1.3, ..*view };
+        *view = ViewCamera { target: Vec3::new(0.0, size.y / 2.0, 0.0), distance: size.length() * 1.6, ..*view };
     }
 }
 

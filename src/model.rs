@@ -254,5 +254,6 @@ fn show_model(
             ..default()
         })),
         transform,
+        Visibility::default(),
     ));
 }

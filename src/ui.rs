@@ -12,7 +12,7 @@ use crate::model::{AppSystems, CurrentModel, LoadStatus, OpenModel, Profile};
 use crate::stepper::{GoTo, Step, Verdicts};
 use crate::strength::StrengthAnalysis;
 use crate::suggestions::SuggestionsAnalysis;
-use crate::tools::Tool;
+use crate::tools::{Draft, FlattenPercent, PedestalHeight, Tool};
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, EguiPlugin, EguiPrimaryContextPass, egui};
@@ -77,6 +77,9 @@ struct Editing<'w> {
     steps: MessageWriter<'w, GoTo>,
     exports: MessageWriter<'w, ExportPrint>,
     export: Res<'w, PrintExport>,
+    pedestal: ResMut<'w, PedestalHeight>,
+    flatten: ResMut<'w, FlattenPercent>,
+    draft: Res<'w, Draft>,
 }
 
 fn show_panel(
@@ -141,6 +144,9 @@ fn show_panel(
                         ui.label(analyses.summary(analysed, revision).unwrap_or_else(|| "checking…".to_owned()));
                     });
                     fixes(ui, analysed, revision, &analyses, &mut editing);
+                    if analysed == Step::Balance {
+                        foot(ui, &mut editing);
+                    }
                     tools(ui, &mut editing);
                 }
             }
@@ -240,6 +246,33 @@ fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, analyses: &Analyses, edit
             });
         }
         None => {}
+    }
+}
+
+/// Sliders for a pedestal and for flattening the foot, the model shown with them as they move.
+fn foot(ui: &mut egui::Ui, editing: &mut Editing) {
+    ui.separator();
+    ui.strong("Give it a foot");
+    let mut height = editing.pedestal.0;
+    ui.horizontal(|ui| {
+        ui.add(egui::Slider::new(&mut height, 0.0..=30.0).suffix(" mm").text("pedestal"));
+    });
+    if height != editing.pedestal.0 {
+        editing.pedestal.0 = height;
+    }
+    let mut percent = editing.flatten.0;
+    ui.horizontal(|ui| {
+        ui.add(egui::Slider::new(&mut percent, 0.0..=50.0).suffix(" %").text("flatten the bottom"));
+    });
+    if percent != editing.flatten.0 {
+        editing.flatten.0 = percent;
+    }
+    if let Some(correction) = editing.draft.0.clone()
+        && ui.button("Make it so").clicked()
+    {
+        editing.edits.write(Edit::Apply(correction));
+        editing.pedestal.0 = 0.0;
+        editing.flatten.0 = 0.0;
     }
 }
 

@@ -12,7 +12,7 @@ use printready::model::{self, CurrentModel, LoadStatus, ModelChanged, ModelPlace
 use printready::stepper::{self, GoTo, Step};
 use printready::strength::{self, StrengthAnalysis};
 use printready::suggestions::{self, SuggestionsAnalysis};
-use printready::tools::{self, StrutPreview, Tool};
+use printready::tools::{self, Draft, DraftView, PedestalHeight, StrutPreview, Tool};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -334,4 +334,29 @@ fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
     let current = app.world().resource::<CurrentModel>();
     assert_eq!((current.path.clone(), current.model.triangles.len()), (open, 48));
     assert!(current.revision > revision);
+}
+
+#[test]
+fn the_pedestal_slider_shows_the_model_with_it_and_adds_it() {
+    let mut app = create_app(asset("leaning-tower.obj"));
+    app.update();
+    let before = app.world().resource::<CurrentModel>().model.triangles.len();
+    app.world_mut().resource_mut::<PedestalHeight>().0 = 8.0;
+    app.update();
+    app.update();
+    let world = app.world_mut();
+    assert_eq!(world.query_filtered::<(), With<DraftView>>().iter(world).count(), 1, "the preview is shown");
+    let hidden = world.query_filtered::<&Visibility, With<ModelView>>().single(world).unwrap();
+    assert_eq!(*hidden, Visibility::Hidden, "in place of the model");
+    assert_eq!(app.world().resource::<CurrentModel>().revision, 1, "a preview changes nothing");
+
+    let correction = app.world().resource::<Draft>().0.clone().expect("a pedestal drafted");
+    app.world_mut().write_message(Edit::Apply(correction));
+    app.world_mut().resource_mut::<PedestalHeight>().0 = 0.0;
+    app.update();
+    app.update();
+    let current = app.world().resource::<CurrentModel>();
+    assert!(current.model.triangles.len() > before && current.revision == 2);
+    let world = app.world_mut();
+    assert_eq!(world.query_filtered::<(), With<DraftView>>().iter(world).count(), 0);
 }

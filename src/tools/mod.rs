@@ -1,8 +1,13 @@
-//! The tools: one plugin per correction (`strut`, `thicken`, `delete_component`), each a system over
-//! the core command of that name. All of them use one gesture of any [`Controller`]: press on the
-//! model, move, release. This module follows each controller's gesture and says when one ends.
+//! The tools: one plugin per correction (`strut`, `thicken`, `delete_component`, `pedestal`,
+//! `flatten_ground`), each a system over the core command of that name. The first three use one
+//! gesture of any [`Controller`]: press on the model, move, release; this module follows each
+//! controller's gesture and says when one ends. The last two are sliders in the panel, previewed
+//! live as a [`Draft`].
 
 mod delete_component;
+mod draft;
+mod flatten_ground;
+mod pedestal;
 mod strut;
 mod thicken;
 
@@ -11,6 +16,9 @@ use crate::model::{AppSystems, CurrentModel, ModelPlacement, Profile};
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 
+pub use draft::{Draft, DraftView};
+pub use flatten_ground::FlattenPercent;
+pub use pedestal::PedestalHeight;
 pub use strut::StrutPreview;
 
 pub fn plugin(app: &mut App) {
@@ -18,7 +26,8 @@ pub fn plugin(app: &mut App) {
         .add_message::<GestureEnded>()
         .configure_sets(Update, ToolSystems.in_set(AppSystems::Input))
         .add_systems(Update, follow_gestures.before(ToolSystems).in_set(AppSystems::Input))
-        .add_plugins((strut::plugin, thicken::plugin, delete_component::plugin));
+        .add_plugins((strut::plugin, thicken::plugin, delete_component::plugin))
+        .add_plugins((draft::plugin, pedestal::plugin, flatten_ground::plugin));
 }
 
 /// The tool the controllers' triggers use.

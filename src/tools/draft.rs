@@ -1,0 +1,58 @@
+//! A correction being set up in the panel (a pedestal's height, how much of the foot to flatten),
+//! shown live: the model is drawn as it would be with it, standing on the plate, until it is added
+//! or the slider goes back to nothing.
+
+use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelPlacement, ModelView, Profile, build_mesh};
+use bevy::prelude::*;
+use printready_core::corrections::{Correction, History};
+
+pub(super) fn plugin(app: &mut App) {
+    app.init_resource::<Draft>().add_systems(Update, show_draft.in_set(AppSystems::Show));
+}
+
+#[derive(Resource, Clone, Debug, Default, PartialEq)]
+pub struct Draft(pub Option<Correction>);
+
+/// The model as the draft would make it.
+#[derive(Component)]
+pub struct DraftView;
+
+fn show_draft(
+    mut commands: Commands,
+    draft: Res<Draft>,
+    mut changed: MessageReader<ModelChanged>,
+    current: Option<Res<CurrentModel>>,
+    profile: Res<Profile>,
+    drafts: Query<Entity, With<DraftView>>,
+    mut views: Query<&mut Visibility, With<ModelView>>,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<StandardMaterial>>,
+) {
+    let model_changed = changed.read().count() > 0;
+    if !draft.is_changed() && !model_changed {
+        return;
+    }
+    let Some(current) = current else { return };
+    for entity in &drafts {
+        commands.entity(entity).despawn();
+    }
+    let mut drafted = current.model.clone();
+    let shown = draft.0.clone().is_some_and(|c| History::default().apply(&mut drafted, c).is_ok());
+    for mut visibility in &mut views {
+        *visibility = if shown { Visibility::Hidden } else { Visibility::Inherited };
+    }
+    if shown {
+        let placement = ModelPlacement::new(&drafted, &profile.0);
+        commands.spawn((
+            DraftView,
+            Mesh3d(meshes.add(build_mesh(&drafted))),
+            MeshMaterial3d(materials.add(StandardMaterial {
+                base_color: Color::WHITE,
+                double_sided: true,
+                cull_mode: None,
+                ..default()
+            })),
+            Transform::from_translation(placement.offset).with_scale(Vec3::splat(placement.scale)),
+        ));
+    }
+}
