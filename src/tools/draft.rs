@@ -3,6 +3,7 @@
 //! or the slider goes back to nothing.
 
 use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelPlacement, ModelView, Profile, build_mesh};
+use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use printready_core::corrections::{Correction, History};
 
@@ -17,12 +18,18 @@ pub struct Draft(pub Option<Correction>);
 #[derive(Component)]
 pub struct DraftView;
 
+/// The model the draft applies to, and the profile that places it.
+#[derive(SystemParam)]
+struct Drafted<'w> {
+    current: Option<Res<'w, CurrentModel>>,
+    profile: Res<'w, Profile>,
+}
+
 fn show_draft(
     mut commands: Commands,
     draft: Res<Draft>,
     mut changed: MessageReader<ModelChanged>,
-    current: Option<Res<CurrentModel>>,
-    profile: Res<Profile>,
+    drafted: Drafted,
     drafts: Query<Entity, With<DraftView>>,
     mut views: Query<&mut Visibility, With<ModelView>>,
     mut meshes: ResMut<Assets<Mesh>>,
@@ -32,6 +39,7 @@ fn show_draft(
     if !draft.is_changed() && !model_changed {
         return;
     }
+    let Drafted { current, profile } = drafted;
     let Some(current) = current else { return };
     for entity in &drafts {
         commands.entity(entity).despawn();
