@@ -18,28 +18,29 @@ pub struct Draft(pub Option<Correction>);
 #[derive(Component)]
 pub struct DraftView;
 
-/// The model the draft applies to, and the profile that places it.
+/// The draft, whether the model changed under it, the model it applies to and the profile that
+/// places it.
 #[derive(SystemParam)]
-struct Drafted<'w> {
+struct Drafted<'w, 's> {
+    draft: Res<'w, Draft>,
+    changed: MessageReader<'w, 's, ModelChanged>,
     current: Option<Res<'w, CurrentModel>>,
     profile: Res<'w, Profile>,
 }
 
 fn show_draft(
     mut commands: Commands,
-    draft: Res<Draft>,
-    mut changed: MessageReader<ModelChanged>,
     drafted: Drafted,
     drafts: Query<Entity, With<DraftView>>,
     mut views: Query<&mut Visibility, With<ModelView>>,
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<StandardMaterial>>,
 ) {
+    let Drafted { draft, mut changed, current, profile } = drafted;
     let model_changed = changed.read().count() > 0;
     if !draft.is_changed() && !model_changed {
         return;
     }
-    let Drafted { current, profile } = drafted;
     let Some(current) = current else { return };
     for entity in &drafts {
         commands.entity(entity).despawn();
