@@ -10,6 +10,7 @@ mod camera;
 pub mod cli;
 pub mod connectedness;
 pub mod controllers;
+pub mod cross_section;
 pub mod export;
 pub mod history;
 pub mod model;
@@ -61,6 +62,7 @@ impl Plugin for AppPlugin {
             stepper::plugin,
             export::plugin,
             browser::plugin,
+            cross_section::plugin,
             controllers::plugin,
             tools::plugin,
             camera::plugin,

@@ -6,6 +6,7 @@
 use crate::balance::BalanceAnalysis;
 use crate::browser::Library;
 use crate::connectedness::ConnectednessAnalysis;
+use crate::cross_section::{CrossSection, CutView};
 use crate::export::{ExportPrint, PrintExport, print_path};
 use crate::history::{Corrections, Edit};
 use crate::model::{AppSystems, CurrentModel, LoadStatus, OpenModel, Profile};
@@ -54,6 +55,7 @@ struct Analyses<'w> {
     balance: Res<'w, BalanceAnalysis>,
     strength: Res<'w, StrengthAnalysis>,
     suggestions: Res<'w, SuggestionsAnalysis>,
+    cut: Res<'w, CutView>,
 }
 
 impl Analyses<'_> {
@@ -80,6 +82,7 @@ struct Editing<'w> {
     pedestal: ResMut<'w, PedestalHeight>,
     flatten: ResMut<'w, FlattenPercent>,
     draft: Res<'w, Draft>,
+    plane: ResMut<'w, CrossSection>,
 }
 
 fn show_panel(
@@ -146,6 +149,9 @@ fn show_panel(
                     fixes(ui, analysed, revision, &analyses, &mut editing);
                     if analysed == Step::Balance {
                         foot(ui, &mut editing);
+                    }
+                    if analysed == Step::Strength {
+                        look_inside(ui, revision, &analyses, &mut editing);
                     }
                     tools(ui, &mut editing);
                 }
@@ -273,6 +279,32 @@ fn foot(ui: &mut egui::Ui, editing: &mut Editing) {
         editing.edits.write(Edit::Apply(correction));
         editing.pedestal.0 = 0.0;
         editing.flatten.0 = 0.0;
+    }
+}
+
+/// The cross-section viewer: which way to cut, where, and what the cut shows.
+fn look_inside(ui: &mut egui::Ui, revision: u64, analyses: &Analyses, editing: &mut Editing) {
+    ui.separator();
+    let mut plane = *editing.plane;
+    ui.checkbox(&mut plane.shown, "Look inside: cut the model");
+    if plane.shown {
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut plane.axis, 1, "flat");
+            ui.selectable_value(&mut plane.axis, 0, "side to side");
+            ui.selectable_value(&mut plane.axis, 2, "front to back");
+        });
+        ui.add(egui::Slider::new(&mut plane.along, 0.0..=1.0).show_value(false).text("where"));
+        if let Some((_, section)) = analyses.cut.section.as_ref().filter(|(r, _)| *r == revision) {
+            let holds = match analyses.cut.safety_factor {
+                Some(f) if f >= 1.0 => format!("near here it holds {f:.1} times what a drop puts on it"),
+                Some(f) => format!("near here it holds only {:.0}% of what a drop puts on it", f * 100.0),
+                None => "nothing hangs on a cut this way".to_owned(),
+            };
+            ui.label(format!("The cut is {:.0} mm² of plastic; {holds}.", section.area()));
+        }
+    }
+    if plane != *editing.plane {
+        *editing.plane = plane;
     }
 }
 

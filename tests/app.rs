@@ -6,6 +6,7 @@ use printready::balance::{self, BalanceAnalysis};
 use printready::browser::{self, Library};
 use printready::connectedness::{self, ConnectednessAnalysis};
 use printready::controllers::Controller;
+use printready::cross_section::{self, CrossSection, CutView};
 use printready::export::{self, ExportPrint, PrintExport};
 use printready::history::{self, Corrections, Edit};
 use printready::model::{self, CurrentModel, LoadStatus, ModelChanged, ModelPlacement, ModelSource, ModelView};
@@ -25,7 +26,7 @@ fn create_app(source: PathBuf) -> App {
         .insert_resource(ModelSource(source))
         .add_plugins((model::plugin, connectedness::plugin, balance::plugin, strength::plugin))
         .add_plugins((suggestions::plugin, history::plugin, tools::plugin, stepper::plugin, export::plugin))
-        .add_plugins(browser::plugin)
+        .add_plugins((browser::plugin, cross_section::plugin))
         .insert_resource(Library::every(Duration::from_millis(1)));
     app
 }
@@ -359,4 +360,18 @@ fn the_pedestal_slider_shows_the_model_with_it_and_adds_it() {
     assert!(current.model.triangles.len() > before && current.revision == 2);
     let world = app.world_mut();
     assert_eq!(world.query_filtered::<(), With<DraftView>>().iter(world).count(), 0);
+}
+
+#[test]
+fn a_cross_section_through_the_thin_post_shows_its_area_and_weakness() {
+    let mut app = create_app(asset("thin-post.obj"));
+    *app.world_mut().resource_mut::<CrossSection>() = CrossSection { shown: true, axis: 1, along: 0.8 };
+    run_until_idle(&mut app);
+    app.update();
+    let view = app.world().resource::<CutView>();
+    let (revision, section) = view.section.as_ref().expect("a section");
+    assert_eq!((*revision, section.regions.len()), (1, 1), "one region: the post");
+    // The 0.4 mm post of a model 70 mm tall printed 100 mm tall: 0.57 mm square, 0.33 mm2.
+    assert!((section.area() - 0.327).abs() < 0.01, "{} mm2", section.area());
+    assert!(view.safety_factor.is_some_and(|f| f < 1.0), "the post would break: {:?}", view.safety_factor);
 }
