@@ -3,9 +3,10 @@
 
 use super::{Gesture, GestureEnded, Target, Tool, ToolSystems};
 use crate::history::Edit;
+use crate::model::Profile;
 use bevy::prelude::*;
 use printready_core::corrections::Correction;
-use printready_core::suggestions::STRUT_RADIUS_MM;
+use printready_core::suggestions::strut_radius_mm;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(Update, (add_strut, show_preview).in_set(ToolSystems));
@@ -23,7 +24,7 @@ fn add_strut(mut ended: MessageReader<GestureEnded>, target: Target, mut edits: 
             edits.write(Edit::Apply(Correction::AddStrut {
                 from: placement.to_model(gesture.start),
                 to: placement.to_model(gesture.tip),
-                radius: STRUT_RADIUS_MM.max(target.profile.0.min_feature_mm()) * per_mm,
+                radius: strut_radius_mm(&target.profile.0) * per_mm,
             }));
         }
     }
@@ -36,6 +37,7 @@ pub struct StrutPreview;
 fn show_preview(
     mut commands: Commands,
     tool: Res<Tool>,
+    profile: Res<Profile>,
     gestures: Query<&Gesture>,
     mut previews: Query<(Entity, &mut Transform), With<StrutPreview>>,
     mut meshes: ResMut<Assets<Mesh>>,
@@ -46,7 +48,7 @@ fn show_preview(
     for gesture in drawn {
         let length = gesture.start.distance(gesture.tip).max(1e-4);
         let along = (gesture.tip - gesture.start).normalize_or(Vec3::Y);
-        let radius = (STRUT_RADIUS_MM * 1e-3) as f32;
+        let radius = (strut_radius_mm(&profile.0) * 1e-3) as f32;
         let transform = Transform::from_translation((gesture.start + gesture.tip) / 2.0)
             .with_rotation(Quat::from_rotation_arc(Vec3::Y, along))
             .with_scale(Vec3::new(radius, length, radius));

@@ -15,7 +15,12 @@ use rstar::RTree;
 use rstar::primitives::GeomWithData;
 
 /// The radius of a strut a child can hold without snapping it, millimetres at print scale.
-pub const STRUT_RADIUS_MM: f64 = 1.5;
+const STRUT_RADIUS_MM: f64 = 1.5;
+
+/// The radius of a strut that joins pieces: one a child can hold, and never thinner than prints.
+pub fn strut_radius_mm(profile: &PrintProfile) -> f64 {
+    profile.min_feature_mm().max(STRUT_RADIUS_MM)
+}
 
 /// A correction with the reason it is offered, in a child's words.
 #[derive(Clone, Debug, PartialEq)]
@@ -119,8 +124,7 @@ fn struts(model: &Model, connectedness: &Connectedness, profile: &PrintProfile) 
         return Vec::new();
     }
     let scale = model.print_scale(profile.target_size_mm);
-    // Two nozzle widths is the thinnest that prints; a strut a child can hold is thicker.
-    let radius_mm = profile.min_feature_mm().max(STRUT_RADIUS_MM);
+    let radius_mm = strut_radius_mm(profile);
     let main: Vec<GeomWithData<[f64; 3], ()>> =
         group_points(model, connectedness, 0).into_iter().map(|p| GeomWithData::new(p.to_array(), ())).collect();
     let main_centre = main.iter().map(|p| DVec3::from_array(*p.geom())).sum::<DVec3>() / main.len().max(1) as f64;
