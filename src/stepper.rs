@@ -5,16 +5,19 @@
 
 use crate::balance::BalanceAnalysis;
 use crate::connectedness::ConnectednessAnalysis;
-use crate::model::{AppSystems, CurrentModel, LoadStatus, ModelOpened};
+use crate::model::{AppSystems, CurrentModel, LoadStatus, ModelOpened, ModelView, own_colours};
 use crate::strength::StrengthAnalysis;
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
+use std::collections::HashMap;
 use std::path::PathBuf;
 
 pub fn plugin(app: &mut App) {
     app.init_resource::<Step>()
+        .init_resource::<StepColours>()
         .add_message::<GoTo>()
-        .add_systems(Update, (start_over, go_to_step).chain().in_set(AppSystems::Change));
+        .add_systems(Update, (start_over, go_to_step).chain().in_set(AppSystems::Change))
+        .add_systems(Update, paint_model.in_set(AppSystems::Show));
 }
 
 /// The step the app is at.
@@ -65,6 +68,42 @@ impl std::str::FromStr for Step {
             let keys: Vec<&str> = Step::ALL.iter().map(|step| step.key()).collect();
             format!("no step '{s}': one of {}", keys.join(", "))
         })
+    }
+}
+
+/// The colours an analysis gives the model's triangles at its step, with the revision they are
+/// for (sRGB); at a step without them the model shows its own colours.
+#[derive(Resource, Default)]
+pub struct StepColours(pub HashMap<Step, (u64, Vec<[f32; 3]>)>);
+
+/// Paints the shown model in its step's colours, or its own; `shown` remembers what the view has,
+/// so the mesh is only rewritten when that changes.
+fn paint_model(
+    current: Option<Res<CurrentModel>>,
+    step: Res<Step>,
+    colours: Res<StepColours>,
+    views: Query<(Entity, &Mesh3d), With<ModelView>>,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut shown: Local<Option<(Entity, Step, u64, bool)>>,
+) {
+    let Some(current) = current else { return };
+    let painted = colours.0.get(&step).filter(|(revision, _)| *revision == current.revision);
+    for (view, mesh) in &views {
+        let key = Some((view, *step, current.revision, painted.is_some()));
+        if *shown == key {
+            continue;
+        }
+        let per_triangle: Vec<[f32; 4]> = match painted {
+            Some((_, colours)) => {
+                colours.iter().map(|&[r, g, b]| Color::srgb(r, g, b).to_linear().to_f32_array()).collect()
+            }
+            None => own_colours(&current.model),
+        };
+        if let Some(mut mesh) = meshes.get_mut(&mesh.0) {
+            let corners: Vec<[f32; 4]> = per_triangle.iter().flat_map(|c| [*c; 3]).collect();
+            mesh.insert_attribute(Mesh::ATTRIBUTE_COLOR, corners);
+            *shown = key;
+        }
     }
 }
 

@@ -1,11 +1,11 @@
 //! The strength plugin: on every [`ModelChanged`] the core's strength analysis runs in the
-//! background; at the strength step its result is drawn on the model: each wall too thin to print
-//! as an orange dot, and the weakest section as a ring on its cut, red where it would break in a
-//! drop, white where it holds.
+//! background; at the strength step its result is drawn on the model: each triangle green to red by
+//! the safety factor of the cuts through it, each wall too thin to print as an orange dot, and the
+//! weakest section as a ring on its cut, red where it would break in a drop, white where it holds.
 
 use crate::analysis::Analysis;
 use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelView, Profile};
-use crate::stepper::Step;
+use crate::stepper::{Step, StepColours};
 use bevy::prelude::*;
 use printready_core::strength::{self, Strength};
 
@@ -13,6 +13,7 @@ pub type StrengthAnalysis = Analysis<Strength>;
 
 pub fn plugin(app: &mut App) {
     app.init_resource::<StrengthAnalysis>()
+        .init_resource::<StepColours>()
         .add_systems(
             Update,
             (start_analysis.run_if(on_message::<ModelChanged>), finish_analysis).chain().in_set(AppSystems::Analyse),
@@ -31,8 +32,19 @@ fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysi
     analysis.start_on(&current, &profile.0, strength::analyse);
 }
 
-fn finish_analysis(current: Option<Res<CurrentModel>>, mut analysis: ResMut<StrengthAnalysis>) {
-    analysis.finish(current.map(|c| c.revision));
+fn finish_analysis(
+    current: Option<Res<CurrentModel>>,
+    profile: Res<Profile>,
+    mut analysis: ResMut<StrengthAnalysis>,
+    mut colours: ResMut<StepColours>,
+) {
+    let Some(current) = current else { return };
+    if analysis.finish(Some(current.revision))
+        && let Some((revision, result)) = &analysis.result
+    {
+        let scale = current.model.print_scale(profile.0.target_size_mm);
+        colours.0.insert(Step::Strength, (*revision, result.triangle_colours(&current.model, scale)));
+    }
 }
 
 fn draw_strength(

@@ -84,6 +84,62 @@ pub struct SectionLoad {
 }
 
 impl Strength {
+    /// For each triangle of `model` (printed `scale` mm per unit), the lowest safety factor of the
+    /// loaded cuts through it: those whose plane crosses the triangle near the cut region, within
+    /// twice the radius of a round region of its area. None where no cut carries a load.
+    pub fn triangle_safety_factors(&self, model: &Model, scale: f64) -> Vec<Option<f64>> {
+        let mut by_axis: [Vec<&SectionLoad>; 3] = Default::default();
+        for load in &self.loads {
+            by_axis[load.cut.axis].push(load);
+        }
+        for loads in &mut by_axis {
+            loads.sort_by(|a, b| a.cut.offset.total_cmp(&b.cut.offset));
+        }
+        model
+            .triangles
+            .iter()
+            .map(|t| {
+                let corners = t.vertices.map(|v| model.positions[v as usize] * scale);
+                let (lo, hi) = (corners[0].min(corners[1]).min(corners[2]), corners[0].max(corners[1]).max(corners[2]));
+                let centre = (corners[0] + corners[1] + corners[2]) / 3.0;
+                let size = (hi - lo).length();
+                (0..3)
+                    .flat_map(|axis| {
+                        let loads = &by_axis[axis];
+                        let first = loads.partition_point(|l| l.cut.offset < lo[axis]);
+                        let last = loads.partition_point(|l| l.cut.offset <= hi[axis]);
+                        loads[first..last].iter().filter(move |l| {
+                            let mut apart = centre - l.centroid_mm;
+                            apart[axis] = 0.0;
+                            apart.length() <= 2.0 * (l.area_mm2 / std::f64::consts::PI).sqrt() + size
+                        })
+                    })
+                    .map(|l| l.safety_factor)
+                    .min_by(f64::total_cmp)
+            })
+            .collect()
+    }
+
+    /// Each triangle's colour by its safety factor: green from twice the load it must carry, to
+    /// yellow at just enough, to red where it would break; green where nothing hangs on it.
+    pub fn triangle_colours(&self, model: &Model, scale: f64) -> Vec<[f32; 3]> {
+        const GREEN: [f32; 3] = [0.2, 0.75, 0.3];
+        const YELLOW: [f32; 3] = [0.95, 0.8, 0.2];
+        const RED: [f32; 3] = [0.85, 0.15, 0.1];
+        let mix = |a: [f32; 3], b: [f32; 3], t: f64| {
+            let t = t.clamp(0.0, 1.0) as f32;
+            [0, 1, 2].map(|i| a[i] + (b[i] - a[i]) * t)
+        };
+        self.triangle_safety_factors(model, scale)
+            .into_iter()
+            .map(|factor| match factor {
+                None => GREEN,
+                Some(f) if f >= 1.0 => mix(YELLOW, GREEN, f - 1.0),
+                Some(f) => mix(RED, YELLOW, (f - 0.5) * 2.0),
+            })
+            .collect()
+    }
+
     /// One line for a person.
     pub fn summary(&self) -> String {
         let mut problems = Vec::new();

@@ -232,3 +232,27 @@ fn a_strut_along_the_thin_post_makes_it_strong() {
     assert_eq!(fixed.done.len(), 1, "{:?}", fixed.done);
     assert!(fixed.done[0].contains("would break in a drop"), "{:?}", fixed.done);
 }
+
+#[test]
+fn the_thin_post_is_coloured_red_and_the_base_is_not() {
+    let model = asset("thin-post.obj");
+    let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+    let result = strength::analyse(&model, &Solid::build(&model, &profile), &profile);
+    let factors = result.triangle_safety_factors(&model, 1.0);
+    let of_part = |name: &str| -> Vec<Option<f64>> {
+        model
+            .triangles
+            .iter()
+            .zip(&factors)
+            .filter(|(t, _)| model.parts[t.part as usize] == name)
+            .map(|(_, f)| *f)
+            .collect()
+    };
+    let post = of_part("post");
+    assert!(post.iter().any(|f| f.is_some_and(|f| f < 1.0)), "{post:?}");
+    let base = of_part("base");
+    assert!(base.iter().all(|f| f.is_none_or(|f| f >= 1.0)), "{base:?}");
+    let colours = result.triangle_colours(&model, 1.0);
+    let red = |c: &[f32; 3]| c[0] > 0.8 && c[1] < 0.5;
+    assert!(model.triangles.iter().zip(&colours).any(|(t, c)| model.parts[t.part as usize] == "post" && red(c)));
+}
