@@ -1,6 +1,7 @@
 //! The command line: `check` and `export` run the same core as the app, so a teacher can check a
 //! whole class's folder at once.
 
+use crate::lang::Language;
 use crate::stepper::Step;
 use clap::{Args, Parser, Subcommand};
 use printready_core::Model;
@@ -44,6 +45,9 @@ pub struct Cli {
     /// Print profile (TOML); the defaults are PLA on a 0.4 mm nozzle.
     #[arg(long, value_name = "FILE")]
     pub profile: Option<PathBuf>,
+    /// The app's language (the system's by default, English where it is neither).
+    #[arg(long, value_enum)]
+    pub lang: Option<Language>,
 }
 
 /// Opens the app as the command line asks.
@@ -65,6 +69,7 @@ pub fn open_app(cli: Cli) -> ExitCode {
         step: cli.step.unwrap_or_default(),
         profile,
         model_folders,
+        language: cli.lang.unwrap_or_else(Language::of_system),
     })
 }
 

@@ -13,6 +13,7 @@ pub mod controllers;
 pub mod cross_section;
 pub mod export;
 pub mod history;
+pub mod lang;
 pub mod model;
 mod screenshot;
 pub mod stepper;
@@ -40,6 +41,7 @@ pub struct AppPlugin {
     pub profile: printready_core::PrintProfile,
     /// The class's folders the browser lists.
     pub model_folders: Vec<PathBuf>,
+    pub language: lang::Language,
 }
 
 impl Plugin for AppPlugin {
@@ -52,6 +54,7 @@ impl Plugin for AppPlugin {
         .insert_resource(model::ModelSource(self.model.clone()))
         .insert_resource(model::Profile(self.profile.clone()))
         .insert_resource(browser::ModelFolders(self.model_folders.clone()))
+        .insert_resource(lang::Texts::of(self.language))
         .add_plugins((
             model::plugin,
             connectedness::plugin,

@@ -38,13 +38,14 @@ impl Step {
         Step::ALL.get(self as usize + 1).copied()
     }
 
-    pub fn name(self) -> &'static str {
+    /// Its name's key in the language files.
+    pub fn text_key(self) -> &'static str {
         match self {
-            Step::Import => "Import",
-            Step::Connectedness => "One piece",
-            Step::Balance => "Stands up",
-            Step::Strength => "Strong",
-            Step::Export => "Export",
+            Step::Import => "step_import",
+            Step::Connectedness => "step_connectedness",
+            Step::Balance => "step_balance",
+            Step::Strength => "step_strength",
+            Step::Export => "step_export",
         }
     }
 

@@ -9,6 +9,7 @@ use crate::connectedness::ConnectednessAnalysis;
 use crate::cross_section::{CrossSection, CutView};
 use crate::export::{ExportPrint, PrintExport, print_path};
 use crate::history::{Corrections, Edit};
+use crate::lang::Texts;
 use crate::model::{AppSystems, CurrentModel, LoadStatus, OpenModel, Profile};
 use crate::stepper::{GoTo, Step, Verdicts};
 use crate::strength::StrengthAnalysis;
@@ -17,7 +18,8 @@ use crate::tools::{Draft, FlattenPercent, PedestalHeight, Tool};
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, EguiPlugin, EguiPrimaryContextPass, egui};
-use printready_core::suggestions::Concern;
+use printready_core::corrections::Correction;
+use printready_core::suggestions::{Concern, Suggestion};
 
 pub fn plugin(app: &mut App) {
     app.add_plugins(EguiPlugin::default())
@@ -56,17 +58,76 @@ struct Analyses<'w> {
     strength: Res<'w, StrengthAnalysis>,
     suggestions: Res<'w, SuggestionsAnalysis>,
     cut: Res<'w, CutView>,
+    texts: Res<'w, Texts>,
 }
 
 impl Analyses<'_> {
-    /// The step's verdict in words, once its analysis is in.
-    fn summary(&self, step: Step, revision: u64) -> Option<String> {
+    /// The step's verdict in a child's words, once its analysis is in.
+    fn verdict(&self, step: Step, revision: u64) -> Option<String> {
+        let t = &self.texts;
+        let one = |x: f64| format!("{x:.1}");
         match step {
-            Step::Connectedness => self.connectedness.current(revision).map(|c| c.summary()),
-            Step::Balance => self.balance.current(revision).map(|b| b.summary(self.profile.0.min_tip_angle_deg)),
-            Step::Strength => self.strength.current(revision).map(|s| s.summary()),
+            Step::Connectedness => self.connectedness.current(revision).map(|c| {
+                if c.approved {
+                    t.get("one_piece").to_owned()
+                } else if c.groups == 0 {
+                    t.get("nothing_to_print").to_owned()
+                } else if c.groups > 1 {
+                    let mut text = t.fill("pieces", &[("n", c.groups.to_string())]);
+                    if c.floating_groups > 0 {
+                        text += &format!(" {}", t.fill("pieces_floating", &[("n", c.floating_groups.to_string())]));
+                    }
+                    text
+                } else {
+                    t.get("weak_joint").to_owned()
+                }
+            }),
+            Step::Balance => self.balance.current(revision).map(|b| {
+                if b.approved {
+                    t.fill("stands", &[("angle", one(b.tip_angle_deg))])
+                } else if b.margin_mm <= 0.0 {
+                    t.fill("falls", &[("mm", one(-b.margin_mm))])
+                } else {
+                    t.fill("wobbly", &[("angle", one(b.tip_angle_deg))])
+                }
+            }),
+            Step::Strength => self.strength.current(revision).map(|s| {
+                let mut problems = Vec::new();
+                if let Some(thinnest) = s.thin_regions.iter().map(|r| r.thickness_mm).reduce(f64::min) {
+                    problems.push(t.fill(
+                        "too_thin",
+                        &[("n", s.thin_regions.len().to_string()), ("mm", format!("{thinnest:.2}"))],
+                    ));
+                }
+                if let Some(f) = s.min_safety_factor.filter(|f| *f < 1.0) {
+                    problems.push(t.fill("breaks", &[("percent", format!("{:.0}", f * 100.0))]));
+                }
+                if problems.is_empty() {
+                    t.fill("strong", &[("factor", s.min_safety_factor.map_or_else(|| "many".to_owned(), one))])
+                } else {
+                    problems.join(" ")
+                }
+            }),
             Step::Import | Step::Export => None,
         }
+    }
+}
+
+/// A suggested fix's button, in the ui's language: what it does and how big, at print size.
+fn suggestion_text(texts: &Texts, suggestion: &Suggestion, mm_per_unit: f64) -> String {
+    let mm = |x: f64| ("mm", format!("{:.1}", x * mm_per_unit));
+    match (&suggestion.correction, suggestion.concern) {
+        (Correction::AddStrut { from, to, .. }, Concern::Connectedness) => {
+            texts.fill("fix_strut", &[mm(from.distance(*to))])
+        }
+        (Correction::AddStrut { radius, .. }, _) => texts.fill("fix_reinforce", &[mm(2.0 * radius)]),
+        (Correction::AddPedestal { height }, _) => texts.fill("fix_pedestal", &[mm(*height)]),
+        (Correction::FlattenGround { fraction }, _) => {
+            texts.fill("fix_flatten", &[("percent", format!("{:.0}", fraction * 100.0))])
+        }
+        (Correction::Thicken { amount, .. }, _) => texts.fill("fix_thicken", &[mm(2.0 * amount)]),
+        // Never suggested: deleting is the child's choice.
+        (Correction::DeleteComponent { .. }, _) => suggestion.reason.clone(),
     }
 }
 
@@ -101,20 +162,25 @@ fn show_panel(
         .collapsible(false)
         .default_width(340.0)
         .show(ctx, |ui| {
+            let t = &analyses.texts;
             if let LoadStatus::Failed { path, message } = &*status {
-                ui.colored_label(RED, format!("{} cannot be read: {message}", path.display()));
+                let file = path.display().to_string();
+                ui.colored_label(RED, t.fill("cannot_read", &[("file", file), ("why", message.clone())]));
             }
             let Some(current) = current else { return };
             let name = current.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
             let (lo, hi) = current.model.file_bounds();
             let size = (hi - lo) * current.model.print_scale(analyses.profile.0.target_size_mm);
             ui.heading(name);
-            ui.label(format!(
-                "{} triangles, {:.0} x {:.0} x {:.0} mm (grid squares are 10 mm)",
-                current.model.triangles.len(),
-                size.x,
-                size.y,
-                size.z
+            let whole = |x: f64| format!("{x:.0}");
+            ui.label(t.fill(
+                "size",
+                &[
+                    ("triangles", current.model.triangles.len().to_string()),
+                    ("x", whole(size.x)),
+                    ("y", whole(size.y)),
+                    ("z", whole(size.z)),
+                ],
             ));
             ui.separator();
             for (number, s) in Step::ALL.into_iter().enumerate() {
@@ -125,7 +191,7 @@ fn show_panel(
                         mark(ui, verdicts.of(s));
                     }
                     let open = s <= *step || verdicts.open(s);
-                    let label = format!("{}. {}", number + 1, s.name());
+                    let label = format!("{}. {}", number + 1, t.get(s.text_key()));
                     if ui.add_enabled(open, egui::Button::selectable(s == *step, label)).clicked() {
                         editing.steps.write(GoTo(s));
                     }
@@ -135,45 +201,43 @@ fn show_panel(
             let revision = current.revision;
             match *step {
                 Step::Import => {
-                    ui.label(match verdicts.of(Step::Import) {
-                        Some(true) => "Your model is in. Next we check that it prints in one piece.",
-                        _ => "Open a model to begin.",
-                    });
+                    ui.label(t.get(match verdicts.of(Step::Import) {
+                        Some(true) => "import_done",
+                        _ => "import_none",
+                    }));
                 }
-                Step::Export => export_step(ui, &current, &mut editing),
+                Step::Export => export_step(ui, &current, t, &mut editing),
                 analysed => {
                     ui.horizontal_wrapped(|ui| {
                         mark(ui, verdicts.of(analysed));
-                        ui.label(analyses.summary(analysed, revision).unwrap_or_else(|| "checking…".to_owned()));
+                        ui.label(analyses.verdict(analysed, revision).unwrap_or_else(|| t.get("checking").to_owned()));
                     });
-                    fixes(ui, analysed, revision, &analyses, &mut editing);
+                    let mm_per_unit = current.model.print_scale(analyses.profile.0.target_size_mm);
+                    fixes(ui, analysed, revision, mm_per_unit, &analyses, &mut editing);
                     if analysed == Step::Balance {
-                        foot(ui, &mut editing);
+                        foot(ui, t, &mut editing);
                     }
                     if analysed == Step::Strength {
                         look_inside(ui, revision, &analyses, &mut editing);
                     }
-                    tools(ui, &mut editing);
+                    tools(ui, t, &mut editing);
                 }
             }
             if let Some(next) = step.next() {
                 ui.add_space(6.0);
-                let button = egui::Button::new(format!("Next: {} ▶", next.name()));
+                let button = egui::Button::new(t.fill("next", &[("step", t.get(next.text_key()).to_owned())]));
                 if ui.add_enabled(verdicts.of(*step) == Some(true), button).clicked() {
                     editing.steps.write(GoTo(next));
                 }
             }
             if *step != Step::Export && !verdicts.open(Step::Export) {
                 ui.separator();
-                ui.collapsing("For the teacher", |ui| {
-                    ui.colored_label(
-                        RED,
-                        "The checks reject this model: the print may come out in pieces, fall over or break.",
-                    );
-                    if ui.button("Export anyway").clicked() {
+                ui.collapsing(t.get("teacher"), |ui| {
+                    ui.colored_label(RED, t.get("teacher_warning"));
+                    if ui.button(t.get("export_anyway")).clicked() {
                         editing.exports.write(ExportPrint);
                     }
-                    export_result(ui, &current, &editing);
+                    export_result(ui, &current, t, &editing);
                 });
             }
         });
@@ -188,18 +252,17 @@ fn show_models(
     mut contexts: EguiContexts,
     library: Res<Library>,
     current: Option<Res<CurrentModel>>,
+    texts: Res<Texts>,
     mut open: MessageWriter<OpenModel>,
 ) -> Result {
     let ctx = contexts.ctx_mut()?;
-    egui::Window::new("Models")
+    egui::Window::new(texts.get("models"))
         .anchor(egui::Align2::RIGHT_TOP, [-12.0, 12.0])
         .resizable(false)
         .default_open(false)
         .show(ctx, |ui| {
             if library.files.is_empty() {
-                ui.label(
-                    "No models found: open one with printready MODEL, or name the class's folder with --models DIR.",
-                );
+                ui.label(texts.get("no_models"));
             }
             let now = std::time::SystemTime::now();
             for file in library.files.iter().take(MODELS_LISTED) {
@@ -211,10 +274,10 @@ fn show_models(
                     .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
                 let minutes = now.duration_since(file.modified).map_or(0, |d| d.as_secs() / 60);
                 let age = match minutes {
-                    0 => "just now".to_owned(),
-                    m if m < 120 => format!("{m} min ago"),
-                    m if m < 48 * 60 => format!("{} hours ago", m / 60),
-                    m => format!("{} days ago", m / (24 * 60)),
+                    0 => texts.get("just_now").to_owned(),
+                    m if m < 120 => texts.fill("minutes_ago", &[("n", m.to_string())]),
+                    m if m < 48 * 60 => texts.fill("hours_ago", &[("n", (m / 60).to_string())]),
+                    m => texts.fill("days_ago", &[("n", (m / (24 * 60)).to_string())]),
                 };
                 let is_open = current.as_ref().is_some_and(|c| c.path == file.path);
                 let button = egui::Button::selectable(is_open, format!("{folder}/{name}  ({age})"));
@@ -227,7 +290,8 @@ fn show_models(
 }
 
 /// The current step's suggested fixes as buttons, or a spinner while they are worked out.
-fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, analyses: &Analyses, editing: &mut Editing) {
+fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, mm_per_unit: f64, analyses: &Analyses, editing: &mut Editing) {
+    let t = &analyses.texts;
     let concern = match step {
         Step::Connectedness => Concern::Connectedness,
         Step::Balance => Concern::Balance,
@@ -237,10 +301,11 @@ fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, analyses: &Analyses, edit
         Some(offered) => {
             let offered: Vec<_> = offered.iter().filter(|s| s.concern == concern).collect();
             if !offered.is_empty() {
-                ui.strong("Fix it");
+                ui.strong(t.get("fix_it"));
             }
             for suggestion in offered {
-                if ui.button(&suggestion.reason).clicked() {
+                let button = ui.button(suggestion_text(t, suggestion, mm_per_unit)).on_hover_text(&suggestion.reason);
+                if button.clicked() {
                     editing.edits.write(Edit::Apply(suggestion.correction.clone()));
                 }
             }
@@ -248,7 +313,7 @@ fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, analyses: &Analyses, edit
         None if analyses.suggestions.busy() => {
             ui.horizontal(|ui| {
                 ui.spinner();
-                ui.label("looking for fixes…");
+                ui.label(t.get("looking_for_fixes"));
             });
         }
         None => {}
@@ -256,25 +321,21 @@ fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, analyses: &Analyses, edit
 }
 
 /// Sliders for a pedestal and for flattening the foot, the model shown with them as they move.
-fn foot(ui: &mut egui::Ui, editing: &mut Editing) {
+fn foot(ui: &mut egui::Ui, t: &Texts, editing: &mut Editing) {
     ui.separator();
-    ui.strong("Give it a foot");
+    ui.strong(t.get("give_it_a_foot"));
     let mut height = editing.pedestal.0;
-    ui.horizontal(|ui| {
-        ui.add(egui::Slider::new(&mut height, 0.0..=30.0).suffix(" mm").text("pedestal"));
-    });
+    ui.add(egui::Slider::new(&mut height, 0.0..=30.0).suffix(" mm").text(t.get("pedestal")));
     if height != editing.pedestal.0 {
         editing.pedestal.0 = height;
     }
     let mut percent = editing.flatten.0;
-    ui.horizontal(|ui| {
-        ui.add(egui::Slider::new(&mut percent, 0.0..=50.0).suffix(" %").text("flatten the bottom"));
-    });
+    ui.add(egui::Slider::new(&mut percent, 0.0..=50.0).suffix(" %").text(t.get("flatten_bottom")));
     if percent != editing.flatten.0 {
         editing.flatten.0 = percent;
     }
     if let Some(correction) = editing.draft.0.clone()
-        && ui.button("Make it so").clicked()
+        && ui.button(t.get("do_it")).clicked()
     {
         editing.edits.write(Edit::Apply(correction));
         editing.pedestal.0 = 0.0;
@@ -284,23 +345,24 @@ fn foot(ui: &mut egui::Ui, editing: &mut Editing) {
 
 /// The cross-section viewer: which way to cut, where, and what the cut shows.
 fn look_inside(ui: &mut egui::Ui, revision: u64, analyses: &Analyses, editing: &mut Editing) {
+    let t = &analyses.texts;
     ui.separator();
     let mut plane = *editing.plane;
-    ui.checkbox(&mut plane.shown, "Look inside: cut the model");
+    ui.checkbox(&mut plane.shown, t.get("look_inside"));
     if plane.shown {
         ui.horizontal(|ui| {
-            ui.selectable_value(&mut plane.axis, 1, "flat");
-            ui.selectable_value(&mut plane.axis, 0, "side to side");
-            ui.selectable_value(&mut plane.axis, 2, "front to back");
+            ui.selectable_value(&mut plane.axis, 1, t.get("cut_flat"));
+            ui.selectable_value(&mut plane.axis, 0, t.get("cut_side"));
+            ui.selectable_value(&mut plane.axis, 2, t.get("cut_front"));
         });
-        ui.add(egui::Slider::new(&mut plane.along, 0.0..=1.0).show_value(false).text("where"));
+        ui.add(egui::Slider::new(&mut plane.along, 0.0..=1.0).show_value(false).text(t.get("cut_where")));
         if let Some((_, section)) = analyses.cut.section.as_ref().filter(|(r, _)| *r == revision) {
-            let holds = match analyses.cut.safety_factor {
-                Some(f) if f >= 1.0 => format!("near here it holds {f:.1} times what a drop puts on it"),
-                Some(f) => format!("near here it holds only {:.0}% of what a drop puts on it", f * 100.0),
-                None => "nothing hangs on a cut this way".to_owned(),
-            };
-            ui.label(format!("The cut is {:.0} mm² of plastic; {holds}.", section.area()));
+            let area = ("area", format!("{:.0}", section.area()));
+            ui.label(match analyses.cut.safety_factor {
+                Some(f) if f >= 1.0 => t.fill("cut_holds", &[area, ("factor", format!("{f:.1}"))]),
+                Some(f) => t.fill("cut_weak", &[area, ("percent", format!("{:.0}", f * 100.0))]),
+                None => t.fill("cut_free", &[area]),
+            });
         }
     }
     if plane != *editing.plane {
@@ -308,60 +370,59 @@ fn look_inside(ui: &mut egui::Ui, revision: u64, analyses: &Analyses, editing: &
     }
 }
 
-fn tools(ui: &mut egui::Ui, editing: &mut Editing) {
+fn tools(ui: &mut egui::Ui, t: &Texts, editing: &mut Editing) {
     ui.separator();
     ui.horizontal(|ui| {
-        ui.label("Tool:");
+        ui.label(t.get("tool"));
         let tool = &mut *editing.tool;
-        ui.selectable_value(tool, Tool::Strut, "Strut")
-            .on_hover_text("press on the model, drag to where the strut should end, let go");
-        ui.selectable_value(tool, Tool::Thicken, "Thicken")
-            .on_hover_text("hold the button on a thin place: the longer, the thicker");
-        ui.selectable_value(tool, Tool::Delete, "Delete piece").on_hover_text("click a piece to remove it");
+        ui.selectable_value(tool, Tool::Strut, t.get("tool_strut")).on_hover_text(t.get("hint_strut"));
+        ui.selectable_value(tool, Tool::Thicken, t.get("tool_thicken")).on_hover_text(t.get("hint_thicken"));
+        ui.selectable_value(tool, Tool::Delete, t.get("tool_delete")).on_hover_text(t.get("hint_delete"));
     });
     ui.horizontal(|ui| {
         let history = &editing.corrections.history;
-        if ui.add_enabled(history.can_undo(), egui::Button::new("⟲ Undo")).clicked() {
+        if ui.add_enabled(history.can_undo(), egui::Button::new(t.get("undo"))).clicked() {
             editing.edits.write(Edit::Undo);
         }
-        if ui.add_enabled(history.can_redo(), egui::Button::new("⟳ Redo")).clicked() {
+        if ui.add_enabled(history.can_redo(), egui::Button::new(t.get("redo"))).clicked() {
             editing.edits.write(Edit::Redo);
         }
     });
     if let Some(refused) = &editing.corrections.refused {
-        ui.colored_label(RED, format!("That did not work: {refused}"));
+        ui.colored_label(RED, t.fill("refused", &[("why", refused.clone())]));
     }
 }
 
-fn export_step(ui: &mut egui::Ui, current: &CurrentModel, editing: &mut Editing) {
-    ui.label("Every check is happy: your model is ready to print.");
+fn export_step(ui: &mut egui::Ui, current: &CurrentModel, t: &Texts, editing: &mut Editing) {
+    ui.label(t.get("ready"));
     let file = print_path(&current.path);
     let name = file.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-    if ui.button(format!("Save {name} for the printer")).clicked() {
+    if ui.button(t.fill("save", &[("name", name)])).clicked() {
         editing.exports.write(ExportPrint);
     }
-    export_result(ui, current, editing);
+    export_result(ui, current, t, editing);
 }
 
 /// What the last export of this revision did, or a spinner while it runs.
-fn export_result(ui: &mut egui::Ui, current: &CurrentModel, editing: &Editing) {
+fn export_result(ui: &mut egui::Ui, current: &CurrentModel, t: &Texts, editing: &Editing) {
     if editing.export.busy() {
         ui.horizontal(|ui| {
             ui.spinner();
-            ui.label("saving…");
+            ui.label(t.get("saving"));
         });
     }
     match editing.export.current(current.revision) {
         Some(Ok(done)) => {
             let folder = done.files[0].parent().map_or_else(String::new, |p| p.display().to_string());
             let name = done.files[0].file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-            ui.colored_label(GREEN, format!("Saved {name} in {folder}"));
+            ui.colored_label(GREEN, t.fill("saved", &[("name", name), ("folder", folder)]));
+            // What the solid export repaired, for the teacher: in English, as the CLI says it.
             for repair in done.repairs.sentences() {
-                ui.label(format!("(it {repair})"));
+                ui.small(repair);
             }
         }
         Some(Err(message)) => {
-            ui.colored_label(RED, format!("Not saved: {message}"));
+            ui.colored_label(RED, t.fill("not_saved", &[("why", message.clone())]));
         }
         None => {}
     }
