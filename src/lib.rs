@@ -46,6 +46,8 @@ pub struct AppPlugin {
 
 impl Plugin for AppPlugin {
     fn build(&self, app: &mut App) {
+        // The analyses leave one core to the main thread, which draws the frames.
+        printready_core::parallel::set_max_threads(printready_core::parallel::cores().saturating_sub(1).max(1));
         app.add_plugins(DefaultPlugins.set(WindowPlugin {
             primary_window: Some(Window { title: "printready".into(), ..default() }),
             ..default()

@@ -24,7 +24,7 @@ pub mod import;
 pub mod library;
 pub mod model;
 mod numbers;
-mod parallel;
+pub mod parallel;
 pub mod profile;
 pub mod report;
 pub mod sections;

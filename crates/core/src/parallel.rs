@@ -2,10 +2,29 @@
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// `f` of every item, in order, computed on as many threads as there are cores; each thread
-/// takes the next item when it is done with one, so uneven items still keep every core busy.
+/// The most threads one spread of work uses; 0 is one per core.
+static MAX_THREADS: AtomicUsize = AtomicUsize::new(0);
+
+/// Caps the threads each spread of the analyses' work uses: the app leaves a core to drawing
+/// frames, so a child's model never stutters while it is analysed.
+pub fn set_max_threads(threads: usize) {
+    MAX_THREADS.store(threads, Ordering::Relaxed);
+}
+
+/// The cores of this machine.
+pub fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// `f` of every item, in order, computed on as many threads as there are cores (or as
+/// [`set_max_threads`] allows); each thread takes the next item when it is done with one, so
+/// uneven items still keep every core busy.
 pub(crate) fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).clamp(1, items.len().max(1));
+    let cap = match MAX_THREADS.load(Ordering::Relaxed) {
+        0 => cores(),
+        n => n,
+    };
+    let threads = cap.clamp(1, items.len().max(1));
     let next = AtomicUsize::new(0);
     let mut results: Vec<Option<R>> = (0..items.len()).map(|_| None).collect();
     std::thread::scope(|scope| {
