@@ -7,12 +7,15 @@ use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelView, Profile};
 use crate::stepper::Step;
 use bevy::gizmos::config::GizmoConfigStore;
 use bevy::prelude::*;
-use printready_core::balance::{self, Balance};
+use printready_core::balance::{self, Balance, FirstLook};
 
 pub type BalanceAnalysis = Analysis<Balance>;
+/// The thesis's estimate, which needs no solid: shown while the whole analysis runs.
+pub type BalanceFirstLook = Analysis<FirstLook>;
 
 pub fn plugin(app: &mut App) {
     app.init_resource::<BalanceAnalysis>()
+        .init_resource::<BalanceFirstLook>()
         .add_systems(Startup, draw_on_top.run_if(resource_exists::<GizmoConfigStore>))
         .add_systems(
             Update,
@@ -31,12 +34,25 @@ fn draw_on_top(mut store: ResMut<GizmoConfigStore>) {
     store.config_mut::<DefaultGizmoConfigGroup>().0.depth_bias = -1.0;
 }
 
-fn start_analysis(current: Res<CurrentModel>, profile: Res<Profile>, mut analysis: ResMut<BalanceAnalysis>) {
+fn start_analysis(
+    current: Res<CurrentModel>,
+    profile: Res<Profile>,
+    mut analysis: ResMut<BalanceAnalysis>,
+    mut first_look: ResMut<BalanceFirstLook>,
+) {
+    let (model, profile_now) = (current.model.clone(), profile.0.clone());
+    first_look.start(current.revision, move || balance::first_look(&model, &profile_now));
     analysis.start_on(&current, &profile.0, balance::analyse);
 }
 
-fn finish_analysis(current: Option<Res<CurrentModel>>, mut analysis: ResMut<BalanceAnalysis>) {
-    analysis.finish(current.map(|c| c.revision));
+fn finish_analysis(
+    current: Option<Res<CurrentModel>>,
+    mut analysis: ResMut<BalanceAnalysis>,
+    mut first_look: ResMut<BalanceFirstLook>,
+) {
+    let revision = current.map(|c| c.revision);
+    first_look.finish(revision);
+    analysis.finish(revision);
 }
 
 fn draw_balance(

@@ -3,9 +3,9 @@
 //! with its suggested fixes as buttons and the way on, the tools, undo and redo (also Ctrl+Z and
 //! Ctrl+Y), and for the teacher an "export anyway".
 
-use crate::balance::BalanceAnalysis;
+use crate::balance::{BalanceAnalysis, BalanceFirstLook};
 use crate::browser::Library;
-use crate::connectedness::ConnectednessAnalysis;
+use crate::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook};
 use crate::cross_section::{CrossSection, CutView};
 use crate::export::{ExportPrint, PrintExport, print_path};
 use crate::history::{Corrections, Edit};
@@ -54,7 +54,9 @@ fn mark(ui: &mut egui::Ui, verdict: Option<bool>) {
 struct Analyses<'w> {
     profile: Res<'w, Profile>,
     connectedness: Res<'w, ConnectednessAnalysis>,
+    connectedness_first: Res<'w, ConnectednessFirstLook>,
     balance: Res<'w, BalanceAnalysis>,
+    balance_first: Res<'w, BalanceFirstLook>,
     strength: Res<'w, StrengthAnalysis>,
     suggestions: Res<'w, SuggestionsAnalysis>,
     cut: Res<'w, CutView>,
@@ -62,6 +64,22 @@ struct Analyses<'w> {
 }
 
 impl Analyses<'_> {
+    /// What the analyses that need no solid say while the whole one runs.
+    fn first_look(&self, step: Step, revision: u64) -> Option<String> {
+        let t = &self.texts;
+        match step {
+            Step::Connectedness => self.connectedness_first.current(revision).map(|a| match a.groups {
+                0 | 1 => t.get("seems_one_piece").to_owned(),
+                n => t.fill("seems_pieces", &[("n", n.to_string())]),
+            }),
+            Step::Balance => self.balance_first.current(revision).map(|b| {
+                let stands = b.margin_mm > 0.0 && b.tip_angle_deg >= self.profile.0.min_tip_angle_deg;
+                t.get(if stands { "seems_to_stand" } else { "seems_to_fall" }).to_owned()
+            }),
+            _ => None,
+        }
+    }
+
     /// The step's verdict in a child's words, once its analysis is in.
     fn verdict(&self, step: Step, revision: u64) -> Option<String> {
         let t = &self.texts;
@@ -210,7 +228,9 @@ fn show_panel(
                 analysed => {
                     ui.horizontal_wrapped(|ui| {
                         mark(ui, verdicts.of(analysed));
-                        ui.label(analyses.verdict(analysed, revision).unwrap_or_else(|| t.get("checking").to_owned()));
+                        let said =
+                            analyses.verdict(analysed, revision).or_else(|| analyses.first_look(analysed, revision));
+                        ui.label(said.unwrap_or_else(|| t.get("checking").to_owned()));
                     });
                     let mm_per_unit = current.model.print_scale(analyses.profile.0.target_size_mm);
                     fixes(ui, analysed, revision, mm_per_unit, &analyses, &mut editing);

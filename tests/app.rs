@@ -2,9 +2,9 @@
 //! binary links all of Bevy.
 
 use bevy::prelude::*;
-use printready::balance::{self, BalanceAnalysis};
+use printready::balance::{self, BalanceAnalysis, BalanceFirstLook};
 use printready::browser::{self, Library};
-use printready::connectedness::{self, ConnectednessAnalysis};
+use printready::connectedness::{self, ConnectednessAnalysis, ConnectednessFirstLook};
 use printready::controllers::Controller;
 use printready::cross_section::{self, CrossSection, CutView};
 use printready::export::{self, ExportPrint, PrintExport};
@@ -374,4 +374,29 @@ fn a_cross_section_through_the_thin_post_shows_its_area_and_weakness() {
     // The 0.4 mm post of a model 70 mm tall printed 100 mm tall: 0.57 mm square, 0.33 mm2.
     assert!((section.area() - 0.327).abs() < 0.01, "{} mm2", section.area());
     assert!(view.safety_factor.is_some_and(|f| f < 1.0), "the post would break: {:?}", view.safety_factor);
+}
+
+#[test]
+fn results_that_need_no_solid_come_no_later_than_the_whole_analysis() {
+    let mut app = create_app(asset("floating-roof.obj"));
+    let (mut connected, mut balanced) = (false, false);
+    for _ in 0..2000 {
+        app.update();
+        let world = app.world();
+        if world.resource::<ConnectednessAnalysis>().current(1).is_some() && !connected {
+            connected = true;
+            let modelled = world.resource::<ConnectednessFirstLook>().current(1).expect("components as modelled");
+            assert_eq!(modelled.groups, 2, "the roof and its frame");
+        }
+        if world.resource::<BalanceAnalysis>().current(1).is_some() && !balanced {
+            balanced = true;
+            let first_look = world.resource::<BalanceFirstLook>().current(1).expect("the thesis's estimate");
+            assert!(first_look.tip_angle_deg.is_finite());
+        }
+        if connected && balanced {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    panic!("the analyses did not finish");
 }
