@@ -436,9 +436,16 @@ fn export_result(ui: &mut egui::Ui, current: &CurrentModel, t: &Texts, editing: 
             let folder = done.files[0].parent().map_or_else(String::new, |p| p.display().to_string());
             let name = done.files[0].file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
             ui.colored_label(GREEN, t.fill("saved", &[("name", name), ("folder", folder)]));
-            // What the solid export repaired, for the teacher: in English, as the CLI says it.
-            for repair in done.repairs.sentences() {
-                ui.small(repair);
+            let repairs = done.repairs;
+            for (key, n) in [
+                ("repaired_holes", repairs.holes_filled),
+                ("repaired_gaps", repairs.gaps_closed),
+                ("repaired_specks", repairs.specks_left_out),
+                ("repaired_hollows", repairs.hollows_filled),
+            ] {
+                if n > 0 {
+                    ui.small(t.fill(key, &[("n", n.to_string())]));
+                }
             }
         }
         Some(Err(message)) => {
