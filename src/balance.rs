@@ -1,6 +1,7 @@
 //! The balance plugin: on every [`ModelChanged`] the core's balance analysis runs in the
-//! background; at the balance step its result is drawn on the model: the floor hull in white, the as-printed centre of
-//! mass as a red dot with a line down to the build plate.
+//! background; at the balance step its result is drawn on the model: the floor hull in white, the
+//! as-printed centre of mass as a red dot with a line down to the build plate, the edge it would
+//! tip over in orange.
 
 use crate::analysis::Analysis;
 use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelView, Profile};
@@ -78,4 +79,11 @@ fn draw_balance(
     let radius = (current.model.opened_extent as f32 * view.scale.x / 60.0).max(0.001);
     gizmos.sphere(Isometry3d::from_translation(com), radius, Color::srgb(0.9, 0.1, 0.1));
     gizmos.line(com, Vec3::new(com.x, floor, com.z), Color::srgb(0.9, 0.1, 0.1));
+    // The edge it would tip over, raised a hair so the plate does not hide it.
+    let orange = Color::srgb(1.0, 0.55, 0.1);
+    let [a, b] = result.tip_edge_mm.map(|p| world(p) + Vec3::Y * 0.0005);
+    gizmos.line(a, b, orange);
+    for end in [a, b] {
+        gizmos.sphere(Isometry3d::from_translation(end), radius * 0.6, orange);
+    }
 }
