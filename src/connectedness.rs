@@ -1,10 +1,13 @@
 //! The connectedness plugin: on every [`ModelChanged`] the core's analysis runs in the background;
-//! at the connectedness step its result colours the model as the thesis did: the main piece green,
-//! every other red (the model's own colours at the other steps).
+//! at the connectedness step its result colours the model as the thesis did, the main piece green,
+//! every other red (the model's own colours at the other steps), and rings each weak joint (where
+//! pieces meet only at an edge or a point, or hang on a neck) in yellow.
 
 use crate::analysis::Analysis;
-use crate::model::{AppSystems, CurrentModel, ModelChanged, Profile};
+use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelView, Profile};
 use crate::stepper::{Step, StepColours};
+use bevy::gizmos::config::GizmoConfigStore;
+use bevy::math::DVec3;
 use bevy::prelude::*;
 use printready_core::connectedness::{self, AsModelled, Connectedness};
 
@@ -19,6 +22,12 @@ pub fn plugin(app: &mut App) {
         .add_systems(
             Update,
             (start_analysis.run_if(on_message::<ModelChanged>), finish_analysis).chain().in_set(AppSystems::Analyse),
+        )
+        .add_systems(
+            Update,
+            draw_weak_joints
+                .run_if(resource_exists::<GizmoConfigStore>.and_then(resource_equals(Step::Connectedness)))
+                .in_set(AppSystems::Show),
         );
 }
 
@@ -44,5 +53,23 @@ fn finish_analysis(
         && let Some((revision, result)) = &analysis.result
     {
         colours.0.insert(Step::Connectedness, (*revision, result.triangle_colours()));
+    }
+}
+
+fn draw_weak_joints(
+    current: Option<Res<CurrentModel>>,
+    analysis: Res<ConnectednessAnalysis>,
+    views: Query<&Transform, With<ModelView>>,
+    mut gizmos: Gizmos,
+) {
+    let Some(current) = current else { return };
+    let Some(result) = analysis.current(current.revision) else { return };
+    let Ok(view) = views.single() else { return };
+    // Report points are millimetres in the file's axes; the view shows them as metres / 1000.
+    let radius = (current.model.opened_extent as f32 * view.scale.x / 25.0).max(0.002);
+    for joint in &result.weak_joints {
+        let at =
+            view.translation + current.model.up.to_internal(DVec3::from_array(joint.position_mm)).as_vec3() / 1000.0;
+        gizmos.sphere(Isometry3d::from_translation(at), radius, Color::srgb(1.0, 0.9, 0.1));
     }
 }

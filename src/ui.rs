@@ -200,6 +200,21 @@ fn show_panel(
                     ("z", whole(size.z)),
                 ],
             ));
+            let busy: Vec<&str> = [
+                (Step::Connectedness, analyses.connectedness.busy()),
+                (Step::Balance, analyses.balance.busy()),
+                (Step::Strength, analyses.strength.busy()),
+            ]
+            .into_iter()
+            .filter(|(_, busy)| *busy)
+            .map(|(s, _)| t.get(s.text_key()))
+            .collect();
+            if !busy.is_empty() {
+                ui.horizontal(|ui| {
+                    ui.spinner();
+                    ui.label(t.fill("working_on", &[("steps", busy.join(", "))]));
+                });
+            }
             ui.separator();
             for (number, s) in Step::ALL.into_iter().enumerate() {
                 ui.horizontal(|ui| {
