@@ -4,7 +4,7 @@
 //! tip over in orange.
 
 use crate::analysis::Analysis;
-use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelView, Profile};
+use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelPlacement, Profile};
 use crate::stepper::Step;
 use bevy::gizmos::config::GizmoConfigStore;
 use bevy::prelude::*;
@@ -59,24 +59,19 @@ fn finish_analysis(
 fn draw_balance(
     current: Option<Res<CurrentModel>>,
     analysis: Res<BalanceAnalysis>,
-    views: Query<&Transform, With<ModelView>>,
+    placement: Option<Res<ModelPlacement>>,
     mut gizmos: Gizmos,
 ) {
-    let Some(current) = current else { return };
+    let (Some(current), Some(placement)) = (current, placement) else { return };
     let Some(result) = analysis.current(current.revision) else { return };
-    let Ok(view) = views.single() else { return };
-    // Report points are millimetres in the file's axes; the view shows millimetres as metres / 1000
-    // from the view's origin, Y up.
-    let world = |p: [f64; 3]| {
-        view.translation + current.model.up.to_internal(bevy::math::DVec3::from_array(p)).as_vec3() / 1000.0
-    };
+    let world = |p: [f64; 3]| placement.report_point(p);
     let hull: Vec<Vec3> = result.floor_hull_mm.iter().map(|p| world(*p)).collect();
     if let Some(first) = hull.first() {
         gizmos.linestrip(hull.iter().copied().chain(std::iter::once(*first)), Color::WHITE);
     }
     let com = world(result.com_print_mm);
     let floor = hull.first().map_or(com.y, |p| p.y);
-    let radius = (current.model.opened_extent as f32 * view.scale.x / 60.0).max(0.001);
+    let radius = placement.marker(1.0 / 60.0);
     gizmos.sphere(Isometry3d::from_translation(com), radius, Color::srgb(0.9, 0.1, 0.1));
     gizmos.line(com, Vec3::new(com.x, floor, com.z), Color::srgb(0.9, 0.1, 0.1));
     // The edge it would tip over, raised a hair so the plate does not hide it.

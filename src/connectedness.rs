@@ -4,10 +4,9 @@
 //! pieces meet only at an edge or a point, or hang on a neck) in yellow.
 
 use crate::analysis::Analysis;
-use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelView, Profile};
+use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelPlacement, Profile};
 use crate::stepper::{Step, StepColours};
 use bevy::gizmos::config::GizmoConfigStore;
-use bevy::math::DVec3;
 use bevy::prelude::*;
 use printready_core::connectedness::{self, AsModelled, Connectedness};
 
@@ -59,17 +58,13 @@ fn finish_analysis(
 fn draw_weak_joints(
     current: Option<Res<CurrentModel>>,
     analysis: Res<ConnectednessAnalysis>,
-    views: Query<&Transform, With<ModelView>>,
+    placement: Option<Res<ModelPlacement>>,
     mut gizmos: Gizmos,
 ) {
-    let Some(current) = current else { return };
+    let (Some(current), Some(placement)) = (current, placement) else { return };
     let Some(result) = analysis.current(current.revision) else { return };
-    let Ok(view) = views.single() else { return };
-    // Report points are millimetres in the file's axes; the view shows them as metres / 1000.
-    let radius = (current.model.opened_extent as f32 * view.scale.x / 25.0).max(0.002);
     for joint in &result.weak_joints {
-        let at =
-            view.translation + current.model.up.to_internal(DVec3::from_array(joint.position_mm)).as_vec3() / 1000.0;
-        gizmos.sphere(Isometry3d::from_translation(at), radius, Color::srgb(1.0, 0.9, 0.1));
+        let at = Isometry3d::from_translation(placement.report_point(joint.position_mm));
+        gizmos.sphere(at, placement.marker(1.0 / 25.0), Color::srgb(1.0, 0.9, 0.1));
     }
 }

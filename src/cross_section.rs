@@ -80,10 +80,8 @@ fn draw_cut(
     if !plane.shown || *revision != current.revision {
         return;
     }
-    // Millimetres at print size are metres / 1000 in the world, from the model's placement.
-    let to_world = |p: bevy::math::DVec3| (p / 1000.0).as_vec3() + placement.offset;
     for contour in section.regions.iter().flat_map(|r| &r.contours) {
-        let points = contour.iter().chain(contour.first()).map(|p| to_world(section.point(*p)));
+        let points = contour.iter().chain(contour.first()).map(|p| placement.print_point(section.point(*p)));
         gizmos.linestrip(points, Color::WHITE);
     }
 }

@@ -7,6 +7,7 @@ use bevy::asset::RenderAssetUsages;
 use bevy::math::DVec3;
 use bevy::mesh::PrimitiveTopology;
 use bevy::prelude::*;
+use printready_core::axes::UpAxis;
 use printready_core::bvh::TriangleTree;
 use printready_core::import::{ImportOptions, load_path};
 use printready_core::solid::Solid;
@@ -115,6 +116,10 @@ pub struct ModelPlacement {
     pub offset: Vec3,
     pub scale: f32,
     pub surface: TriangleTree,
+    /// The file's up axis, for the report's points.
+    up: UpAxis,
+    /// The model's longest side as shown, metres.
+    extent: f32,
 }
 
 impl ModelPlacement {
@@ -124,7 +129,24 @@ impl ModelPlacement {
         let centre = ((lo + hi) / 2.0).as_vec3();
         let offset = Vec3::new(-centre.x, -lo.y as f32, -centre.z) * scale;
         let corners = model.triangles.iter().map(|t| t.vertices.map(|v| model.positions[v as usize])).collect();
-        ModelPlacement { offset, scale, surface: TriangleTree::new(corners, 0.0) }
+        let extent = (model.opened_extent as f32 * scale).max(1e-3);
+        ModelPlacement { offset, scale, surface: TriangleTree::new(corners, 0.0), up: model.up, extent }
+    }
+
+    /// A point in millimetres at print size, internal frame, in the world (millimetres are
+    /// metres / 1000 from the model's placement).
+    pub fn print_point(&self, mm: DVec3) -> Vec3 {
+        (mm / 1000.0).as_vec3() + self.offset
+    }
+
+    /// A point of the report (millimetres at print size, the file's axes) in the world.
+    pub fn report_point(&self, mm: [f64; 3]) -> Vec3 {
+        self.print_point(self.up.to_internal(DVec3::from_array(mm)))
+    }
+
+    /// The radius of a marker drawn on the model: `share` of its size, at least a millimetre.
+    pub fn marker(&self, share: f32) -> f32 {
+        (self.extent * share).max(0.001)
     }
 
     pub fn to_model(&self, world: Vec3) -> DVec3 {

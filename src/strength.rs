@@ -4,7 +4,7 @@
 //! weakest section as a ring on its cut, red where it would break in a drop, white where it holds.
 
 use crate::analysis::Analysis;
-use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelView, Profile};
+use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelPlacement, Profile};
 use crate::stepper::{Step, StepColours};
 use bevy::prelude::*;
 use printready_core::strength::{self, Strength};
@@ -50,24 +50,21 @@ fn finish_analysis(
 fn draw_strength(
     current: Option<Res<CurrentModel>>,
     analysis: Res<StrengthAnalysis>,
-    views: Query<&Transform, With<ModelView>>,
+    placement: Option<Res<ModelPlacement>>,
     mut gizmos: Gizmos,
 ) {
-    let Some(current) = current else { return };
+    let (Some(current), Some(placement)) = (current, placement) else { return };
     let Some(result) = analysis.current(current.revision) else { return };
-    let Ok(view) = views.single() else { return };
-    // Internal millimetres shown as metres / 1000 from the view's origin.
-    let world = |p: bevy::math::DVec3| view.translation + p.as_vec3() / 1000.0;
-    let size = (current.model.opened_extent as f32 * view.scale.x / 60.0).max(0.001);
+    let size = placement.marker(1.0 / 60.0);
     for spot in &result.thin_regions {
-        let at = current.model.up.to_internal(bevy::math::DVec3::from_array(spot.position_mm));
-        gizmos.sphere(Isometry3d::from_translation(world(at)), size, Color::srgb(1.0, 0.55, 0.0));
+        let at = placement.report_point(spot.position_mm);
+        gizmos.sphere(Isometry3d::from_translation(at), size, Color::srgb(1.0, 0.55, 0.0));
     }
     if let Some(weakest) = result.loads.first() {
         let colour = if weakest.safety_factor < 1.0 { Color::srgb(0.9, 0.1, 0.1) } else { Color::WHITE };
         let normal = Vec3::from_array(std::array::from_fn(|a| if a == weakest.cut.axis { 1.0 } else { 0.0 }));
         let radius = (weakest.area_mm2 / std::f64::consts::PI).sqrt() as f32 / 1000.0;
         let rotation = Quat::from_rotation_arc(Vec3::Z, normal);
-        gizmos.circle(Isometry3d::new(world(weakest.centroid_mm), rotation), radius.max(size), colour);
+        gizmos.circle(Isometry3d::new(placement.print_point(weakest.centroid_mm), rotation), radius.max(size), colour);
     }
 }
