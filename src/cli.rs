@@ -3,6 +3,7 @@
 
 use crate::lang::Language;
 use crate::stepper::Step;
+use crate::xr::{Display, XrChoice, choose, probe_runtime};
 use clap::{Args, Parser, Subcommand};
 use printready_core::Model;
 use printready_core::PrintProfile;
@@ -48,10 +49,26 @@ pub struct Cli {
     /// The app's language (the system's by default, English where it is neither).
     #[arg(long, value_enum)]
     pub lang: Option<Language>,
+    /// Keep to the flat screen even when a headset is there.
+    #[arg(long, conflicts_with = "xr")]
+    pub flat: bool,
+    /// Run in the headset: no OpenXR runtime is an error (exit 2).
+    #[arg(long)]
+    pub xr: bool,
 }
 
-/// Opens the app as the command line asks.
+/// Opens the app as the command line asks: in the headset or on the flat screen, said once.
 pub fn open_app(cli: Cli) -> ExitCode {
+    let choice = match (cli.flat, cli.xr) {
+        (true, _) => XrChoice::Flat,
+        (_, true) => XrChoice::Required,
+        _ => XrChoice::Auto,
+    };
+    let display = match choose(choice, probe_runtime) {
+        Ok(display) => display,
+        Err(message) => return exit_status(Err(message)),
+    };
+    eprintln!("{display}");
     let profile = match &cli.profile {
         Some(path) => match PrintProfile::load(path) {
             Ok(profile) => profile,
@@ -70,6 +87,7 @@ pub fn open_app(cli: Cli) -> ExitCode {
         profile,
         model_folders,
         language: cli.lang.unwrap_or_else(Language::of_system),
+        headset: matches!(display, Display::Headset { .. }),
     })
 }
 

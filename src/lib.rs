@@ -21,6 +21,7 @@ pub mod strength;
 pub mod suggestions;
 pub mod tools;
 mod ui;
+pub mod xr;
 
 use bevy::prelude::*;
 use std::path::PathBuf;
@@ -42,38 +43,42 @@ pub struct AppPlugin {
     /// The class's folders the browser lists.
     pub model_folders: Vec<PathBuf>,
     pub language: lang::Language,
+    /// Start a headset session (an OpenXR runtime is there): bevy_mod_openxr's plugins.
+    pub headset: bool,
 }
 
 impl Plugin for AppPlugin {
     fn build(&self, app: &mut App) {
         // The analyses leave one core to the main thread, which draws the frames.
         printready_core::parallel::set_max_threads(printready_core::parallel::cores().saturating_sub(1).max(1));
-        app.add_plugins(DefaultPlugins.set(WindowPlugin {
+        let plugins = DefaultPlugins.set(WindowPlugin {
             primary_window: Some(Window { title: "printready".into(), ..default() }),
             ..default()
-        }))
-        .insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
-        .insert_resource(model::ModelSource(self.model.clone()))
-        .insert_resource(model::Profile(self.profile.clone()))
-        .insert_resource(browser::ModelFolders(self.model_folders.clone()))
-        .insert_resource(lang::Texts::of(self.language))
-        .add_plugins((
-            model::plugin,
-            connectedness::plugin,
-            balance::plugin,
-            strength::plugin,
-            suggestions::plugin,
-            history::plugin,
-            stepper::plugin,
-            export::plugin,
-            browser::plugin,
-            cross_section::plugin,
-            controllers::plugin,
-            tools::plugin,
-            camera::plugin,
-            ui::plugin,
-            screenshot::plugin,
-        ));
+        });
+        let plugins = if self.headset { bevy_mod_openxr::add_xr_plugins(plugins) } else { plugins };
+        app.add_plugins(plugins)
+            .insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
+            .insert_resource(model::ModelSource(self.model.clone()))
+            .insert_resource(model::Profile(self.profile.clone()))
+            .insert_resource(browser::ModelFolders(self.model_folders.clone()))
+            .insert_resource(lang::Texts::of(self.language))
+            .add_plugins((
+                model::plugin,
+                connectedness::plugin,
+                balance::plugin,
+                strength::plugin,
+                suggestions::plugin,
+                history::plugin,
+                stepper::plugin,
+                export::plugin,
+                browser::plugin,
+                cross_section::plugin,
+                controllers::plugin,
+                tools::plugin,
+                camera::plugin,
+                ui::plugin,
+                screenshot::plugin,
+            ));
         app.insert_resource(self.step);
         if let Some(path) = &self.screenshot {
             app.insert_resource(screenshot::ScreenshotRequest(path.clone()));

@@ -246,3 +246,15 @@ fn export_writes_the_file_and_says_so() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains(".stl, .3mf or .obj"));
 }
+
+#[test]
+fn xr_without_a_runtime_is_an_error_and_says_why() {
+    if std::env::var_os("XR_RUNTIME_JSON").is_some() {
+        eprintln!("an OpenXR runtime is set: skipped");
+        return;
+    }
+    let out = printready(&["--xr", &sample()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--xr needs an OpenXR runtime"), "{err}");
+}
