@@ -56,6 +56,9 @@ impl Plugin for AppPlugin {
             ..default()
         });
         let plugins = if self.headset { bevy_mod_openxr::add_xr_plugins(plugins) } else { plugins };
+        if self.headset {
+            app.add_plugins(xr::plugin);
+        }
         app.add_plugins(plugins)
             .insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
             .insert_resource(model::ModelSource(self.model.clone()))

@@ -1,8 +1,154 @@
-//! The xr plugin's start: a headset session when an OpenXR runtime is there, the flat screen when
-//! not (said once), `--flat` to keep to the flat screen and `--xr` to make a missing runtime an
-//! error.
+//! The xr plugin: a headset session when an OpenXR runtime is there, the flat screen when not (said
+//! once), `--flat` to keep to the flat screen and `--xr` to make a missing runtime an error. In the
+//! headset it feeds one [`Controller`] per hand from OpenXR actions (the grip pose, trigger, grip
+//! and thumbstick or touchpad), bound for the Khronos simple controller, Meta Touch, Valve Index
+//! and HTC Vive, so the tools work in VR unchanged.
 
+use crate::controllers::{Controller, Hand};
+use crate::model::AppSystems;
+use bevy::prelude::*;
+use bevy_mod_openxr::action_binding::{OxrSendActionBindings, OxrSuggestActionBinding};
+use bevy_mod_openxr::action_set_attaching::OxrAttachActionSet;
+use bevy_mod_openxr::action_set_syncing::{OxrActionSetSyncSet, OxrSyncActionSet};
+use bevy_mod_openxr::openxr_session_running;
+use bevy_mod_openxr::resources::OxrInstance;
+use bevy_mod_openxr::session::OxrSession;
+use bevy_mod_xr::session::{XrSessionCreated, session_available};
 use std::fmt;
+
+pub fn plugin(app: &mut App) {
+    app.add_systems(Startup, create_actions.run_if(session_available))
+        .add_systems(OxrSendActionBindings, suggest_bindings)
+        .add_systems(XrSessionCreated, (attach_actions, spawn_hands))
+        .add_systems(PreUpdate, sync_actions.before(OxrActionSetSyncSet).run_if(openxr_session_running))
+        .add_systems(Update, read_buttons.run_if(openxr_session_running).in_set(AppSystems::Input));
+}
+
+/// One hand's actions.
+struct HandActions {
+    hand: Hand,
+    pose: openxr::Action<openxr::Posef>,
+    trigger: openxr::Action<f32>,
+    grip: openxr::Action<f32>,
+    stick: openxr::Action<openxr::Vector2f>,
+}
+
+#[derive(Resource)]
+struct XrActions {
+    set: openxr::ActionSet,
+    hands: [HandActions; 2],
+}
+
+/// A controller fed by OpenXR, and which hand's actions feed it.
+#[derive(Component)]
+struct XrHand(usize);
+
+fn create_actions(instance: Res<OxrInstance>, mut commands: Commands) {
+    let created = (|| -> openxr::Result<XrActions> {
+        let set = instance.create_action_set("printready", "printready tools", 0)?;
+        let hand = |hand: Hand, side: &str| -> openxr::Result<HandActions> {
+            Ok(HandActions {
+                hand,
+                pose: set.create_action(&format!("{side}_pose"), &format!("{side} hand"), &[])?,
+                trigger: set.create_action(&format!("{side}_trigger"), &format!("{side} trigger"), &[])?,
+                grip: set.create_action(&format!("{side}_grip"), &format!("{side} grip"), &[])?,
+                stick: set.create_action(&format!("{side}_stick"), &format!("{side} stick"), &[])?,
+            })
+        };
+        Ok(XrActions { hands: [hand(Hand::Left, "left")?, hand(Hand::Right, "right")?], set: set.clone() })
+    })();
+    match created {
+        Ok(actions) => commands.insert_resource(actions),
+        Err(e) => error!("the controllers cannot be read: {e}"),
+    }
+}
+
+/// Each profile's input paths for the pose, trigger, grip and stick of a hand (`None`: the profile
+/// has no such input).
+const PROFILES: [(&str, [Option<&str>; 4]); 4] = [
+    ("/interaction_profiles/khr/simple_controller", [Some("grip/pose"), Some("select/click"), None, None]),
+    (
+        "/interaction_profiles/oculus/touch_controller",
+        [Some("grip/pose"), Some("trigger/value"), Some("squeeze/value"), Some("thumbstick")],
+    ),
+    (
+        "/interaction_profiles/valve/index_controller",
+        [Some("grip/pose"), Some("trigger/value"), Some("squeeze/value"), Some("thumbstick")],
+    ),
+    (
+        "/interaction_profiles/htc/vive_controller",
+        [Some("grip/pose"), Some("trigger/value"), Some("squeeze/click"), Some("trackpad")],
+    ),
+];
+
+fn suggest_bindings(actions: Option<Res<XrActions>>, mut bindings: MessageWriter<OxrSuggestActionBinding>) {
+    let Some(actions) = actions else { return };
+    for (profile, inputs) in PROFILES {
+        for hand in &actions.hands {
+            let side = if hand.hand == Hand::Left { "left" } else { "right" };
+            let raw = [hand.pose.as_raw(), hand.trigger.as_raw(), hand.grip.as_raw(), hand.stick.as_raw()];
+            for (action, input) in raw.into_iter().zip(inputs) {
+                if let Some(input) = input {
+                    bindings.write(OxrSuggestActionBinding {
+                        action,
+                        interaction_profile: profile.into(),
+                        bindings: vec![format!("/user/hand/{side}/input/{input}").into()],
+                    });
+                }
+            }
+        }
+    }
+}
+
+fn attach_actions(actions: Option<Res<XrActions>>, mut attach: MessageWriter<OxrAttachActionSet>) {
+    if let Some(actions) = actions {
+        attach.write(OxrAttachActionSet(actions.set.clone()));
+    }
+}
+
+fn sync_actions(actions: Option<Res<XrActions>>, mut sync: MessageWriter<OxrSyncActionSet>) {
+    if let Some(actions) = actions {
+        sync.write(OxrSyncActionSet(actions.set.clone()));
+    }
+}
+
+/// A controller entity per hand, its transform following the hand's grip pose.
+fn spawn_hands(actions: Option<Res<XrActions>>, session: Res<OxrSession>, mut commands: Commands) {
+    let Some(actions) = actions else { return };
+    for (index, hand) in actions.hands.iter().enumerate() {
+        match session.create_action_space(&hand.pose, openxr::Path::NULL, Isometry3d::IDENTITY) {
+            Ok(space) => {
+                commands.spawn((Controller { hand: hand.hand, ..default() }, XrHand(index), space));
+            }
+            Err(e) => error!("the {:?} controller cannot be followed: {e}", hand.hand),
+        }
+    }
+}
+
+/// The buttons and stick of each hand into its controller; says once when each hand is tracked.
+fn read_buttons(
+    actions: Option<Res<XrActions>>,
+    session: Res<OxrSession>,
+    mut controllers: Query<(&XrHand, &mut Controller, &Transform)>,
+    mut tracked: Local<[bool; 2]>,
+) {
+    let Some(actions) = actions else { return };
+    for (XrHand(index), mut controller, transform) in &mut controllers {
+        if !tracked[*index] && *transform != Transform::IDENTITY {
+            tracked[*index] = true;
+            info!("the {:?} controller is tracked, at {:.2?}", controller.hand, transform.translation);
+        }
+        let hand = &actions.hands[*index];
+        let value =
+            |action: &openxr::Action<f32>| action.state(&session, openxr::Path::NULL).map_or(0.0, |s| s.current_state);
+        controller.trigger = value(&hand.trigger) > 0.5;
+        controller.grip = value(&hand.grip) > 0.5;
+        controller.stick = hand
+            .stick
+            .state(&session, openxr::Path::NULL)
+            .map_or(Vec2::ZERO, |s| Vec2::new(s.current_state.x, s.current_state.y));
+    }
+}
 
 /// What the command line asks for.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
