@@ -56,11 +56,12 @@ impl Plugin for AppPlugin {
             ..default()
         });
         let plugins = if self.headset { bevy_mod_openxr::add_xr_plugins(plugins) } else { plugins };
+        app.add_plugins(plugins);
         if self.headset {
+            // After bevy_mod_openxr's plugins: they make the schedule the bindings are suggested in.
             app.add_plugins(xr::plugin);
         }
-        app.add_plugins(plugins)
-            .insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
+        app.insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
             .insert_resource(model::ModelSource(self.model.clone()))
             .insert_resource(model::Profile(self.profile.clone()))
             .insert_resource(browser::ModelFolders(self.model_folders.clone()))

@@ -14,6 +14,7 @@ use bevy_mod_openxr::openxr_session_running;
 use bevy_mod_openxr::resources::OxrInstance;
 use bevy_mod_openxr::session::OxrSession;
 use bevy_mod_xr::session::{XrSessionCreated, session_available};
+use bevy_mod_xr::spaces::XrSpaceLocationFlags;
 use std::fmt;
 
 pub fn plugin(app: &mut App) {
@@ -129,12 +130,12 @@ fn spawn_hands(actions: Option<Res<XrActions>>, session: Res<OxrSession>, mut co
 fn read_buttons(
     actions: Option<Res<XrActions>>,
     session: Res<OxrSession>,
-    mut controllers: Query<(&XrHand, &mut Controller, &Transform)>,
+    mut controllers: Query<(&XrHand, &mut Controller, &Transform, &XrSpaceLocationFlags)>,
     mut tracked: Local<[bool; 2]>,
 ) {
     let Some(actions) = actions else { return };
-    for (XrHand(index), mut controller, transform) in &mut controllers {
-        if !tracked[*index] && *transform != Transform::IDENTITY {
+    for (XrHand(index), mut controller, transform, flags) in &mut controllers {
+        if !tracked[*index] && flags.position_tracked {
             tracked[*index] = true;
             info!("the {:?} controller is tracked, at {:.2?}", controller.hand, transform.translation);
         }
