@@ -12,6 +12,7 @@ pub mod connectedness;
 pub mod controllers;
 pub mod cross_section;
 pub mod export;
+pub mod grab;
 pub mod history;
 pub mod lang;
 pub mod model;
@@ -66,6 +67,7 @@ impl Plugin for AppPlugin {
             .insert_resource(model::Profile(self.profile.clone()))
             .insert_resource(browser::ModelFolders(self.model_folders.clone()))
             .insert_resource(lang::Texts::of(self.language))
+            // The model and what is worked out from it, then what the user works it with.
             .add_plugins((
                 model::plugin,
                 connectedness::plugin,
@@ -77,7 +79,10 @@ impl Plugin for AppPlugin {
                 export::plugin,
                 browser::plugin,
                 cross_section::plugin,
+            ))
+            .add_plugins((
                 controllers::plugin,
+                grab::plugin,
                 tools::plugin,
                 camera::plugin,
                 ui::plugin,

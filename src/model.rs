@@ -20,11 +20,13 @@ pub fn plugin(app: &mut App) {
         .add_message::<ModelOpened>()
         .add_message::<OpenModel>()
         .init_resource::<Profile>()
+        .init_resource::<Workspace>()
         .init_resource::<LoadStatus>()
         .configure_sets(Update, (AppSystems::Input, AppSystems::Change, AppSystems::Analyse, AppSystems::Show).chain())
         .add_systems(Startup, open_model_source)
         .add_systems(Update, open_models.in_set(AppSystems::Change))
-        .add_systems(Update, show_model.run_if(on_message::<ModelChanged>).in_set(AppSystems::Show));
+        .add_systems(Update, show_model.run_if(on_message::<ModelChanged>).in_set(AppSystems::Show))
+        .add_systems(Update, follow_workspace.in_set(AppSystems::Change));
 }
 
 /// The order of a frame's work, declared once: devices and panels ask for changes, the model is
@@ -107,36 +109,68 @@ pub enum LoadStatus {
 
 /// The entity that shows the model.
 #[derive(Component)]
+#[require(InWorkspace)]
 pub struct ModelView;
 
-/// Where the shown model sits in the world: the model's coordinates times `scale` plus `offset`
-/// (it stands on the floor, centred over the origin), and its triangles to pick with a pointer.
+/// The workspace the model stands in: moved, turned and scaled by the two-hand grab in VR, the
+/// identity on a flat screen.
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq)]
+pub struct Workspace(pub Transform);
+
+/// Where the shown model sits in the world: on the workspace's floor, centred over its origin, at
+/// print size (a millimetre of print is a millimetre of world at the workspace's scale 1), with
+/// its triangles to pick with a pointer.
 #[derive(Resource)]
 pub struct ModelPlacement {
-    pub offset: Vec3,
+    /// Metres of print per model unit.
     pub scale: f32,
+    /// From model units to the world: the workspace after the placement on its floor.
+    pub transform: Transform,
     pub surface: TriangleTree,
     /// The file's up axis, for the report's points.
     up: UpAxis,
-    /// The model's longest side as shown, metres.
+    /// The model's longest side at print size, metres.
     extent: f32,
 }
 
 impl ModelPlacement {
-    pub fn new(model: &Model, profile: &PrintProfile) -> Self {
+    pub fn new(model: &Model, profile: &PrintProfile, workspace: &Workspace) -> Self {
         let scale = display_scale(model, profile);
         let (lo, hi) = model.bounds();
         let centre = ((lo + hi) / 2.0).as_vec3();
-        let offset = Vec3::new(-centre.x, -lo.y as f32, -centre.z) * scale;
+        let on_floor = Transform::from_translation(Vec3::new(-centre.x, -lo.y as f32, -centre.z) * scale)
+            .with_scale(Vec3::splat(scale));
         let corners = model.triangles.iter().map(|t| t.vertices.map(|v| model.positions[v as usize])).collect();
-        let extent = (model.opened_extent as f32 * scale).max(1e-3);
-        ModelPlacement { offset, scale, surface: TriangleTree::new(corners, 0.0), up: model.up, extent }
+        ModelPlacement {
+            scale,
+            transform: workspace.0 * on_floor,
+            surface: TriangleTree::new(corners, 0.0),
+            up: model.up,
+            extent: (model.opened_extent as f32 * scale).max(1e-3),
+        }
     }
 
-    /// A point in millimetres at print size, internal frame, in the world (millimetres are
-    /// metres / 1000 from the model's placement).
+    /// The same placement in another workspace.
+    pub fn moved(&mut self, from: &Workspace, to: &Workspace) {
+        self.transform = to.0 * Transform::from_matrix(from.0.to_matrix().inverse()) * self.transform;
+    }
+
+    /// World metres per model unit: the print scale times the workspace's.
+    fn world_per_unit(&self) -> f32 {
+        self.transform.scale.x
+    }
+
+    pub fn to_model(&self, world: Vec3) -> DVec3 {
+        self.transform.to_matrix().inverse().transform_point3(world).as_dvec3()
+    }
+
+    pub fn to_world(&self, model: DVec3) -> Vec3 {
+        self.transform.transform_point(model.as_vec3())
+    }
+
+    /// A point in millimetres at print size, internal frame, in the world.
     pub fn print_point(&self, mm: DVec3) -> Vec3 {
-        (mm / 1000.0).as_vec3() + self.offset
+        self.to_world(mm / (1000.0 * f64::from(self.scale)))
     }
 
     /// A point of the report (millimetres at print size, the file's axes) in the world.
@@ -146,26 +180,19 @@ impl ModelPlacement {
 
     /// The radius of a marker drawn on the model: `share` of its size, at least a millimetre.
     pub fn marker(&self, share: f32) -> f32 {
-        (self.extent * share).max(0.001)
-    }
-
-    pub fn to_model(&self, world: Vec3) -> DVec3 {
-        ((world - self.offset) / self.scale).as_dvec3()
-    }
-
-    pub fn to_world(&self, model: DVec3) -> Vec3 {
-        model.as_vec3() * self.scale + self.offset
+        (self.extent * self.world_per_unit() / self.scale * share).max(0.001)
     }
 
     /// Where a ray in the world first meets the model, in world coordinates, and the triangle.
     pub fn pick(&self, ray: Ray3d) -> Option<(Vec3, usize)> {
-        let hit = self.surface.ray_hits(self.to_model(ray.origin), ray.direction.as_dvec3()).into_iter().next()?;
-        Some((ray.origin + *ray.direction * hit.distance as f32 * self.scale, hit.triangle))
+        let direction = (self.transform.rotation.inverse() * *ray.direction).as_dvec3();
+        let hit = self.surface.ray_hits(self.to_model(ray.origin), direction).into_iter().next()?;
+        Some((ray.origin + *ray.direction * hit.distance as f32 * self.world_per_unit(), hit.triangle))
     }
 
     /// The triangle nearest to a point in the world, within `within` metres.
     pub fn nearest_triangle(&self, world: Vec3, within: f32) -> Option<usize> {
-        let within = f64::from(within / self.scale);
+        let within = f64::from(within / self.world_per_unit());
         self.surface.nearest_where(self.to_model(world), within, |_| true).map(|(t, _)| t)
     }
 }
@@ -212,6 +239,30 @@ fn open_models(
     }
 }
 
+/// Moves the model's placement and everything shown in its place when the workspace moves.
+fn follow_workspace(
+    workspace: Res<Workspace>,
+    placement: Option<ResMut<ModelPlacement>>,
+    mut shown: Query<&mut Transform, With<InWorkspace>>,
+    mut before: Local<Workspace>,
+) {
+    if *workspace == *before {
+        return;
+    }
+    let delta = workspace.0 * Transform::from_matrix(before.0.to_matrix().inverse());
+    if let Some(mut placement) = placement {
+        placement.moved(&before, &workspace);
+    }
+    for mut transform in &mut shown {
+        *transform = delta * *transform;
+    }
+    *before = *workspace;
+}
+
+/// Shown in the model's place: moves with the workspace.
+#[derive(Component, Default)]
+pub struct InWorkspace;
+
 /// Metres per model unit when shown: the print's own size, as the balance simulation uses.
 pub fn display_scale(model: &Model, profile: &PrintProfile) -> f32 {
     (model.print_scale(profile.target_size_mm) / 1000.0) as f32
@@ -254,6 +305,7 @@ fn show_model(
     mut commands: Commands,
     current: Res<CurrentModel>,
     profile: Res<Profile>,
+    workspace: Res<Workspace>,
     views: Query<Entity, With<ModelView>>,
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<StandardMaterial>>,
@@ -262,8 +314,8 @@ fn show_model(
         commands.entity(view).despawn();
     }
     let model = &current.model;
-    let placement = ModelPlacement::new(model, &profile.0);
-    let transform = Transform::from_translation(placement.offset).with_scale(Vec3::splat(placement.scale));
+    let placement = ModelPlacement::new(model, &profile.0, &workspace);
+    let transform = placement.transform;
     commands.insert_resource(placement);
     commands.spawn((
         ModelView,

@@ -8,8 +8,11 @@ use printready::connectedness::{self, ConnectednessAnalysis, ConnectednessFirstL
 use printready::controllers::Controller;
 use printready::cross_section::{self, CrossSection, CutView};
 use printready::export::{self, ExportPrint, PrintExport};
+use printready::grab;
 use printready::history::{self, Corrections, Edit};
-use printready::model::{self, CurrentModel, LoadStatus, ModelChanged, ModelPlacement, ModelSource, ModelView};
+use printready::model::{
+    self, CurrentModel, LoadStatus, ModelChanged, ModelPlacement, ModelSource, ModelView, Workspace,
+};
 use printready::stepper::{self, GoTo, Step};
 use printready::strength::{self, StrengthAnalysis};
 use printready::suggestions::{self, SuggestionsAnalysis};
@@ -26,7 +29,7 @@ fn create_app(source: PathBuf) -> App {
         .insert_resource(ModelSource(source))
         .add_plugins((model::plugin, connectedness::plugin, balance::plugin, strength::plugin))
         .add_plugins((suggestions::plugin, history::plugin, tools::plugin, stepper::plugin, export::plugin))
-        .add_plugins((browser::plugin, cross_section::plugin))
+        .add_plugins((browser::plugin, cross_section::plugin, grab::plugin))
         .insert_resource(Library::every(Duration::from_millis(1)));
     app
 }
@@ -399,4 +402,37 @@ fn results_that_need_no_solid_come_no_later_than_the_whole_analysis() {
         std::thread::sleep(Duration::from_millis(5));
     }
     panic!("the analyses did not finish");
+}
+
+#[test]
+fn two_hands_pulled_apart_scale_the_workspace_and_the_tools_follow() {
+    let mut app = create_app(printready::sample_model_path());
+    app.update();
+    let (left, right) = (Vec3::new(-0.1, 0.0, 0.3), Vec3::new(0.1, 0.0, 0.3));
+    let hands = [left, right].map(|at| {
+        app.world_mut().spawn((Controller { grip: true, ..default() }, Transform::from_translation(at))).id()
+    });
+    app.update();
+    // The hands twice as far apart, about the same midpoint.
+    for (hand, at) in hands.iter().zip([left * Vec3::new(2.0, 1.0, 1.0), right * Vec3::new(2.0, 1.0, 1.0)]) {
+        app.world_mut().entity_mut(*hand).get_mut::<Transform>().unwrap().translation = at;
+    }
+    app.update();
+    app.update();
+    let workspace = app.world().resource::<Workspace>().0;
+    assert!((workspace.scale.x - 2.0).abs() < 1e-5, "{workspace:?}");
+    assert!(workspace.translation.distance(Vec3::new(0.0, 0.0, -0.3)) < 1e-5, "scaled about the hands' midpoint");
+    let world = app.world_mut();
+    let view = *world.query_filtered::<&Transform, With<ModelView>>().single(world).unwrap();
+    let placement = app.world().resource::<ModelPlacement>();
+    assert_eq!(view, placement.transform, "the model is shown where the tools see it");
+    // A point on the model still maps back onto the model.
+    let on_board = on_part(&app, "board");
+    assert!(placement.nearest_triangle(on_board, 1e-4).is_some());
+
+    for hand in hands {
+        app.world_mut().entity_mut(hand).get_mut::<Controller>().unwrap().grip = false;
+    }
+    app.update();
+    assert_eq!(app.world().resource::<Workspace>().0, workspace, "letting go leaves it where it is");
 }

@@ -2,7 +2,9 @@
 //! shown live: the model is drawn as it would be with it, standing on the plate, until it is added
 //! or the slider goes back to nothing.
 
-use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelPlacement, ModelView, Profile, build_mesh};
+use crate::model::{
+    AppSystems, CurrentModel, InWorkspace, ModelChanged, ModelPlacement, ModelView, Profile, Workspace, build_mesh,
+};
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use printready_core::corrections::{Correction, History};
@@ -16,6 +18,7 @@ pub struct Draft(pub Option<Correction>);
 
 /// The model as the draft would make it.
 #[derive(Component)]
+#[require(InWorkspace)]
 pub struct DraftView;
 
 /// The draft, whether the model changed under it, the model it applies to and the profile that
@@ -26,6 +29,7 @@ struct Drafted<'w, 's> {
     changed: MessageReader<'w, 's, ModelChanged>,
     current: Option<Res<'w, CurrentModel>>,
     profile: Res<'w, Profile>,
+    workspace: Res<'w, Workspace>,
 }
 
 fn show_draft(
@@ -36,7 +40,7 @@ fn show_draft(
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<StandardMaterial>>,
 ) {
-    let Drafted { draft, mut changed, current, profile } = drafted;
+    let Drafted { draft, mut changed, current, profile, workspace } = drafted;
     let model_changed = changed.read().count() > 0;
     if !draft.is_changed() && !model_changed {
         return;
@@ -51,7 +55,7 @@ fn show_draft(
         *visibility = if shown { Visibility::Hidden } else { Visibility::Inherited };
     }
     if shown {
-        let placement = ModelPlacement::new(&drafted, &profile.0);
+        let placement = ModelPlacement::new(&drafted, &profile.0, &workspace);
         commands.spawn((
             DraftView,
             Mesh3d(meshes.add(build_mesh(&drafted))),
@@ -61,7 +65,7 @@ fn show_draft(
                 cull_mode: None,
                 ..default()
             })),
-            Transform::from_translation(placement.offset).with_scale(Vec3::splat(placement.scale)),
+            placement.transform,
         ));
     }
 }
