@@ -30,9 +30,9 @@ pub struct Controller {
     pub stick: Vec2,
 }
 
-/// The controller the mouse drives.
+/// The controller the mouse drives (its pointer is the cursor itself).
 #[derive(Component)]
-struct MouseController;
+pub struct MouseController;
 
 fn spawn_mouse_controller(mut commands: Commands) {
     commands.spawn((MouseController, Controller::default()));

@@ -1,15 +1,41 @@
-//! The history plugin: applies corrections to the current model, undoes and redoes them, and
-//! sends [`ModelChanged`] with a new revision after each, so the analyses run again.
+//! The history plugin: applies corrections to the current model, undoes and redoes them (asked for
+//! by buttons, keys, or a controller's stick pushed left or right), and sends [`ModelChanged`] with a
+//! new revision after each, so the analyses run again.
 
+use crate::controllers::Controller;
 use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelOpened, SharedSolid};
 use bevy::prelude::*;
 use printready_core::corrections::{Correction, History};
+use std::collections::HashSet;
 
 pub fn plugin(app: &mut App) {
-    app.add_message::<Edit>().init_resource::<Corrections>().add_systems(
-        Update,
-        (start_afresh.run_if(on_message::<ModelOpened>), apply_edits).chain().in_set(AppSystems::Change),
-    );
+    app.add_message::<Edit>()
+        .init_resource::<Corrections>()
+        .add_systems(Update, undo_with_the_stick.in_set(AppSystems::Input))
+        .add_systems(
+            Update,
+            (start_afresh.run_if(on_message::<ModelOpened>), apply_edits).chain().in_set(AppSystems::Change),
+        );
+}
+
+/// How far left or right a stick must be pushed to undo or redo.
+const STICK_PUSH: f32 = 0.7;
+
+/// As in the thesis: the left of a controller's touchpad or thumbstick undoes, the right redoes,
+/// once per push.
+fn undo_with_the_stick(
+    controllers: Query<(Entity, &Controller)>,
+    mut pushed: Local<HashSet<Entity>>,
+    mut edits: MessageWriter<Edit>,
+) {
+    for (entity, controller) in &controllers {
+        let x = controller.stick.x;
+        if x.abs() < STICK_PUSH / 2.0 {
+            pushed.remove(&entity);
+        } else if x.abs() >= STICK_PUSH && pushed.insert(entity) {
+            edits.write(if x < 0.0 { Edit::Undo } else { Edit::Redo });
+        }
+    }
 }
 
 /// A change to the model asked for by a tool, a button or a key.

@@ -5,7 +5,7 @@
 //! and HTC Vive, so the tools work in VR unchanged.
 
 use crate::controllers::{Controller, Hand};
-use crate::model::AppSystems;
+use crate::model::{AppSystems, Workspace};
 use bevy::prelude::*;
 use bevy_mod_openxr::action_binding::{OxrSendActionBindings, OxrSuggestActionBinding};
 use bevy_mod_openxr::action_set_attaching::OxrAttachActionSet;
@@ -17,12 +17,21 @@ use bevy_mod_xr::session::{XrSessionCreated, session_available};
 use bevy_mod_xr::spaces::XrSpaceLocationFlags;
 use std::fmt;
 
+/// Where the workspace starts in the headset: on a table in front of the user, four times print
+/// size so a 10 cm print is 40 cm across. Nothing moves the user's view; the grab moves the model.
+const TABLE_HEIGHT_M: f32 = 0.75;
+const IN_FRONT_M: f32 = 0.5;
+const START_SCALE: f32 = 4.0;
+
 pub fn plugin(app: &mut App) {
-    app.add_systems(Startup, create_actions.run_if(session_available))
-        .add_systems(OxrSendActionBindings, suggest_bindings)
-        .add_systems(XrSessionCreated, (attach_actions, spawn_hands))
-        .add_systems(PreUpdate, sync_actions.before(OxrActionSetSyncSet).run_if(openxr_session_running))
-        .add_systems(Update, read_buttons.run_if(openxr_session_running).in_set(AppSystems::Input));
+    app.insert_resource(Workspace(
+        Transform::from_xyz(0.0, TABLE_HEIGHT_M, -IN_FRONT_M).with_scale(Vec3::splat(START_SCALE)),
+    ))
+    .add_systems(Startup, create_actions.run_if(session_available))
+    .add_systems(OxrSendActionBindings, suggest_bindings)
+    .add_systems(XrSessionCreated, (attach_actions, spawn_hands))
+    .add_systems(PreUpdate, sync_actions.before(OxrActionSetSyncSet).run_if(openxr_session_running))
+    .add_systems(Update, read_buttons.run_if(openxr_session_running).in_set(AppSystems::Input));
 }
 
 /// One hand's actions.

@@ -436,3 +436,26 @@ fn two_hands_pulled_apart_scale_the_workspace_and_the_tools_follow() {
     app.update();
     assert_eq!(app.world().resource::<Workspace>().0, workspace, "letting go leaves it where it is");
 }
+
+#[test]
+fn the_stick_pushed_left_undoes_and_right_redoes_once_per_push() {
+    let mut app = create_app(printready::sample_model_path());
+    app.update();
+    let original = app.world().resource::<CurrentModel>().model.clone();
+    let pedestal = printready_core::corrections::Correction::AddPedestal { height: 2.0 };
+    app.world_mut().write_message(Edit::Apply(pedestal));
+    app.update();
+    let corrected = app.world().resource::<CurrentModel>().model.clone();
+    let hand = app.world_mut().spawn(Controller::default()).id();
+    let push = |app: &mut App, x: f32| {
+        app.world_mut().entity_mut(hand).get_mut::<Controller>().unwrap().stick = Vec2::new(x, 0.0);
+        app.update();
+        app.update();
+    };
+    push(&mut app, -1.0);
+    push(&mut app, -1.0);
+    assert_eq!(app.world().resource::<CurrentModel>().model, original, "one undo for one push held");
+    push(&mut app, 0.0);
+    push(&mut app, 1.0);
+    assert_eq!(app.world().resource::<CurrentModel>().model, corrected, "redo on the right");
+}

@@ -11,9 +11,10 @@ mod pedestal;
 mod strut;
 mod thicken;
 
-use crate::controllers::Controller;
+use crate::controllers::{Controller, MouseController};
 use crate::model::{AppSystems, CurrentModel, ModelPlacement, Profile};
 use bevy::ecs::system::SystemParam;
+use bevy::gizmos::config::GizmoConfigStore;
 use bevy::prelude::*;
 
 pub use draft::{Draft, DraftView};
@@ -26,6 +27,7 @@ pub fn plugin(app: &mut App) {
         .add_message::<GestureEnded>()
         .configure_sets(Update, ToolSystems.in_set(AppSystems::Input))
         .add_systems(Update, follow_gestures.before(ToolSystems).in_set(AppSystems::Input))
+        .add_systems(Update, draw_tips.run_if(resource_exists::<GizmoConfigStore>).in_set(AppSystems::Show))
         .add_plugins((strut::plugin, thicken::plugin, delete_component::plugin))
         .add_plugins((draft::plugin, pedestal::plugin, flatten_ground::plugin));
 }
@@ -79,6 +81,27 @@ impl Target<'_> {
     /// Whether a controller's tip is at the model.
     fn touches(&self, tip: Vec3) -> bool {
         self.placement.as_ref().is_some_and(|p| p.nearest_triangle(tip, REACH_M).is_some())
+    }
+}
+
+/// How far the aiming ray reaches ahead of a controller with the strut tool: the thesis's children
+/// did not see that the strut starts at the controller.
+const AIMING_RAY_M: f32 = 0.05;
+
+/// A dot at each hand's tip, and with the strut tool a short ray ahead of it (the mouse has its
+/// cursor).
+fn draw_tips(
+    tool: Res<Tool>,
+    controllers: Query<(&Controller, &Transform), Without<MouseController>>,
+    mut gizmos: Gizmos,
+) {
+    let colour = Color::srgb(1.0, 0.85, 0.2);
+    for (controller, at) in &controllers {
+        let radius = if controller.trigger { 0.003 } else { 0.002 };
+        gizmos.sphere(Isometry3d::from_translation(at.translation), radius, colour);
+        if *tool == Tool::Strut {
+            gizmos.line(at.translation, at.translation + at.forward() * AIMING_RAY_M, colour);
+        }
     }
 }
 
