@@ -129,8 +129,8 @@ pub struct ModelPlacement {
     pub surface: TriangleTree,
     /// The file's up axis, for the report's points.
     up: UpAxis,
-    /// The model's longest side at print size, metres.
-    extent: f32,
+    /// The model's longest side at print size.
+    extent_mm: f32,
 }
 
 impl ModelPlacement {
@@ -146,7 +146,7 @@ impl ModelPlacement {
             transform: workspace.0 * on_floor,
             surface: TriangleTree::new(corners, 0.0),
             up: model.up,
-            extent: (model.opened_extent as f32 * scale).max(1e-3),
+            extent_mm: (model.opened_extent as f32 * scale * 1000.0).max(1.0),
         }
     }
 
@@ -158,6 +158,16 @@ impl ModelPlacement {
     /// World metres per model unit: the print scale times the workspace's.
     fn world_per_unit(&self) -> f32 {
         self.transform.scale.x
+    }
+
+    /// Model units per millimetre of print.
+    pub fn model_units_per_mm(&self) -> f64 {
+        f64::from(1e-3 / self.scale)
+    }
+
+    /// A length of print, in millimetres, as shown in the world (the workspace scales it).
+    pub fn print_length(&self, mm: f64) -> f32 {
+        mm as f32 * 1e-3 * self.world_per_unit() / self.scale
     }
 
     pub fn to_model(&self, world: Vec3) -> DVec3 {
@@ -180,7 +190,7 @@ impl ModelPlacement {
 
     /// The radius of a marker drawn on the model: `share` of its size, at least a millimetre.
     pub fn marker(&self, share: f32) -> f32 {
-        (self.extent * self.world_per_unit() / self.scale * share).max(0.001)
+        self.print_length(f64::from(self.extent_mm * share)).max(0.001)
     }
 
     /// Where a ray in the world first meets the model, in world coordinates, and the triangle.

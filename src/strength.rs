@@ -63,7 +63,7 @@ fn draw_strength(
     if let Some(weakest) = result.loads.first() {
         let colour = if weakest.safety_factor < 1.0 { Color::srgb(0.9, 0.1, 0.1) } else { Color::WHITE };
         let normal = Vec3::from_array(std::array::from_fn(|a| if a == weakest.cut.axis { 1.0 } else { 0.0 }));
-        let radius = (weakest.area_mm2 / std::f64::consts::PI).sqrt() as f32 / 1000.0;
+        let radius = placement.print_length((weakest.area_mm2 / std::f64::consts::PI).sqrt());
         let rotation = Quat::from_rotation_arc(Vec3::Z, normal);
         gizmos.circle(Isometry3d::new(placement.print_point(weakest.centroid_mm), rotation), radius.max(size), colour);
     }

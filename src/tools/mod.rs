@@ -75,7 +75,7 @@ struct Target<'w> {
 impl Target<'_> {
     /// Model units per millimetre of print (the world is in metres).
     fn model_units_per_mm(&self) -> Option<f64> {
-        self.placement.as_ref().map(|p| f64::from(1e-3 / p.scale))
+        self.placement.as_ref().map(|p| p.model_units_per_mm())
     }
 
     /// Whether a controller's tip is at the model.

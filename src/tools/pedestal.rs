@@ -17,6 +17,6 @@ pub struct PedestalHeight(pub f32);
 
 fn draft_pedestal(height: Res<PedestalHeight>, placement: Option<Res<ModelPlacement>>, mut draft: ResMut<Draft>) {
     let Some(placement) = placement else { return };
-    let per_mm = f64::from(1e-3 / placement.scale);
-    draft.0 = (height.0 > 0.0).then(|| Correction::AddPedestal { height: f64::from(height.0) * per_mm });
+    let height_units = f64::from(height.0) * placement.model_units_per_mm();
+    draft.0 = (height.0 > 0.0).then_some(Correction::AddPedestal { height: height_units });
 }

@@ -3,7 +3,6 @@
 
 use super::{Gesture, GestureEnded, Target, Tool, ToolSystems};
 use crate::history::Edit;
-use crate::model::Profile;
 use bevy::prelude::*;
 use printready_core::corrections::Correction;
 use printready_core::suggestions::strut_radius_mm;
@@ -13,13 +12,13 @@ pub(super) fn plugin(app: &mut App) {
 }
 
 /// A strut shorter than this is a click, not a strut, in millimetres at print size.
-const SHORTEST_STRUT_MM: f32 = 2.0;
+const SHORTEST_STRUT_MM: f64 = 2.0;
 
 fn add_strut(mut ended: MessageReader<GestureEnded>, target: Target, mut edits: MessageWriter<Edit>) {
     let Some(per_mm) = target.model_units_per_mm() else { return };
     let Some(placement) = &target.placement else { return };
     for GestureEnded { gesture, .. } in ended.read().filter(|e| e.tool == Tool::Strut) {
-        let long_enough = gesture.start.distance(gesture.tip) >= SHORTEST_STRUT_MM * 1e-3;
+        let long_enough = gesture.start.distance(gesture.tip) >= placement.print_length(SHORTEST_STRUT_MM);
         if long_enough && target.touches(gesture.tip) {
             edits.write(Edit::Apply(Correction::AddStrut {
                 from: placement.to_model(gesture.start),
@@ -37,18 +36,19 @@ pub struct StrutPreview;
 fn show_preview(
     mut commands: Commands,
     tool: Res<Tool>,
-    profile: Res<Profile>,
+    target: Target,
     gestures: Query<&Gesture>,
     mut previews: Query<(Entity, &mut Transform), With<StrutPreview>>,
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<StandardMaterial>>,
 ) {
+    let Some(placement) = &target.placement else { return };
     let drawn: Vec<&Gesture> = gestures.iter().filter(|_| *tool == Tool::Strut).collect();
     let mut previews = previews.iter_mut();
     for gesture in drawn {
         let length = gesture.start.distance(gesture.tip).max(1e-4);
         let along = (gesture.tip - gesture.start).normalize_or(Vec3::Y);
-        let radius = (strut_radius_mm(&profile.0) * 1e-3) as f32;
+        let radius = placement.print_length(strut_radius_mm(&target.profile.0));
         let transform = Transform::from_translation((gesture.start + gesture.tip) / 2.0)
             .with_rotation(Quat::from_rotation_arc(Vec3::Y, along))
             .with_scale(Vec3::new(radius, length, radius));
