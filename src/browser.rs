@@ -1,9 +1,11 @@
 //! The browser plugin: the models in the class's folder (Blocks' save folder, `--models DIR` or the
-//! profile's `models_dir`) and in the open model's folder, newest first, rescanned every second;
-//! when the open file changes on disk (the child saved again in Blocks) it opens again by itself.
+//! profile's `models_dir`) and in the open model's folder, newest first, rescanned every second in
+//! the background; when the open file changes on disk (the child saved again in Blocks) it opens
+//! again by itself.
 
 use crate::model::{AppSystems, CurrentModel, OpenModel};
 use bevy::prelude::*;
+use bevy::tasks::{IoTaskPool, Task, futures::check_ready};
 use printready_core::library::{ModelFile, find_models};
 use std::path::PathBuf;
 use std::time::{Duration, SystemTime};
@@ -23,8 +25,19 @@ pub struct ModelFolders(pub Vec<PathBuf>);
 pub struct Library {
     pub files: Vec<ModelFile>,
     every: Timer,
+    /// The scan in progress: folders are read off the main thread, so a slow school share never
+    /// holds up a frame.
+    scanning: Option<Task<Scan>>,
     scanned: bool,
-    open_file: Option<(PathBuf, Option<SystemTime>)>,
+    open_file: Option<OpenFile>,
+}
+
+/// The open model's file and when it was last written.
+type OpenFile = (PathBuf, Option<SystemTime>);
+
+struct Scan {
+    files: Vec<ModelFile>,
+    open_file: Option<OpenFile>,
 }
 
 impl Default for Library {
@@ -39,6 +52,7 @@ impl Library {
         Library {
             files: Vec::new(),
             every: Timer::new(interval, TimerMode::Repeating),
+            scanning: None,
             scanned: false,
             open_file: None,
         }
@@ -52,21 +66,32 @@ fn scan_folders(
     mut library: ResMut<Library>,
     mut open: MessageWriter<OpenModel>,
 ) {
-    if !library.every.tick(time.delta()).just_finished() && library.scanned {
+    let due = library.every.tick(time.delta()).just_finished() || !library.scanned;
+    if let Some(task) = library.scanning.as_mut() {
+        let Some(scan) = check_ready(task) else { return };
+        library.scanning = None;
+        library.files = scan.files;
+        if let Some((path, modified)) = &scan.open_file {
+            let saved_again = matches!(&library.open_file, Some((was, before)) if was == path && before != modified);
+            if saved_again && modified.is_some() {
+                info!("{} changed on disk: opening it again", path.display());
+                open.write(OpenModel(path.clone()));
+            }
+        }
+        library.open_file = scan.open_file;
+    }
+    if !due {
         return;
     }
     library.scanned = true;
     let mut dirs = folders.0.clone();
     dirs.extend(current.as_ref().and_then(|c| c.path.parent()).map(|p| p.to_path_buf()));
-    library.files = find_models(&dirs);
-
-    let Some(current) = current else { return };
-    let modified = std::fs::metadata(&current.path).and_then(|m| m.modified()).ok();
-    let saved_again =
-        matches!(&library.open_file, Some((path, before)) if *path == current.path && *before != modified);
-    if saved_again && modified.is_some() {
-        info!("{} changed on disk: opening it again", current.path.display());
-        open.write(OpenModel(current.path.clone()));
-    }
-    library.open_file = Some((current.path.clone(), modified));
+    let open_path = current.map(|c| c.path.clone());
+    library.scanning = Some(IoTaskPool::get().spawn(async move {
+        let open_file = open_path.map(|path| {
+            let modified = std::fs::metadata(&path).and_then(|m| m.modified()).ok();
+            (path, modified)
+        });
+        Scan { files: find_models(&dirs), open_file }
+    }));
 }

@@ -304,9 +304,10 @@ fn copy_model(model: &str, dir: &std::path::Path, name: &str) -> PathBuf {
     to
 }
 
-/// Updates a few times with the clock running, so the browser rescans.
+/// Updates for a while with the clock running, so the browser rescans (in the background) several
+/// times over.
 fn rescan(app: &mut App) {
-    for _ in 0..3 {
+    for _ in 0..20 {
         std::thread::sleep(Duration::from_millis(5));
         app.update();
     }
