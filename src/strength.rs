@@ -10,9 +10,13 @@ use bevy::prelude::*;
 use printready_core::strength::{self, Strength};
 
 pub type StrengthAnalysis = Analysis<Strength>;
+/// Each triangle's colour by its safety factor, worked out in the background from the result (a
+/// large model has many triangles and cuts).
+type StrengthColours = Analysis<Vec<[f32; 3]>>;
 
 pub fn plugin(app: &mut App) {
     app.init_resource::<StrengthAnalysis>()
+        .init_resource::<StrengthColours>()
         .init_resource::<StepColours>()
         .add_systems(
             Update,
@@ -36,14 +40,21 @@ fn finish_analysis(
     current: Option<Res<CurrentModel>>,
     profile: Res<Profile>,
     mut analysis: ResMut<StrengthAnalysis>,
+    mut colouring: ResMut<StrengthColours>,
     mut colours: ResMut<StepColours>,
 ) {
     let Some(current) = current else { return };
     if analysis.finish(Some(current.revision))
         && let Some((revision, result)) = &analysis.result
     {
-        let scale = current.model.print_scale(profile.0.target_size_mm);
-        colours.0.insert(Step::Strength, (*revision, result.triangle_colours(&current.model, scale)));
+        let (model, result) = (current.model.clone(), result.clone());
+        let scale = model.print_scale(profile.0.target_size_mm);
+        colouring.start(*revision, move || result.triangle_colours(&model, scale));
+    }
+    if colouring.finish(Some(current.revision))
+        && let Some((revision, painted)) = colouring.result.take()
+    {
+        colours.0.insert(Step::Strength, (revision, painted));
     }
 }
 
