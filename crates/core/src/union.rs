@@ -293,7 +293,7 @@ fn missing_half_edges(triangles: &[([u32; 3], usize)]) -> Vec<((u32, u32), usize
 /// Closes every loop of missing half-edges with a patch: a triangle for three edges, otherwise a
 /// fan around the loop's centre. Every triangle uses each of its corners once going out and once
 /// coming in, so the missing half-edges do too and always form loops. Returns the loops closed.
-fn fill_holes(positions: &mut Vec<DVec3>, triangles: &mut Vec<([u32; 3], usize)>) -> usize {
+fn fill_holes(positions: &mut Vec<DVec3>, triangles: &mut Triangles) -> usize {
     let missing = missing_half_edges(triangles);
     let mut leaving: HashMap<u32, Vec<usize>> = HashMap::new();
     for (index, &((from, _), _)) in missing.iter().enumerate() {
@@ -333,7 +333,7 @@ fn fill_holes(positions: &mut Vec<DVec3>, triangles: &mut Vec<([u32; 3], usize)>
 
 /// Splits every triangle with an open edge at the corners that lie on that edge, so the two sides
 /// of a T-junction meet edge to edge. Repeats while that closes edges (a split can expose another).
-fn split_at_t_junctions(positions: &[DVec3], triangles: &mut Vec<([u32; 3], usize)>) {
+fn split_at_t_junctions(positions: &[DVec3], triangles: &mut Triangles) {
     let mut used = vec![false; positions.len()];
     for ([a, b, c], _) in triangles.iter() {
         for v in [a, b, c] {
