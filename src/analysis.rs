@@ -2,7 +2,12 @@
 //! result type, starts it on the async compute pool on every `ModelChanged`, and takes the result
 //! only if it is for the model still current.
 
+use crate::balance::BalanceAnalysis;
+use crate::connectedness::ConnectednessAnalysis;
 use crate::model::CurrentModel;
+use crate::strength::StrengthAnalysis;
+use crate::suggestions::SuggestionsAnalysis;
+use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use bevy::tasks::{AsyncComputeTaskPool, Task, futures::check_ready};
 use printready_core::solid::Solid;
@@ -60,5 +65,20 @@ impl<T: Send + 'static> Analysis<T> {
     /// The result, if it is for `current`.
     pub fn current(&self, current: u64) -> Option<&T> {
         self.result.as_ref().filter(|(r, _)| *r == current).map(|(_, t)| t)
+    }
+}
+
+/// Whether any analysis of the model is still running.
+#[derive(SystemParam)]
+pub struct AnalysesRunning<'w> {
+    connectedness: Res<'w, ConnectednessAnalysis>,
+    balance: Res<'w, BalanceAnalysis>,
+    strength: Res<'w, StrengthAnalysis>,
+    suggestions: Res<'w, SuggestionsAnalysis>,
+}
+
+impl AnalysesRunning<'_> {
+    pub fn any(&self) -> bool {
+        self.connectedness.busy() || self.balance.busy() || self.strength.busy() || self.suggestions.busy()
     }
 }

@@ -2,7 +2,7 @@
 //! opened, with light and the build plate under it, ruled in 10 mm squares at print size. The
 //! right mouse button orbits, the middle one pans and the wheel zooms.
 
-use crate::model::{AppSystems, ModelOpened};
+use crate::model::{AppSystems, InWorkspace, ModelOpened, Workspace};
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
 use bevy::prelude::*;
 use bevy_egui::input::EguiWantsInput;
@@ -33,10 +33,16 @@ pub const GRID_M: f32 = 0.01;
 #[derive(Default, Reflect, GizmoConfigGroup)]
 struct PlateGizmos;
 
-fn draw_grid(mut gizmos: Gizmos<PlateGizmos>) {
+/// The grid on the plate, which stands in the workspace (on a table in the headset).
+fn draw_grid(workspace: Res<Workspace>, mut gizmos: Gizmos<PlateGizmos>) {
     let cells = (PLATE_M / GRID_M).round() as u32;
-    let flat = Isometry3d::new(Vec3::new(0.0, 0.0001, 0.0), Quat::from_rotation_x(-std::f32::consts::FRAC_PI_2));
-    gizmos.grid(flat, UVec2::splat(cells), Vec2::splat(GRID_M), Color::srgba(0.8, 0.82, 0.86, 0.25));
+    let Workspace(place) = *workspace;
+    let flat = Isometry3d::new(
+        place.transform_point(Vec3::new(0.0, 0.0001, 0.0)),
+        place.rotation * Quat::from_rotation_x(-std::f32::consts::FRAC_PI_2),
+    );
+    let square = Vec2::splat(GRID_M * place.scale.x);
+    gizmos.grid(flat, UVec2::splat(cells), square, Color::srgba(0.8, 0.82, 0.86, 0.25));
 }
 
 fn spawn_camera_and_light(
@@ -52,6 +58,7 @@ fn spawn_camera_and_light(
             ..default()
         })),
         Transform::from_xyz(0.0, -0.0002, 0.0),
+        InWorkspace,
     ));
     commands.spawn((
         ViewCamera { target: Vec3::new(0.0, 0.03, 0.0), distance: 0.25, yaw: 0.51, pitch: 0.36 },
@@ -65,12 +72,15 @@ fn spawn_camera_and_light(
 }
 
 /// Frames a model when it is opened (corrections keep the view the child chose): from the front
-/// and above, far enough to see all of it.
-fn frame_model(mut opened: MessageReader<ModelOpened>, mut cameras: Query<&mut ViewCamera>) {
+/// and above, far enough to see all of it, where the workspace has it (in the headset, the window
+/// shows the table as someone beside the child would see it).
+fn frame_model(workspace: Res<Workspace>, mut opened: MessageReader<ModelOpened>, mut cameras: Query<&mut ViewCamera>) {
     let Some(ModelOpened { size, .. }) = opened.read().last() else { return };
     let size = size.max(Vec3::splat(1e-3));
+    let Workspace(place) = *workspace;
     for mut view in &mut cameras {
-        *view = ViewCamera { target: Vec3::new(0.0, size.y / 2.0, 0.0), distance: size.length() * 1.6, ..*view };
+        let target = place.transform_point(Vec3::new(0.0, size.y / 2.0, 0.0));
+        *view = ViewCamera { target, distance: size.length() * 1.6 * place.scale.x, ..*view };
     }
 }
 

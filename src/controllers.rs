@@ -3,13 +3,14 @@
 //! tip where the cursor meets the model, the left button its trigger. The VR plugin feeds the same
 //! component from OpenXR, and tests drive it directly.
 
-use crate::model::{AppSystems, ModelPlacement};
+use crate::model::{ControllerSystems, ModelPlacement};
 use bevy::prelude::*;
 use bevy::window::PrimaryWindow;
 use bevy_egui::input::EguiWantsInput;
 
 pub fn plugin(app: &mut App) {
-    app.add_systems(Startup, spawn_mouse_controller).add_systems(Update, drive_from_mouse.in_set(AppSystems::Input));
+    app.add_systems(Startup, spawn_mouse_controller)
+        .add_systems(Update, drive_from_mouse.in_set(ControllerSystems::Read));
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

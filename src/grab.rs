@@ -6,11 +6,11 @@
 //! Any [`Controller`] grabs: the VR hands, or a test.
 
 use crate::controllers::Controller;
-use crate::model::{AppSystems, Workspace};
+use crate::model::{ControllerSystems, Workspace};
 use bevy::prelude::*;
 
 pub fn plugin(app: &mut App) {
-    app.init_resource::<Workspace>().add_systems(Update, grab_workspace.in_set(AppSystems::Input));
+    app.init_resource::<Workspace>().add_systems(Update, grab_workspace.in_set(ControllerSystems::Use));
 }
 
 /// The workspace after a two-hand grab from hands at `from` to hands at `to`.

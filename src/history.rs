@@ -3,7 +3,7 @@
 //! new revision after each, so the analyses run again.
 
 use crate::controllers::Controller;
-use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelOpened, SharedSolid};
+use crate::model::{AppSystems, ControllerSystems, CurrentModel, ModelChanged, ModelOpened, SharedSolid};
 use bevy::prelude::*;
 use printready_core::corrections::{Correction, History};
 use std::collections::HashSet;
@@ -11,7 +11,7 @@ use std::collections::HashSet;
 pub fn plugin(app: &mut App) {
     app.add_message::<Edit>()
         .init_resource::<Corrections>()
-        .add_systems(Update, undo_with_the_stick.in_set(AppSystems::Input))
+        .add_systems(Update, undo_with_the_stick.in_set(ControllerSystems::Use))
         .add_systems(
             Update,
             (start_afresh.run_if(on_message::<ModelOpened>), apply_edits).chain().in_set(AppSystems::Change),

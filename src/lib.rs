@@ -22,6 +22,7 @@ pub mod strength;
 pub mod suggestions;
 pub mod tools;
 mod ui;
+pub mod world_panel;
 pub mod xr;
 
 use bevy::prelude::*;
@@ -88,6 +89,9 @@ impl Plugin for AppPlugin {
                 ui::plugin,
                 screenshot::plugin,
             ));
+        if self.headset {
+            app.add_plugins(world_panel::plugin);
+        }
         app.insert_resource(self.step);
         if let Some(path) = &self.screenshot {
             app.insert_resource(screenshot::ScreenshotRequest(path.clone()));

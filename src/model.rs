@@ -23,6 +23,12 @@ pub fn plugin(app: &mut App) {
         .init_resource::<Workspace>()
         .init_resource::<LoadStatus>()
         .configure_sets(Update, (AppSystems::Input, AppSystems::Change, AppSystems::Analyse, AppSystems::Show).chain())
+        .configure_sets(
+            Update,
+            (ControllerSystems::Read, ControllerSystems::Route, ControllerSystems::Use)
+                .chain()
+                .in_set(AppSystems::Input),
+        )
         .add_systems(Startup, open_model_source)
         .add_systems(Update, open_models.in_set(AppSystems::Change))
         .add_systems(Update, show_model.run_if(on_message::<ModelChanged>).in_set(AppSystems::Show))
@@ -37,6 +43,15 @@ pub enum AppSystems {
     Change,
     Analyse,
     Show,
+}
+
+/// The controllers' part of [`AppSystems::Input`]: devices write their controllers, a panel in the
+/// world takes the presses aimed at it, then the tools, the grab and the stick use what is left.
+#[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ControllerSystems {
+    Read,
+    Route,
+    Use,
 }
 
 /// The file the app opens at start.

@@ -2,11 +2,8 @@
 //! the analyses and the suggested fixes to finish, saves one frame and exits, so what a user sees can be checked without a
 //! person at the screen.
 
-use crate::balance::BalanceAnalysis;
-use crate::connectedness::ConnectednessAnalysis;
+use crate::analysis::AnalysesRunning;
 use crate::model::AppSystems;
-use crate::strength::StrengthAnalysis;
-use crate::suggestions::SuggestionsAnalysis;
 use bevy::prelude::*;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
 use std::path::PathBuf;
@@ -26,14 +23,11 @@ pub fn plugin(app: &mut App) {
 fn take_screenshot(
     mut commands: Commands,
     request: Res<ScreenshotRequest>,
-    connectedness: Res<ConnectednessAnalysis>,
-    balance: Res<BalanceAnalysis>,
-    strength: Res<StrengthAnalysis>,
-    suggestions: Res<SuggestionsAnalysis>,
+    running: AnalysesRunning,
     mut frames: Local<u32>,
 ) {
     // Suggestions start once the analyses are in, so a frame between them resets the count.
-    if connectedness.busy() || balance.busy() || strength.busy() || suggestions.busy() {
+    if running.any() {
         *frames = 0;
         return;
     }

@@ -2,20 +2,28 @@
 //! once), `--flat` to keep to the flat screen and `--xr` to make a missing runtime an error. In the
 //! headset it feeds one [`Controller`] per hand from OpenXR actions (the grip pose, trigger, grip
 //! and thumbstick or touchpad), bound for the Khronos simple controller, Meta Touch, Valve Index
-//! and HTC Vive, so the tools work in VR unchanged.
+//! and HTC Vive, so the tools work in VR unchanged. [`HeadsetSession`] says how the session goes:
+//! whether it was focused and how many frames were handed to the runtime with a picture.
 
 use crate::controllers::{Controller, Hand};
-use crate::model::{AppSystems, Workspace};
+use crate::model::{ControllerSystems, Workspace};
 use bevy::prelude::*;
+use bevy::render::{Render, RenderApp};
 use bevy_mod_openxr::action_binding::{OxrSendActionBindings, OxrSuggestActionBinding};
 use bevy_mod_openxr::action_set_attaching::OxrAttachActionSet;
 use bevy_mod_openxr::action_set_syncing::{OxrActionSetSyncSet, OxrSyncActionSet};
+use bevy_mod_openxr::init::should_run_frame_loop;
 use bevy_mod_openxr::openxr_session_running;
+use bevy_mod_openxr::poll_events::{OxrEventHandlerExt, OxrEventIn};
+use bevy_mod_openxr::render::end_frame;
+use bevy_mod_openxr::resources::OxrFrameState;
 use bevy_mod_openxr::resources::OxrInstance;
 use bevy_mod_openxr::session::OxrSession;
-use bevy_mod_xr::session::{XrSessionCreated, session_available};
+use bevy_mod_xr::session::{XrRenderSystems, XrSessionCreated, session_available};
 use bevy_mod_xr::spaces::XrSpaceLocationFlags;
 use std::fmt;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// Where the workspace starts in the headset: on a table in front of the user, four times print
 /// size so a 10 cm print is 40 cm across. Nothing moves the user's view; the grab moves the model.
@@ -24,6 +32,12 @@ const IN_FRONT_M: f32 = 0.5;
 const START_SCALE: f32 = 4.0;
 
 pub fn plugin(app: &mut App) {
+    let session = HeadsetSession::default();
+    app.sub_app_mut(RenderApp).insert_resource(session.clone()).add_systems(
+        Render,
+        count_submitted_frame.after(end_frame).in_set(XrRenderSystems::PostRender).run_if(should_run_frame_loop),
+    );
+    app.insert_resource(session).add_oxr_event_handler(note_focus);
     app.insert_resource(Workspace(
         Transform::from_xyz(0.0, TABLE_HEIGHT_M, -IN_FRONT_M).with_scale(Vec3::splat(START_SCALE)),
     ))
@@ -31,7 +45,52 @@ pub fn plugin(app: &mut App) {
     .add_systems(OxrSendActionBindings, suggest_bindings)
     .add_systems(XrSessionCreated, (attach_actions, spawn_hands))
     .add_systems(PreUpdate, sync_actions.before(OxrActionSetSyncSet).run_if(openxr_session_running))
-    .add_systems(Update, read_buttons.run_if(openxr_session_running).in_set(AppSystems::Input));
+    .add_systems(
+        Update,
+        read_buttons.run_if(openxr_session_running).in_set(ControllerSystems::Read).in_set(ReadHeadset),
+    );
+}
+
+/// Where the headset's controllers are read, for what must come after (a test's stand-in hands).
+#[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ReadHeadset;
+
+/// How the headset session goes, shared with the render world that hands the frames over.
+#[derive(Resource, Clone, Default)]
+pub struct HeadsetSession {
+    focused: Arc<AtomicBool>,
+    frames_submitted: Arc<AtomicU64>,
+}
+
+impl HeadsetSession {
+    /// Whether the runtime has given the session the headset's input and display (FOCUSED).
+    pub fn was_focused(&self) -> bool {
+        self.focused.load(Ordering::Relaxed)
+    }
+
+    /// Frames ended with a picture for the headset.
+    pub fn frames_submitted(&self) -> u64 {
+        self.frames_submitted.load(Ordering::Relaxed)
+    }
+}
+
+fn note_focus(event: OxrEventIn, session: Res<HeadsetSession>) {
+    if let openxr::Event::SessionStateChanged(change) = *event
+        && change.state() == openxr::SessionState::FOCUSED
+    {
+        session.focused.store(true, Ordering::Relaxed);
+    }
+}
+
+/// Counts the frames just ended with the picture's layers (the runtime asked for them); says so
+/// for the first and every 300th.
+fn count_submitted_frame(session: Res<HeadsetSession>, frame: Res<OxrFrameState>) {
+    if frame.should_render {
+        let n = session.frames_submitted.fetch_add(1, Ordering::Relaxed) + 1;
+        if n == 1 || n.is_multiple_of(300) {
+            info!("XR frames submitted: {n}");
+        }
+    }
 }
 
 /// One hand's actions.

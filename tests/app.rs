@@ -2,6 +2,8 @@
 //! binary links all of Bevy.
 
 use bevy::prelude::*;
+use bevy_egui::egui;
+use bevy_egui::input::EguiInputEvent;
 use printready::balance::{self, BalanceAnalysis, BalanceFirstLook};
 use printready::browser::{self, Library};
 use printready::connectedness::{self, ConnectednessAnalysis, ConnectednessFirstLook};
@@ -17,6 +19,7 @@ use printready::stepper::{self, GoTo, Step};
 use printready::strength::{self, StrengthAnalysis};
 use printready::suggestions::{self, SuggestionsAnalysis};
 use printready::tools::{self, Draft, DraftView, PedestalHeight, StrutPreview, Tool};
+use printready::world_panel::{self, PanelPointer, WorldPanel};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -459,4 +462,57 @@ fn the_stick_pushed_left_undoes_and_right_redoes_once_per_push() {
     push(&mut app, 0.0);
     push(&mut app, 1.0);
     assert_eq!(app.world().resource::<CurrentModel>().model, corrected, "redo on the right");
+}
+
+#[test]
+fn a_controller_aimed_at_the_world_panel_clicks_it_and_the_tools_never_see_the_press() {
+    let mut app = create_app(printready::sample_model_path());
+    app.init_asset::<Image>().add_message::<EguiInputEvent>().add_plugins(world_panel::plugin);
+    app.update();
+    let world = app.world_mut();
+    let (panel, &at) = world.query::<(&WorldPanel, &Transform)>().single(world).unwrap();
+    let panel = *panel;
+    // Aimed at the panel's middle from 30 cm in front of it, and pressed.
+    let from = at.translation + at.back() * 0.3;
+    let controller = app
+        .world_mut()
+        .spawn((Controller::default(), Transform::from_translation(from).looking_at(at.translation, Vec3::Y)))
+        .id();
+    let press = |app: &mut App, trigger: bool| {
+        app.world_mut().get_mut::<Controller>(controller).unwrap().trigger = trigger;
+        app.update();
+        let world = app.world_mut();
+        let events: Vec<egui::Event> = world
+            .resource_mut::<Messages<EguiInputEvent>>()
+            .drain()
+            .filter(|e| e.context == panel.context)
+            .map(|e| e.event)
+            .collect();
+        (events, world.get::<Controller>(controller).unwrap().trigger)
+    };
+    let middle = egui::pos2(450.0, 360.0);
+    let near_middle = |pos: &egui::Pos2| pos.distance(middle) < 1e-3;
+    let (events, tools_see) = press(&mut app, true);
+    assert!(
+        matches!(&events[..], [egui::Event::PointerMoved(to), egui::Event::PointerButton { pos, pressed: true, .. }]
+            if near_middle(to) && near_middle(pos)),
+        "the pointer is moved to the middle, then pressed: {events:?}"
+    );
+    assert!(!tools_see, "the press belongs to the panel");
+    let hit = app.world().resource::<PanelPointer>().0.map(|(e, world, _)| (e, world));
+    assert_eq!(hit.map(|(e, _)| e), Some(controller));
+    assert!(hit.unwrap().1.distance(at.translation) < 1e-5);
+    // Still held while turned away from the panel: still the panel's, let go where it was.
+    app.world_mut().get_mut::<Transform>(controller).unwrap().rotate_y(std::f32::consts::PI);
+    let (events, tools_see) = press(&mut app, true);
+    assert_eq!(events, [egui::Event::PointerGone]);
+    assert!(!tools_see);
+    let (events, _) = press(&mut app, false);
+    assert!(
+        matches!(&events[..], [egui::Event::PointerButton { pressed: false, pos, .. }] if near_middle(pos)),
+        "{events:?}"
+    );
+    // A press away from the panel goes to the tools.
+    let (events, tools_see) = press(&mut app, true);
+    assert!(events.is_empty() && tools_see);
 }

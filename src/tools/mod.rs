@@ -12,7 +12,7 @@ mod strut;
 mod thicken;
 
 use crate::controllers::{Controller, MouseController};
-use crate::model::{AppSystems, CurrentModel, ModelPlacement, Profile};
+use crate::model::{AppSystems, ControllerSystems, CurrentModel, ModelPlacement, Profile};
 use bevy::ecs::system::SystemParam;
 use bevy::gizmos::config::GizmoConfigStore;
 use bevy::prelude::*;
@@ -25,8 +25,8 @@ pub use strut::StrutPreview;
 pub fn plugin(app: &mut App) {
     app.init_resource::<Tool>()
         .add_message::<GestureEnded>()
-        .configure_sets(Update, ToolSystems.in_set(AppSystems::Input))
-        .add_systems(Update, follow_gestures.before(ToolSystems).in_set(AppSystems::Input))
+        .configure_sets(Update, ToolSystems.in_set(ControllerSystems::Use))
+        .add_systems(Update, follow_gestures.before(ToolSystems).in_set(ControllerSystems::Use))
         .add_systems(Update, draw_tips.run_if(resource_exists::<GizmoConfigStore>).in_set(AppSystems::Show))
         .add_plugins((strut::plugin, thicken::plugin, delete_component::plugin))
         .add_plugins((draft::plugin, pedestal::plugin, flatten_ground::plugin));

@@ -1,0 +1,251 @@
+//! The whole app in a real OpenXR session: run under `../shared/tools/run-with-monado.sh` (Monado's
+//! simulated headset and two simulated controllers), as `.ci/run` does. Without a runtime it says
+//! so and passes, so a plain `cargo test` needs no headset.
+//!
+//! The session must reach FOCUSED, hand frames to the runtime, and put the simulated controllers'
+//! poses on their `Controller` entities. The simulated controllers press nothing, so the test then
+//! drives the right hand's `Controller` as the tools see it: it clicks a step on the panel in the
+//! world, draws a strut, takes it back with the stick, and grabs the workspace with both hands.
+
+use bevy::camera::RenderTarget;
+use bevy::prelude::*;
+use bevy::render::view::screenshot::{Screenshot, save_to_disk};
+use printready::AppPlugin;
+use printready::analysis::AnalysesRunning;
+use printready::controllers::{Controller, Hand, MouseController};
+use printready::grab::two_hand_grab;
+use printready::history::Corrections;
+use printready::model::{ControllerSystems, CurrentModel, ModelPlacement, Workspace};
+use printready::stepper::Step;
+use printready::tools::{Gesture, Tool};
+use printready::world_panel::{PANEL_M, PANEL_PIXELS, PanelPointer, WorldPanel};
+use printready::xr::{HeadsetSession, ReadHeadset};
+use std::process::ExitCode;
+
+/// Where Monado's simulated controllers are held.
+const LEFT_AT: Vec3 = Vec3::new(-0.2, 1.3, -0.5);
+const RIGHT_AT: Vec3 = Vec3::new(0.2, 1.3, -0.5);
+/// Where the panel shows the "2. One piece" step, in egui points: below the model's name and size
+/// and the import step, as the flat screen's panel has it.
+const ONE_PIECE_BUTTON: Vec2 = Vec2::new(80.0, 134.0);
+/// Frames each part of the rehearsal holds its pose: the tools and the panel see a change a frame
+/// or two after it is made.
+const HOLD: u32 = 4;
+/// Frames to wait for the session before giving up.
+const MOST_FRAMES: u32 = 3000;
+
+fn main() -> ExitCode {
+    if let Err(why) = printready::xr::probe_runtime() {
+        println!("headset test skipped: {why} (it runs under run-with-monado.sh in .ci/run)");
+        return ExitCode::SUCCESS;
+    }
+    let mut app = App::new();
+    app.add_plugins(AppPlugin {
+        model: printready::sample_model_path(),
+        screenshot: None,
+        step: Step::Import,
+        profile: Default::default(),
+        model_folders: Vec::new(),
+        language: printready::lang::Language::En,
+        headset: true,
+    })
+    .add_systems(Update, rehearse.in_set(ControllerSystems::Read).after(ReadHeadset));
+    match app.run() {
+        AppExit::Success => {
+            println!("headset test passed");
+            ExitCode::SUCCESS
+        }
+        AppExit::Error(_) => ExitCode::FAILURE,
+    }
+}
+
+/// The rehearsal's parts, in order.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum Part {
+    #[default]
+    WaitForSession,
+    ClickStep,
+    DrawStrut,
+    UndoWithStick,
+    GrabWithBothHands,
+}
+
+#[derive(Default)]
+struct Rehearsal {
+    part: Part,
+    /// Frames into the part.
+    frame: u32,
+    frames: u32,
+    /// The model and workspace when the part began.
+    model_revision: u64,
+    workspace: Transform,
+}
+
+/// What the rehearsal reads and drives.
+#[derive(bevy::ecs::system::SystemParam)]
+struct Stage<'w, 's> {
+    session: Res<'w, HeadsetSession>,
+    hands: Query<'w, 's, (&'static mut Controller, &'static mut Transform, Has<Gesture>), Without<MouseController>>,
+    panel: Query<'w, 's, &'static Transform, (With<WorldPanel>, Without<Controller>)>,
+    pointer: Res<'w, PanelPointer>,
+    current: Option<Res<'w, CurrentModel>>,
+    placement: Option<Res<'w, ModelPlacement>>,
+    corrections: Res<'w, Corrections>,
+    step: Res<'w, Step>,
+    tool: ResMut<'w, Tool>,
+    workspace: Res<'w, Workspace>,
+    running: AnalysesRunning<'w>,
+}
+
+impl Stage<'_, '_> {
+    fn hand(&mut self, hand: Hand) -> (Mut<'_, Controller>, Mut<'_, Transform>, bool) {
+        self.hands.iter_mut().find(|(c, _, _)| c.hand == hand).expect("a controller per hand")
+    }
+
+    /// Puts a hand at `at`, pointing along `towards`, with its trigger, grip and stick as given.
+    fn pose(&mut self, hand: Hand, at: Vec3, towards: Vec3, trigger: bool, grip: bool, stick_x: f32) {
+        let (mut controller, mut transform, _) = self.hand(hand);
+        *transform = Transform::from_translation(at).looking_to(towards, Vec3::Y);
+        (controller.trigger, controller.grip, controller.stick) = (trigger, grip, Vec2::new(stick_x, 0.0));
+    }
+
+    fn revision(&self) -> u64 {
+        self.current.as_ref().map_or(0, |c| c.revision)
+    }
+
+    /// The middle of a triangle of the model's part of that name, in the world.
+    fn on_part(&self, part: &str) -> Vec3 {
+        let model = &self.current.as_ref().expect("a model").model;
+        let t = model.triangles.iter().find(|t| model.parts[t.part as usize] == part).expect("the part");
+        let centre = t.vertices.iter().map(|&v| model.positions[v as usize]).sum::<bevy::math::DVec3>() / 3.0;
+        self.placement.as_ref().expect("a model").to_world(centre)
+    }
+}
+
+fn fail(exit: &mut MessageWriter<AppExit>, why: String) {
+    eprintln!("headset test failed: {why}");
+    exit.write(AppExit::error());
+}
+
+fn rehearse(
+    mut stage: Stage,
+    mut rehearsal: Local<Rehearsal>,
+    mut exit: MessageWriter<AppExit>,
+    mut commands: Commands,
+    panel_picture: Query<&RenderTarget, With<bevy_egui::PrimaryEguiContext>>,
+) {
+    rehearsal.frames += 1;
+    if rehearsal.frames > MOST_FRAMES {
+        return fail(&mut exit, format!("still at {:?} after {MOST_FRAMES} frames", rehearsal.part));
+    }
+    let frame = rehearsal.frame;
+    rehearsal.frame += 1;
+    let next = |rehearsal: &mut Rehearsal, stage: &Stage, part: Part| {
+        *rehearsal = Rehearsal {
+            part,
+            frame: 0,
+            frames: rehearsal.frames,
+            model_revision: stage.revision(),
+            workspace: stage.workspace.0,
+        };
+    };
+    match rehearsal.part {
+        Part::WaitForSession => {
+            let tracked = |stage: &mut Stage, hand, at: Vec3| stage.hand(hand).1.translation.distance(at) < 1e-3;
+            let ready = stage.session.was_focused()
+                && stage.session.frames_submitted() >= 30
+                && tracked(&mut stage, Hand::Left, LEFT_AT)
+                && tracked(&mut stage, Hand::Right, RIGHT_AT)
+                && stage.current.is_some()
+                && !stage.running.any();
+            if ready {
+                println!(
+                    "focused, {} frames submitted, the controllers at {LEFT_AT} and {RIGHT_AT}",
+                    stage.session.frames_submitted()
+                );
+                next(&mut rehearsal, &stage, Part::ClickStep);
+            }
+        }
+        Part::ClickStep => {
+            let panel = *stage.panel.single().expect("the panel in the world");
+            let share = ONE_PIECE_BUTTON / PANEL_PIXELS.as_vec2() - 0.5;
+            let button = panel.transform_point(Vec3::new(share.x * PANEL_M.x, -share.y * PANEL_M.y, 0.0));
+            let from = button + panel.back() * 0.3;
+            let trigger = (HOLD..2 * HOLD).contains(&frame);
+            stage.pose(Hand::Right, from, button - from, trigger, false, 0.0);
+            if frame == HOLD && stage.pointer.0.is_none_or(|(_, _, at)| at.distance(ONE_PIECE_BUTTON) > 1.0) {
+                return fail(&mut exit, format!("the ray at the button points at {:?}", stage.pointer.0));
+            }
+            if trigger && stage.hand(Hand::Right).2 {
+                return fail(&mut exit, "a press on the panel reached the tools".into());
+            }
+            if frame == 2 * HOLD - 1 {
+                // What the child sees on the panel as the trigger goes down, kept as CI's artifact.
+                if let Ok(RenderTarget::Image(picture)) = panel_picture.single() {
+                    commands
+                        .spawn(Screenshot::image(picture.handle.clone()))
+                        .observe(save_to_disk("target/xr-panel.png"));
+                }
+            }
+            if frame == 4 * HOLD {
+                if *stage.step != Step::Connectedness {
+                    return fail(&mut exit, format!("the click on the panel left the step at {:?}", *stage.step));
+                }
+                println!("the right controller's ray clicked \"One piece\" on the panel");
+                next(&mut rehearsal, &stage, Part::DrawStrut);
+            }
+        }
+        Part::DrawStrut => {
+            *stage.tool = Tool::Strut;
+            let (board, fulcrum) = (stage.on_part("board"), stage.on_part("fulcrum"));
+            let (at, trigger) = match frame / HOLD {
+                0 => (board, true),
+                1 => ((board + fulcrum) / 2.0, true),
+                2 => (fulcrum, true),
+                _ => (fulcrum, false),
+            };
+            stage.pose(Hand::Right, at, Vec3::NEG_Z, trigger, false, 0.0);
+            if frame == 5 * HOLD {
+                let parts = stage.current.as_ref().map_or(0, |c| c.model.parts.len());
+                if stage.revision() != rehearsal.model_revision + 1 || !stage.corrections.history.can_undo() {
+                    return fail(&mut exit, format!("no strut from {board} to {fulcrum} ({parts} parts)"));
+                }
+                println!("the right controller drew a strut from {board} to {fulcrum}: {parts} parts");
+                next(&mut rehearsal, &stage, Part::UndoWithStick);
+            }
+        }
+        Part::UndoWithStick => {
+            let stick = if frame < HOLD { -1.0 } else { 0.0 };
+            stage.pose(Hand::Right, RIGHT_AT, Vec3::NEG_Z, false, false, stick);
+            if frame == 3 * HOLD {
+                if stage.revision() != rehearsal.model_revision + 1 || !stage.corrections.history.can_redo() {
+                    return fail(&mut exit, "the stick pushed left did not undo the strut".into());
+                }
+                println!("the stick pushed left undid the strut");
+                next(&mut rehearsal, &stage, Part::GrabWithBothHands);
+            }
+        }
+        Part::GrabWithBothHands => {
+            // Both grips held, then the hands twice as far apart and turned a quarter round.
+            let from = [LEFT_AT, RIGHT_AT];
+            let middle = (LEFT_AT + RIGHT_AT) / 2.0;
+            let to = [middle + Vec3::new(0.0, 0.0, 0.4), middle - Vec3::new(0.0, 0.0, 0.4)];
+            let at = if frame < HOLD { from } else { to };
+            let grip = frame < 2 * HOLD;
+            stage.pose(Hand::Left, at[0], Vec3::NEG_Z, false, grip, 0.0);
+            stage.pose(Hand::Right, at[1], Vec3::NEG_Z, false, grip, 0.0);
+            if frame == 3 * HOLD {
+                let expected = two_hand_grab(rehearsal.workspace, from, to);
+                let got = stage.workspace.0;
+                let near = got.translation.distance(expected.translation) < 1e-4
+                    && got.scale.distance(expected.scale) < 1e-4
+                    && got.rotation.angle_between(expected.rotation) < 1e-3;
+                if !near {
+                    return fail(&mut exit, format!("the grab left the workspace at {got:?}, not {expected:?}"));
+                }
+                println!("the two-hand grab scaled the workspace to {:.2} and turned it", got.scale.x);
+                exit.write(AppExit::Success);
+            }
+        }
+    }
+}
