@@ -6,7 +6,7 @@
 //! whether it was focused and how many frames were handed to the runtime with a picture.
 
 use crate::controllers::{Controller, Hand};
-use crate::model::{ControllerSystems, Workspace};
+use crate::model::{ControllerSystems, Profile, Workspace};
 use bevy::prelude::*;
 use bevy::render::{Render, RenderApp};
 use bevy_mod_openxr::action_binding::{OxrSendActionBindings, OxrSuggestActionBinding};
@@ -26,10 +26,20 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// Where the workspace starts in the headset: on a table in front of the user, four times print
-/// size so a 10 cm print is 40 cm across. Nothing moves the user's view; the grab moves the model.
+/// size so a 10 cm print is 40 cm across, smaller where the play area is small. Nothing moves the
+/// user's view; the grab moves the model.
 const TABLE_HEIGHT_M: f32 = 0.75;
 const IN_FRONT_M: f32 = 0.5;
 const START_SCALE: f32 = 4.0;
+/// The most of the play area's shorter side the model takes at the start.
+const PLAY_AREA_SHARE: f32 = 0.3;
+
+/// The workspace's scale at the start: four times print size, or less so the model's longest side
+/// (`print_m` at print size) takes at most [`PLAY_AREA_SHARE`] of the play area's shorter side.
+pub fn start_scale(print_m: f32, play_area_m: Option<Vec2>) -> f32 {
+    let fits = play_area_m.map_or(f32::INFINITY, |area| PLAY_AREA_SHARE * area.min_element() / print_m.max(1e-3));
+    START_SCALE.min(fits)
+}
 
 pub fn plugin(app: &mut App) {
     let session = HeadsetSession::default();
@@ -43,7 +53,7 @@ pub fn plugin(app: &mut App) {
     ))
     .add_systems(Startup, create_actions.run_if(session_available))
     .add_systems(OxrSendActionBindings, suggest_bindings)
-    .add_systems(XrSessionCreated, (attach_actions, spawn_hands))
+    .add_systems(XrSessionCreated, (attach_actions, spawn_hands, fit_to_play_area))
     .add_systems(PreUpdate, sync_actions.before(OxrActionSetSyncSet).run_if(openxr_session_running))
     .add_systems(
         Update,
@@ -181,6 +191,20 @@ fn sync_actions(actions: Option<Res<XrActions>>, mut sync: MessageWriter<OxrSync
     }
 }
 
+/// Makes the model's start size fit the play area the runtime reports (the stage's bounds).
+fn fit_to_play_area(session: Res<OxrSession>, profile: Res<Profile>, mut workspace: ResMut<Workspace>) {
+    let bounds = session.reference_space_bounds_rect(openxr::ReferenceSpaceType::STAGE).ok().flatten();
+    let play_area = bounds.map(|b| Vec2::new(b.width, b.height));
+    let scale = start_scale(profile.0.target_size_mm as f32 / 1000.0, play_area);
+    match play_area {
+        Some(area) => {
+            info!("the play area is {:.1} by {:.1} m: the model starts at {scale:.1} times print size", area.x, area.y)
+        }
+        None => info!("the runtime gives no play area: the model starts at {scale:.1} times print size"),
+    }
+    workspace.0.scale = Vec3::splat(scale);
+}
+
 /// A controller entity per hand, its transform following the hand's grip pose.
 fn spawn_hands(actions: Option<Res<XrActions>>, session: Res<OxrSession>, mut commands: Commands) {
     let Some(actions) = actions else { return };
@@ -283,6 +307,14 @@ pub fn probe_runtime() -> Result<String, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_model_starts_at_four_times_print_size_unless_the_play_area_is_small() {
+        assert_eq!(start_scale(0.1, None), 4.0);
+        assert_eq!(start_scale(0.1, Some(Vec2::new(3.0, 2.0))), 4.0);
+        // A 1 m by 1.5 m corner of a classroom: a 10 cm print starts 30 cm across, three times.
+        assert!((start_scale(0.1, Some(Vec2::new(1.0, 1.5))) - 3.0).abs() < 1e-6);
+    }
 
     #[test]
     fn the_choice_and_the_runtime_decide_where_it_runs() {
