@@ -5,6 +5,7 @@
 
 pub mod analysis;
 pub mod balance;
+pub mod balance_sim;
 pub mod browser;
 mod camera;
 pub mod cli;
@@ -20,6 +21,7 @@ mod screenshot;
 pub mod stepper;
 pub mod strength;
 pub mod suggestions;
+mod third_party;
 pub mod tools;
 mod ui;
 pub mod world_panel;
@@ -73,6 +75,7 @@ impl Plugin for AppPlugin {
                 model::plugin,
                 connectedness::plugin,
                 balance::plugin,
+                balance_sim::plugin,
                 strength::plugin,
                 suggestions::plugin,
                 history::plugin,

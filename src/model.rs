@@ -151,10 +151,7 @@ pub struct ModelPlacement {
 impl ModelPlacement {
     pub fn new(model: &Model, profile: &PrintProfile, workspace: &Workspace) -> Self {
         let scale = display_scale(model, profile);
-        let (lo, hi) = model.bounds();
-        let centre = ((lo + hi) / 2.0).as_vec3();
-        let on_floor = Transform::from_translation(Vec3::new(-centre.x, -lo.y as f32, -centre.z) * scale)
-            .with_scale(Vec3::splat(scale));
+        let on_floor = on_the_floor(model, profile);
         let corners = model.triangles.iter().map(|t| t.vertices.map(|v| model.positions[v as usize])).collect();
         ModelPlacement {
             scale,
@@ -282,6 +279,15 @@ fn follow_workspace(
         *transform = delta * *transform;
     }
     *before = *workspace;
+}
+
+/// From model units to the world at the workspace's origin: at print size, on the floor (y = 0),
+/// centred over the origin.
+pub fn on_the_floor(model: &Model, profile: &PrintProfile) -> Transform {
+    let scale = display_scale(model, profile);
+    let (lo, hi) = model.bounds();
+    let centre = ((lo + hi) / 2.0).as_vec3();
+    Transform::from_translation(Vec3::new(-centre.x, -lo.y as f32, -centre.z) * scale).with_scale(Vec3::splat(scale))
 }
 
 /// Shown in the model's place: moves with the workspace.

@@ -1,0 +1,418 @@
+//! The balance_sim plugin: the model dropped on a floor in Rapier at print scale (a 100 mm print
+//! is 0.1 m, gravity 9.81 m/s²), so a child sees an unbalanced model fall over. The body's
+//! collider is the model's convex hull (on a flat floor what a model stands on is the convex hull
+//! of its contacts, so the hull tips exactly where the model does), and its mass, centre of mass
+//! and inertia are the balance analysis's as-printed figures. Started from the balance step; a
+//! replay drops it again, a nudge tilts a balanced model over its tipping edge by a little less
+//! than its tipping angle, and closing puts the model back with no new analysis.
+//! [`simulate`] runs the same physics without a window for `printready simulate`.
+
+use crate::balance::BalanceAnalysis;
+use crate::model::{AppSystems, CurrentModel, ModelPlacement, ModelView, Profile, Workspace};
+use crate::stepper::Step;
+use crate::third_party::rapier::{self, SUBSTEPS, step_seconds};
+use bevy::math::DVec3;
+use bevy::prelude::*;
+use bevy_rapier3d::prelude::{
+    Collider, ColliderMassProperties, Friction, MassProperties, PhysicsSet, Restitution, RigidBody, TimestepMode,
+    Velocity,
+};
+use printready_core::balance::Balance;
+use printready_core::{Model, PrintProfile};
+
+pub fn plugin(app: &mut App) {
+    app.add_plugins(physics)
+        .add_message::<Simulate>()
+        .add_systems(Update, (close_when_stale, run_requests).chain().in_set(AppSystems::Change))
+        .add_systems(Update, show_pose.run_if(resource_exists::<Fall>).in_set(AppSystems::Show));
+}
+
+/// Rapier and the measuring of the fall: what the app and `printready simulate` share.
+pub fn physics(app: &mut App) {
+    rapier::plugin(app);
+    app.add_systems(PostUpdate, measure_fall.after(PhysicsSet::Writeback).run_if(resource_exists::<Fall>));
+}
+
+/// The simulated step `printready simulate` and the tests take: a sixtieth of a second.
+pub const FIXED_STEP_S: f32 = 1.0 / 60.0;
+/// Tilted further than this at the end, the model fell over.
+const FELL_DEG: f32 = 10.0;
+/// Slower than this (metres and radians a second), the model is still...
+const STILL_M_S: f32 = 0.002;
+const STILL_RAD_S: f32 = 0.05;
+/// ...and still this long, it is at rest.
+const REST_S: f32 = 0.25;
+const FRICTION: f32 = 0.5;
+
+/// What the simulation drops: the model's hull at print size (metres, Y up, standing on the floor
+/// at y = 0 as the model plugin places it at the workspace's origin), its as-printed mass, centre
+/// of mass and inertia, and the analysis's floor hull and tipping edge.
+#[derive(Clone, Debug)]
+pub struct Drop {
+    points: Vec<Vec3>,
+    mass_kg: f32,
+    centre_of_mass: Vec3,
+    /// About the centre of mass, kg m², the world's axes.
+    inertia: Mat3,
+    floor_hull: Vec<Vec3>,
+    floor_hull_mm: Vec<[f64; 3]>,
+    tip_edge: [Vec3; 2],
+    tip_angle_deg: f32,
+    /// From model units to the simulation's world.
+    placed: Transform,
+}
+
+impl Drop {
+    /// The model as the balance analysis weighed it, or `None` when it has nothing to stand on.
+    pub fn new(model: &Model, balance: &Balance, profile: &PrintProfile) -> Option<Drop> {
+        let placed = crate::model::on_the_floor(model, profile);
+        let units_per_mm = 1.0 / (1000.0 * f64::from(crate::model::display_scale(model, profile)));
+        let world =
+            |mm: [f64; 3]| placed.transform_point((model.up.to_internal(DVec3::from(mm)) * units_per_mm).as_vec3());
+        let points: Vec<Vec3> = model.positions.iter().map(|p| placed.transform_point(p.as_vec3())).collect();
+        // The file's axes in the world's: a metre along each, from the origin.
+        let origin = world([0.0; 3]);
+        let axes = Mat3::from_cols_array_2d(&[0, 1, 2].map(|i| {
+            let mut metre = [0.0; 3];
+            metre[i] = 1000.0;
+            (world(metre) - origin).normalize().to_array()
+        }));
+        let inertia_file =
+            Mat3::from_cols_array_2d(&balance.inertia_print.map(|row| row.map(|x| x as f32))).transpose();
+        let usable = balance.mass_g > 0.0 && points.len() >= 4 && balance.floor_hull_mm.len() >= 2;
+        usable.then(|| Drop {
+            points,
+            mass_kg: (balance.mass_g / 1000.0) as f32,
+            centre_of_mass: world(balance.com_print_mm),
+            inertia: axes * inertia_file * axes.transpose(),
+            floor_hull: balance.floor_hull_mm.iter().map(|p| world(*p)).collect(),
+            floor_hull_mm: balance.floor_hull_mm.clone(),
+            tip_edge: balance.tip_edge_mm.map(world),
+            tip_angle_deg: balance.tip_angle_deg as f32,
+            placed,
+        })
+    }
+
+    /// Where the body starts: standing as modelled, or nudged over its tipping edge by a little
+    /// less than its tipping angle (a model that already falls is not nudged).
+    fn start(&self, start: Start) -> Transform {
+        let nudge = match start {
+            Start::Upright => 0.0,
+            Start::Nudged => (self.tip_angle_deg - (self.tip_angle_deg / 4.0).min(2.0)).max(0.0),
+        };
+        let [a, b] = self.tip_edge;
+        let Ok(axis) = Dir3::new(b - a) else { return Transform::IDENTITY };
+        // Of the two ways about the edge, the one that lifts the centre of mass towards it.
+        let turned = |sign: f32| {
+            Transform::from_translation(a)
+                * Transform::from_rotation(Quat::from_axis_angle(*axis, sign * nudge.to_radians()))
+                * Transform::from_translation(-a)
+        };
+        let beyond = |t: Transform| {
+            let com = t.transform_point(self.centre_of_mass) - a;
+            (com - axis.dot(com) * *axis).with_y(0.0).length()
+        };
+        [turned(1.0), turned(-1.0)].into_iter().min_by(|p, q| beyond(*p).total_cmp(&beyond(*q))).unwrap()
+    }
+
+    /// The floor hull's edge (index of its first corner) a fall along `direction` goes over: the
+    /// one facing most that way.
+    fn edge_facing(&self, direction: Vec3) -> usize {
+        let n = self.floor_hull.len();
+        let middle = self.floor_hull.iter().sum::<Vec3>() / n as f32;
+        let facing = |i: usize| {
+            let (a, b) = (self.floor_hull[i], self.floor_hull[(i + 1) % n]);
+            let along = (b - a).normalize_or_zero();
+            let mut out = Vec3::new(-along.z, 0.0, along.x);
+            if out.dot((a + b) / 2.0 - middle) < 0.0 {
+                out = -out;
+            }
+            out.dot(direction.with_y(0.0).normalize_or_zero())
+        };
+        (0..n).max_by(|&i, &j| facing(i).total_cmp(&facing(j))).unwrap_or(0)
+    }
+}
+
+/// How the model starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Start {
+    Upright,
+    Nudged,
+}
+
+/// What the panel asks of the simulation.
+#[derive(Message, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Simulate {
+    /// Drop the current model (again: a replay), as it stands or nudged.
+    Start(Start),
+    /// Put the model back.
+    Close,
+}
+
+/// A simulation under way: the body, the floor, and how the fall goes so far.
+#[derive(Resource, Debug)]
+pub struct Fall {
+    pub drop: Drop,
+    pub start: Start,
+    /// The model revision dropped.
+    pub revision: u64,
+    body: Entity,
+    floor: Entity,
+    pub elapsed_s: f32,
+    pub tilt_deg: f32,
+    pub pose: Transform,
+    still_since: Option<f32>,
+}
+
+impl Fall {
+    /// Spawns the floor and the body and starts the clock.
+    pub fn spawn(commands: &mut Commands, drop: Drop, start: Start, revision: u64) -> Option<Fall> {
+        let collider = Collider::convex_hull(&drop.points)?;
+        let mass = MassProperties::from_rapier(bevy_rapier3d::rapier::dynamics::MassProperties::with_inertia_matrix(
+            drop.centre_of_mass,
+            drop.mass_kg,
+            drop.inertia,
+        ));
+        let pose = drop.start(start);
+        let floor = commands
+            .spawn((
+                RigidBody::Fixed,
+                Collider::cuboid(5.0, 0.05, 5.0),
+                Friction::coefficient(FRICTION),
+                Transform::from_xyz(0.0, -0.05, 0.0),
+            ))
+            .id();
+        let body = commands
+            .spawn((
+                RigidBody::Dynamic,
+                collider,
+                ColliderMassProperties::MassProperties(mass),
+                Friction::coefficient(FRICTION),
+                Restitution::coefficient(0.0),
+                Velocity::zero(),
+                pose,
+            ))
+            .id();
+        Some(Fall {
+            drop,
+            start,
+            revision,
+            body,
+            floor,
+            elapsed_s: 0.0,
+            tilt_deg: tilt_deg(pose),
+            pose,
+            still_since: None,
+        })
+    }
+
+    fn despawn(&self, commands: &mut Commands) {
+        commands.entity(self.body).despawn();
+        commands.entity(self.floor).despawn();
+    }
+
+    /// The model is tilted so far that it has fallen over.
+    pub fn fell(&self) -> bool {
+        self.tilt_deg > FELL_DEG
+    }
+
+    /// When the model came to rest, in simulated seconds, if it has.
+    pub fn rest_seconds(&self) -> Option<f32> {
+        self.still_since.filter(|since| self.elapsed_s - since >= REST_S)
+    }
+
+    /// The floor hull's edge it fell over (file axes, millimetres), if it fell.
+    pub fn tip_edge_mm(&self) -> Option<[[f64; 3]; 2]> {
+        self.fell().then(|| {
+            let moved = self.pose.transform_point(self.drop.centre_of_mass) - self.drop.centre_of_mass;
+            let i = self.drop.edge_facing(moved);
+            let hull = &self.drop.floor_hull_mm;
+            [hull[i], hull[(i + 1) % hull.len()]]
+        })
+    }
+}
+
+/// How far a pose leans from upright, in degrees.
+fn tilt_deg(pose: Transform) -> f32 {
+    (pose.rotation * Vec3::Y).angle_between(Vec3::Y).to_degrees()
+}
+
+fn measure_fall(
+    mut fall: ResMut<Fall>,
+    bodies: Query<(&Transform, &Velocity)>,
+    mode: Res<TimestepMode>,
+    time: Res<Time>,
+) {
+    let Ok((pose, velocity)) = bodies.get(fall.body) else { return };
+    fall.elapsed_s += step_seconds(&mode, &time);
+    fall.pose = *pose;
+    fall.tilt_deg = tilt_deg(*pose);
+    let still = velocity.linear.length() < STILL_M_S && velocity.angular.length() < STILL_RAD_S;
+    fall.still_since = if still { Some(fall.still_since.unwrap_or(fall.elapsed_s)) } else { None };
+}
+
+/// The outcome of a simulation without a window.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    pub fell: bool,
+    pub final_tilt_deg: f32,
+    pub tip_edge_mm: Option<[[f64; 3]; 2]>,
+    pub rest_seconds: Option<f32>,
+    pub pose: Transform,
+}
+
+/// Drops the model for `seconds` of simulated time in fixed steps, with no window: the same
+/// physics as the app, the same result every time.
+pub fn simulate(drop: Drop, start: Start, seconds: f32) -> Option<Outcome> {
+    let mut app = App::new();
+    app.add_plugins((MinimalPlugins, TransformPlugin, physics))
+        .insert_resource(TimestepMode::Fixed { dt: FIXED_STEP_S, substeps: SUBSTEPS });
+    app.finish();
+    app.cleanup();
+    app.update();
+    let world = app.world_mut();
+    let fall = Fall::spawn(&mut world.commands(), drop, start, 0)?;
+    world.flush();
+    world.insert_resource(fall);
+    for _ in 0..(seconds / FIXED_STEP_S).round() as u32 {
+        app.update();
+    }
+    let fall = app.world().resource::<Fall>();
+    Some(Outcome {
+        fell: fall.fell(),
+        final_tilt_deg: fall.tilt_deg,
+        tip_edge_mm: fall.tip_edge_mm(),
+        rest_seconds: fall.rest_seconds(),
+        pose: fall.pose,
+    })
+}
+
+/// Ends the simulation when the model it dropped is no longer the one shown, or the child has
+/// left the balance step.
+fn close_when_stale(
+    mut commands: Commands,
+    fall: Option<Res<Fall>>,
+    step: Res<Step>,
+    current: Option<Res<CurrentModel>>,
+    mut requests: MessageWriter<Simulate>,
+) {
+    let Some(fall) = fall else { return };
+    let stale = current.is_none_or(|c| c.revision != fall.revision);
+    if stale {
+        // The model view is shown anew for the new revision: nothing to put back.
+        fall.despawn(&mut commands);
+        commands.remove_resource::<Fall>();
+    } else if *step != Step::Balance {
+        requests.write(Simulate::Close);
+    }
+}
+
+fn run_requests(
+    mut commands: Commands,
+    mut requests: MessageReader<Simulate>,
+    fall: Option<Res<Fall>>,
+    current: Option<Res<CurrentModel>>,
+    analysis: Res<BalanceAnalysis>,
+    profile: Res<Profile>,
+    placement: Option<Res<ModelPlacement>>,
+    mut views: Query<&mut Transform, With<ModelView>>,
+) {
+    let Some(request) = requests.read().last().copied() else { return };
+    if let Some(fall) = &fall {
+        fall.despawn(&mut commands);
+        commands.remove_resource::<Fall>();
+    }
+    match request {
+        Simulate::Close => {
+            if let Some(placement) = placement {
+                for mut view in &mut views {
+                    *view = placement.transform;
+                }
+            }
+        }
+        Simulate::Start(start) => {
+            let Some(current) = current else { return };
+            let Some(balance) = analysis.current(current.revision) else { return };
+            let dropped = Drop::new(&current.model, balance, &profile.0)
+                .and_then(|drop| Fall::spawn(&mut commands, drop, start, current.revision));
+            match dropped {
+                Some(fall) => commands.insert_resource(fall),
+                None => warn!("the model has no hull to simulate"),
+            }
+        }
+    }
+}
+
+/// The model where the body is, in the workspace.
+fn show_pose(fall: Res<Fall>, workspace: Res<Workspace>, mut views: Query<&mut Transform, With<ModelView>>) {
+    for mut view in &mut views {
+        *view = workspace.0 * fall.pose * fall.drop.placed;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use printready_core::import::{ImportOptions, load_path};
+    use printready_core::solid::Solid;
+
+    /// A bundled test model and the balance analysis's verdict on it.
+    fn weighed(name: &str) -> (Drop, Balance) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models").join(name);
+        let model = load_path(&path, &ImportOptions::default()).unwrap().model;
+        let profile = PrintProfile::default();
+        let balance = printready_core::balance::analyse(&model, &Solid::build(&model, &profile), &profile);
+        (Drop::new(&model, &balance, &profile).expect("something to drop"), balance)
+    }
+
+    #[test]
+    fn what_falls_in_the_analysis_falls_over_its_named_edge() {
+        // The overhang's box reaches the floor first: turned about its foot's outer edge, the box's
+        // far end (40 mm out, 20 mm up at file size) touches down at atan(20 / 40), and it rests
+        // there as the print would. The tower lies down past 45 degrees.
+        let overhang_rests_deg = (20.0f32 / 40.0).atan().to_degrees();
+        for (name, lies_at_deg) in
+            [("leaning-tower.obj", 45.0..=91.0), ("overhang.obj", overhang_rests_deg - 0.5..=overhang_rests_deg + 0.5)]
+        {
+            let (drop, balance) = weighed(name);
+            let outcome = simulate(drop, Start::Upright, 3.0).unwrap();
+            assert!(balance.margin_mm < 0.0);
+            assert!(outcome.fell && lies_at_deg.contains(&outcome.final_tilt_deg), "{name}: {outcome:?}");
+            assert_eq!(outcome.tip_edge_mm.map(sorted), Some(sorted(balance.tip_edge_mm)), "{name}");
+            assert!(outcome.rest_seconds.is_some(), "{name} comes to rest: {outcome:?}");
+        }
+    }
+
+    #[test]
+    fn what_stands_in_the_analysis_stays_within_a_degree() {
+        for name in ["cube.obj", "slide.obj", "seesaw.obj"] {
+            let (drop, balance) = weighed(name);
+            let outcome = simulate(drop, Start::Upright, 3.0).unwrap();
+            assert!(balance.margin_mm > 0.0);
+            assert!(!outcome.fell && outcome.final_tilt_deg < 1.0, "{name}: {outcome:?}");
+            assert_eq!(outcome.tip_edge_mm, None);
+        }
+    }
+
+    #[test]
+    fn a_nudged_model_that_stands_rocks_back() {
+        let (drop, balance) = weighed("seesaw.obj");
+        let start = drop.start(Start::Nudged);
+        let lean = tilt_deg(start);
+        assert!((lean - (balance.tip_angle_deg as f32 - 2.0)).abs() < 0.01, "tilted {lean}");
+        let outcome = simulate(drop, Start::Nudged, 3.0).unwrap();
+        assert!(outcome.final_tilt_deg < 1.0, "{outcome:?}");
+    }
+
+    #[test]
+    fn the_same_drop_twice_ends_in_the_same_pose() {
+        let (drop, _) = weighed("leaning-tower.obj");
+        let first = simulate(drop.clone(), Start::Upright, 1.5).unwrap();
+        assert_eq!(first, simulate(drop, Start::Upright, 1.5).unwrap());
+    }
+
+    fn sorted(mut edge: [[f64; 3]; 2]) -> [[f64; 3]; 2] {
+        edge.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        edge
+    }
+}
