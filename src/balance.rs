@@ -4,6 +4,7 @@
 //! tip over in orange.
 
 use crate::analysis::Analysis;
+use crate::balance_sim::Fall;
 use crate::model::{AppSystems, CurrentModel, ModelChanged, ModelPlacement, Profile};
 use crate::stepper::Step;
 use bevy::gizmos::config::GizmoConfigStore;
@@ -60,6 +61,7 @@ fn draw_balance(
     current: Option<Res<CurrentModel>>,
     analysis: Res<BalanceAnalysis>,
     placement: Option<Res<ModelPlacement>>,
+    fall: Option<Res<Fall>>,
     mut gizmos: Gizmos,
 ) {
     let (Some(current), Some(placement)) = (current, placement) else { return };
@@ -69,11 +71,14 @@ fn draw_balance(
     if let Some(first) = hull.first() {
         gizmos.linestrip(hull.iter().copied().chain(std::iter::once(*first)), Color::WHITE);
     }
-    let com = world(result.com_print_mm);
-    let floor = hull.first().map_or(com.y, |p| p.y);
     let radius = placement.marker(1.0 / 60.0);
-    gizmos.sphere(Isometry3d::from_translation(com), radius, Color::srgb(0.9, 0.1, 0.1));
-    gizmos.line(com, Vec3::new(com.x, floor, com.z), Color::srgb(0.9, 0.1, 0.1));
+    // While the model is let go it moves away from where it was weighed: its floor stays drawn.
+    if fall.is_none() {
+        let com = world(result.com_print_mm);
+        let floor = hull.first().map_or(com.y, |p| p.y);
+        gizmos.sphere(Isometry3d::from_translation(com), radius, Color::srgb(0.9, 0.1, 0.1));
+        gizmos.line(com, Vec3::new(com.x, floor, com.z), Color::srgb(0.9, 0.1, 0.1));
+    }
     // The edge it would tip over, raised a hair so the plate does not hide it.
     let orange = Color::srgb(1.0, 0.55, 0.1);
     let [a, b] = result.tip_edge_mm.map(|p| world(p) + Vec3::Y * 0.0005);

@@ -23,7 +23,12 @@ use printready_core::{Model, PrintProfile};
 pub fn plugin(app: &mut App) {
     app.add_plugins(physics)
         .add_message::<Simulate>()
-        .add_systems(Update, (close_when_stale, run_requests).chain().in_set(AppSystems::Change))
+        .add_systems(
+            Update,
+            (drop_when_weighed.run_if(resource_exists::<DropWhenWeighed>), close_when_stale, run_requests)
+                .chain()
+                .in_set(AppSystems::Change),
+        )
         .add_systems(Update, show_pose.run_if(resource_exists::<Fall>).in_set(AppSystems::Show));
 }
 
@@ -35,13 +40,16 @@ pub fn physics(app: &mut App) {
 
 /// The simulated step `printready simulate` and the tests take: a sixtieth of a second.
 pub const FIXED_STEP_S: f32 = 1.0 / 60.0;
-/// Tilted further than this at the end, the model fell over.
-const FELL_DEG: f32 = 10.0;
+/// Tilted further than this at the end, the model fell over: one that stands stays within a
+/// degree, one that tips over its edge comes to rest on another part of itself, a few degrees
+/// over at least (the loaded cantilever on its arm's end, 5.7 degrees).
+const FELL_DEG: f32 = 2.0;
 /// Slower than this (metres and radians a second), the model is still...
 const STILL_M_S: f32 = 0.002;
 const STILL_RAD_S: f32 = 0.05;
 /// ...and still this long, it is at rest.
 const REST_S: f32 = 0.25;
+/// PLA on a table.
 const FRICTION: f32 = 0.5;
 
 /// What the simulation drops: the model's hull at print size (metres, Y up, standing on the floor
@@ -159,6 +167,8 @@ pub struct Fall {
     body: Entity,
     floor: Entity,
     pub elapsed_s: f32,
+    /// How far it leaned at the start (a nudge), and leans now, in degrees.
+    pub start_tilt_deg: f32,
     pub tilt_deg: f32,
     pub pose: Transform,
     still_since: Option<f32>,
@@ -193,6 +203,7 @@ impl Fall {
                 pose,
             ))
             .id();
+        let start_tilt_deg = tilt_deg(pose);
         Some(Fall {
             drop,
             start,
@@ -200,7 +211,8 @@ impl Fall {
             body,
             floor,
             elapsed_s: 0.0,
-            tilt_deg: tilt_deg(pose),
+            start_tilt_deg,
+            tilt_deg: start_tilt_deg,
             pose,
             still_since: None,
         })
@@ -285,6 +297,22 @@ pub fn simulate(drop: Drop, start: Start, seconds: f32) -> Option<Outcome> {
         rest_seconds: fall.rest_seconds(),
         pose: fall.pose,
     })
+}
+
+/// Asks for the model to be dropped once the balance analysis has weighed it (`--simulate`).
+#[derive(Resource)]
+pub struct DropWhenWeighed;
+
+fn drop_when_weighed(
+    mut commands: Commands,
+    current: Option<Res<CurrentModel>>,
+    analysis: Res<BalanceAnalysis>,
+    mut requests: MessageWriter<Simulate>,
+) {
+    if current.is_some_and(|c| analysis.current(c.revision).is_some()) {
+        requests.write(Simulate::Start(Start::Upright));
+        commands.remove_resource::<DropWhenWeighed>();
+    }
 }
 
 /// Ends the simulation when the model it dropped is no longer the one shown, or the child has

@@ -1,6 +1,7 @@
-//! The command line: `check` and `export` run the same core as the app, so a teacher can check a
-//! whole class's folder at once.
+//! The command line: `check`, `export`, `fix` and `simulate` run the same core and physics as the
+//! app, so a teacher can check a whole class's folder at once.
 
+use crate::balance_sim::{Drop, Start, simulate};
 use crate::lang::Language;
 use crate::stepper::Step;
 use crate::xr::{Display, XrChoice, choose, probe_runtime};
@@ -12,6 +13,8 @@ use printready_core::export::{ExportFormat, Exported, export as export_shells, e
 use printready_core::import::{ImportOptions, load_path};
 use printready_core::library::blocks_save_folders;
 use printready_core::report::{CheckReport, ModelReport};
+use printready_core::solid::Solid;
+use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -40,6 +43,10 @@ pub struct Cli {
     /// The step to open at: import, connectedness, balance, strength or export.
     #[arg(long, value_name = "STEP")]
     pub step: Option<Step>,
+    /// Open at the balance step and let the model go as soon as it is weighed (for a screenshot,
+    /// or a demonstration on an open day).
+    #[arg(long, conflicts_with = "step")]
+    pub simulate: bool,
     /// The folder of the class's models (Blocks' save folder, or the profile's `models_dir`, otherwise).
     #[arg(long, value_name = "DIR")]
     pub models: Option<PathBuf>,
@@ -83,7 +90,8 @@ pub fn open_app(cli: Cli) -> ExitCode {
     crate::run_app(crate::AppPlugin {
         model: cli.model.unwrap_or_else(crate::sample_model_path),
         screenshot: cli.screenshot,
-        step: cli.step.unwrap_or_default(),
+        step: if cli.simulate { Step::Balance } else { cli.step.unwrap_or_default() },
+        simulate: cli.simulate,
         profile,
         model_folders,
         language: cli.lang.unwrap_or_else(Language::of_system),
@@ -99,6 +107,9 @@ pub enum Command {
     Export(ExportArgs),
     /// Correct a model with the suggested fixes and export it (exit 0 approved, 1 still rejected).
     Fix(FixArgs),
+    /// Drop models on a floor in the physics simulation and say which fall over (exit 0 all
+    /// stand, 1 one falls, 2 unreadable).
+    Simulate(SimulateArgs),
 }
 
 /// Options every command that reads a model shares.
@@ -165,6 +176,23 @@ pub struct FixArgs {
     /// Write the shells as modelled, overlapping, instead of their union as one closed surface.
     #[arg(long)]
     pub shells: bool,
+    #[command(flatten)]
+    pub options: ModelOptions,
+}
+
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    #[arg(required = true, value_name = "MODEL")]
+    pub models: Vec<PathBuf>,
+    /// Simulated seconds.
+    #[arg(long, default_value_t = 3.0, value_name = "S")]
+    pub seconds: f32,
+    /// Tilt each model over its tipping edge by a little less than its tipping angle first.
+    #[arg(long)]
+    pub nudge: bool,
+    /// One JSON document for the whole run instead of a line per model.
+    #[arg(long)]
+    pub json: bool,
     #[command(flatten)]
     pub options: ModelOptions,
 }
@@ -294,6 +322,94 @@ fn write(
         println!("{sentence}");
     }
     Ok(done)
+}
+
+/// One model's simulation, as `simulate --json` writes it.
+#[derive(Serialize, Debug)]
+#[serde(untagged)]
+enum Simulated {
+    Done {
+        file: String,
+        fell: bool,
+        final_tilt_deg: f32,
+        /// The floor hull's edge it fell over; null when it stands.
+        tip_edge_mm: Option<[[f64; 3]; 2]>,
+        /// When it came to rest; null when it still moves at the end.
+        rest_seconds: Option<f32>,
+        /// The balance analysis's stability margin, for comparison: negative when it says it falls.
+        margin_mm: f64,
+    },
+    Failed {
+        file: String,
+        error: String,
+    },
+}
+
+fn simulate_one(path: &Path, args: &SimulateArgs, profile: &PrintProfile) -> Simulated {
+    let file = display(path);
+    let failed = |error: String| Simulated::Failed { file: file.clone(), error };
+    let model = match load_path(path, &args.options.import()) {
+        Ok(loaded) => loaded.model,
+        Err(e) => return failed(format!("cannot be read: {e}")),
+    };
+    let balance = printready_core::balance::analyse(&model, &Solid::build(&model, profile), profile);
+    let start = if args.nudge { Start::Nudged } else { Start::Upright };
+    let outcome = Drop::new(&model, &balance, profile).and_then(|drop| simulate(drop, start, args.seconds));
+    match outcome {
+        Some(o) => Simulated::Done {
+            file: file.clone(),
+            fell: o.fell,
+            final_tilt_deg: o.final_tilt_deg,
+            tip_edge_mm: o.tip_edge_mm,
+            rest_seconds: o.rest_seconds,
+            margin_mm: balance.margin_mm,
+        },
+        None => failed("has nothing to stand on: no solid to simulate".to_owned()),
+    }
+}
+
+pub fn simulate_models(args: &SimulateArgs) -> ExitCode {
+    exit_status(run_simulate(args))
+}
+
+fn run_simulate(args: &SimulateArgs) -> Result<u8, String> {
+    let profile = args.options.profile()?;
+    if !(args.seconds.is_finite() && args.seconds > 0.0) {
+        return Err(format!("--seconds must be a positive number, not {}", args.seconds));
+    }
+    let simulated: Vec<Simulated> = args.models.iter().map(|path| simulate_one(path, args, &profile)).collect();
+    if args.json {
+        let json = serde_json::json!({ "models": simulated });
+        println!("{}", serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?);
+    } else {
+        for model in &simulated {
+            println!("{}", simulated_line(model, args.seconds));
+        }
+    }
+    let status = |m: &Simulated| match m {
+        Simulated::Failed { .. } => ERROR,
+        Simulated::Done { fell: true, .. } => REJECTED,
+        Simulated::Done { .. } => OK,
+    };
+    Ok(simulated.iter().map(status).max().unwrap_or(OK))
+}
+
+/// One line for a person: did it fall, over which edge, and where it came to rest.
+fn simulated_line(model: &Simulated, seconds: f32) -> String {
+    match model {
+        Simulated::Failed { file, error } => format!("{file}: {error}"),
+        Simulated::Done { file, fell, final_tilt_deg, tip_edge_mm, rest_seconds, .. } => {
+            let rest = rest_seconds
+                .map_or_else(|| format!("still moving after {seconds} s"), |s| format!("at rest after {s:.2} s"));
+            match (fell, tip_edge_mm) {
+                (true, Some([a, b])) => format!(
+                    "{file}: falls over the edge from ({:.1}, {:.1}, {:.1}) to ({:.1}, {:.1}, {:.1}) mm and lies tilted {final_tilt_deg:.1} degrees, {rest}",
+                    a[0], a[1], a[2], b[0], b[1], b[2]
+                ),
+                _ => format!("{file}: stands, tilted {final_tilt_deg:.1} degrees, {rest}"),
+            }
+        }
+    }
 }
 
 pub fn export(args: &ExportArgs) -> ExitCode {

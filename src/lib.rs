@@ -43,6 +43,8 @@ pub struct AppPlugin {
     pub screenshot: Option<PathBuf>,
     /// The step to open at (`--step`), so a screenshot can show any step's view.
     pub step: stepper::Step,
+    /// Drop the model in the balance test as soon as it is weighed (`--simulate`).
+    pub simulate: bool,
     pub profile: printready_core::PrintProfile,
     /// The class's folders the browser lists.
     pub model_folders: Vec<PathBuf>,
@@ -96,6 +98,9 @@ impl Plugin for AppPlugin {
             app.add_plugins(world_panel::plugin);
         }
         app.insert_resource(self.step);
+        if self.simulate {
+            app.insert_resource(balance_sim::DropWhenWeighed);
+        }
         if let Some(path) = &self.screenshot {
             app.insert_resource(screenshot::ScreenshotRequest(path.clone()));
         }

@@ -10,6 +10,7 @@ fn main() -> ExitCode {
         Some(Command::Check(args)) => printready::cli::check(&args),
         Some(Command::Export(args)) => printready::cli::export(&args),
         Some(Command::Fix(args)) => printready::cli::fix(&args),
+        Some(Command::Simulate(args)) => printready::cli::simulate_models(&args),
         None => printready::cli::open_app(cli),
     }
 }

@@ -3,6 +3,7 @@
 //! person at the screen.
 
 use crate::analysis::AnalysesRunning;
+use crate::balance_sim::{DropWhenWeighed, Fall};
 use crate::model::AppSystems;
 use bevy::prelude::*;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
@@ -24,10 +25,14 @@ fn take_screenshot(
     mut commands: Commands,
     request: Res<ScreenshotRequest>,
     running: AnalysesRunning,
+    fall: Option<Res<Fall>>,
+    drop_asked: Option<Res<DropWhenWeighed>>,
     mut frames: Local<u32>,
 ) {
     // Suggestions start once the analyses are in, so a frame between them resets the count.
-    if running.any() {
+    // A model let go (`--simulate`) is shown where it comes to rest.
+    let falling = drop_asked.is_some() || fall.is_some_and(|f| f.rest_seconds().is_none());
+    if running.any() || falling {
         *frames = 0;
         return;
     }

@@ -4,6 +4,7 @@
 //! Ctrl+Y), and for the teacher an "export anyway".
 
 use crate::balance::{BalanceAnalysis, BalanceFirstLook};
+use crate::balance_sim::{Fall, Simulate, Start};
 use crate::browser::Library;
 use crate::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook};
 use crate::cross_section::{CrossSection, CutView};
@@ -162,6 +163,8 @@ struct Editing<'w> {
     flatten: ResMut<'w, FlattenPercent>,
     draft: Res<'w, Draft>,
     plane: ResMut<'w, CrossSection>,
+    fall: Option<Res<'w, Fall>>,
+    simulate: MessageWriter<'w, Simulate>,
 }
 
 fn show_panel(
@@ -250,6 +253,7 @@ fn show_panel(
                     let mm_per_unit = current.model.print_scale(analyses.profile.0.target_size_mm);
                     fixes(ui, analysed, revision, mm_per_unit, &analyses, &mut editing);
                     if analysed == Step::Balance {
+                        test_balance(ui, t, revision, &analyses, &mut editing);
                         foot(ui, t, &mut editing);
                     }
                     if analysed == Step::Strength {
@@ -353,6 +357,36 @@ fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, mm_per_unit: f64, analyse
         }
         None => {}
     }
+}
+
+/// The balance test: let the model go and watch it stand or fall; again, a nudge, and back.
+fn test_balance(ui: &mut egui::Ui, t: &Texts, revision: u64, analyses: &Analyses, editing: &mut Editing) {
+    let Some(balance) = analyses.balance.current(revision) else { return };
+    ui.separator();
+    let Some(fall) = &editing.fall else {
+        if ui.button(t.get("test_balance")).clicked() {
+            editing.simulate.write(Simulate::Start(Start::Upright));
+        }
+        return;
+    };
+    let angle = |deg: f32| ("angle", format!("{deg:.0}"));
+    ui.label(match (fall.rest_seconds(), fall.fell(), fall.start) {
+        (None, _, _) => t.get("sim_watch").to_owned(),
+        (Some(_), true, _) => t.fill("sim_fell", &[angle(fall.tilt_deg)]),
+        (Some(_), false, Start::Nudged) => t.fill("sim_nudged", &[angle(fall.start_tilt_deg)]),
+        (Some(_), false, Start::Upright) => t.get("sim_stands").to_owned(),
+    });
+    ui.horizontal(|ui| {
+        if ui.button(t.get("sim_again")).clicked() {
+            editing.simulate.write(Simulate::Start(Start::Upright));
+        }
+        if balance.tip_angle_deg > 0.0 && ui.button(t.get("sim_nudge")).clicked() {
+            editing.simulate.write(Simulate::Start(Start::Nudged));
+        }
+        if ui.button(t.get("sim_close")).clicked() {
+            editing.simulate.write(Simulate::Close);
+        }
+    });
 }
 
 /// Sliders for a pedestal and for flattening the foot, the model shown with them as they move.

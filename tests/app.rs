@@ -4,7 +4,9 @@
 use bevy::prelude::*;
 use bevy_egui::egui;
 use bevy_egui::input::EguiInputEvent;
+use bevy_rapier3d::plugin::TimestepMode;
 use printready::balance::{self, BalanceAnalysis, BalanceFirstLook};
+use printready::balance_sim::{self, Fall, Simulate, Start};
 use printready::browser::{self, Library};
 use printready::connectedness::{self, ConnectednessAnalysis, ConnectednessFirstLook};
 use printready::controllers::Controller;
@@ -515,4 +517,54 @@ fn a_controller_aimed_at_the_world_panel_clicks_it_and_the_tools_never_see_the_p
     // A press away from the panel goes to the tools.
     let (events, tools_see) = press(&mut app, true);
     assert!(events.is_empty() && tools_see);
+}
+
+/// The app with the balance simulation, stepping a sixtieth of a second each update.
+fn create_app_with_physics(source: PathBuf) -> App {
+    let mut app = create_app(source);
+    app.add_plugins((TransformPlugin, balance_sim::plugin))
+        .insert_resource(TimestepMode::Fixed { dt: balance_sim::FIXED_STEP_S, substeps: 4 });
+    app
+}
+
+/// Lets the model go from the balance step and runs three simulated seconds.
+fn drop_for_three_seconds(app: &mut App, start: Start) -> (bool, f32) {
+    run_until_idle(app);
+    app.world_mut().write_message(GoTo(Step::Balance));
+    app.world_mut().write_message(Simulate::Start(start));
+    for _ in 0..(3.0 / balance_sim::FIXED_STEP_S) as usize {
+        app.update();
+    }
+    let fall = app.world().resource::<Fall>();
+    (fall.fell(), fall.tilt_deg)
+}
+
+#[test]
+fn rapier_tips_an_unbalanced_model_and_closing_puts_it_back_without_a_new_analysis() {
+    let mut app = create_app_with_physics(asset("leaning-tower.obj"));
+    let (fell, tilt) = drop_for_three_seconds(&mut app, Start::Upright);
+    assert!(fell && tilt > 45.0, "the tower lies down: {tilt} degrees");
+    let world = app.world_mut();
+    let shown = *world.query_filtered::<&Transform, With<ModelView>>().single(world).unwrap();
+    let placed = app.world().resource::<ModelPlacement>().transform;
+    assert!(shown.rotation.angle_between(placed.rotation) > 0.7, "the model is shown where it fell");
+
+    let revision = app.world().resource::<CurrentModel>().revision;
+    app.world_mut().write_message(Simulate::Close);
+    app.update();
+    assert!(app.world().get_resource::<Fall>().is_none());
+    let world = app.world_mut();
+    let shown = *world.query_filtered::<&Transform, With<ModelView>>().single(world).unwrap();
+    assert_eq!(shown, placed, "back in its place");
+    assert_eq!(app.world().resource::<CurrentModel>().revision, revision, "no new revision");
+    assert!(!app.world().resource::<BalanceAnalysis>().busy(), "and no new analysis");
+}
+
+#[test]
+fn rapier_leaves_a_balanced_model_standing_even_after_a_nudge() {
+    for start in [Start::Upright, Start::Nudged] {
+        let mut app = create_app_with_physics(printready::sample_model_path());
+        let (fell, tilt) = drop_for_three_seconds(&mut app, start);
+        assert!(!fell && tilt < 1.0, "{start:?}: {tilt} degrees");
+    }
 }

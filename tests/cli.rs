@@ -258,3 +258,28 @@ fn xr_without_a_runtime_is_an_error_and_says_why() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("--xr needs an OpenXR runtime"), "{err}");
 }
+
+#[test]
+fn simulate_json_says_what_falls_over_which_edge_in_the_schema() {
+    let broken = tempfile::NamedTempFile::with_suffix(".obj").unwrap();
+    std::fs::write(broken.path(), "v 0 0 nan\nf 1 2 3\n").unwrap();
+    let out =
+        printready(&["simulate", "--json", &asset("leaning-tower.obj"), &sample(), broken.path().to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2), "an unreadable model is an error");
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    let [tower, seesaw, broken] = json["models"].as_array().unwrap().as_slice() else { panic!("{json:#}") };
+    assert_eq!(tower["fell"], true);
+    assert!(tower["final_tilt_deg"].as_f64().unwrap() > 45.0);
+    assert!(tower["margin_mm"].as_f64().unwrap() < 0.0);
+    assert_eq!(tower["tip_edge_mm"], serde_json::json!([[20.0, 0.0, 0.0], [20.0, 0.0, 20.0]]));
+    assert!(tower["rest_seconds"].as_f64().unwrap() < 3.0);
+    assert_eq!(seesaw["fell"], false);
+    assert!(seesaw["final_tilt_deg"].as_f64().unwrap() < 1.0);
+    assert_eq!(seesaw["tip_edge_mm"], serde_json::Value::Null);
+    assert!(broken["error"].as_str().unwrap().contains("cannot be read"), "{broken}");
+
+    let out = printready(&["simulate", &sample(), "--nudge"]);
+    assert_eq!(out.status.code(), Some(0), "a nudged seesaw stands back up");
+    assert!(String::from_utf8_lossy(&out.stdout).contains("stands"));
+}

@@ -44,6 +44,7 @@ fn main() -> ExitCode {
         model: printready::sample_model_path(),
         screenshot: None,
         step: Step::Import,
+        simulate: false,
         profile: Default::default(),
         model_folders: Vec::new(),
         language: printready::lang::Language::En,
