@@ -1,8 +1,9 @@
 //! The balance_sim plugin: the model dropped on a floor in Rapier at print scale (a 100 mm print
 //! is 0.1 m, gravity 9.81 m/s²), so a child sees an unbalanced model fall over. The body's
-//! collider is the model's convex hull (on a flat floor what a model stands on is the convex hull
-//! of its contacts, so the hull tips exactly where the model does), and its mass, centre of mass
-//! and inertia are the balance analysis's as-printed figures. Started from the balance step; a
+//! collider is the convex hull of the model as printed, its first layer flat (on a flat floor
+//! what a model stands on is the convex hull of its contacts, so the hull tips exactly where the
+//! model does), and its mass, centre of mass and inertia are the balance analysis's as-printed
+//! figures. Started from the balance step; a
 //! replay drops it again, a nudge tilts a balanced model over its tipping edge by a little less
 //! than its tipping angle, and closing puts the model back with no new analysis.
 //! [`simulate`] runs the same physics without a window for `printready simulate`.
@@ -49,6 +50,8 @@ const STILL_M_S: f32 = 0.002;
 const STILL_RAD_S: f32 = 0.05;
 /// ...and still this long, it is at rest.
 const REST_S: f32 = 0.25;
+/// The balls at the foot's corners: a twentieth of a millimetre.
+const FOOT_BALL_M: f32 = 0.00005;
 /// PLA on a table.
 const FRICTION: f32 = 0.5;
 
@@ -77,7 +80,7 @@ impl Drop {
         let units_per_mm = 1.0 / (1000.0 * f64::from(crate::model::display_scale(model, profile)));
         let world =
             |mm: [f64; 3]| placed.transform_point((model.up.to_internal(DVec3::from(mm)) * units_per_mm).as_vec3());
-        let points: Vec<Vec3> = model.positions.iter().map(|p| placed.transform_point(p.as_vec3())).collect();
+        let points = printed_points(model, placed, profile.floor_tolerance_mm as f32 / 1000.0);
         // The file's axes in the world's: a metre along each, from the origin.
         let origin = world([0.0; 3]);
         let axes = Mat3::from_cols_array_2d(&[0, 1, 2].map(|i| {
@@ -141,6 +144,28 @@ impl Drop {
     }
 }
 
+/// The model's corners at print size as printed: what lies within the floor tolerance of the
+/// plate is the print's first layer, printed flat, so those corners, and where edges cross out of
+/// the tolerance, lie on the floor. The hull's base is then the balance analysis's floor hull.
+fn printed_points(model: &Model, placed: Transform, tolerance_m: f32) -> Vec<Vec3> {
+    let at = |v: u32| placed.transform_point(model.positions[v as usize].as_vec3());
+    let mut points: Vec<Vec3> = (0..model.positions.len() as u32).map(at).collect();
+    for t in &model.triangles {
+        for (a, b) in [(0, 1), (1, 2), (2, 0)].map(|(i, j)| (at(t.vertices[i]), at(t.vertices[j]))) {
+            let (low, high) = if a.y < b.y { (a, b) } else { (b, a) };
+            if low.y < tolerance_m && high.y > tolerance_m {
+                points.push(low.lerp(high, (tolerance_m - low.y) / (high.y - low.y)));
+            }
+        }
+    }
+    for p in &mut points {
+        if p.y <= tolerance_m {
+            p.y = 0.0;
+        }
+    }
+    points
+}
+
 /// How the model starts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Start {
@@ -177,7 +202,13 @@ pub struct Fall {
 impl Fall {
     /// Spawns the floor and the body and starts the clock.
     pub fn spawn(commands: &mut Commands, drop: Drop, start: Start, revision: u64) -> Option<Fall> {
-        let collider = Collider::convex_hull(&drop.points)?;
+        // Rapier keeps at most four corners of a face in a contact, so a round foot (36 corners)
+        // would stand on a part of itself only: a small ball at each corner of the floor hull
+        // gives the contact all of them. The hull does the rest (tipping over, lying down).
+        let hull = Collider::convex_hull(&drop.points)?;
+        let corners =
+            drop.floor_hull.iter().map(|c| (*c + Vec3::Y * FOOT_BALL_M, Quat::IDENTITY, Collider::ball(FOOT_BALL_M)));
+        let collider = Collider::compound(std::iter::once((Vec3::ZERO, Quat::IDENTITY, hull)).chain(corners).collect());
         let mass = MassProperties::from_rapier(bevy_rapier3d::rapier::dynamics::MassProperties::with_inertia_matrix(
             drop.centre_of_mass,
             drop.mass_kg,
@@ -437,6 +468,42 @@ mod tests {
         let (drop, _) = weighed("leaning-tower.obj");
         let first = simulate(drop.clone(), Start::Upright, 1.5).unwrap();
         assert_eq!(first, simulate(drop, Start::Upright, 1.5).unwrap());
+    }
+
+    /// Every corpus model the balance analysis finds a floor for falls in the simulation exactly
+    /// when its stability margin is negative, but one: a 0.9 mm plate standing 100 mm tall on its
+    /// edge with its centre of mass 0.4 mm inside (a tipping angle of 0.46 degrees). In exact
+    /// arithmetic it stands; in Rapier the settling of the contact tips it, as a breath would tip
+    /// the print. The analysis rejects it either way (under the 5-degree minimum).
+    #[test]
+    fn falls_exactly_when_the_analysis_margin_is_negative_on_the_corpus() {
+        const KNIFE_EDGE: &str = "mikedh__trimesh/models/1002_tray_bottom.STL";
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus");
+        let Ok(expected) = std::fs::read_to_string(dir.join("expected.json")) else {
+            assert!(std::env::var("CI").is_err(), "corpus missing at {} under CI", dir.display());
+            return eprintln!("corpus absent at {}: the simulation's corpus test skipped", dir.display());
+        };
+        let expected: serde_json::Value = serde_json::from_str(&expected).unwrap();
+        let profile = PrintProfile::default();
+        let (mut agree, mut disagree) = (0, Vec::new());
+        for (name, facts) in expected["models"].as_object().unwrap() {
+            let up = facts["up"].as_str().unwrap().parse().unwrap();
+            let Ok(loaded) = load_path(&dir.join(name), &ImportOptions { up: Some(up) }) else { continue };
+            let model = loaded.model;
+            let balance = printready_core::balance::analyse(&model, &Solid::build(&model, &profile), &profile);
+            let Some(outcome) = Drop::new(&model, &balance, &profile).and_then(|d| simulate(d, Start::Upright, 3.0))
+            else {
+                continue;
+            };
+            if outcome.fell == (balance.margin_mm < 0.0) {
+                agree += 1;
+            } else {
+                disagree.push((name.clone(), balance.margin_mm, balance.tip_angle_deg, outcome.final_tilt_deg));
+            }
+        }
+        eprintln!("the simulation agrees with the analysis on {agree} corpus models; not on {disagree:?}");
+        assert!(agree >= 75, "most of the corpus is simulated: {agree}");
+        assert!(disagree.iter().all(|(name, _, tip, _)| name == KNIFE_EDGE && *tip < 1.0), "{disagree:?}");
     }
 
     fn sorted(mut edge: [[f64; 3]; 2]) -> [[f64; 3]; 2] {
