@@ -12,6 +12,7 @@ use crate::balance::BalanceAnalysis;
 use crate::model::{AppSystems, CurrentModel, ModelPlacement, ModelView, Profile, Workspace};
 use crate::stepper::Step;
 use crate::third_party::rapier::{self, SUBSTEPS, step_seconds};
+use bevy::ecs::system::SystemParam;
 use bevy::math::DVec3;
 use bevy::prelude::*;
 use bevy_rapier3d::prelude::{
@@ -334,13 +335,23 @@ pub fn simulate(drop: Drop, start: Start, seconds: f32) -> Option<Outcome> {
 #[derive(Resource)]
 pub struct DropWhenWeighed;
 
-fn drop_when_weighed(
-    mut commands: Commands,
-    current: Option<Res<CurrentModel>>,
-    analysis: Res<BalanceAnalysis>,
-    mut requests: MessageWriter<Simulate>,
-) {
-    if current.is_some_and(|c| analysis.current(c.revision).is_some()) {
+/// The current model and what the balance analysis found of it.
+#[derive(SystemParam)]
+struct Weighed<'w> {
+    current: Option<Res<'w, CurrentModel>>,
+    analysis: Res<'w, BalanceAnalysis>,
+    profile: Res<'w, Profile>,
+}
+
+impl Weighed<'_> {
+    fn balance(&self) -> Option<(&CurrentModel, &Balance)> {
+        let current = self.current.as_deref()?;
+        Some((current, self.analysis.current(current.revision)?))
+    }
+}
+
+fn drop_when_weighed(mut commands: Commands, weighed: Weighed, mut requests: MessageWriter<Simulate>) {
+    if weighed.balance().is_some() {
         requests.write(Simulate::Start(Start::Upright));
         commands.remove_resource::<DropWhenWeighed>();
     }
@@ -370,9 +381,7 @@ fn run_requests(
     mut commands: Commands,
     mut requests: MessageReader<Simulate>,
     fall: Option<Res<Fall>>,
-    current: Option<Res<CurrentModel>>,
-    analysis: Res<BalanceAnalysis>,
-    profile: Res<Profile>,
+    weighed: Weighed,
     placement: Option<Res<ModelPlacement>>,
     mut views: Query<&mut Transform, With<ModelView>>,
 ) {
@@ -390,9 +399,8 @@ fn run_requests(
             }
         }
         Simulate::Start(start) => {
-            let Some(current) = current else { return };
-            let Some(balance) = analysis.current(current.revision) else { return };
-            let dropped = Drop::new(&current.model, balance, &profile.0)
+            let Some((current, balance)) = weighed.balance() else { return };
+            let dropped = Drop::new(&current.model, balance, &weighed.profile.0)
                 .and_then(|drop| Fall::spawn(&mut commands, drop, start, current.revision));
             match dropped {
                 Some(fall) => commands.insert_resource(fall),

@@ -5,18 +5,20 @@
 //! The session must reach FOCUSED, hand frames to the runtime, and put the simulated controllers'
 //! poses on their `Controller` entities. The simulated controllers press nothing, so the test then
 //! drives the right hand's `Controller` as the tools see it: it clicks a step on the panel in the
-//! world, draws a strut, takes it back with the stick, and grabs the workspace with both hands.
+//! world, draws a strut, takes it back with the stick, grabs the workspace with both hands and lets
+//! the model go in the balance test.
 
 use bevy::camera::RenderTarget;
 use bevy::prelude::*;
 use bevy::render::view::screenshot::{Screenshot, save_to_disk};
 use printready::AppPlugin;
 use printready::analysis::AnalysesRunning;
+use printready::balance_sim::{Fall, Simulate, Start};
 use printready::controllers::{Controller, Hand, MouseController};
 use printready::grab::two_hand_grab;
 use printready::history::Corrections;
 use printready::model::{ControllerSystems, CurrentModel, ModelPlacement, Workspace};
-use printready::stepper::Step;
+use printready::stepper::{GoTo, Step};
 use printready::tools::{Gesture, Tool};
 use printready::world_panel::{PANEL_M, PANEL_PIXELS, PanelPointer, WorldPanel};
 use printready::xr::{HeadsetSession, ReadHeadset};
@@ -69,6 +71,7 @@ enum Part {
     DrawStrut,
     UndoWithStick,
     GrabWithBothHands,
+    TestTheBalance,
 }
 
 #[derive(Default)]
@@ -96,6 +99,9 @@ struct Stage<'w, 's> {
     tool: ResMut<'w, Tool>,
     workspace: Res<'w, Workspace>,
     running: AnalysesRunning<'w>,
+    steps: MessageWriter<'w, GoTo>,
+    simulate: MessageWriter<'w, Simulate>,
+    fall: Option<Res<'w, Fall>>,
 }
 
 impl Stage<'_, '_> {
@@ -245,6 +251,20 @@ fn rehearse(
                     return fail(&mut exit, format!("the grab left the workspace at {got:?}, not {expected:?}"));
                 }
                 println!("the two-hand grab scaled the workspace to {:.2} and turned it", got.scale.x);
+                next(&mut rehearsal, &stage, Part::TestTheBalance);
+            }
+        }
+        Part::TestTheBalance => {
+            // The balance test, as its buttons on the panel ask: the seesaw let go on the table.
+            if frame == 0 {
+                stage.steps.write(GoTo(Step::Balance));
+            } else if frame == 1 {
+                stage.simulate.write(Simulate::Start(Start::Upright));
+            } else if let Some(fall) = stage.fall.as_ref().filter(|f| f.rest_seconds().is_some()) {
+                if fall.fell() {
+                    return fail(&mut exit, format!("the seesaw fell over in the headset: {} degrees", fall.tilt_deg));
+                }
+                println!("the seesaw let go in the headset stands: tilted {:.2} degrees", fall.tilt_deg);
                 exit.write(AppExit::Success);
             }
         }
