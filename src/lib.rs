@@ -24,6 +24,7 @@ pub mod suggestions;
 mod third_party;
 pub mod tools;
 mod ui;
+pub mod words;
 pub mod world_panel;
 pub mod xr;
 

@@ -19,8 +19,8 @@ use crate::tools::{Draft, FlattenPercent, PedestalHeight, Tool};
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, EguiPlugin, EguiPrimaryContextPass, egui};
-use printready_core::corrections::Correction;
-use printready_core::suggestions::{Concern, Suggestion};
+use crate::words;
+use printready_core::suggestions::Concern;
 
 pub fn plugin(app: &mut App) {
     app.add_plugins(EguiPlugin::default())
@@ -84,69 +84,12 @@ impl Analyses<'_> {
     /// The step's verdict in a child's words, once its analysis is in.
     fn verdict(&self, step: Step, revision: u64) -> Option<String> {
         let t = &self.texts;
-        let one = |x: f64| format!("{x:.1}");
         match step {
-            Step::Connectedness => self.connectedness.current(revision).map(|c| {
-                if c.approved {
-                    t.get("one_piece").to_owned()
-                } else if c.groups == 0 {
-                    t.get("nothing_to_print").to_owned()
-                } else if c.groups > 1 {
-                    let mut text = t.fill("pieces", &[("n", c.groups.to_string())]);
-                    if c.floating_groups > 0 {
-                        text += &format!(" {}", t.fill("pieces_floating", &[("n", c.floating_groups.to_string())]));
-                    }
-                    text
-                } else {
-                    t.get("weak_joint").to_owned()
-                }
-            }),
-            Step::Balance => self.balance.current(revision).map(|b| {
-                if b.approved {
-                    t.fill("stands", &[("angle", one(b.tip_angle_deg))])
-                } else if b.margin_mm <= 0.0 {
-                    t.fill("falls", &[("mm", one(-b.margin_mm))])
-                } else {
-                    t.fill("wobbly", &[("angle", one(b.tip_angle_deg))])
-                }
-            }),
-            Step::Strength => self.strength.current(revision).map(|s| {
-                let mut problems = Vec::new();
-                if let Some(thinnest) = s.thin_regions.iter().map(|r| r.thickness_mm).reduce(f64::min) {
-                    problems.push(t.fill(
-                        "too_thin",
-                        &[("n", s.thin_regions.len().to_string()), ("mm", format!("{thinnest:.2}"))],
-                    ));
-                }
-                if let Some(f) = s.min_safety_factor.filter(|f| *f < 1.0) {
-                    problems.push(t.fill("breaks", &[("percent", format!("{:.0}", f * 100.0))]));
-                }
-                if problems.is_empty() {
-                    t.fill("strong", &[("factor", s.min_safety_factor.map_or_else(|| "many".to_owned(), one))])
-                } else {
-                    problems.join(" ")
-                }
-            }),
+            Step::Connectedness => self.connectedness.current(revision).map(|c| words::connectedness(t, c)),
+            Step::Balance => self.balance.current(revision).map(|b| words::balance(t, b)),
+            Step::Strength => self.strength.current(revision).map(|s| words::strength(t, s)),
             Step::Import | Step::Export => None,
         }
-    }
-}
-
-/// A suggested fix's button, in the ui's language: what it does and how big, at print size.
-fn suggestion_text(texts: &Texts, suggestion: &Suggestion, mm_per_unit: f64) -> String {
-    let mm = |x: f64| ("mm", format!("{:.1}", x * mm_per_unit));
-    match (&suggestion.correction, suggestion.concern) {
-        (Correction::AddStrut { from, to, .. }, Concern::Connectedness) => {
-            texts.fill("fix_strut", &[mm(from.distance(*to))])
-        }
-        (Correction::AddStrut { radius, .. }, _) => texts.fill("fix_reinforce", &[mm(2.0 * radius)]),
-        (Correction::AddPedestal { height }, _) => texts.fill("fix_pedestal", &[mm(*height)]),
-        (Correction::FlattenGround { fraction }, _) => {
-            texts.fill("fix_flatten", &[("percent", format!("{:.0}", fraction * 100.0))])
-        }
-        (Correction::Thicken { amount, .. }, _) => texts.fill("fix_thicken", &[mm(2.0 * amount)]),
-        // Never suggested: deleting is the child's choice.
-        (Correction::DeleteComponent { .. }, _) => suggestion.reason.clone(),
     }
 }
 
@@ -343,7 +286,7 @@ fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, mm_per_unit: f64, analyse
                 ui.strong(t.get("fix_it"));
             }
             for suggestion in offered {
-                let button = ui.button(suggestion_text(t, suggestion, mm_per_unit)).on_hover_text(&suggestion.reason);
+                let button = ui.button(words::suggestion(t, suggestion, mm_per_unit)).on_hover_text(&suggestion.reason);
                 if button.clicked() {
                     editing.edits.write(Edit::Apply(suggestion.correction.clone()));
                 }
