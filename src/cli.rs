@@ -2,6 +2,7 @@
 //! app, so a teacher can check a whole class's folder at once.
 
 use crate::balance_sim::{Drop, Start, simulate};
+use crate::doctor::Readiness;
 use crate::lang::Language;
 use crate::stepper::Step;
 use crate::xr::{Display, XrChoice, choose, probe_runtime};
@@ -75,6 +76,9 @@ pub fn open_app(cli: Cli) -> ExitCode {
         Ok(display) => display,
         Err(message) => return exit_status(Err(message)),
     };
+    if let Err(why) = crate::window_display() {
+        return exit_status(Err(why));
+    }
     eprintln!("{display}");
     let profile = match &cli.profile {
         Some(path) => match PrintProfile::load(path) {
@@ -83,10 +87,7 @@ pub fn open_app(cli: Cli) -> ExitCode {
         },
         None => PrintProfile::default(),
     };
-    let model_folders = match cli.models.or_else(|| profile.models_dir.clone()) {
-        Some(dir) => vec![dir],
-        None => blocks_save_folders(),
-    };
+    let model_folders = class_folders(cli.models, &profile);
     crate::run_app(crate::AppPlugin {
         model: cli.model.unwrap_or_else(crate::sample_model_path),
         screenshot: cli.screenshot,
@@ -110,6 +111,9 @@ pub enum Command {
     /// Drop models on a floor in the physics simulation and say which fall over (exit 0 all
     /// stand, 1 one falls, 2 unreadable).
     Simulate(SimulateArgs),
+    /// Check this computer before a class: headset, graphics, Blocks' save folder, profile,
+    /// language (exit 0 a headset session can run, 1 only the flat screen, 2 nothing can).
+    Doctor(DoctorArgs),
 }
 
 /// Options every command that reads a model shares.
@@ -195,6 +199,25 @@ pub struct SimulateArgs {
     pub json: bool,
     #[command(flatten)]
     pub options: ModelOptions,
+}
+
+#[derive(Args, Debug)]
+pub struct DoctorArgs {
+    /// One JSON document instead of the plain words.
+    #[arg(long)]
+    pub json: bool,
+    /// Also run a real headset session of this many frames and say what it reached.
+    #[arg(long, value_name = "N")]
+    pub xr_frames: Option<u64>,
+    /// The folder of the class's models (Blocks' save folder otherwise).
+    #[arg(long, value_name = "DIR")]
+    pub models: Option<PathBuf>,
+    /// Print profile (TOML); the defaults are PLA on a 0.4 mm nozzle.
+    #[arg(long, value_name = "FILE")]
+    pub profile: Option<PathBuf>,
+    /// The app's language (the system's by default).
+    #[arg(long, value_enum)]
+    pub lang: Option<Language>,
 }
 
 /// Corrections `fix --auto` makes at most: each joins a piece or raises the model once.
@@ -409,6 +432,41 @@ fn simulated_line(model: &Simulated, seconds: f32) -> String {
                 _ => format!("{file}: stands, tilted {final_tilt_deg:.1} degrees, {rest}"),
             }
         }
+    }
+}
+
+pub fn doctor(args: &DoctorArgs) -> ExitCode {
+    exit_status(run_doctor(args))
+}
+
+fn run_doctor(args: &DoctorArgs) -> Result<u8, String> {
+    let profile = match &args.profile {
+        Some(path) => PrintProfile::load(path).map_err(|e| e.to_string())?,
+        None => PrintProfile::default(),
+    };
+    let folders = class_folders(args.models.clone(), &profile);
+    let language = args.lang.unwrap_or_else(Language::of_system);
+    let checkup = crate::doctor::examine(&profile, args.profile.clone(), folders, language, args.xr_frames);
+    if args.json {
+        let json = serde_json::json!({ "doctor": checkup });
+        println!("{}", serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?);
+    } else {
+        for line in checkup.lines() {
+            println!("{line}");
+        }
+    }
+    Ok(match checkup.ready {
+        Readiness::Headset => OK,
+        Readiness::FlatScreen => REJECTED,
+        Readiness::Nowhere => ERROR,
+    })
+}
+
+/// The class's folders: the one given, the profile's `models_dir`, or Blocks' save folders.
+fn class_folders(given: Option<PathBuf>, profile: &PrintProfile) -> Vec<PathBuf> {
+    match given.or_else(|| profile.models_dir.clone()) {
+        Some(dir) => vec![dir],
+        None => blocks_save_folders(),
     }
 }
 

@@ -12,6 +12,7 @@ pub mod cli;
 pub mod connectedness;
 pub mod controllers;
 pub mod cross_section;
+pub mod doctor;
 pub mod export;
 pub mod grab;
 pub mod history;
@@ -35,6 +36,19 @@ use std::process::ExitCode;
 /// The bundled sample model, opened when no model is named.
 pub fn sample_model_path() -> PathBuf {
     PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/seesaw.obj"))
+}
+
+/// The display the app's window opens on, or why there is none (winit would panic without one).
+pub fn window_display() -> Result<String, String> {
+    if !cfg!(target_os = "linux") {
+        return Ok("the desktop".to_owned());
+    }
+    let named = |key: &str| std::env::var(key).ok().filter(|v| !v.is_empty());
+    match (named("WAYLAND_DISPLAY"), named("DISPLAY")) {
+        (Some(wayland), _) => Ok(format!("Wayland display {wayland}")),
+        (None, Some(x)) => Ok(format!("X display {x}")),
+        (None, None) => Err("no display to open a window on: neither DISPLAY nor WAYLAND_DISPLAY is set".to_owned()),
+    }
 }
 
 /// The whole app on a flat screen.

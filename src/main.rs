@@ -11,6 +11,7 @@ fn main() -> ExitCode {
         Some(Command::Export(args)) => printready::cli::export(&args),
         Some(Command::Fix(args)) => printready::cli::fix(&args),
         Some(Command::Simulate(args)) => printready::cli::simulate_models(&args),
+        Some(Command::Doctor(args)) => printready::cli::doctor(&args),
         None => printready::cli::open_app(cli),
     }
 }

@@ -16,10 +16,10 @@ use crate::stepper::{GoTo, Step, Verdicts};
 use crate::strength::StrengthAnalysis;
 use crate::suggestions::SuggestionsAnalysis;
 use crate::tools::{Draft, FlattenPercent, PedestalHeight, Tool};
+use crate::words;
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, EguiPlugin, EguiPrimaryContextPass, egui};
-use crate::words;
 use printready_core::suggestions::Concern;
 
 pub fn plugin(app: &mut App) {

@@ -44,8 +44,7 @@ pub fn balance(t: &Texts, b: &Balance) -> String {
 pub fn strength(t: &Texts, s: &Strength) -> String {
     let mut problems = Vec::new();
     if let Some(thinnest) = s.thin_regions.iter().map(|r| r.thickness_mm).reduce(f64::min) {
-        problems
-            .push(t.fill("too_thin", &[("n", s.thin_regions.len().to_string()), ("mm", format!("{thinnest:.2}"))]));
+        problems.push(t.fill("too_thin", &[("n", s.thin_regions.len().to_string()), ("mm", format!("{thinnest:.2}"))]));
     }
     if let Some(f) = s.min_safety_factor.filter(|f| *f < 1.0) {
         problems.push(t.fill("breaks", &[("percent", format!("{:.0}", f * 100.0))]));
@@ -61,7 +60,9 @@ pub fn strength(t: &Texts, s: &Strength) -> String {
 pub fn suggestion(t: &Texts, suggestion: &Suggestion, mm_per_unit: f64) -> String {
     let mm = |x: f64| ("mm", one_decimal(x * mm_per_unit));
     match (&suggestion.correction, suggestion.concern) {
-        (Correction::AddStrut { from, to, .. }, Concern::Connectedness) => t.fill("fix_strut", &[mm(from.distance(*to))]),
+        (Correction::AddStrut { from, to, .. }, Concern::Connectedness) => {
+            t.fill("fix_strut", &[mm(from.distance(*to))])
+        }
         (Correction::AddStrut { radius, .. }, _) => t.fill("fix_reinforce", &[mm(2.0 * radius)]),
         (Correction::AddPedestal { height }, _) => t.fill("fix_pedestal", &[mm(*height)]),
         (Correction::FlattenGround { fraction }, _) => {

@@ -21,9 +21,10 @@ use bevy_mod_openxr::resources::OxrInstance;
 use bevy_mod_openxr::session::OxrSession;
 use bevy_mod_xr::session::{XrRenderSystems, XrSessionCreated, session_available};
 use bevy_mod_xr::spaces::XrSpaceLocationFlags;
+use serde::Serialize;
 use std::fmt;
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// Where the workspace starts in the headset: on a table in front of the user, four times print
 /// size so a 10 cm print is 40 cm across, smaller where the play area is small. Nothing moves the
@@ -47,7 +48,7 @@ pub fn plugin(app: &mut App) {
         Render,
         count_submitted_frame.after(end_frame).in_set(XrRenderSystems::PostRender).run_if(should_run_frame_loop),
     );
-    app.insert_resource(session).add_oxr_event_handler(note_focus);
+    app.insert_resource(session).add_oxr_event_handler(note_state);
     app.insert_resource(Workspace(
         Transform::from_xyz(0.0, TABLE_HEIGHT_M, -IN_FRONT_M).with_scale(Vec3::splat(START_SCALE)),
     ))
@@ -70,6 +71,7 @@ pub struct ReadHeadset;
 pub struct HeadsetSession {
     focused: Arc<AtomicBool>,
     frames_submitted: Arc<AtomicU64>,
+    states: Arc<Mutex<Vec<String>>>,
 }
 
 impl HeadsetSession {
@@ -82,13 +84,21 @@ impl HeadsetSession {
     pub fn frames_submitted(&self) -> u64 {
         self.frames_submitted.load(Ordering::Relaxed)
     }
+
+    /// The session states the runtime has reported, in order.
+    pub fn states(&self) -> Vec<String> {
+        self.states.lock().map(|s| s.clone()).unwrap_or_default()
+    }
 }
 
-fn note_focus(event: OxrEventIn, session: Res<HeadsetSession>) {
-    if let openxr::Event::SessionStateChanged(change) = *event
-        && change.state() == openxr::SessionState::FOCUSED
-    {
-        session.focused.store(true, Ordering::Relaxed);
+fn note_state(event: OxrEventIn, session: Res<HeadsetSession>) {
+    if let openxr::Event::SessionStateChanged(change) = *event {
+        if change.state() == openxr::SessionState::FOCUSED {
+            session.focused.store(true, Ordering::Relaxed);
+        }
+        if let Ok(mut states) = session.states.lock() {
+            states.push(format!("{:?}", change.state()));
+        }
     }
 }
 
@@ -243,6 +253,68 @@ fn read_buttons(
     }
 }
 
+/// `doctor --xr-frames N`: run the headset session until N frames are submitted (or the wait is
+/// over), then record what was seen and exit.
+#[derive(Resource, Clone)]
+pub struct SessionCheck {
+    pub frames: u64,
+    pub seen: Arc<Mutex<Option<SessionSeen>>>,
+}
+
+/// What a headset session of the doctor's reached.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct SessionSeen {
+    pub states: Vec<String>,
+    pub frames_submitted: u64,
+    pub controllers: Vec<ControllerSeen>,
+}
+
+/// A hand's controller: the profile the runtime bound to it and where it was, if tracked.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ControllerSeen {
+    pub hand: String,
+    pub profile: Option<String>,
+    pub position_m: Option<[f32; 3]>,
+}
+
+/// Updates the doctor wait for a headset session: longer than Monado on lavapipe takes to start.
+const SESSION_WAIT_UPDATES: u32 = 3000;
+
+pub fn check_session(
+    check: Res<SessionCheck>,
+    session: Res<HeadsetSession>,
+    instance: Option<Res<OxrInstance>>,
+    oxr: Option<Res<OxrSession>>,
+    hands: Query<(&Controller, &Transform, &XrSpaceLocationFlags)>,
+    mut updates: Local<u32>,
+    mut exit: MessageWriter<AppExit>,
+) {
+    *updates += 1;
+    if session.frames_submitted() < check.frames && *updates < SESSION_WAIT_UPDATES {
+        return;
+    }
+    let profile = |hand: Hand| -> Option<String> {
+        let (instance, oxr) = (instance.as_ref()?, oxr.as_ref()?);
+        let user =
+            instance.string_to_path(if hand == Hand::Left { "/user/hand/left" } else { "/user/hand/right" }).ok()?;
+        let bound = oxr.current_interaction_profile(user).ok()?;
+        (bound != openxr::Path::NULL).then(|| instance.path_to_string(bound).ok()).flatten()
+    };
+    let controllers = hands
+        .iter()
+        .map(|(controller, at, flags)| ControllerSeen {
+            hand: format!("{:?}", controller.hand).to_lowercase(),
+            profile: profile(controller.hand),
+            position_m: flags.position_tracked.then(|| at.translation.to_array()),
+        })
+        .collect();
+    let seen = SessionSeen { states: session.states(), frames_submitted: session.frames_submitted(), controllers };
+    if let Ok(mut slot) = check.seen.lock() {
+        *slot = Some(seen);
+    }
+    exit.write(AppExit::Success);
+}
+
 /// What the command line asks for.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum XrChoice {
@@ -288,8 +360,25 @@ pub fn choose(choice: XrChoice, probe: impl FnOnce() -> Result<String, String>) 
     }
 }
 
-/// The OpenXR runtime of this computer, by name and version, or why there is none.
+/// The OpenXR runtime of this computer, by name and version, or why there is none (or no headset).
 pub fn probe_runtime() -> Result<String, String> {
+    inspect_runtime().map(|facts| facts.runtime)
+}
+
+/// What an OpenXR runtime says of itself and its headset.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RuntimeFacts {
+    /// Name and version.
+    pub runtime: String,
+    /// The headset system it reports.
+    pub system: String,
+    /// The controller profiles of ours it accepts bindings for.
+    pub profiles: Vec<String>,
+}
+
+/// Loads the OpenXR loader, starts the runtime, finds its headset and offers it our controller
+/// bindings; or says why one of them fails.
+pub fn inspect_runtime() -> Result<RuntimeFacts, String> {
     // SAFETY: loading the system's OpenXR loader library, as bevy_mod_openxr does itself.
     let entry = unsafe { openxr::Entry::load() }.map_err(|e| format!("no OpenXR loader: {e}"))?;
     let available = entry.enumerate_extensions().map_err(|e| format!("no OpenXR runtime: {e}"))?;
@@ -301,7 +390,30 @@ pub fn probe_runtime() -> Result<String, String> {
         .create_instance(&app, &openxr::ExtensionSet::default(), &[])
         .map_err(|e| format!("the OpenXR runtime does not start: {e}"))?;
     let properties = instance.properties().map_err(|e| format!("the OpenXR runtime does not answer: {e}"))?;
-    Ok(format!("{} {}", properties.runtime_name, properties.runtime_version))
+    let runtime = format!("{} {}", properties.runtime_name, properties.runtime_version);
+    let system = instance
+        .system(openxr::FormFactor::HEAD_MOUNTED_DISPLAY)
+        .and_then(|id| instance.system_properties(id))
+        .map_err(|e| format!("{runtime} finds no headset: {e}"))?;
+    Ok(RuntimeFacts { runtime, system: system.system_name, profiles: bindable_profiles(&instance) })
+}
+
+/// The controller profiles the runtime takes our grip pose binding for.
+fn bindable_profiles(instance: &openxr::Instance) -> Vec<String> {
+    let Ok(set) = instance.create_action_set("printready_doctor", "printready doctor", 0) else { return Vec::new() };
+    let Ok(pose) = set.create_action::<openxr::Posef>("pose", "pose", &[]) else { return Vec::new() };
+    PROFILES
+        .iter()
+        .filter(|(profile, _)| {
+            let (Ok(profile_path), Ok(grip)) =
+                (instance.string_to_path(profile), instance.string_to_path("/user/hand/left/input/grip/pose"))
+            else {
+                return false;
+            };
+            instance.suggest_interaction_profile_bindings(profile_path, &[openxr::Binding::new(&pose, grip)]).is_ok()
+        })
+        .map(|(profile, _)| profile.to_string())
+        .collect()
 }
 
 #[cfg(test)]

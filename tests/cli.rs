@@ -283,3 +283,47 @@ fn simulate_json_says_what_falls_over_which_edge_in_the_schema() {
     assert_eq!(out.status.code(), Some(0), "a nudged seesaw stands back up");
     assert!(String::from_utf8_lossy(&out.stdout).contains("stands"));
 }
+
+#[test]
+fn doctor_without_a_runtime_says_the_flat_screen_only_in_the_schema() {
+    let models = asset("");
+    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
+        .args(["doctor", "--json", "--models", &models, "--lang", "nl"])
+        // A display to open a window on, and no OpenXR runtime to find.
+        .env("DISPLAY", ":0")
+        .env("XR_RUNTIME_JSON", "/nonexistent/openxr_runtime.json")
+        .output()
+        .unwrap();
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    let doctor = &json["doctor"];
+    if doctor["headset"]["runtime"].is_null() {
+        assert_eq!(out.status.code(), Some(1), "flat screen only: {doctor:#}");
+        assert_eq!(doctor["ready"], "flat_screen");
+        assert!(doctor["headset"]["problem"].as_str().unwrap().contains("OpenXR"));
+    }
+    assert_eq!(doctor["window"]["display"], "X display :0");
+    assert!(doctor["blocks"]["models"].as_u64().unwrap() >= 11, "the bundled models: {doctor:#}");
+    assert_eq!(doctor["language"], "nl");
+
+    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
+        .args(["doctor"])
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "nowhere to draw");
+    assert!(String::from_utf8_lossy(&out.stdout).contains("neither DISPLAY nor WAYLAND_DISPLAY"));
+}
+
+#[test]
+fn the_app_without_a_display_says_so_instead_of_panicking() {
+    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
+        .args(["--flat", &sample()])
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no display to open a window on"));
+}
