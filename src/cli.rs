@@ -48,6 +48,9 @@ pub struct Cli {
     /// or a demonstration on an open day).
     #[arg(long, conflicts_with = "step")]
     pub simulate: bool,
+    /// With --screenshot: the model alone in a small window, without the panels.
+    #[arg(long, requires = "screenshot")]
+    pub picture: bool,
     /// The folder of the class's models (Blocks' save folder, or the profile's `models_dir`, otherwise).
     #[arg(long, value_name = "DIR")]
     pub models: Option<PathBuf>,
@@ -93,6 +96,7 @@ pub fn open_app(cli: Cli) -> ExitCode {
         screenshot: cli.screenshot,
         step: if cli.simulate { Step::Balance } else { cli.step.unwrap_or_default() },
         simulate: cli.simulate,
+        picture: cli.picture,
         profile,
         model_folders,
         language: cli.lang.unwrap_or_else(Language::of_system),
@@ -114,6 +118,9 @@ pub enum Command {
     /// Check this computer before a class: headset, graphics, Blocks' save folder, profile,
     /// language (exit 0 a headset session can run, 1 only the flat screen, 2 nothing can).
     Doctor(DoctorArgs),
+    /// Check a class's folders and write one page for the teacher to open and print (exit 0 all
+    /// ready, 1 some need attention, 2 a file could not be read).
+    Report(ReportArgs),
 }
 
 /// Options every command that reads a model shares.
@@ -216,6 +223,25 @@ pub struct DoctorArgs {
     #[arg(long, value_name = "FILE")]
     pub profile: Option<PathBuf>,
     /// The app's language (the system's by default).
+    #[arg(long, value_enum)]
+    pub lang: Option<Language>,
+}
+
+#[derive(Args, Debug)]
+pub struct ReportArgs {
+    /// The class's folders (their `.printready` autosave folders are left out).
+    #[arg(required = true, value_name = "FOLDER")]
+    pub folders: Vec<PathBuf>,
+    /// The page to write.
+    #[arg(short, long, value_name = "report.html")]
+    pub output: PathBuf,
+    /// Ask PrusaSlicer for the print time of at most this many models (all by default).
+    #[arg(long, value_name = "N")]
+    pub estimates: Option<usize>,
+    /// Print profile (TOML); the defaults are PLA on a 0.4 mm nozzle.
+    #[arg(long, value_name = "FILE")]
+    pub profile: Option<PathBuf>,
+    /// The page's language (the system's by default).
     #[arg(long, value_enum)]
     pub lang: Option<Language>,
 }
@@ -468,6 +494,40 @@ fn class_folders(given: Option<PathBuf>, profile: &PrintProfile) -> Vec<PathBuf>
         Some(dir) => vec![dir],
         None => blocks_save_folders(),
     }
+}
+
+pub fn report(args: &ReportArgs) -> ExitCode {
+    exit_status(run_report(args))
+}
+
+fn run_report(args: &ReportArgs) -> Result<u8, String> {
+    let profile = match &args.profile {
+        Some(path) => PrintProfile::load(path).map_err(|e| e.to_string())?,
+        None => PrintProfile::default(),
+    };
+    let language = args.lang.unwrap_or_else(Language::of_system);
+    let written = crate::class_report::write_report(
+        &args.folders,
+        &args.output,
+        &profile,
+        args.profile.as_deref(),
+        language,
+        args.estimates,
+    )?;
+    println!(
+        "wrote {}: {} need attention, {} could not be read, {} ready to print",
+        display(&args.output),
+        written.rejected,
+        written.unreadable,
+        written.ready
+    );
+    Ok(if written.unreadable > 0 {
+        ERROR
+    } else if written.rejected > 0 {
+        REJECTED
+    } else {
+        OK
+    })
 }
 
 pub fn export(args: &ExportArgs) -> ExitCode {

@@ -146,6 +146,7 @@ fn run_session(profile: &PrintProfile, frames: u64) -> SessionSeen {
         screenshot: None,
         step: Default::default(),
         simulate: false,
+        picture: false,
         profile: profile.clone(),
         model_folders: Vec::new(),
         language: Language::En,

@@ -22,6 +22,14 @@ impl Language {
         }
     }
 
+    /// The name `--lang` takes.
+    pub fn key(self) -> &'static str {
+        match self {
+            Language::En => "en",
+            Language::Nl => "nl",
+        }
+    }
+
     fn file(self) -> &'static str {
         match self {
             Language::En => include_str!("../assets/lang/en.toml"),

@@ -8,6 +8,7 @@ pub mod balance;
 pub mod balance_sim;
 pub mod browser;
 mod camera;
+pub mod class_report;
 pub mod cli;
 pub mod connectedness;
 pub mod controllers;
@@ -24,7 +25,7 @@ pub mod strength;
 pub mod suggestions;
 mod third_party;
 pub mod tools;
-mod ui;
+pub mod ui;
 pub mod words;
 pub mod world_panel;
 pub mod xr;
@@ -51,6 +52,9 @@ pub fn window_display() -> Result<String, String> {
     }
 }
 
+/// The window's size for `--picture`, in pixels.
+const PICTURE_SIZE: (u32, u32) = (480, 360);
+
 /// The whole app on a flat screen.
 pub struct AppPlugin {
     pub model: PathBuf,
@@ -60,6 +64,8 @@ pub struct AppPlugin {
     pub step: stepper::Step,
     /// Drop the model in the balance test as soon as it is weighed (`--simulate`).
     pub simulate: bool,
+    /// The model alone in a small window, no panels (`--picture`): the class report's pictures.
+    pub picture: bool,
     pub profile: printready_core::PrintProfile,
     /// The class's folders the browser lists.
     pub model_folders: Vec<PathBuf>,
@@ -73,7 +79,11 @@ impl Plugin for AppPlugin {
         // The analyses leave one core to the main thread, which draws the frames.
         printready_core::parallel::set_max_threads(printready_core::parallel::cores().saturating_sub(1).max(1));
         let plugins = DefaultPlugins.set(WindowPlugin {
-            primary_window: Some(Window { title: "printready".into(), ..default() }),
+            primary_window: Some(Window {
+                title: "printready".into(),
+                resolution: if self.picture { PICTURE_SIZE.into() } else { default() },
+                ..default()
+            }),
             ..default()
         });
         let plugins = if self.headset { bevy_mod_openxr::add_xr_plugins(plugins) } else { plugins };
@@ -113,6 +123,9 @@ impl Plugin for AppPlugin {
             app.add_plugins(world_panel::plugin);
         }
         app.insert_resource(self.step);
+        if self.picture {
+            app.insert_resource(ui::PictureOnly);
+        }
         if self.simulate {
             app.insert_resource(balance_sim::DropWhenWeighed);
         }

@@ -12,6 +12,7 @@ fn main() -> ExitCode {
         Some(Command::Fix(args)) => printready::cli::fix(&args),
         Some(Command::Simulate(args)) => printready::cli::simulate_models(&args),
         Some(Command::Doctor(args)) => printready::cli::doctor(&args),
+        Some(Command::Report(args)) => printready::cli::report(&args),
         None => printready::cli::open_app(cli),
     }
 }

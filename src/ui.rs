@@ -24,9 +24,13 @@ use printready_core::suggestions::Concern;
 
 pub fn plugin(app: &mut App) {
     app.add_plugins(EguiPlugin::default())
-        .add_systems(EguiPrimaryContextPass, (show_panel, show_models))
+        .add_systems(EguiPrimaryContextPass, (show_panel, show_models).run_if(not(resource_exists::<PictureOnly>)))
         .add_systems(Update, undo_keys.in_set(AppSystems::Input));
 }
+
+/// The model alone, no panels: a picture for the class report.
+#[derive(Resource)]
+pub struct PictureOnly;
 
 fn undo_keys(keys: Res<ButtonInput<KeyCode>>, mut edits: MessageWriter<Edit>) {
     let control = keys.any_pressed([KeyCode::ControlLeft, KeyCode::ControlRight]);

@@ -44,7 +44,12 @@ pub fn balance(t: &Texts, b: &Balance) -> String {
 pub fn strength(t: &Texts, s: &Strength) -> String {
     let mut problems = Vec::new();
     if let Some(thinnest) = s.thin_regions.iter().map(|r| r.thickness_mm).reduce(f64::min) {
-        problems.push(t.fill("too_thin", &[("n", s.thin_regions.len().to_string()), ("mm", format!("{thinnest:.2}"))]));
+        let (n, mm) = (s.thin_regions.len(), ("mm", format!("{thinnest:.2}")));
+        problems.push(if n == 1 {
+            t.fill("too_thin_one", &[mm])
+        } else {
+            t.fill("too_thin", &[("n", n.to_string()), mm])
+        });
     }
     if let Some(f) = s.min_safety_factor.filter(|f| *f < 1.0) {
         problems.push(t.fill("breaks", &[("percent", format!("{:.0}", f * 100.0))]));

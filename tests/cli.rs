@@ -327,3 +327,33 @@ fn the_app_without_a_display_says_so_instead_of_panicking() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no display to open a window on"));
 }
+
+#[test]
+fn report_has_a_row_per_model_the_unreadable_first_and_no_autosaves() {
+    let class = tempfile::tempdir().unwrap();
+    for name in ["seesaw", "leaning-tower"] {
+        for ext in ["obj", "mtl"] {
+            std::fs::copy(asset(&format!("{name}.{ext}")), class.path().join(format!("{name}.{ext}"))).unwrap();
+        }
+    }
+    std::fs::write(class.path().join("broken.obj"), "v 0 0 0\nv 1 nan 0\nf 1 2 3\n").unwrap();
+    std::fs::create_dir(class.path().join(".printready")).unwrap();
+    std::fs::copy(asset("seesaw.obj"), class.path().join(".printready/seesaw.obj")).unwrap();
+    let page = class.path().join("report.html");
+    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
+        .args(["report", class.path().to_str().unwrap(), "-o", page.to_str().unwrap(), "--estimates", "0"])
+        // No pictures: this test is about the page, .ci/run looks at it with the pictures.
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "a file could not be read: {}", String::from_utf8_lossy(&out.stderr));
+    let html = std::fs::read_to_string(&page).unwrap();
+    let rows: Vec<&str> = html.split("<tr class=\"model").skip(1).collect();
+    assert_eq!(rows.len(), 3, "one row per model, the autosave left out");
+    assert!(rows[0].contains("broken.obj") && rows[0].contains("cannot be read") && rows[0].contains("nan"));
+    assert!(rows[1].contains("leaning-tower.obj") && rows[1].contains("falls over"), "then what needs attention");
+    assert!(rows[2].contains("seesaw.obj") && rows[2].contains("Ready to print"));
+    assert!(html.contains("the pictures are left out"));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("1 need attention, 1 could not be read, 1 ready to print"));
+}

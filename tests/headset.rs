@@ -47,6 +47,7 @@ fn main() -> ExitCode {
         screenshot: None,
         step: Step::Import,
         simulate: false,
+        picture: false,
         profile: Default::default(),
         model_folders: Vec::new(),
         language: printready::lang::Language::En,

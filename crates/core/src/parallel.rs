@@ -19,7 +19,7 @@ pub fn cores() -> usize {
 /// `f` of every item, in order, computed on as many threads as there are cores (or as
 /// [`set_max_threads`] allows); each thread takes the next item when it is done with one, so
 /// uneven items still keep every core busy.
-pub(crate) fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
     let cap = match MAX_THREADS.load(Ordering::Relaxed) {
         0 => cores(),
         n => n,
