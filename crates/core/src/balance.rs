@@ -261,7 +261,9 @@ pub fn convex_hull(points: &[DVec2]) -> Vec<DVec2> {
 /// `com` and `height` above the plate.
 fn tipping(hull: &[DVec2], com: DVec2, height: f64) -> (f64, f64, [DVec2; 2]) {
     let edges: Vec<[DVec2; 2]> = match hull.len() {
-        0 => return (f64::NEG_INFINITY, -90.0, [com, com]),
+        // Nothing of it is on the plate (it is all sheets, with nothing solid): no margin, no
+        // angle, and under any minimum tipping angle.
+        0 => return (0.0, 0.0, [com, com]),
         1 => vec![[hull[0], hull[0]]],
         2 => vec![[hull[0], hull[1]], [hull[1], hull[0]]],
         n => (0..n).map(|k| [hull[k], hull[(k + 1) % n]]).collect(),

@@ -1,0 +1,139 @@
+//! Random and degenerate meshes through the import and all three analyses: nothing panics, every
+//! figure is finite or the model is refused with a clear error, and the same input gives the same
+//! report twice.
+
+use glam::DVec3;
+use printready_core::PrintProfile;
+use printready_core::import::{ImportOptions, load_bytes};
+use printready_core::report::ModelReport;
+use proptest::prelude::*;
+use std::fmt::Write as _;
+
+/// An OBJ file of these corners and triangles (1-based, as OBJ counts).
+fn obj(positions: &[DVec3], triangles: &[[u32; 3]]) -> String {
+    let mut text = String::new();
+    for p in positions {
+        let _ = writeln!(text, "v {} {} {}", p.x, p.y, p.z);
+    }
+    for t in triangles {
+        let _ = writeln!(text, "f {} {} {}", t[0] + 1, t[1] + 1, t[2] + 1);
+    }
+    text
+}
+
+/// The corners of an axis-aligned box as eight points, and its twelve triangles.
+fn cuboid(at: DVec3, size: DVec3, first: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+    let corners = (0..8)
+        .map(|i| at + size * DVec3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
+        .collect();
+    let faces = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    let triangles = faces.iter().flat_map(|[a, b, c, d]| [[*a, *b, *c], [*a, *c, *d]]).map(|t| t.map(|v| v + first)).collect();
+    (corners, triangles)
+}
+
+/// A mesh a child, an exporter or a file from the internet might give: boxes at any scale (from
+/// 1e-12 to 1e9), some coincident, some shifted, with stray, duplicate and zero-area triangles.
+fn hostile_mesh() -> impl Strategy<Value = (Vec<DVec3>, Vec<[u32; 3]>)> {
+    let scale = prop_oneof![Just(1e-12), Just(1e-3), Just(1.0), Just(25.0), Just(1e9)];
+    let boxes = prop::collection::vec(((-3.0..3.0f64, 0.0..3.0f64, -3.0..3.0f64), (0.0..2.0f64, 0.0..2.0f64, 0.0..2.0f64)), 0..4);
+    let strays = prop::collection::vec((0usize..64, 0usize..64, 0usize..64), 0..6);
+    (scale, boxes, strays, any::<bool>(), any::<bool>()).prop_map(|(scale, boxes, strays, duplicate, coincident)| {
+        let (mut positions, mut triangles) = (Vec::new(), Vec::new());
+        let mut add = |at: DVec3, size: DVec3| {
+            let (p, t) = cuboid(at * scale, size * scale, positions.len() as u32);
+            positions.extend(p);
+            triangles.extend(t);
+        };
+        for ((x, y, z), (w, h, d)) in &boxes {
+            add(DVec3::new(*x, *y, *z), DVec3::new(*w, *h, *d));
+        }
+        if coincident && let Some(((x, y, z), (w, h, d))) = boxes.first() {
+            add(DVec3::new(*x, *y, *z), DVec3::new(*w, *h, *d));
+        }
+        if positions.is_empty() {
+            // A single triangle, nothing else.
+            positions.extend([DVec3::ZERO, DVec3::X * scale, DVec3::Y * scale]);
+            triangles.push([0, 1, 2]);
+        }
+        let n = positions.len();
+        // Stray triangles between any corners: zero-area ones where two indices meet.
+        triangles.extend(strays.iter().map(|&(a, b, c)| [a % n, b % n, c % n].map(|v| v as u32)));
+        if duplicate {
+            triangles.push(triangles[0]);
+        }
+        (positions, triangles)
+    })
+}
+
+/// Every figure a report gives is finite.
+fn finite(report: &ModelReport) -> Result<(), String> {
+    let mut figures: Vec<(&str, f64)> = Vec::new();
+    if let Some(b) = &report.balance {
+        figures.extend([("margin_mm", b.margin_mm), ("tip_angle_deg", b.tip_angle_deg), ("mass_g", b.mass_g)]);
+        figures.extend(b.com_print_mm.iter().map(|x| ("com_print_mm", *x)));
+        figures.extend(b.inertia_print.iter().flatten().map(|x| ("inertia_print", *x)));
+    }
+    if let Some(s) = &report.strength {
+        figures.extend(s.min_thickness_mm.map(|x| ("min_thickness_mm", x)));
+        figures.extend(s.min_safety_factor.map(|x| ("min_safety_factor", x)));
+    }
+    if let Some(m) = &report.model {
+        figures.extend(m.size_mm.iter().map(|x| ("size_mm", *x)));
+    }
+    match figures.iter().find(|(_, x)| !x.is_finite()) {
+        Some((name, x)) => Err(format!("{name} is {x}")),
+        None => Ok(()),
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn hostile_meshes_give_finite_figures_or_a_clear_error_and_the_same_report_twice((positions, triangles) in hostile_mesh()) {
+        let text = obj(&positions, &triangles);
+        let profile = PrintProfile::default();
+        let loaded = load_bytes(text.as_bytes(), "hostile.obj", &ImportOptions::default());
+        let report = ModelReport::new("hostile.obj", &loaded, &profile);
+        match &loaded {
+            Ok(_) => prop_assert!(finite(&report).is_ok(), "{:?}\n{text}", finite(&report)),
+            Err(e) => prop_assert!(!e.to_string().is_empty() && report.error.is_some()),
+        }
+        let again = ModelReport::new("hostile.obj", &load_bytes(text.as_bytes(), "hostile.obj", &ImportOptions::default()), &profile);
+        prop_assert_eq!(report, again);
+    }
+}
+
+#[test]
+fn the_hostile_corner_cases_one_by_one() {
+    let profile = PrintProfile::default();
+    let (cube, cube_triangles) = cuboid(DVec3::ZERO, DVec3::splat(10.0), 0);
+    let cases: Vec<(&str, Vec<DVec3>, Vec<[u32; 3]>)> = vec![
+        ("a single triangle", vec![DVec3::ZERO, DVec3::X, DVec3::Y], vec![[0, 1, 2]]),
+        ("zero-area triangles only", vec![DVec3::ZERO, DVec3::X, DVec3::X * 2.0], vec![[0, 1, 2], [0, 0, 1]]),
+        ("a cube 1e-12 across", cube.iter().map(|p| *p * 1e-13).collect(), cube_triangles.clone()),
+        ("a cube 1e9 across", cube.iter().map(|p| *p * 1e8).collect(), cube_triangles.clone()),
+        ("a cube twice over", cube.iter().chain(&cube).copied().collect(), {
+            let mut t = cube_triangles.clone();
+            t.extend(cube_triangles.iter().map(|t| t.map(|v| v + 8)));
+            t
+        }),
+        ("every triangle twice", cube.clone(), cube_triangles.iter().chain(&cube_triangles).copied().collect()),
+    ];
+    for (name, positions, triangles) in cases {
+        let text = obj(&positions, &triangles);
+        let loaded = load_bytes(text.as_bytes(), "case.obj", &ImportOptions::default());
+        let report = ModelReport::new(name, &loaded, &profile);
+        match loaded {
+            Ok(_) => assert_eq!(finite(&report), Ok(()), "{name}"),
+            Err(e) => assert!(!e.to_string().is_empty(), "{name}: an error that says why"),
+        }
+    }
+}
