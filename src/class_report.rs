@@ -10,13 +10,14 @@ use crate::stepper::Step;
 use crate::words;
 use base64::Engine;
 use indicatif::{ProgressBar, ProgressStyle};
-use printready_core::export::{ExportFormat, export_solid};
+use printready_core::export::{ExportFormat, export_solid, write_atomically};
 use printready_core::import::{ImportOptions, load_path};
 use printready_core::library::find_models;
 use printready_core::report::ModelReport;
 use printready_core::suggestions::{Suggestion, suggest};
 use printready_core::{Model, PrintProfile, parallel};
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -144,7 +145,7 @@ pub fn write_report(
         slicer.is_none().then(|| "PrusaSlicer is not installed: no print times.".to_owned()),
     ];
     let html = page(&rows, folders, profile, &texts, &notes.into_iter().flatten().collect::<Vec<_>>());
-    write_atomically(output, html.as_bytes())?;
+    write_atomically(output, |w| w.write_all(html.as_bytes())).map_err(|e| e.to_string())?;
     let count = |level: u8| rows.iter().filter(|r| r.attention().0 == level).count();
     Ok(Written { unreadable: count(0), rejected: count(1), ready: count(2) })
 }
@@ -223,18 +224,6 @@ fn estimate_print(slicer: &Path, model: &Model, profile: &PrintProfile) -> Optio
         filament_m: number("; filament used [mm] =")? / 1000.0,
         filament_g: number("; filament used [cm3] =")? * profile.density_g_cm3,
     })
-}
-
-fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let mut file = tempfile::NamedTempFile::new_in(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    std::io::Write::write_all(&mut file, bytes).map_err(|e| e.to_string())?;
-    // A page for others to read, not the private file a temporary one is made as.
-    #[cfg(unix)]
-    std::fs::set_permissions(file.path(), std::os::unix::fs::PermissionsExt::from_mode(0o644))
-        .map_err(|e| e.to_string())?;
-    file.persist(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(())
 }
 
 fn escape(text: &str) -> String {

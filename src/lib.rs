@@ -4,6 +4,7 @@
 //! turn its results into entities.
 
 pub mod analysis;
+pub mod autosave;
 pub mod balance;
 pub mod balance_sim;
 pub mod browser;
@@ -106,6 +107,7 @@ impl Plugin for AppPlugin {
                 strength::plugin,
                 suggestions::plugin,
                 history::plugin,
+                autosave::plugin,
                 stepper::plugin,
                 export::plugin,
                 browser::plugin,

@@ -3,6 +3,7 @@
 //! with its suggested fixes as buttons and the way on, the tools, undo and redo (also Ctrl+Z and
 //! Ctrl+Y), and for the teacher an "export anyway".
 
+use crate::autosave::{Restore, RestoreOffer};
 use crate::balance::{BalanceAnalysis, BalanceFirstLook};
 use crate::balance_sim::{Fall, Simulate, Start};
 use crate::browser::Library;
@@ -24,7 +25,10 @@ use printready_core::suggestions::Concern;
 
 pub fn plugin(app: &mut App) {
     app.add_plugins(EguiPlugin::default())
-        .add_systems(EguiPrimaryContextPass, (show_panel, show_models).run_if(not(resource_exists::<PictureOnly>)))
+        .add_systems(
+            EguiPrimaryContextPass,
+            (show_panel, show_models, show_restore_offer).run_if(not(resource_exists::<PictureOnly>)),
+        )
         .add_systems(Update, undo_keys.in_set(AppSystems::Input));
 }
 
@@ -226,6 +230,34 @@ fn show_panel(
                     export_result(ui, &current, t, &editing);
                 });
             }
+        });
+    Ok(())
+}
+
+/// After a crash or a killed session: the corrections kept, and whether to go on from them.
+fn show_restore_offer(
+    mut contexts: EguiContexts,
+    offer: Option<Res<RestoreOffer>>,
+    texts: Res<Texts>,
+    mut answers: MessageWriter<Restore>,
+) -> Result {
+    let Some(offer) = offer else { return Ok(()) };
+    let ctx = contexts.ctx_mut()?;
+    egui::Window::new(texts.get("restore_title"))
+        .anchor(egui::Align2::CENTER_TOP, [0.0, 40.0])
+        .collapsible(false)
+        .resizable(false)
+        .show(ctx, |ui| {
+            let n = offer.saved.history.corrections().count();
+            ui.label(texts.fill("restore_text", &[("n", n.to_string()), ("minutes", offer.minutes_ago().to_string())]));
+            ui.horizontal(|ui| {
+                if ui.button(texts.get("restore_accept")).clicked() {
+                    answers.write(Restore::Accept);
+                }
+                if ui.button(texts.get("restore_decline")).clicked() {
+                    answers.write(Restore::Decline);
+                }
+            });
         });
     Ok(())
 }

@@ -1,10 +1,12 @@
 //! Headless tests of the app's plugins (MinimalPlugins, `App::update`). One file: every test
 //! binary links all of Bevy.
 
+use bevy::math::DVec3;
 use bevy::prelude::*;
 use bevy_egui::egui;
 use bevy_egui::input::EguiInputEvent;
 use bevy_rapier3d::plugin::TimestepMode;
+use printready::autosave::{self, Restore, RestoreOffer, autosave_path};
 use printready::balance::{self, BalanceAnalysis, BalanceFirstLook};
 use printready::balance_sim::{self, Fall, Simulate, Start};
 use printready::browser::{self, Library};
@@ -22,6 +24,7 @@ use printready::strength::{self, StrengthAnalysis};
 use printready::suggestions::{self, SuggestionsAnalysis};
 use printready::tools::{self, Draft, DraftView, PedestalHeight, StrutPreview, Tool};
 use printready::world_panel::{self, PanelPointer, WorldPanel};
+use printready_core::corrections::Correction;
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -567,4 +570,56 @@ fn rapier_leaves_a_balanced_model_standing_even_after_a_nudge() {
         let (fell, tilt) = drop_for_three_seconds(&mut app, start);
         assert!(!fell && tilt < 1.0, "{start:?}: {tilt} degrees");
     }
+}
+
+#[test]
+fn a_killed_session_s_corrections_are_offered_back_and_restored() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = dir.path().join("seesaw.obj");
+    for ext in ["obj", "mtl"] {
+        std::fs::copy(asset(&format!("seesaw.{ext}")), dir.path().join(format!("seesaw.{ext}"))).unwrap();
+    }
+    let original_file = std::fs::read(&model).unwrap();
+    let strut =
+        Correction::AddStrut { from: DVec3::new(-40.0, 32.0, 0.0), to: DVec3::new(0.0, 10.0, 12.0), radius: 1.5 };
+    let corrected = {
+        let mut app = create_app(model.clone());
+        app.add_plugins(autosave::plugin);
+        app.update();
+        app.world_mut().write_message(Edit::Apply(strut));
+        app.update();
+        let saved = autosave_path(&model);
+        for _ in 0..500 {
+            app.update();
+            if saved.is_file() {
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        assert!(saved.is_file(), "saved in .printready beside the model");
+        app.world().resource::<CurrentModel>().model.clone()
+        // The app is dropped here without closing: as a killed process, nothing more is written.
+    };
+    assert_eq!(std::fs::read(&model).unwrap(), original_file, "the original is never written over");
+
+    let mut app = create_app(model.clone());
+    app.add_plugins(autosave::plugin);
+    app.update();
+    app.update();
+    let offer = app.world().get_resource::<RestoreOffer>().expect("the saved corrections are offered");
+    assert_eq!(offer.saved.history.corrections().count(), 1);
+    app.world_mut().write_message(Restore::Accept);
+    app.update();
+    assert_eq!(app.world().resource::<CurrentModel>().model, corrected, "restored as it was");
+    assert!(app.world().resource::<Corrections>().history.can_undo(), "and the strut can be undone");
+    assert!(app.world().get_resource::<RestoreOffer>().is_none());
+
+    // Starting afresh forgets the autosave.
+    let mut app = create_app(model.clone());
+    app.add_plugins(autosave::plugin);
+    app.update();
+    app.update();
+    app.world_mut().write_message(Restore::Decline);
+    app.update();
+    assert!(!autosave_path(&model).exists());
 }

@@ -23,18 +23,11 @@ fn obj(positions: &[DVec3], triangles: &[[u32; 3]]) -> String {
 
 /// The corners of an axis-aligned box as eight points, and its twelve triangles.
 fn cuboid(at: DVec3, size: DVec3, first: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
-    let corners = (0..8)
-        .map(|i| at + size * DVec3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
-        .collect();
-    let faces = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
-    let triangles = faces.iter().flat_map(|[a, b, c, d]| [[*a, *b, *c], [*a, *c, *d]]).map(|t| t.map(|v| v + first)).collect();
+    let corners =
+        (0..8).map(|i| at + size * DVec3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64)).collect();
+    let faces = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+    let triangles =
+        faces.iter().flat_map(|[a, b, c, d]| [[*a, *b, *c], [*a, *c, *d]]).map(|t| t.map(|v| v + first)).collect();
     (corners, triangles)
 }
 
@@ -42,7 +35,10 @@ fn cuboid(at: DVec3, size: DVec3, first: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
 /// 1e-12 to 1e9), some coincident, some shifted, with stray, duplicate and zero-area triangles.
 fn hostile_mesh() -> impl Strategy<Value = (Vec<DVec3>, Vec<[u32; 3]>)> {
     let scale = prop_oneof![Just(1e-12), Just(1e-3), Just(1.0), Just(25.0), Just(1e9)];
-    let boxes = prop::collection::vec(((-3.0..3.0f64, 0.0..3.0f64, -3.0..3.0f64), (0.0..2.0f64, 0.0..2.0f64, 0.0..2.0f64)), 0..4);
+    let boxes = prop::collection::vec(
+        ((-3.0..3.0f64, 0.0..3.0f64, -3.0..3.0f64), (0.0..2.0f64, 0.0..2.0f64, 0.0..2.0f64)),
+        0..4,
+    );
     let strays = prop::collection::vec((0usize..64, 0usize..64, 0usize..64), 0..6);
     (scale, boxes, strays, any::<bool>(), any::<bool>()).prop_map(|(scale, boxes, strays, duplicate, coincident)| {
         let (mut positions, mut triangles) = (Vec::new(), Vec::new());

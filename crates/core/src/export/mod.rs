@@ -141,6 +141,9 @@ pub fn write_atomically(
         w.flush().map_err(io_error)?;
     }
     file.as_file().sync_all().map_err(io_error)?;
+    // A file for others to open (a slicer, a browser), not the private one a temporary file is.
+    #[cfg(unix)]
+    std::fs::set_permissions(file.path(), std::os::unix::fs::PermissionsExt::from_mode(0o644)).map_err(io_error)?;
     file.persist(path).map_err(|e| io_error(e.error))?;
     Ok(())
 }
@@ -171,5 +174,15 @@ mod tests {
         assert_eq!(std::fs::read(&path).unwrap(), b"earlier export");
         let leftovers: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
         assert_eq!(leftovers.len(), 1, "no temporary file is left behind");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_written_file_is_readable_by_others() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("out.stl");
+        write_atomically(&path, |w| w.write_all(b"solid")).unwrap();
+        assert_eq!(std::fs::metadata(&path).unwrap().permissions().mode() & 0o777, 0o644);
     }
 }
