@@ -234,6 +234,16 @@ fn show_panel(
     Ok(())
 }
 
+/// "just now", "5 minutes ago", "3 hours ago" or "2 days ago".
+fn how_long_ago(texts: &Texts, minutes: u64) -> String {
+    match minutes {
+        0 => texts.get("just_now").to_owned(),
+        m if m < 120 => texts.fill("minutes_ago", &[("n", m.to_string())]),
+        m if m < 48 * 60 => texts.fill("hours_ago", &[("n", (m / 60).to_string())]),
+        m => texts.fill("days_ago", &[("n", (m / (24 * 60)).to_string())]),
+    }
+}
+
 /// After a crash or a killed session: the corrections kept, and whether to go on from them.
 fn show_restore_offer(
     mut contexts: EguiContexts,
@@ -249,7 +259,10 @@ fn show_restore_offer(
         .resizable(false)
         .show(ctx, |ui| {
             let n = offer.saved.history.corrections().count();
-            ui.label(texts.fill("restore_text", &[("n", n.to_string()), ("minutes", offer.minutes_ago().to_string())]));
+            ui.label(
+                texts
+                    .fill("restore_text", &[("n", n.to_string()), ("when", how_long_ago(&texts, offer.minutes_ago()))]),
+            );
             ui.horizontal(|ui| {
                 if ui.button(texts.get("restore_accept")).clicked() {
                     answers.write(Restore::Accept);
@@ -290,13 +303,7 @@ fn show_models(
                     .parent()
                     .and_then(|p| p.file_name())
                     .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-                let minutes = now.duration_since(file.modified).map_or(0, |d| d.as_secs() / 60);
-                let age = match minutes {
-                    0 => texts.get("just_now").to_owned(),
-                    m if m < 120 => texts.fill("minutes_ago", &[("n", m.to_string())]),
-                    m if m < 48 * 60 => texts.fill("hours_ago", &[("n", (m / 60).to_string())]),
-                    m => texts.fill("days_ago", &[("n", (m / (24 * 60)).to_string())]),
-                };
+                let age = how_long_ago(&texts, now.duration_since(file.modified).map_or(0, |d| d.as_secs() / 60));
                 let is_open = current.as_ref().is_some_and(|c| c.path == file.path);
                 let button = egui::Button::selectable(is_open, format!("{folder}/{name}  ({age})"));
                 if ui.add(button).on_hover_text(file.path.display().to_string()).clicked() && !is_open {

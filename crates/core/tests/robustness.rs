@@ -9,6 +9,9 @@ use printready_core::report::ModelReport;
 use proptest::prelude::*;
 use std::fmt::Write as _;
 
+/// A mesh's corners and triangles.
+type Mesh = (Vec<DVec3>, Vec<[u32; 3]>);
+
 /// An OBJ file of these corners and triangles (1-based, as OBJ counts).
 fn obj(positions: &[DVec3], triangles: &[[u32; 3]]) -> String {
     let mut text = String::new();
@@ -22,7 +25,7 @@ fn obj(positions: &[DVec3], triangles: &[[u32; 3]]) -> String {
 }
 
 /// The corners of an axis-aligned box as eight points, and its twelve triangles.
-fn cuboid(at: DVec3, size: DVec3, first: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+fn cuboid(at: DVec3, size: DVec3, first: u32) -> Mesh {
     let corners =
         (0..8).map(|i| at + size * DVec3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64)).collect();
     let faces = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
@@ -33,7 +36,7 @@ fn cuboid(at: DVec3, size: DVec3, first: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
 
 /// A mesh a child, an exporter or a file from the internet might give: boxes at any scale (from
 /// 1e-12 to 1e9), some coincident, some shifted, with stray, duplicate and zero-area triangles.
-fn hostile_mesh() -> impl Strategy<Value = (Vec<DVec3>, Vec<[u32; 3]>)> {
+fn hostile_mesh() -> impl Strategy<Value = Mesh> {
     let scale = prop_oneof![Just(1e-12), Just(1e-3), Just(1.0), Just(25.0), Just(1e9)];
     let boxes = prop::collection::vec(
         ((-3.0..3.0f64, 0.0..3.0f64, -3.0..3.0f64), (0.0..2.0f64, 0.0..2.0f64, 0.0..2.0f64)),
@@ -111,19 +114,22 @@ proptest! {
 fn the_hostile_corner_cases_one_by_one() {
     let profile = PrintProfile::default();
     let (cube, cube_triangles) = cuboid(DVec3::ZERO, DVec3::splat(10.0), 0);
-    let cases: Vec<(&str, Vec<DVec3>, Vec<[u32; 3]>)> = vec![
-        ("a single triangle", vec![DVec3::ZERO, DVec3::X, DVec3::Y], vec![[0, 1, 2]]),
-        ("zero-area triangles only", vec![DVec3::ZERO, DVec3::X, DVec3::X * 2.0], vec![[0, 1, 2], [0, 0, 1]]),
-        ("a cube 1e-12 across", cube.iter().map(|p| *p * 1e-13).collect(), cube_triangles.clone()),
-        ("a cube 1e9 across", cube.iter().map(|p| *p * 1e8).collect(), cube_triangles.clone()),
-        ("a cube twice over", cube.iter().chain(&cube).copied().collect(), {
-            let mut t = cube_triangles.clone();
-            t.extend(cube_triangles.iter().map(|t| t.map(|v| v + 8)));
-            t
-        }),
-        ("every triangle twice", cube.clone(), cube_triangles.iter().chain(&cube_triangles).copied().collect()),
+    let cases: Vec<(&str, Mesh)> = vec![
+        ("a single triangle", (vec![DVec3::ZERO, DVec3::X, DVec3::Y], vec![[0, 1, 2]])),
+        ("zero-area triangles only", (vec![DVec3::ZERO, DVec3::X, DVec3::X * 2.0], vec![[0, 1, 2], [0, 0, 1]])),
+        ("a cube 1e-12 across", (cube.iter().map(|p| *p * 1e-13).collect(), cube_triangles.clone())),
+        ("a cube 1e9 across", (cube.iter().map(|p| *p * 1e8).collect(), cube_triangles.clone())),
+        (
+            "a cube twice over",
+            (cube.iter().chain(&cube).copied().collect(), {
+                let mut t = cube_triangles.clone();
+                t.extend(cube_triangles.iter().map(|t| t.map(|v| v + 8)));
+                t
+            }),
+        ),
+        ("every triangle twice", (cube.clone(), cube_triangles.iter().chain(&cube_triangles).copied().collect())),
     ];
-    for (name, positions, triangles) in cases {
+    for (name, (positions, triangles)) in cases {
         let text = obj(&positions, &triangles);
         let loaded = load_bytes(text.as_bytes(), "case.obj", &ImportOptions::default());
         let report = ModelReport::new(name, &loaded, &profile);
