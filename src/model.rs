@@ -22,6 +22,7 @@ pub fn plugin(app: &mut App) {
         .init_resource::<Profile>()
         .init_resource::<Workspace>()
         .init_resource::<LoadStatus>()
+        .init_resource::<TriangleLimit>()
         .configure_sets(Update, (AppSystems::Input, AppSystems::Change, AppSystems::Analyse, AppSystems::Show).chain())
         .configure_sets(
             Update,
@@ -52,6 +53,19 @@ pub enum ControllerSystems {
     Read,
     Route,
     Use,
+}
+
+/// The most triangles a model the app opens may have. Measured on the 2-core machine CI runs on,
+/// under lavapipe: a 998,000-triangle sphere took 47 s from start to every analysis shown and 1.9
+/// GB at most (the seesaw 4.6 s and 0.5 GB); the command line checked 3,996,000 in 22 s and 1.9 GB.
+/// Above two million the app would keep a child waiting minutes, so it refuses and says why.
+#[derive(Resource, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TriangleLimit(pub usize);
+
+impl Default for TriangleLimit {
+    fn default() -> Self {
+        TriangleLimit(2_000_000)
+    }
 }
 
 /// The file the app opens at start.
@@ -231,13 +245,24 @@ fn open_models(
     current: Option<Res<CurrentModel>>,
     mut status: ResMut<LoadStatus>,
     profile: Res<Profile>,
+    limit: Res<TriangleLimit>,
     mut opened: MessageWriter<ModelOpened>,
     mut changed: MessageWriter<ModelChanged>,
 ) {
     let Some(OpenModel(path)) = requests.read().last() else { return };
     // Revisions keep counting across files, so no result of the last file passes for this one's.
     let revision = current.map_or(0, |c| c.revision) + 1;
-    match load_path(path, &ImportOptions::default()) {
+    let loaded = load_path(path, &ImportOptions::default()).map_err(|e| e.to_string()).and_then(|loaded| {
+        let n = loaded.model.triangles.len();
+        if n > limit.0 {
+            return Err(format!(
+                "it has {n} triangles, more than the {} the app works with at once; make it simpler in Blocks, or check it with `printready check`, which has no limit",
+                limit.0
+            ));
+        }
+        Ok(loaded)
+    });
+    match loaded {
         Ok(loaded) => {
             for w in &loaded.warnings {
                 warn!("{}: {w}", path.display());

@@ -17,7 +17,8 @@ use printready::export::{self, ExportPrint, PrintExport};
 use printready::grab;
 use printready::history::{self, Corrections, Edit};
 use printready::model::{
-    self, CurrentModel, LoadStatus, ModelChanged, ModelPlacement, ModelSource, ModelView, Workspace,
+    self, CurrentModel, LoadStatus, ModelChanged, ModelPlacement, ModelSource, ModelView, OpenModel, TriangleLimit,
+    Workspace,
 };
 use printready::stepper::{self, GoTo, Step};
 use printready::strength::{self, StrengthAnalysis};
@@ -622,4 +623,19 @@ fn a_killed_session_s_corrections_are_offered_back_and_restored() {
     app.world_mut().write_message(Restore::Decline);
     app.update();
     assert!(!autosave_path(&model).exists());
+}
+
+#[test]
+fn a_model_over_the_triangle_limit_is_refused_with_the_reason_and_the_model_in_hand_kept() {
+    let mut app = create_app(printready::sample_model_path());
+    app.update();
+    let seesaw = app.world().resource::<CurrentModel>().model.clone();
+    app.insert_resource(TriangleLimit(30));
+    app.world_mut().write_message(OpenModel(asset("slide.obj")));
+    app.update();
+    match app.world().resource::<LoadStatus>() {
+        LoadStatus::Failed { message, .. } => assert!(message.contains("72 triangles, more than the 30"), "{message}"),
+        other => panic!("not refused: {other:?}"),
+    }
+    assert_eq!(app.world().resource::<CurrentModel>().model, seesaw, "the model in hand is kept");
 }
