@@ -244,8 +244,7 @@ fn open_models(
     mut requests: MessageReader<OpenModel>,
     current: Option<Res<CurrentModel>>,
     mut status: ResMut<LoadStatus>,
-    profile: Res<Profile>,
-    limit: Res<TriangleLimit>,
+    (profile, limit): (Res<Profile>, Res<TriangleLimit>),
     mut opened: MessageWriter<ModelOpened>,
     mut changed: MessageWriter<ModelChanged>,
 ) {
