@@ -83,12 +83,9 @@ pub fn open_app(cli: Cli) -> ExitCode {
         return exit_status(Err(why));
     }
     eprintln!("{display}");
-    let profile = match &cli.profile {
-        Some(path) => match PrintProfile::load(path) {
-            Ok(profile) => profile,
-            Err(e) => return exit_status(Err(e.to_string())),
-        },
-        None => PrintProfile::default(),
+    let profile = match load_profile(cli.profile.as_deref()) {
+        Ok(profile) => profile,
+        Err(e) => return exit_status(Err(e)),
     };
     let model_folders = class_folders(cli.models, &profile);
     crate::run_app(crate::AppPlugin {
@@ -252,10 +249,7 @@ const MAX_FIXES: usize = 16;
 impl ModelOptions {
     /// The profile in force, with `--size-mm` applied.
     fn profile(&self) -> Result<PrintProfile, String> {
-        let mut profile = match &self.profile {
-            Some(path) => PrintProfile::load(path).map_err(|e| e.to_string())?,
-            None => PrintProfile::default(),
-        };
+        let mut profile = load_profile(self.profile.as_deref())?;
         if let Some(size) = self.size_mm {
             if !(size.is_finite() && size > 0.0) {
                 return Err(format!("--size-mm must be a positive number of millimetres, not {size}"));
@@ -268,6 +262,11 @@ impl ModelOptions {
     fn import(&self) -> ImportOptions {
         ImportOptions { up: self.up }
     }
+}
+
+/// The profile in that file, or the defaults (PLA on a 0.4 mm nozzle).
+fn load_profile(file: Option<&Path>) -> Result<PrintProfile, String> {
+    file.map_or_else(|| Ok(PrintProfile::default()), |path| PrintProfile::load(path).map_err(|e| e.to_string()))
 }
 
 fn display(path: &Path) -> String {
@@ -466,10 +465,7 @@ pub fn doctor(args: &DoctorArgs) -> ExitCode {
 }
 
 fn run_doctor(args: &DoctorArgs) -> Result<u8, String> {
-    let profile = match &args.profile {
-        Some(path) => PrintProfile::load(path).map_err(|e| e.to_string())?,
-        None => PrintProfile::default(),
-    };
+    let profile = load_profile(args.profile.as_deref())?;
     let folders = class_folders(args.models.clone(), &profile);
     let language = args.lang.unwrap_or_else(Language::of_system);
     let checkup = crate::doctor::examine(&profile, args.profile.clone(), folders, language, args.xr_frames);
@@ -501,10 +497,7 @@ pub fn report(args: &ReportArgs) -> ExitCode {
 }
 
 fn run_report(args: &ReportArgs) -> Result<u8, String> {
-    let profile = match &args.profile {
-        Some(path) => PrintProfile::load(path).map_err(|e| e.to_string())?,
-        None => PrintProfile::default(),
-    };
+    let profile = load_profile(args.profile.as_deref())?;
     let language = args.lang.unwrap_or_else(Language::of_system);
     let written = crate::class_report::write_report(
         &args.folders,

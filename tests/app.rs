@@ -745,13 +745,13 @@ fn soak(app: &mut App, ops: usize, mut seed: u64) -> usize {
     let world = app.world();
     let current = world.resource::<CurrentModel>();
     let profile = &world.resource::<model::Profile>().0;
-    let solid = printready_core::solid::Solid::build(&current.model, profile);
-    let balance = world.resource::<BalanceAnalysis>().current(current.revision).expect("the final model's balance");
-    assert_eq!(
-        *balance,
-        printready_core::balance::analyse(&current.model, &solid, profile),
-        "shown for the final model"
+    let recomputed = printready_core::balance::analyse(
+        &current.model,
+        &printready_core::solid::Solid::build(&current.model, profile),
+        profile,
     );
+    let balance = world.resource::<BalanceAnalysis>().current(current.revision).expect("the final model's balance");
+    assert_eq!(*balance, recomputed, "shown for the final model");
     let (revisions, triangles) = (current.revision, current.model.triangles.len());
     while app.world().resource::<Corrections>().history.can_undo() {
         app.world_mut().write_message(Edit::Undo);
@@ -767,8 +767,8 @@ fn soak(app: &mut App, ops: usize, mut seed: u64) -> usize {
     live_undone
 }
 
-/// The mailbox soaked twice: the memory kept after the second round (background tasks and their
-/// pools keep some) is no more than after the first, so edits do not leak.
+/// The mailbox soaked twice: the memory live with everything undone is what it was when the model
+/// was opened, after each round, so edits do not leak.
 fn soak_twice(ops: usize) {
     let Some(path) =
         corpus_model("blocks/icosa-foundation__open-blocks/Assets/Mogwai/Design/Models/poly-mailbox/poly-mailbox.obj")
@@ -777,9 +777,15 @@ fn soak_twice(ops: usize) {
     };
     let mut app = create_app(path);
     app.update();
-    let first = soak(&mut app, ops / 2, 0x9E37_79B9_7F4A_7C15);
-    let second = soak(&mut app, ops - ops / 2, 0x2545_F491_4F6C_DD1D);
-    assert!(second <= first + 16, "edits leak: {first} MiB kept after the first round, {second} MiB after the second");
+    run_until_idle(&mut app);
+    let opened = live_mib();
+    for (round, seed) in [(ops / 2, 0x9E37_79B9_7F4A_7C15), (ops - ops / 2, 0x2545_F491_4F6C_DD1D)] {
+        let undone = soak(&mut app, round, seed);
+        assert!(
+            undone <= opened + 8,
+            "edits leak: {opened} MiB live when opened, {undone} MiB after {round} edits undone"
+        );
+    }
 }
 
 #[test]
