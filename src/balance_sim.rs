@@ -1,11 +1,10 @@
 //! The balance_sim plugin: the model dropped on a floor in Rapier at print scale (a 100 mm print
-//! is 0.1 m, gravity 9.81 m/s²), so a child sees an unbalanced model fall over. The body's
-//! collider is the convex hull of the model as printed, its first layer flat (on a flat floor
-//! what a model stands on is the convex hull of its contacts, so the hull tips exactly where the
-//! model does), and its mass, centre of mass and inertia are the balance analysis's as-printed
-//! figures. Started from the balance step; a
-//! replay drops it again, a nudge tilts a balanced model over its tipping edge by a little less
-//! than its tipping angle, and closing puts the model back with no new analysis.
+//! is 0.1 m, gravity 9.81 m/s²), so a child sees an unbalanced model fall over. The body is the
+//! convex hull of the model as printed, its first layer flat (on a flat floor what a model stands
+//! on is the convex hull of its contacts, so the hull tips exactly when and where the model does),
+//! with the balance analysis's as-printed mass, centre of mass and inertia. Started from the
+//! balance step; a replay drops it again, a nudge tilts a balanced model over its tipping edge by a
+//! little less than its tipping angle, and closing puts the model back with no new analysis.
 //! [`simulate`] runs the same physics without a window for `printready simulate`.
 
 use crate::balance::BalanceAnalysis;
@@ -60,7 +59,7 @@ const FRICTION: f32 = 0.5;
 /// at y = 0 as the model plugin places it at the workspace's origin), its as-printed mass, centre
 /// of mass and inertia, and the analysis's floor hull and tipping edge.
 #[derive(Clone, Debug)]
-pub struct Drop {
+pub struct DroppedModel {
     points: Vec<Vec3>,
     mass_kg: f32,
     centre_of_mass: Vec3,
@@ -74,9 +73,9 @@ pub struct Drop {
     placed: Transform,
 }
 
-impl Drop {
+impl DroppedModel {
     /// The model as the balance analysis weighed it, or `None` when it has nothing to stand on.
-    pub fn new(model: &Model, balance: &Balance, profile: &PrintProfile) -> Option<Drop> {
+    pub fn new(model: &Model, balance: &Balance, profile: &PrintProfile) -> Option<DroppedModel> {
         let placed = crate::model::on_the_floor(model, profile);
         let units_per_mm = 1.0 / (1000.0 * f64::from(crate::model::display_scale(model, profile)));
         let world =
@@ -92,7 +91,7 @@ impl Drop {
         let inertia_file =
             Mat3::from_cols_array_2d(&balance.inertia_print.map(|row| row.map(|x| x as f32))).transpose();
         let usable = balance.mass_g > 0.0 && points.len() >= 4 && balance.floor_hull_mm.len() >= 2;
-        usable.then(|| Drop {
+        usable.then(|| DroppedModel {
             points,
             mass_kg: (balance.mass_g / 1000.0) as f32,
             centre_of_mass: world(balance.com_print_mm),
@@ -186,7 +185,7 @@ pub enum Simulate {
 /// A simulation under way: the body, the floor, and how the fall goes so far.
 #[derive(Resource, Debug)]
 pub struct Fall {
-    pub drop: Drop,
+    pub drop: DroppedModel,
     pub start: Start,
     /// The model revision dropped.
     pub revision: u64,
@@ -202,7 +201,7 @@ pub struct Fall {
 
 impl Fall {
     /// Spawns the floor and the body and starts the clock.
-    pub fn spawn(commands: &mut Commands, drop: Drop, start: Start, revision: u64) -> Option<Fall> {
+    pub fn spawn(commands: &mut Commands, drop: DroppedModel, start: Start, revision: u64) -> Option<Fall> {
         // Rapier keeps at most four corners of a face in a contact, so a round foot (36 corners)
         // would stand on a part of itself only: a small ball at each corner of the floor hull
         // gives the contact all of them. The hull does the rest (tipping over, lying down).
@@ -307,7 +306,7 @@ pub struct Outcome {
 
 /// Drops the model for `seconds` of simulated time in fixed steps, with no window: the same
 /// physics as the app, the same result every time.
-pub fn simulate(drop: Drop, start: Start, seconds: f32) -> Option<Outcome> {
+pub fn simulate(drop: DroppedModel, start: Start, seconds: f32) -> Option<Outcome> {
     let mut app = App::new();
     app.add_plugins((MinimalPlugins, TransformPlugin, physics))
         .insert_resource(TimestepMode::Fixed { dt: FIXED_STEP_S, substeps: SUBSTEPS });
@@ -400,7 +399,7 @@ fn run_requests(
         }
         Simulate::Start(start) => {
             let Some((current, balance)) = weighed.balance() else { return };
-            let dropped = Drop::new(&current.model, balance, &weighed.profile.0)
+            let dropped = DroppedModel::new(&current.model, balance, &weighed.profile.0)
                 .and_then(|drop| Fall::spawn(&mut commands, drop, start, current.revision));
             match dropped {
                 Some(fall) => commands.insert_resource(fall),
@@ -424,12 +423,12 @@ mod tests {
     use printready_core::solid::Solid;
 
     /// A bundled test model and the balance analysis's verdict on it.
-    fn weighed(name: &str) -> (Drop, Balance) {
+    fn weighed(name: &str) -> (DroppedModel, Balance) {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models").join(name);
         let model = load_path(&path, &ImportOptions::default()).unwrap().model;
         let profile = PrintProfile::default();
         let balance = printready_core::balance::analyse(&model, &Solid::build(&model, &profile), &profile);
-        (Drop::new(&model, &balance, &profile).expect("something to drop"), balance)
+        (DroppedModel::new(&model, &balance, &profile).expect("something to drop"), balance)
     }
 
     #[test]
@@ -499,7 +498,8 @@ mod tests {
             let Ok(loaded) = load_path(&dir.join(name), &ImportOptions { up: Some(up) }) else { continue };
             let model = loaded.model;
             let balance = printready_core::balance::analyse(&model, &Solid::build(&model, &profile), &profile);
-            let Some(outcome) = Drop::new(&model, &balance, &profile).and_then(|d| simulate(d, Start::Upright, 3.0))
+            let Some(outcome) =
+                DroppedModel::new(&model, &balance, &profile).and_then(|d| simulate(d, Start::Upright, 3.0))
             else {
                 continue;
             };

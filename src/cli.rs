@@ -1,7 +1,7 @@
 //! The command line: `check`, `export`, `fix` and `simulate` run the same core and physics as the
 //! app, so a teacher can check a whole class's folder at once.
 
-use crate::balance_sim::{Drop, Start, simulate};
+use crate::balance_sim::{DroppedModel, Start, simulate};
 use crate::doctor::Readiness;
 use crate::lang::Language;
 use crate::stepper::Step;
@@ -402,7 +402,7 @@ fn simulate_one(path: &Path, args: &SimulateArgs, profile: &PrintProfile) -> Sim
     };
     let balance = printready_core::balance::analyse(&model, &Solid::build(&model, profile), profile);
     let start = if args.nudge { Start::Nudged } else { Start::Upright };
-    let outcome = Drop::new(&model, &balance, profile).and_then(|drop| simulate(drop, start, args.seconds));
+    let outcome = DroppedModel::new(&model, &balance, profile).and_then(|drop| simulate(drop, start, args.seconds));
     match outcome {
         Some(o) => Simulated::Done {
             file: file.clone(),
