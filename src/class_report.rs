@@ -116,9 +116,9 @@ pub fn write_report(
     parallel::set_max_threads(cores);
     progress.set_message("pictures");
     let display = crate::window_display().ok();
-    let pictures = parallel::map(&files, |path| {
-        let index = files.iter().position(|p| p == path).unwrap_or(0);
-        let picture = match (&checked[index], &display) {
+    let models: Vec<(&PathBuf, &Result<Checked, String>)> = files.iter().zip(&checked).collect();
+    let pictures = parallel::map(&models, |(path, checked)| {
+        let picture = match (checked, &display) {
             (Ok(c), Some(_)) => picture(path, c.failing_step().unwrap_or(Step::Import), language, profile_file),
             _ => None,
         };
@@ -141,8 +141,8 @@ pub fn write_report(
         }
     }
     let notes = [
-        display.is_none().then(|| "No display to draw on: the pictures are left out.".to_owned()),
-        slicer.is_none().then(|| "PrusaSlicer is not installed: no print times.".to_owned()),
+        display.is_none().then(|| texts.get("report_no_pictures").to_owned()),
+        slicer.is_none().then(|| texts.get("report_no_slicer").to_owned()),
     ];
     let html = page(&rows, folders, profile, &texts, &notes.into_iter().flatten().collect::<Vec<_>>());
     write_atomically(output, |w| w.write_all(html.as_bytes())).map_err(|e| e.to_string())?;
