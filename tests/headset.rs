@@ -41,9 +41,15 @@ fn main() -> ExitCode {
         println!("headset test skipped: {why} (it runs under run-with-monado.sh in .ci/run)");
         return ExitCode::SUCCESS;
     }
+    // A copy of the sample: the app autosaves the corrections beside the model it opens.
+    let folder = tempfile::tempdir().expect("a temporary folder");
+    for name in ["seesaw.obj", "seesaw.mtl"] {
+        let bundled = printready::sample_model_path().with_file_name(name);
+        std::fs::copy(bundled, folder.path().join(name)).expect("the sample copied");
+    }
     let mut app = App::new();
     app.add_plugins(AppPlugin {
-        model: printready::sample_model_path(),
+        model: folder.path().join("seesaw.obj"),
         screenshot: None,
         step: Step::Import,
         simulate: false,
