@@ -23,7 +23,7 @@ use printready::strength::StrengthAnalysis;
 use printready::suggestions::SuggestionsAnalysis;
 use printready::tools::{Draft, DraftView, PedestalHeight, StrutPreview, Tool};
 use printready::world_panel::{self, PanelPointer, WorldPanel};
-use printready_core::corrections::Correction;
+use printready_core::corrections::{Correction, History};
 mod common;
 
 use common::{asset, create_app, run_until_idle};
@@ -586,6 +586,103 @@ fn a_killed_session_s_corrections_are_offered_back_and_restored() {
     app.world_mut().write_message(Restore::Decline);
     app.update();
     assert!(!autosave_path(&model).exists());
+}
+
+/// The edits of the killed session below, in order: struts, every fourth an undo.
+fn killed_session_edit(i: u64) -> Edit {
+    if i % 4 == 3 {
+        Edit::Undo
+    } else {
+        let from = DVec3::new(-40.0 + i as f64, 32.0, 0.0);
+        Edit::Apply(Correction::AddStrut { from, to: DVec3::new(0.0, 10.0, 12.0), radius: 1.5 })
+    }
+}
+
+/// Set in the child process of the test below: the model it edits until it is killed.
+const KILLED_SESSION_MODEL: &str = "PRINTREADY_KILLED_SESSION_MODEL";
+
+/// A real process editing a model is killed (SIGKILL, at moments it may be writing): a new app
+/// offers what it had saved, which is the model and history of a revision it reached, no older
+/// than the last save it reported, and restores it. The child is this test binary run again.
+#[test]
+fn a_process_killed_mid_session_loses_no_saved_correction() {
+    if let Some(model) = std::env::var_os(KILLED_SESSION_MODEL) {
+        edit_until_killed(PathBuf::from(model));
+    }
+    for delay_ms in [0, 2, 5, 11, 23] {
+        kill_a_session_and_restore(Duration::from_millis(delay_ms));
+    }
+}
+
+/// One child killed `delay` after it reported its sixth save.
+fn kill_a_session_and_restore(delay: Duration) {
+    let dir = tempfile::tempdir().unwrap();
+    let model = dir.path().join("seesaw.obj");
+    for ext in ["obj", "mtl"] {
+        std::fs::copy(asset(&format!("seesaw.{ext}")), dir.path().join(format!("seesaw.{ext}"))).unwrap();
+    }
+    let mut child = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "a_process_killed_mid_session_loses_no_saved_correction", "--nocapture"])
+        .env(KILLED_SESSION_MODEL, &model)
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Kept open until the kill: a child writing to a closed pipe would stop by itself.
+    let mut lines = std::io::BufRead::lines(std::io::BufReader::new(child.stdout.take().unwrap()));
+    let mut last_saved = 0;
+    while last_saved < 6 {
+        let Some(line) = lines.next() else { break };
+        if let Some(revision) = line.unwrap().strip_prefix("saved revision ") {
+            last_saved = revision.parse().unwrap();
+        }
+    }
+    assert!(last_saved >= 6, "the child stopped before saving six edits");
+    std::thread::sleep(delay);
+    child.kill().unwrap();
+    child.wait().unwrap();
+
+    let mut app = create_app(model.clone());
+    app.add_plugins(autosave::plugin);
+    app.update();
+    app.update();
+    let offer = app.world().get_resource::<RestoreOffer>().expect("the saved corrections are offered").clone();
+    let revision = offer.saved.history.revision();
+    assert!(revision >= last_saved, "revision {revision} is older than the last save reported, {last_saved}");
+    // The same edits replayed here give the saved model and history.
+    let (mut replayed, mut history) = (app.world().resource::<CurrentModel>().model.clone(), History::default());
+    for i in 0..revision {
+        match killed_session_edit(i) {
+            Edit::Apply(correction) => history.apply(&mut replayed, correction).unwrap(),
+            _ => assert!(history.undo(&mut replayed)),
+        }
+    }
+    assert_eq!(offer.saved.history, history, "the history of revision {revision}");
+    assert_eq!(offer.saved.model, replayed, "the model of revision {revision}");
+    app.world_mut().write_message(Restore::Accept);
+    app.update();
+    assert_eq!(app.world().resource::<CurrentModel>().model, replayed, "restored");
+}
+
+/// The child's part: edits and reports each edit once its autosave is on disk, until killed.
+fn edit_until_killed(model: PathBuf) -> ! {
+    let mut app = create_app(model.clone());
+    app.add_plugins(autosave::plugin);
+    run_until_idle(&mut app);
+    let saved_revision = || {
+        let text = std::fs::read_to_string(autosave_path(&model)).ok()?;
+        Some(serde_json::from_str::<autosave::Autosave>(&text).ok()?.history.revision())
+    };
+    for i in 0.. {
+        app.world_mut().write_message(killed_session_edit(i));
+        app.update();
+        let revision = app.world().resource::<Corrections>().history.revision();
+        while saved_revision() != Some(revision) {
+            app.update();
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        println!("saved revision {revision}");
+    }
+    unreachable!("killed first")
 }
 
 #[test]

@@ -71,27 +71,6 @@ fn hostile_mesh() -> impl Strategy<Value = Mesh> {
     })
 }
 
-/// Every figure a report gives is finite.
-fn finite(report: &ModelReport) -> Result<(), String> {
-    let mut figures: Vec<(&str, f64)> = Vec::new();
-    if let Some(b) = &report.balance {
-        figures.extend([("margin_mm", b.margin_mm), ("tip_angle_deg", b.tip_angle_deg), ("mass_g", b.mass_g)]);
-        figures.extend(b.com_print_mm.iter().map(|x| ("com_print_mm", *x)));
-        figures.extend(b.inertia_print.iter().flatten().map(|x| ("inertia_print", *x)));
-    }
-    if let Some(s) = &report.strength {
-        figures.extend(s.min_thickness_mm.map(|x| ("min_thickness_mm", x)));
-        figures.extend(s.min_safety_factor.map(|x| ("min_safety_factor", x)));
-    }
-    if let Some(m) = &report.model {
-        figures.extend(m.size_mm.iter().map(|x| ("size_mm", *x)));
-    }
-    match figures.iter().find(|(_, x)| !x.is_finite()) {
-        Some((name, x)) => Err(format!("{name} is {x}")),
-        None => Ok(()),
-    }
-}
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
@@ -102,7 +81,7 @@ proptest! {
         let loaded = load_bytes(text.as_bytes(), "hostile.obj", &ImportOptions::default());
         let report = ModelReport::new("hostile.obj", &loaded, &profile);
         match &loaded {
-            Ok(_) => prop_assert!(finite(&report).is_ok(), "{:?}\n{text}", finite(&report)),
+            Ok(_) => prop_assert_eq!(report.first_non_finite(), None, "{}", text),
             Err(e) => prop_assert!(!e.to_string().is_empty() && report.error.is_some()),
         }
         let again = ModelReport::new("hostile.obj", &load_bytes(text.as_bytes(), "hostile.obj", &ImportOptions::default()), &profile);
@@ -134,7 +113,7 @@ fn the_hostile_corner_cases_one_by_one() {
         let loaded = load_bytes(text.as_bytes(), "case.obj", &ImportOptions::default());
         let report = ModelReport::new(name, &loaded, &profile);
         match loaded {
-            Ok(_) => assert_eq!(finite(&report), Ok(()), "{name}"),
+            Ok(_) => assert_eq!(report.first_non_finite(), None, "{name}"),
             Err(e) => assert!(!e.to_string().is_empty(), "{name}: an error that says why"),
         }
     }

@@ -8,6 +8,12 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::Path;
 
+/// The colour of a triangle without a material, or with a broken one.
+const GREY: [f32; 3] = [0.8; 3];
+
+/// No material file is near this size; a larger one is not read.
+const MAX_MATERIAL_FILE_BYTES: u64 = 16 << 20;
+
 /// Keywords whose arguments are numbers, in OBJ and MTL files: where comma decimals appear.
 const NUMERIC_KEYWORDS: &[&str] = &["v", "vt", "vn", "vp", "Ka", "Kd", "Ks", "Ke", "Ns", "Ni", "d", "Tr", "Tf"];
 
@@ -30,20 +36,15 @@ pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<String>)
             mtl_warnings.borrow_mut().push(format!("material file {} not looked for", name.display()));
             return Err(tobj::LoadError::OpenFileFailed);
         };
-        let path = dir.join(name);
-        let bytes = std::fs::read(&path).map_err(|e| {
-            mtl_warnings
-                .borrow_mut()
-                .push(format!("material file {} not read ({e}): colours left grey", name.display()));
+        let warn = |why: String| {
+            mtl_warnings.borrow_mut().push(format!("material file {} {why}: colours left grey", name.display()));
             tobj::LoadError::OpenFileFailed
-        })?;
+        };
+        let bytes = read_material_file(&dir.join(name)).map_err(|e| warn(format!("not read ({e})")))?;
         let text = String::from_utf8_lossy(&bytes);
         let text = if has_comma_decimals(&text) { commas_to_points(&text) } else { text.into_owned() };
-        tobj::load_mtl_buf(&mut text.as_bytes()).inspect_err(|e| {
-            mtl_warnings
-                .borrow_mut()
-                .push(format!("material file {} is broken ({e}): colours left grey", name.display()));
-        })
+        let text = prepare_colours(&text).map_err(|e| warn(format!("is broken ({e})")))?;
+        tobj::load_mtl_buf(&mut text.as_bytes()).map_err(|e| warn(format!("is broken ({e})")))
     };
     let options = tobj::LoadOptions {
         triangulate: true,
@@ -57,7 +58,7 @@ pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<String>)
     let materials: Vec<Material> = materials
         .unwrap_or_default()
         .into_iter()
-        .map(|m| Material { color: m.diffuse.map_or([0.8; 3], |c| c.map(|x| x as f32)), name: m.name })
+        .map(|m| Material { color: m.diffuse.map_or(GREY, |c| c.map(colour_channel)), name: m.name })
         .collect();
 
     let mut raw = RawMesh { materials, ..RawMesh::default() };
@@ -104,6 +105,45 @@ fn prepare_lines(text: &str) -> String {
         }
     }
     out
+}
+
+/// An MTL file's bytes, if it is a file of a plausible size: `mtllib` may name anything, a
+/// device that never ends (`/dev/zero`) or a folder.
+fn read_material_file(path: &Path) -> std::io::Result<Vec<u8>> {
+    let metadata = std::fs::metadata(path)?;
+    if !metadata.is_file() {
+        return Err(std::io::Error::other("not a file"));
+    }
+    if metadata.len() > MAX_MATERIAL_FILE_BYTES {
+        return Err(std::io::Error::other(format!("{} bytes, more than a material file has", metadata.len())));
+    }
+    std::fs::read(path)
+}
+
+/// Colour lines (`Kd`, `Ka`, `Ks`, `Ke`) with the three numbers tobj needs (it panics on fewer):
+/// one number is a grey, as the MTL format says; two or none are an error naming the line.
+fn prepare_colours(text: &str) -> Result<String, ImportError> {
+    let mut out = String::with_capacity(text.len());
+    for (number, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        match (words.next(), words.collect::<Vec<_>>().as_slice()) {
+            (Some(key @ ("Ka" | "Kd" | "Ks" | "Ke")), [grey]) => out.push_str(&format!("{key} {grey} {grey} {grey}")),
+            (Some(key @ ("Ka" | "Kd" | "Ks" | "Ke")), args) if args.len() < 3 => {
+                return Err(ImportError::at_line(
+                    number + 1,
+                    format!("the colour {key} needs 3 numbers, this one has {}", args.len()),
+                ));
+            }
+            _ => out.push_str(line),
+        }
+        out.push('\n');
+    }
+    Ok(out)
+}
+
+/// A colour channel the renderer can show: 0..1, a grey channel for one that is not a number.
+fn colour_channel(x: f64) -> f32 {
+    if x.is_finite() { x.clamp(0.0, 1.0) as f32 } else { GREY[0] }
 }
 
 fn line_with_nul(bytes: &[u8]) -> Option<usize> {
@@ -290,6 +330,31 @@ mod tests {
         let raw = read(text.as_bytes(), Some(dir.path()), &mut warnings).unwrap();
         assert_eq!(raw.triangles.len(), 2);
         assert!(warnings.iter().any(|w| w.contains("nowhere.mtl")), "{warnings:?}");
+    }
+
+    #[test]
+    fn broken_or_endless_mtl_files_are_warnings() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("short.mtl"), "newmtl red\nKd 0.9 0.1\n").unwrap();
+        std::fs::write(dir.path().join("grey.mtl"), "newmtl grey\nKd 0.5\nnewmtl odd\nKd nan 2 -1\n").unwrap();
+        let read_with = |mtl: &str| {
+            let mut warnings = Vec::new();
+            let raw = read(format!("mtllib {mtl}\nusemtl red\n{QUAD}").as_bytes(), Some(dir.path()), &mut warnings);
+            (raw.unwrap(), warnings)
+        };
+        // The fuzzer's find: tobj panics on a colour of fewer than three numbers.
+        let (raw, warnings) = read_with("short.mtl");
+        assert!(raw.materials.is_empty());
+        assert!(warnings.iter().any(|w| w.contains("line 2") && w.contains("3 numbers")), "{warnings:?}");
+        let (raw, warnings) = read_with("grey.mtl");
+        assert_eq!(raw.materials[0].color, [0.5; 3], "{warnings:?}");
+        assert_eq!(raw.materials[1].color, [0.8, 1.0, 0.0], "shown as colours can be");
+        // A material 'file' that never ends, and a folder.
+        for endless in ["/dev/zero", "."] {
+            let (raw, warnings) = read_with(endless);
+            assert_eq!(raw.triangles.len(), 2);
+            assert!(warnings.iter().any(|w| w.contains("not a file")), "{warnings:?}");
+        }
     }
 
     #[test]

@@ -1,0 +1,21 @@
+//! Every input a fuzz target ever crashed or hung on, kept in `regressions/<target>/`, through that
+//! target's checks: each must now pass.
+
+use printready_fuzz_checks::TARGETS;
+use std::path::Path;
+
+#[test]
+fn every_input_the_fuzzers_crashed_on_now_passes() {
+    let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("regressions");
+    let mut checked = 0;
+    for (target, check) in TARGETS {
+        let Ok(entries) = std::fs::read_dir(folder.join(target)) else { continue };
+        for entry in entries {
+            let path = entry.expect("a readable folder").path();
+            eprintln!("{target}: {}", path.display());
+            check(&std::fs::read(&path).expect("a readable input"));
+            checked += 1;
+        }
+    }
+    assert!(checked > 0, "no regression inputs found in {}", folder.display());
+}
