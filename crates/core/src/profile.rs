@@ -80,6 +80,10 @@ impl Default for PrintProfile {
     }
 }
 
+/// The most cells a profile may ask of the solid: 64 million took 2.5 GB in `check` (16 million,
+/// the default, 0.67 GB), as much as a school laptop can spare.
+pub const MAX_SOLID_CELLS: u64 = 64_000_000;
+
 /// A profile that could not be read.
 #[derive(Debug, thiserror::Error)]
 pub enum ProfileError {
@@ -135,8 +139,11 @@ impl PrintProfile {
         if !(0.0..90.0).contains(&self.min_tip_angle_deg) {
             return Err(format!("min_tip_angle_deg must be from 0 to 90, not {}", self.min_tip_angle_deg));
         }
-        if self.max_solid_cells == 0 {
-            return Err("max_solid_cells must be at least 1".to_owned());
+        if !(1..=MAX_SOLID_CELLS).contains(&self.max_solid_cells) {
+            return Err(format!(
+                "max_solid_cells must be from 1 to {MAX_SOLID_CELLS} (the analyses take about 40 bytes a cell), not {}",
+                self.max_solid_cells
+            ));
         }
         Ok(())
     }
@@ -165,5 +172,8 @@ mod tests {
         assert!(err.contains("target_size_mm"), "{err}");
         let err = PrintProfile::from_toml("perimeters = \"two\"").unwrap_err();
         assert!(err.contains("perimeters") || err.contains("integer"), "{err}");
+        // A cap the analyses could not allocate (an abort, not a panic, when memory runs out).
+        let err = PrintProfile::from_toml("max_solid_cells = 1000000000000").unwrap_err();
+        assert!(err.contains("max_solid_cells must be from 1 to 64000000"), "{err}");
     }
 }

@@ -13,8 +13,11 @@ use printready_core::union::union_of_shells;
 use printready_core::{Model, PrintProfile};
 use std::sync::LazyLock;
 
+/// What a target checks of one input.
+pub type Check = fn(&[u8]);
+
 /// The targets by name, as `fuzz/fuzz_targets/` and `regressions/` name them.
-pub const TARGETS: [(&str, fn(&[u8])); 5] =
+pub const TARGETS: [(&str, Check); 5] =
     [("obj", obj), ("obj_mtl", obj_with_mtl), ("stl", stl), ("profile", profile), ("mesh", mesh)];
 
 /// The solid's cells in the analyses of a fuzzed input: few, so an input takes milliseconds. The
