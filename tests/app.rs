@@ -536,13 +536,18 @@ fn rapier_leaves_a_balanced_model_standing_even_after_a_nudge() {
     }
 }
 
-#[test]
-fn a_killed_session_s_corrections_are_offered_back_and_restored() {
-    let dir = tempfile::tempdir().unwrap();
-    let model = dir.path().join("seesaw.obj");
+/// The sample, copied into `dir` (the app autosaves beside the model it opens).
+fn seesaw_copy_in(dir: &std::path::Path) -> PathBuf {
     for ext in ["obj", "mtl"] {
-        std::fs::copy(asset(&format!("seesaw.{ext}")), dir.path().join(format!("seesaw.{ext}"))).unwrap();
+        std::fs::copy(asset(&format!("seesaw.{ext}")), dir.join(format!("seesaw.{ext}"))).unwrap();
     }
+    dir.join("seesaw.obj")
+}
+
+#[test]
+fn an_app_dropped_mid_session_offers_its_corrections_back_undoable_and_declining_forgets_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = seesaw_copy_in(dir.path());
     let original_file = std::fs::read(&model).unwrap();
     let strut =
         Correction::AddStrut { from: DVec3::new(-40.0, 32.0, 0.0), to: DVec3::new(0.0, 10.0, 12.0), radius: 1.5 };
@@ -617,10 +622,7 @@ fn a_process_killed_mid_session_loses_no_saved_correction() {
 /// One child killed `delay` after it reported its sixth save.
 fn kill_a_session_and_restore(delay: Duration) {
     let dir = tempfile::tempdir().unwrap();
-    let model = dir.path().join("seesaw.obj");
-    for ext in ["obj", "mtl"] {
-        std::fs::copy(asset(&format!("seesaw.{ext}")), dir.path().join(format!("seesaw.{ext}"))).unwrap();
-    }
+    let model = seesaw_copy_in(dir.path());
     let mut child = std::process::Command::new(std::env::current_exe().unwrap())
         .args(["--exact", "a_process_killed_mid_session_loses_no_saved_correction", "--nocapture"])
         .env(KILLED_SESSION_MODEL, &model)
