@@ -23,12 +23,15 @@ for target in "${targets[@]}"; do
   # The OBJ reader starts from the bundled models themselves; the other seeds are made from them.
   seeds=seeds/$target
   [ "$target" != obj ] || seeds=../assets/models
+  # Every input that once crashed seeds the search too: its neighbours may still.
+  regressions=()
+  [ ! -d "../crates/fuzz-checks/regressions/$target" ] || regressions=("../crates/fuzz-checks/regressions/$target")
   log=$work/logs/$target.log
   mkdir -p "$work/corpus/$target"
   echo "fuzzing $target for $seconds s"
   # -timeout: an input slower than a minute is a hang; -rss_limit_mb: more than 4 GB is a leak or a
   # runaway allocation (the app's own limit for a model is far below).
-  if ! cargo fuzz run "${build[@]}" "$target" "$work/corpus/$target" "$seeds" -- \
+  if ! cargo fuzz run "${build[@]}" "$target" "$work/corpus/$target" "$seeds" "${regressions[@]}" -- \
     -dict="dicts/$dict.dict" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 -max_len=65536 \
     -print_final_stats=1 >"$log" 2>&1; then
     failed=1

@@ -251,10 +251,8 @@ impl ModelOptions {
     fn profile(&self) -> Result<PrintProfile, String> {
         let mut profile = load_profile(self.profile.as_deref())?;
         if let Some(size) = self.size_mm {
-            if !(size.is_finite() && size > 0.0) {
-                return Err(format!("--size-mm must be a positive number of millimetres, not {size}"));
-            }
             profile.target_size_mm = size;
+            profile.validate().map_err(|e| format!("--size-mm: {e}"))?;
         }
         Ok(profile)
     }

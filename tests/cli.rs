@@ -260,6 +260,16 @@ fn xr_without_a_runtime_is_an_error_and_says_why() {
 }
 
 #[test]
+fn a_print_size_out_of_range_is_refused_with_the_range() {
+    for size in ["1e308", "0", "nan"] {
+        let out = printready(&["check", "--size-mm", size, &sample()]);
+        assert_eq!(out.status.code(), Some(2), "{size}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("--size-mm: target_size_mm must be from 1 to 2000"), "{size}: {err}");
+    }
+}
+
+#[test]
 fn simulate_json_says_what_falls_over_which_edge_in_the_schema() {
     let broken = tempfile::NamedTempFile::with_suffix(".obj").unwrap();
     std::fs::write(broken.path(), "v 0 0 nan\nf 1 2 3\n").unwrap();

@@ -80,6 +80,9 @@ impl Default for PrintProfile {
     }
 }
 
+/// The print sizes a profile may ask for, in millimetres: from a bead to a large-format printer.
+pub const TARGET_SIZE_MM: (f64, f64) = (1.0, 2000.0);
+
 /// The most cells a profile may ask of the solid: 64 million took 2.5 GB in `check` (16 million,
 /// the default, 0.67 GB), as much as a school laptop can spare.
 pub const MAX_SOLID_CELLS: u64 = 64_000_000;
@@ -112,29 +115,37 @@ impl PrintProfile {
         Self::from_toml(&text).map_err(|message| ProfileError::Invalid { path: name, message })
     }
 
-    fn validate(&self) -> Result<(), String> {
-        let positive = [
-            ("target_size_mm", self.target_size_mm),
-            ("nozzle_mm", self.nozzle_mm),
-            ("line_width_mm", self.line_width_mm),
-            ("layer_height_mm", self.layer_height_mm),
-            ("density_g_cm3", self.density_g_cm3),
-            ("strength_in_plane_mpa", self.strength_in_plane_mpa),
-            ("strength_between_layers_mpa", self.strength_between_layers_mpa),
-            ("solid_cell_mm", self.solid_cell_mm),
-            ("drop_factor", self.drop_factor),
-            ("section_spacing_mm", self.section_spacing_mm),
+    /// Checks that every value lies in its range (a profile changed after loading, as by
+    /// `--size-mm`, is checked again).
+    pub fn validate(&self) -> Result<(), String> {
+        // What printers and materials have, with room to spare. Beyond, the figures overflow or
+        // the analyses never end: a target of 1e308 mm has an infinite volume, a strength of
+        // 1e-308 MPa a safety factor of 0/0, a nozzle of 1e300 mm an erosion that never ends.
+        let ranges = [
+            ("target_size_mm", self.target_size_mm, TARGET_SIZE_MM),
+            ("nozzle_mm", self.nozzle_mm, (0.05, 5.0)),
+            ("line_width_mm", self.line_width_mm, (0.05, 10.0)),
+            ("layer_height_mm", self.layer_height_mm, (0.01, 5.0)),
+            ("density_g_cm3", self.density_g_cm3, (0.01, 25.0)),
+            ("strength_in_plane_mpa", self.strength_in_plane_mpa, (0.01, 10_000.0)),
+            ("strength_between_layers_mpa", self.strength_between_layers_mpa, (0.01, 10_000.0)),
+            ("solid_cell_mm", self.solid_cell_mm, (0.01, 100.0)),
+            ("drop_factor", self.drop_factor, (0.01, 100_000.0)),
+            ("section_spacing_mm", self.section_spacing_mm, (0.01, 1000.0)),
+            ("floor_tolerance_mm", self.floor_tolerance_mm, (0.0, 100.0)),
         ];
-        for (name, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(format!("{name} must be a positive number, not {value}"));
+        for (name, value, (lo, hi)) in ranges {
+            if !(lo..=hi).contains(&value) {
+                return Err(format!("{name} must be from {lo} to {hi}, not {value}"));
+            }
+        }
+        for (name, value) in [("perimeters", self.perimeters), ("top_bottom_layers", self.top_bottom_layers)] {
+            if value > 1000 {
+                return Err(format!("{name} must be from 0 to 1000, not {value}"));
             }
         }
         if !(0.0..=1.0).contains(&self.infill) {
             return Err(format!("infill is a fraction from 0 to 1, not {}", self.infill));
-        }
-        if !(self.floor_tolerance_mm.is_finite() && self.floor_tolerance_mm >= 0.0) {
-            return Err(format!("floor_tolerance_mm must be zero or more, not {}", self.floor_tolerance_mm));
         }
         if !(0.0..90.0).contains(&self.min_tip_angle_deg) {
             return Err(format!("min_tip_angle_deg must be from 0 to 90, not {}", self.min_tip_angle_deg));
@@ -169,7 +180,19 @@ mod tests {
         let err = PrintProfile::from_toml("infill = 1.5").unwrap_err();
         assert!(err.contains("infill"), "{err}");
         let err = PrintProfile::from_toml("target_size_mm = -3").unwrap_err();
-        assert!(err.contains("target_size_mm"), "{err}");
+        assert!(err.contains("target_size_mm must be from 1 to 2000, not -3"), "{err}");
+        // Extremes whose figures overflowed (found by the profile fuzz target's checks).
+        for extreme in [
+            "target_size_mm = 1e308",
+            "density_g_cm3 = 1e308",
+            "strength_in_plane_mpa = 1e-308",
+            "nozzle_mm = 1e300",
+            "solid_cell_mm = 1e-300",
+            "floor_tolerance_mm = nan",
+        ] {
+            let err = PrintProfile::from_toml(extreme).unwrap_err();
+            assert!(err.starts_with(extreme.split(' ').next().unwrap()), "{extreme}: {err}");
+        }
         let err = PrintProfile::from_toml("perimeters = \"two\"").unwrap_err();
         assert!(err.contains("perimeters") || err.contains("integer"), "{err}");
         // A cap the analyses could not allocate (an abort, not a panic, when memory runs out).
