@@ -119,8 +119,9 @@ impl PrintProfile {
     /// `--size-mm`, is checked again).
     pub fn validate(&self) -> Result<(), String> {
         // What printers and materials have, with room to spare. Beyond, the figures overflow or
-        // the analyses never end: a target of 1e308 mm has an infinite volume, a strength of
-        // 1e-308 MPa a safety factor of 0/0, a nozzle of 1e300 mm an erosion that never ends.
+        // the analyses do not end: a target of 1e308 mm has an infinite volume, a strength of
+        // 1e-308 MPa a safety factor of 0/0; with a nozzle of 1e300 mm the erosion that finds
+        // necks ran past a minute.
         let ranges = [
             ("target_size_mm", self.target_size_mm, TARGET_SIZE_MM),
             ("nozzle_mm", self.nozzle_mm, (0.05, 5.0)),
