@@ -53,6 +53,8 @@ const ON_EDGE_TOLERANCE: f64 = 1e-5;
 pub enum UnionError {
     #[error("the model has no solid triangles")]
     Empty,
+    #[error("nothing is left to print: every piece is smaller than the nozzle can print")]
+    NothingLeft,
     #[error("the union failed: {0}")]
     Engine(String),
 }
@@ -147,6 +149,9 @@ pub fn union_of_shells(model: &Model, profile: &PrintProfile) -> Result<Union, U
     let hollows_filled = bodies.volume.iter().filter(|&&v| v < 0.0).count();
     let mut body = bodies.of_triangle.iter();
     triangles.retain(|_| body.next().is_some_and(|&b| bodies.volume[b] >= smallest));
+    if triangles.is_empty() {
+        return Err(UnionError::NothingLeft);
+    }
 
     let raw = RawMesh {
         positions,
