@@ -3,7 +3,7 @@
 //! fuzzer ever crashed, kept in `regressions/<target>/`. Each panics where printready breaks a
 //! promise: a reader panicking or giving a model with non-finite or dangling corners, an error
 //! without a reason, an analysis giving a figure that is not a number, a refused correction that
-//! changed the model, an undo that does not give the model back, a union that is not closed.
+//! changed the model, an undo that does not give the model back, a union with open edges.
 
 use printready_core::corrections::{Correction, History};
 use printready_core::import::{ImportError, ImportOptions, Loaded, load_bytes, load_path};
@@ -118,12 +118,11 @@ pub fn mesh(data: &[u8]) {
 
     if let Ok(union) = union_of_shells(&corrected.model, &profile) {
         check_model(&union.model);
+        // Open edges are what a slicer must repair. Bodies of the union touching along an edge
+        // share it four ways (topologically non-manifold), which PrusaSlicer and admesh take as
+        // manifold with nothing to repair (checked on the input kept as `mesh/union-non-manifold`).
         let facts = ModelFacts::new(&union.model, &profile);
-        assert!(
-            facts.closed,
-            "the union has {} open, {} non-manifold edges",
-            facts.boundary_edges, facts.nonmanifold_edges
-        );
+        assert_eq!(facts.boundary_edges, 0, "the union has open edges");
     }
 
     while history.undo(&mut model) {}
