@@ -14,7 +14,10 @@ for target in "${targets[@]}"; do
   work=${FUZZ_WORK:-$PWD}
   cargo fuzz coverage --sanitizer none "$target" "$work/corpus/$target" >/dev/null 2>&1
   echo "== $target"
+  # Per file of ours that the target reached: lines, lines missed, line coverage.
   "$llvm_cov" report "target/$host/coverage/$host/release/$target" \
     -instr-profile="coverage/$target/coverage.profdata" \
-    -ignore-filename-regex='\.cargo/registry|/rustc/|fuzz_targets' | grep -E 'crates/|^Filename|^TOTAL|^-'
+    -ignore-filename-regex='\.cargo/registry|/rustc/|fuzz_targets' |
+    awk 'BEGIN { printf "%-34s %6s %6s %8s\n", "file", "lines", "missed", "covered" }
+      $1 == "TOTAL" || ($8 > $9 && $8 ~ /^[0-9]+$/) { printf "%-34s %6s %6s %8s\n", $1, $8, $9, $10 }'
 done
