@@ -1,6 +1,6 @@
 //! What the fuzz targets check of each input, one function a target. `fuzz/` (cargo-fuzz, outside
-//! the workspace) feeds them libFuzzer's inputs; `tests/regressions.rs` feeds them every input a
-//! fuzzer ever crashed, kept in `regressions/<target>/`. Each panics where printready breaks a
+//! the workspace) feeds them libFuzzer's inputs; `tests/regressions.rs` feeds them every input that
+//! ever failed one (the fuzzers' finds and extremes tried by hand), kept in `regressions/<target>/`. Each panics where printready breaks a
 //! promise: a reader panicking or giving a model with non-finite or dangling corners, an error
 //! without a reason, an analysis giving a figure that is not a number, a refused correction that
 //! changed the model, an undo that does not give the model back, a union with open edges.
@@ -20,8 +20,9 @@ pub type Check = fn(&[u8]);
 pub const TARGETS: [(&str, Check); 5] =
     [("obj", obj), ("obj_mtl", obj_with_mtl), ("stl", stl), ("profile", profile), ("mesh", mesh)];
 
-/// The solid's cells in the analyses of a fuzzed input: few, so an input takes milliseconds. The
-/// same code runs as at full resolution, on coarser cells.
+/// The solid's cells in the analyses of a fuzzed input: few, so the analyses take milliseconds
+/// (the profile target ran 168 inputs a second). The same code runs as at full resolution, on
+/// coarser cells.
 const QUICK_CELLS: u64 = 20_000;
 
 /// The OBJ reader, without its MTL: any bytes.

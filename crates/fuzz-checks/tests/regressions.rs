@@ -1,11 +1,11 @@
-//! Every input a fuzz target ever crashed or hung on, kept in `regressions/<target>/`, through that
-//! target's checks: each must now pass.
+//! Every input that ever failed a fuzz target's checks (the fuzzers' finds and extremes tried by
+//! hand), kept in `regressions/<target>/`, through those checks again: each must now pass.
 
 use printready_fuzz_checks::TARGETS;
 use std::path::Path;
 
 #[test]
-fn every_input_the_fuzzers_crashed_on_now_passes() {
+fn every_input_that_once_failed_now_passes() {
     let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("regressions");
     let mut checked = 0;
     for (target, check) in TARGETS {
