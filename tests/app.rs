@@ -655,7 +655,8 @@ fn kill_a_session_and_restore(delay: Duration) {
     for i in 0..revision {
         match killed_session_edit(i) {
             Edit::Apply(correction) => history.apply(&mut replayed, correction).unwrap(),
-            _ => assert!(history.undo(&mut replayed)),
+            Edit::Undo => assert!(history.undo(&mut replayed)),
+            Edit::Redo => unreachable!("the killed session never redoes"),
         }
     }
     assert_eq!(offer.saved.history, history, "the history of revision {revision}");

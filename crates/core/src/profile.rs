@@ -80,12 +80,9 @@ impl Default for PrintProfile {
     }
 }
 
-/// The print sizes a profile may ask for, in millimetres: from a bead to a large-format printer.
-pub const TARGET_SIZE_MM: (f64, f64) = (1.0, 2000.0);
-
 /// The most cells a profile may ask of the solid: 64 million took 2.5 GB in `check` (16 million,
 /// the default, 0.67 GB), as much as a school laptop can spare.
-pub const MAX_SOLID_CELLS: u64 = 64_000_000;
+const MAX_SOLID_CELLS: u64 = 64_000_000;
 
 /// A profile that could not be read.
 #[derive(Debug, thiserror::Error)]
@@ -123,7 +120,7 @@ impl PrintProfile {
         // 1e-308 MPa a safety factor of 0/0; with a nozzle of 1e300 mm the erosion that finds
         // necks ran past a minute.
         let ranges = [
-            ("target_size_mm", self.target_size_mm, TARGET_SIZE_MM),
+            ("target_size_mm", self.target_size_mm, (1.0, 2000.0)),
             ("nozzle_mm", self.nozzle_mm, (0.05, 5.0)),
             ("line_width_mm", self.line_width_mm, (0.05, 10.0)),
             ("layer_height_mm", self.layer_height_mm, (0.01, 5.0)),

@@ -31,6 +31,13 @@ pub struct ModelFacts {
 }
 
 impl ModelFacts {
+    /// The first of its figures (size and bounds) that is not a finite number, by name.
+    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        let size = self.size_mm.map(|x| ("size_mm", x));
+        let bounds = self.bounds_min.iter().chain(&self.bounds_max).map(|x| ("bounds", *x));
+        size.into_iter().chain(bounds).find(|(_, x)| !x.is_finite())
+    }
+
     pub fn new(model: &Model, profile: &PrintProfile) -> Self {
         let topology = model.topology();
         let (lo, hi) = model.file_bounds();
@@ -115,11 +122,10 @@ impl ModelReport {
     /// The first figure of the report that is not a finite number, by name: every figure should be
     /// one, whatever the model (the property tests and the fuzz targets check it).
     pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
-        let mut figures: Vec<(&'static str, f64)> = Vec::new();
-        if let Some(m) = &self.model {
-            figures.extend(m.size_mm.map(|x| ("size_mm", x)));
-            figures.extend(m.bounds_min.iter().chain(&m.bounds_max).map(|x| ("bounds", *x)));
+        if let Some(bad) = self.model.as_ref().and_then(ModelFacts::first_non_finite) {
+            return Some(bad);
         }
+        let mut figures: Vec<(&'static str, f64)> = Vec::new();
         if let Some(c) = &self.connectedness {
             figures.push(("solid_cell_mm", c.solid_cell_mm));
         }

@@ -139,9 +139,7 @@ fn check_loaded(loaded: &Result<Loaded, ImportError>) {
     match loaded {
         Ok(loaded) => {
             check_model(&loaded.model);
-            let facts = ModelFacts::new(&loaded.model, &PrintProfile::default());
-            let figures = || facts.size_mm.iter().chain(&facts.bounds_min).chain(&facts.bounds_max);
-            assert!(figures().all(|x| x.is_finite()), "facts not finite: {:?}", figures().collect::<Vec<_>>());
+            assert_eq!(ModelFacts::new(&loaded.model, &PrintProfile::default()).first_non_finite(), None);
         }
         Err(e) => assert!(!e.message.trim().is_empty(), "an error without a reason"),
     }
