@@ -1,85 +1,77 @@
-//! The printready app: one [`AppPlugin`] that adds one plugin per feature.
+//! The printready app: [`AppPlugin`] opens a window (and a headset session when there is one) and
+//! adds [`FeaturePlugins`], the app's features in layer order, each layer a folder using only
+//! those above it:
 //!
-//! Each feature module exposes `plugin(app)`; the core crate does the geometry, these plugins
-//! turn its results into entities.
+//! `third_party` -> `text`, `palette`, `schedule` -> `model` -> `input` -> `steps` -> `editing` ->
+//! `view` -> `cli`
+//!
+//! The headless tests run the same [`FeaturePlugins`]; the core crate does the geometry, these
+//! plugins turn its results into entities.
 
-pub mod analysis;
-pub mod autosave;
-pub mod balance;
-pub mod balance_sim;
-pub mod browser;
-mod camera;
-pub mod class_report;
 pub mod cli;
-pub mod connectedness;
-pub mod controllers;
-pub mod cross_section;
-pub mod doctor;
-pub mod export;
-pub mod grab;
-pub mod history;
-pub mod lang;
+pub mod editing;
+pub mod input;
+#[cfg(test)]
+mod layers;
 pub mod model;
-mod screenshot;
-pub mod stepper;
-pub mod strength;
-pub mod suggestions;
-mod third_party;
-pub mod tools;
-pub mod ui;
-pub mod words;
-pub mod world_panel;
-pub mod xr;
+pub mod palette;
+pub mod schedule;
+pub mod steps;
+pub mod text;
+pub mod third_party;
+pub mod view;
 
+use bevy::app::PluginGroupBuilder;
 use bevy::prelude::*;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 /// The bundled sample model, opened when no model is named.
 pub fn sample_model_path() -> PathBuf {
     PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/seesaw.obj"))
 }
 
-/// The display the app's window opens on, or why there is none (winit would panic without one).
-pub fn window_display() -> Result<String, String> {
-    if !cfg!(target_os = "linux") {
-        return Ok("the desktop".to_owned());
-    }
-    let named = |key: &str| std::env::var(key).ok().filter(|v| !v.is_empty());
-    match (named("WAYLAND_DISPLAY"), named("DISPLAY")) {
-        (Some(wayland), _) => Ok(format!("Wayland display {wayland}")),
-        (None, Some(x)) => Ok(format!("X display {x}")),
-        (None, None) => Err("no display to open a window on: neither DISPLAY nor WAYLAND_DISPLAY is set".to_owned()),
+/// Every feature of the app that runs without a window: the model, the input devices, the steps
+/// with their analyses, the editing, and the views that need no renderer. The app adds them all,
+/// and so do the headless tests, so a feature added here is tested as users run it.
+pub struct FeaturePlugins;
+
+impl PluginGroup for FeaturePlugins {
+    fn build(self) -> PluginGroupBuilder {
+        PluginGroupBuilder::start::<Self>()
+            .add(schedule::plugin)
+            .add(model::plugin)
+            .add(input::plugin)
+            .add(steps::plugin)
+            .add(editing::plugin)
+            .add(view::plugin)
     }
 }
 
 /// The window's size for `--picture`, in pixels.
 const PICTURE_SIZE: (u32, u32) = (480, 360);
 
-/// The whole app on a flat screen.
+/// The whole app, in a window and, with `headset`, in a headset session.
 pub struct AppPlugin {
     pub model: PathBuf,
     /// Save one frame to this file and exit (`--screenshot`).
     pub screenshot: Option<PathBuf>,
     /// The step to open at (`--step`), so a screenshot can show any step's view.
-    pub step: stepper::Step,
+    pub step: steps::step::Step,
     /// Drop the model in the balance test as soon as it is weighed (`--simulate`).
     pub simulate: bool,
     /// The model alone in a small window, no panels (`--picture`): the class report's pictures.
     pub picture: bool,
     pub profile: printready_core::PrintProfile,
-    /// The class's folders the browser lists.
-    pub model_folders: Vec<PathBuf>,
-    pub language: lang::Language,
+    /// The class folders the Models window lists.
+    pub class_folders: Vec<PathBuf>,
+    pub language: text::lang::Language,
     /// Start a headset session (an OpenXR runtime is there): bevy_mod_openxr's plugins.
     pub headset: bool,
 }
 
 impl Plugin for AppPlugin {
     fn build(&self, app: &mut App) {
-        // The analyses leave one core to the main thread, which draws the frames.
-        printready_core::parallel::set_max_threads(printready_core::parallel::cores().saturating_sub(1).max(1));
-        let plugins = DefaultPlugins.set(WindowPlugin {
+        let window = DefaultPlugins.set(WindowPlugin {
             primary_window: Some(Window {
                 title: "printready".into(),
                 resolution: if self.picture { PICTURE_SIZE.into() } else { default() },
@@ -87,60 +79,40 @@ impl Plugin for AppPlugin {
             }),
             ..default()
         });
-        let plugins = if self.headset { bevy_mod_openxr::add_xr_plugins(plugins) } else { plugins };
-        app.add_plugins(plugins);
         if self.headset {
+            app.add_plugins(third_party::openxr::with_headset(window));
             // After bevy_mod_openxr's plugins: they make the schedule the bindings are suggested in.
-            app.add_plugins(xr::plugin);
+            app.add_plugins(input::headset::plugin);
+        } else {
+            app.add_plugins(window);
         }
-        app.insert_resource(ClearColor(Color::srgb(0.16, 0.17, 0.20)))
-            .insert_resource(model::ModelSource(self.model.clone()))
-            .insert_resource(model::Profile(self.profile.clone()))
-            .insert_resource(browser::ModelFolders(self.model_folders.clone()))
-            .insert_resource(lang::Texts::of(self.language))
-            // The model and what is worked out from it, then what the user works it with.
-            .add_plugins((
-                model::plugin,
-                connectedness::plugin,
-                balance::plugin,
-                balance_sim::plugin,
-                strength::plugin,
-                suggestions::plugin,
-                history::plugin,
-                autosave::plugin,
-                stepper::plugin,
-                export::plugin,
-                browser::plugin,
-                cross_section::plugin,
-            ))
-            .add_plugins((
-                controllers::plugin,
-                grab::plugin,
-                tools::plugin,
-                camera::plugin,
-                ui::plugin,
-                screenshot::plugin,
-            ));
+        app.insert_resource(ClearColor(palette::BACKGROUND))
+            .insert_resource(model::load::ModelSource(self.model.clone()))
+            .insert_resource(model::current::Profile(self.profile.clone()))
+            .insert_resource(model::library::ClassFolders(self.class_folders.clone()))
+            .insert_resource(text::lang::Texts::of(self.language))
+            .add_plugins((FeaturePlugins, view::window_plugin))
+            .insert_resource(self.step);
         if self.headset {
-            app.add_plugins(world_panel::plugin);
+            // After the panels' egui setup, which the world panel's overrides.
+            app.add_plugins(view::world_panel::plugin);
         }
-        app.insert_resource(self.step);
         if self.picture {
-            app.insert_resource(ui::PictureOnly);
+            app.insert_resource(view::panel::PictureOnly);
         }
         if self.simulate {
-            app.insert_resource(balance_sim::DropWhenWeighed);
+            app.insert_resource(steps::balance::simulation::DropWhenWeighed);
         }
         if let Some(path) = &self.screenshot {
-            app.insert_resource(screenshot::ScreenshotRequest(path.clone()));
+            app.insert_resource(view::screenshot::ScreenshotRequest(path.clone()));
         }
     }
 }
 
-/// Opens the window and runs until it is closed (or the screenshot is saved).
-pub fn run_app(app: AppPlugin) -> ExitCode {
+/// Opens the window and runs until it is closed (or the screenshot is saved); the exit status.
+pub fn run_app(app: AppPlugin) -> u8 {
     match App::new().add_plugins(app).run() {
-        AppExit::Success => ExitCode::SUCCESS,
-        AppExit::Error(code) => ExitCode::from(code.get()),
+        AppExit::Success => 0,
+        AppExit::Error(code) => code.get(),
     }
 }

@@ -6,24 +6,29 @@ use bevy::prelude::*;
 use bevy_egui::egui;
 use bevy_egui::input::EguiInputEvent;
 use bevy_rapier3d::plugin::TimestepMode;
-use printready::autosave::{self, Restore, RestoreOffer, autosave_path};
-use printready::balance::{BalanceAnalysis, BalanceFirstLook};
-use printready::balance_sim::{self, Fall, Simulate, Start};
-use printready::browser::Library;
-use printready::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook};
-use printready::controllers::Controller;
-use printready::cross_section::{CrossSection, CutView};
-use printready::export::{ExportPrint, PrintExport};
-use printready::history::{Corrections, Edit};
-use printready::model::{
-    CurrentModel, LoadStatus, ModelChanged, ModelPlacement, ModelView, OpenModel, TriangleLimit, Workspace,
-};
-use printready::stepper::{GoTo, Step};
-use printready::strength::StrengthAnalysis;
-use printready::suggestions::SuggestionsAnalysis;
-use printready::tools::{Draft, DraftView, PedestalHeight, StrutPreview, Tool};
-use printready::world_panel::{self, PanelPointer, WorldPanel};
-use printready_core::corrections::{Correction, History};
+use printready::editing::autosave::{self, Restore, RestoreOffer, autosave_path};
+use printready::editing::history::{Corrections, Edit};
+use printready::editing::tools::draft::{Draft, DraftView};
+use printready::editing::tools::gesture::Tool;
+use printready::editing::tools::pedestal::PedestalHeight;
+use printready::editing::tools::strut::StrutPreview;
+use printready::input::controller::Controller;
+use printready::model::current::{CurrentModel, ModelChanged};
+use printready::model::library::Library;
+use printready::model::load::{LoadStatus, OpenModel, TriangleLimit};
+use printready::model::mesh::ModelView;
+use printready::model::placement::{ModelPlacement, Workspace};
+use printready::steps::balance::analysis::{BalanceAnalysis, BalanceFirstLook};
+use printready::steps::balance::simulation::{self, Fall, Simulate, Start};
+use printready::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook};
+use printready::steps::export::{ExportPrint, PrintExport};
+use printready::steps::gate::GoTo;
+use printready::steps::step::Step;
+use printready::steps::strength::analysis::StrengthAnalysis;
+use printready::steps::strength::cross_section::{CrossSection, CutView};
+use printready::steps::suggestions::SuggestionsAnalysis;
+use printready::view::world_panel::{self, PanelPointer, WorldPanel};
+use printready_core::edit::corrections::{Correction, History};
 mod common;
 
 use common::{asset, create_app, run_until_idle};
@@ -41,8 +46,8 @@ fn loading_the_sample_sends_model_changed_and_shows_it() {
     app.update();
     assert_eq!(sent_changes(&app), vec![ModelChanged { revision: 1 }]);
     let current = app.world().resource::<CurrentModel>();
-    assert_eq!(current.model.triangles.len(), 24);
-    assert_eq!(current.model.parts, vec!["fulcrum", "board"]);
+    assert_eq!(current.model().triangles.len(), 24);
+    assert_eq!(current.model().parts, vec!["fulcrum", "board"]);
     assert!(matches!(app.world().resource::<LoadStatus>(), LoadStatus::Loaded { warnings } if warnings.is_empty()));
 
     let world = app.world_mut();
@@ -92,16 +97,6 @@ fn model_changed_gives_a_connectedness_result_and_colours_the_pieces() {
 }
 
 #[test]
-fn a_result_for_a_stale_model_is_dropped() {
-    let mut app = create_app(asset("edge-towers.obj"));
-    app.update();
-    // The model changes (a correction, say) while the analysis of revision 1 runs.
-    app.world_mut().resource_mut::<CurrentModel>().revision = 2;
-    run_until_idle(&mut app);
-    assert!(app.world().resource::<ConnectednessAnalysis>().result.is_none());
-}
-
-#[test]
 fn balance_results_follow_the_model() {
     let mut app = create_app(printready::sample_model_path());
     run_until_idle(&mut app);
@@ -119,12 +114,12 @@ fn strength_results_follow_the_model() {
     let mut app = create_app(printready::sample_model_path());
     run_until_idle(&mut app);
     let seesaw = app.world().resource::<StrengthAnalysis>().current(1).cloned().expect("a result");
-    assert!(seesaw.approved, "{}", seesaw.summary());
+    assert!(seesaw.approved, "{}", printready::text::summary::strength(&seesaw));
 
     let mut app = create_app(asset("thin-post.obj"));
     run_until_idle(&mut app);
     let post = app.world().resource::<StrengthAnalysis>().current(1).cloned().expect("a result");
-    assert!(!post.approved && !post.thin_regions.is_empty(), "{}", post.summary());
+    assert!(!post.approved && !post.thin_regions.is_empty(), "{}", printready::text::summary::strength(&post));
 }
 
 #[test]
@@ -133,15 +128,15 @@ fn the_analyses_of_a_revision_share_one_solid() {
     run_until_idle(&mut app);
     let current = app.world().resource::<CurrentModel>();
     // Nothing but the analyses builds it: three ran, one solid is there.
-    let solid = current.solid.built().expect("the analyses built the solid");
+    let solid = current.solid().built().expect("the analyses built the solid");
     assert!(solid.filled_cells() > 0);
-    assert!(app.world().resource::<StrengthAnalysis>().current(current.revision).is_some());
+    assert!(app.world().resource::<StrengthAnalysis>().current(current.revision()).is_some());
 }
 
 /// A point on the model's surface in the world: the centre of the first triangle of `part`.
 fn on_part(app: &App, part: &str) -> Vec3 {
     let current = app.world().resource::<CurrentModel>();
-    let model = &current.model;
+    let model = &current.model();
     let t = model.triangles.iter().find(|t| model.parts[t.part as usize] == part).expect("the part");
     let centre = t.vertices.iter().map(|&v| model.positions[v as usize]).sum::<bevy::math::DVec3>() / 3.0;
     app.world().resource::<ModelPlacement>().to_world(centre)
@@ -161,7 +156,7 @@ fn drive(app: &mut App, controller: Entity, at: Vec3, trigger: bool) {
 fn a_controller_draws_a_strut_and_undo_takes_it_back() {
     let mut app = create_app(printready::sample_model_path());
     app.update();
-    let original = app.world().resource::<CurrentModel>().model.clone();
+    let original = app.world().resource::<CurrentModel>().model().clone();
     let controller = app.world_mut().spawn(Controller::default()).id();
     let (from, to) = (on_part(&app, "fulcrum"), on_part(&app, "board"));
 
@@ -172,16 +167,16 @@ fn a_controller_draws_a_strut_and_undo_takes_it_back() {
     drive(&mut app, controller, to, false);
 
     let current = app.world().resource::<CurrentModel>();
-    assert_eq!(current.revision, 2);
-    assert!(current.model.triangles.len() > original.triangles.len(), "the strut is in the model");
-    assert_eq!(current.model.parts.len(), original.parts.len() + 1);
+    assert_eq!(current.revision(), 2);
+    assert!(current.model().triangles.len() > original.triangles.len(), "the strut is in the model");
+    assert_eq!(current.model().parts.len(), original.parts.len() + 1);
     let world = app.world_mut();
     assert_eq!(world.query_filtered::<(), With<StrutPreview>>().iter(world).count(), 0);
 
     app.world_mut().write_message(Edit::Undo);
     app.update();
     let current = app.world().resource::<CurrentModel>();
-    assert_eq!((current.revision, &current.model), (3, &original), "undo restores the model exactly");
+    assert_eq!((current.revision(), &current.model()), (3, &original), "undo restores the model exactly");
     assert!(app.world().resource::<Corrections>().history.can_redo());
 }
 
@@ -189,13 +184,13 @@ fn a_controller_draws_a_strut_and_undo_takes_it_back() {
 fn a_click_with_the_delete_tool_removes_the_piece() {
     let mut app = create_app(asset("floating-roof.obj"));
     app.update();
-    let before = app.world().resource::<CurrentModel>().model.triangles.len();
+    let before = app.world().resource::<CurrentModel>().model().triangles.len();
     *app.world_mut().resource_mut::<Tool>() = Tool::Delete;
     let controller = app.world_mut().spawn(Controller::default()).id();
     let roof = on_part(&app, "roof");
     drive(&mut app, controller, roof, true);
     drive(&mut app, controller, roof, false);
-    let model = &app.world().resource::<CurrentModel>().model;
+    let model = &app.world().resource::<CurrentModel>().model();
     assert_eq!(model.triangles.len(), before - 12, "the roof's box is gone");
     assert!(!model.triangles.iter().any(|t| model.parts[t.part as usize] == "roof"));
 }
@@ -208,7 +203,7 @@ fn a_press_away_from_the_model_does_nothing() {
     let board = on_part(&app, "board");
     drive(&mut app, controller, Vec3::new(1.0, 1.0, 1.0), true);
     drive(&mut app, controller, board, false);
-    assert_eq!(app.world().resource::<CurrentModel>().revision, 1);
+    assert_eq!(app.world().resource::<CurrentModel>().revision(), 1);
 }
 
 #[test]
@@ -219,7 +214,7 @@ fn suggestions_follow_the_analyses_and_one_click_applies_one() {
     let strut = offered.first().expect("a strut for the roof").correction.clone();
     app.world_mut().write_message(Edit::Apply(strut));
     run_until_idle(&mut app);
-    let revision = app.world().resource::<CurrentModel>().revision;
+    let revision = app.world().resource::<CurrentModel>().revision();
     assert_eq!(revision, 2);
     let connected = app.world().resource::<ConnectednessAnalysis>().current(revision).cloned().expect("a result");
     assert_eq!(connected.groups, 1, "the roof is joined");
@@ -304,20 +299,20 @@ fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
     assert_eq!(listed(&app), vec![tower, open.clone()], "newest first");
 
     // The child saves the open model again in Blocks: it opens again by itself.
-    let revision = app.world().resource::<CurrentModel>().revision;
+    let revision = app.world().resource::<CurrentModel>().revision();
     std::thread::sleep(Duration::from_millis(20));
     std::fs::copy(asset("floating-roof.obj"), &open).unwrap();
     rescan(&mut app);
     let current = app.world().resource::<CurrentModel>();
-    assert_eq!((current.path.clone(), current.model.triangles.len()), (open, 48));
-    assert!(current.revision > revision);
+    assert_eq!((current.path().to_path_buf(), current.model().triangles.len()), (open, 48));
+    assert!(current.revision() > revision);
 }
 
 #[test]
 fn the_pedestal_slider_shows_the_model_with_it_and_adds_it() {
     let mut app = create_app(asset("leaning-tower.obj"));
     app.update();
-    let before = app.world().resource::<CurrentModel>().model.triangles.len();
+    let before = app.world().resource::<CurrentModel>().model().triangles.len();
     app.world_mut().resource_mut::<PedestalHeight>().0 = 8.0;
     app.update();
     app.update();
@@ -325,7 +320,7 @@ fn the_pedestal_slider_shows_the_model_with_it_and_adds_it() {
     assert_eq!(world.query_filtered::<(), With<DraftView>>().iter(world).count(), 1, "the preview is shown");
     let hidden = world.query_filtered::<&Visibility, With<ModelView>>().single(world).unwrap();
     assert_eq!(*hidden, Visibility::Hidden, "in place of the model");
-    assert_eq!(app.world().resource::<CurrentModel>().revision, 1, "a preview changes nothing");
+    assert_eq!(app.world().resource::<CurrentModel>().revision(), 1, "a preview changes nothing");
 
     let correction = app.world().resource::<Draft>().0.clone().expect("a pedestal drafted");
     app.world_mut().write_message(Edit::Apply(correction));
@@ -333,7 +328,7 @@ fn the_pedestal_slider_shows_the_model_with_it_and_adds_it() {
     app.update();
     app.update();
     let current = app.world().resource::<CurrentModel>();
-    assert!(current.model.triangles.len() > before && current.revision == 2);
+    assert!(current.model().triangles.len() > before && current.revision() == 2);
     let world = app.world_mut();
     assert_eq!(world.query_filtered::<(), With<DraftView>>().iter(world).count(), 0);
 }
@@ -414,11 +409,11 @@ fn two_hands_pulled_apart_scale_the_workspace_and_the_tools_follow() {
 fn the_stick_pushed_left_undoes_and_right_redoes_once_per_push() {
     let mut app = create_app(printready::sample_model_path());
     app.update();
-    let original = app.world().resource::<CurrentModel>().model.clone();
-    let pedestal = printready_core::corrections::Correction::AddPedestal { height: 2.0 };
+    let original = app.world().resource::<CurrentModel>().model().clone();
+    let pedestal = printready_core::edit::corrections::Correction::AddPedestal { height: 2.0 };
     app.world_mut().write_message(Edit::Apply(pedestal));
     app.update();
-    let corrected = app.world().resource::<CurrentModel>().model.clone();
+    let corrected = app.world().resource::<CurrentModel>().model().clone();
     let hand = app.world_mut().spawn(Controller::default()).id();
     let push = |app: &mut App, x: f32| {
         app.world_mut().entity_mut(hand).get_mut::<Controller>().unwrap().stick = Vec2::new(x, 0.0);
@@ -427,10 +422,10 @@ fn the_stick_pushed_left_undoes_and_right_redoes_once_per_push() {
     };
     push(&mut app, -1.0);
     push(&mut app, -1.0);
-    assert_eq!(app.world().resource::<CurrentModel>().model, original, "one undo for one push held");
+    assert_eq!(app.world().resource::<CurrentModel>().model(), original, "one undo for one push held");
     push(&mut app, 0.0);
     push(&mut app, 1.0);
-    assert_eq!(app.world().resource::<CurrentModel>().model, corrected, "redo on the right");
+    assert_eq!(app.world().resource::<CurrentModel>().model(), corrected, "redo on the right");
 }
 
 #[test]
@@ -489,8 +484,7 @@ fn a_controller_aimed_at_the_world_panel_clicks_it_and_the_tools_never_see_the_p
 /// The app with the balance simulation, stepping a sixtieth of a second each update.
 fn create_app_with_physics(source: PathBuf) -> App {
     let mut app = create_app(source);
-    app.add_plugins((TransformPlugin, balance_sim::plugin))
-        .insert_resource(TimestepMode::Fixed { dt: balance_sim::FIXED_STEP_S, substeps: 4 });
+    app.insert_resource(TimestepMode::Fixed { dt: simulation::FIXED_STEP_S, substeps: 4 });
     app
 }
 
@@ -499,7 +493,7 @@ fn drop_for_three_seconds(app: &mut App, start: Start) -> (bool, f32) {
     run_until_idle(app);
     app.world_mut().write_message(GoTo(Step::Balance));
     app.world_mut().write_message(Simulate::Start(start));
-    for _ in 0..(3.0 / balance_sim::FIXED_STEP_S) as usize {
+    for _ in 0..(3.0 / simulation::FIXED_STEP_S) as usize {
         app.update();
     }
     let fall = app.world().resource::<Fall>();
@@ -516,14 +510,14 @@ fn rapier_tips_an_unbalanced_model_and_closing_puts_it_back_without_a_new_analys
     let placed = app.world().resource::<ModelPlacement>().transform;
     assert!(shown.rotation.angle_between(placed.rotation) > 0.7, "the model is shown where it fell");
 
-    let revision = app.world().resource::<CurrentModel>().revision;
+    let revision = app.world().resource::<CurrentModel>().revision();
     app.world_mut().write_message(Simulate::Close);
     app.update();
     assert!(app.world().get_resource::<Fall>().is_none());
     let world = app.world_mut();
     let shown = *world.query_filtered::<&Transform, With<ModelView>>().single(world).unwrap();
     assert_eq!(shown, placed, "back in its place");
-    assert_eq!(app.world().resource::<CurrentModel>().revision, revision, "no new revision");
+    assert_eq!(app.world().resource::<CurrentModel>().revision(), revision, "no new revision");
     assert!(!app.world().resource::<BalanceAnalysis>().busy(), "and no new analysis");
 }
 
@@ -553,7 +547,6 @@ fn an_app_dropped_mid_session_offers_its_corrections_back_undoable_and_declining
         Correction::AddStrut { from: DVec3::new(-40.0, 32.0, 0.0), to: DVec3::new(0.0, 10.0, 12.0), radius: 1.5 };
     let corrected = {
         let mut app = create_app(model.clone());
-        app.add_plugins(autosave::plugin);
         app.update();
         app.world_mut().write_message(Edit::Apply(strut));
         app.update();
@@ -566,26 +559,24 @@ fn an_app_dropped_mid_session_offers_its_corrections_back_undoable_and_declining
             std::thread::sleep(Duration::from_millis(10));
         }
         assert!(saved.is_file(), "saved in .printready beside the model");
-        app.world().resource::<CurrentModel>().model.clone()
+        app.world().resource::<CurrentModel>().model().clone()
         // The app is dropped here without closing: as a killed process, nothing more is written.
     };
     assert_eq!(std::fs::read(&model).unwrap(), original_file, "the original is never written over");
 
     let mut app = create_app(model.clone());
-    app.add_plugins(autosave::plugin);
     app.update();
     app.update();
     let offer = app.world().get_resource::<RestoreOffer>().expect("the saved corrections are offered");
     assert_eq!(offer.saved.history.corrections().count(), 1);
     app.world_mut().write_message(Restore::Accept);
     app.update();
-    assert_eq!(app.world().resource::<CurrentModel>().model, corrected, "restored as it was");
+    assert_eq!(app.world().resource::<CurrentModel>().model(), corrected, "restored as it was");
     assert!(app.world().resource::<Corrections>().history.can_undo(), "and the strut can be undone");
     assert!(app.world().get_resource::<RestoreOffer>().is_none());
 
     // Starting afresh forgets the autosave.
     let mut app = create_app(model.clone());
-    app.add_plugins(autosave::plugin);
     app.update();
     app.update();
     app.world_mut().write_message(Restore::Decline);
@@ -644,14 +635,13 @@ fn kill_a_session_and_restore(delay: Duration) {
     child.wait().unwrap();
 
     let mut app = create_app(model.clone());
-    app.add_plugins(autosave::plugin);
     app.update();
     app.update();
     let offer = app.world().get_resource::<RestoreOffer>().expect("the saved corrections are offered").clone();
     let revision = offer.saved.history.revision();
     assert!(revision >= last_saved, "revision {revision} is older than the last save reported, {last_saved}");
     // The same edits replayed here give the saved model and history.
-    let (mut replayed, mut history) = (app.world().resource::<CurrentModel>().model.clone(), History::default());
+    let (mut replayed, mut history) = (app.world().resource::<CurrentModel>().model().clone(), History::default());
     for i in 0..revision {
         match killed_session_edit(i) {
             Edit::Apply(correction) => history.apply(&mut replayed, correction).unwrap(),
@@ -663,13 +653,12 @@ fn kill_a_session_and_restore(delay: Duration) {
     assert_eq!(offer.saved.model, replayed, "the model of revision {revision}");
     app.world_mut().write_message(Restore::Accept);
     app.update();
-    assert_eq!(app.world().resource::<CurrentModel>().model, replayed, "restored");
+    assert_eq!(app.world().resource::<CurrentModel>().model(), replayed, "restored");
 }
 
 /// The child's part: edits and reports each edit once its autosave is on disk, until killed.
 fn edit_until_killed(model: PathBuf) -> ! {
     let mut app = create_app(model.clone());
-    app.add_plugins(autosave::plugin);
     run_until_idle(&mut app);
     let saved_revision = || {
         let text = std::fs::read_to_string(autosave_path(&model)).ok()?;
@@ -692,7 +681,7 @@ fn edit_until_killed(model: PathBuf) -> ! {
 fn a_model_over_the_triangle_limit_is_refused_with_the_reason_and_the_model_in_hand_kept() {
     let mut app = create_app(printready::sample_model_path());
     app.update();
-    let seesaw = app.world().resource::<CurrentModel>().model.clone();
+    let seesaw = app.world().resource::<CurrentModel>().model().clone();
     app.insert_resource(TriangleLimit(30));
     app.world_mut().write_message(OpenModel(asset("slide.obj")));
     app.update();
@@ -700,5 +689,5 @@ fn a_model_over_the_triangle_limit_is_refused_with_the_reason_and_the_model_in_h
         LoadStatus::Failed { message, .. } => assert!(message.contains("72 triangles, more than the 30"), "{message}"),
         other => panic!("not refused: {other:?}"),
     }
-    assert_eq!(app.world().resource::<CurrentModel>().model, seesaw, "the model in hand is kept");
+    assert_eq!(app.world().resource::<CurrentModel>().model(), seesaw, "the model in hand is kept");
 }

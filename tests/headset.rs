@@ -12,16 +12,18 @@ use bevy::camera::RenderTarget;
 use bevy::prelude::*;
 use bevy::render::view::screenshot::{Screenshot, save_to_disk};
 use printready::AppPlugin;
-use printready::analysis::AnalysesRunning;
-use printready::balance_sim::{Fall, Simulate, Start};
-use printready::controllers::{Controller, Hand, MouseController};
-use printready::grab::two_hand_grab;
-use printready::history::Corrections;
-use printready::model::{ControllerSystems, CurrentModel, ModelPlacement, Workspace};
-use printready::stepper::{GoTo, Step};
-use printready::tools::{Gesture, Tool};
-use printready::world_panel::{PANEL_M, PANEL_PIXELS, PanelPointer, WorldPanel};
-use printready::xr::{HeadsetSession, ReadHeadset};
+use printready::editing::history::Corrections;
+use printready::editing::tools::gesture::{Gesture, Tool};
+use printready::input::controller::{Controller, ControllerSystems, Hand};
+use printready::input::headset::{HeadsetSession, ReadHeadset};
+use printready::input::mouse::MouseController;
+use printready::model::current::CurrentModel;
+use printready::model::placement::{ModelPlacement, Workspace};
+use printready::steps::balance::simulation::{Fall, Simulate, Start};
+use printready::steps::gate::{AnalysesRunning, GoTo};
+use printready::steps::step::Step;
+use printready::view::grab::two_hand_grab;
+use printready::view::world_panel::{PANEL_M, PANEL_PIXELS, PanelPointer, WorldPanel};
 use std::process::ExitCode;
 
 /// Where Monado's simulated controllers are held.
@@ -37,7 +39,7 @@ const HOLD: u32 = 4;
 const MOST_FRAMES: u32 = 3000;
 
 fn main() -> ExitCode {
-    if let Err(why) = printready::xr::probe_runtime() {
+    if let Err(why) = printready::third_party::openxr::probe_runtime() {
         println!("headset test skipped: {why} (it runs under run-with-monado.sh in .ci/run)");
         return ExitCode::SUCCESS;
     }
@@ -55,8 +57,8 @@ fn main() -> ExitCode {
         simulate: false,
         picture: false,
         profile: Default::default(),
-        model_folders: Vec::new(),
-        language: printready::lang::Language::En,
+        class_folders: Vec::new(),
+        language: printready::text::lang::Language::En,
         headset: true,
     })
     .add_systems(Update, rehearse.in_set(ControllerSystems::Read).after(ReadHeadset));
@@ -124,12 +126,12 @@ impl Stage<'_, '_> {
     }
 
     fn revision(&self) -> u64 {
-        self.current.as_ref().map_or(0, |c| c.revision)
+        self.current.as_ref().map_or(0, |c| c.revision())
     }
 
     /// The middle of a triangle of the model's part of that name, in the world.
     fn on_part(&self, part: &str) -> Vec3 {
-        let model = &self.current.as_ref().expect("a model").model;
+        let model = self.current.as_ref().expect("a model").model();
         let t = model.triangles.iter().find(|t| model.parts[t.part as usize] == part).expect("the part");
         let centre = t.vertices.iter().map(|&v| model.positions[v as usize]).sum::<bevy::math::DVec3>() / 3.0;
         self.placement.as_ref().expect("a model").to_world(centre)
@@ -220,7 +222,7 @@ fn rehearse(
             };
             stage.pose(Hand::Right, at, Vec3::NEG_Z, trigger, false, 0.0);
             if frame == 5 * HOLD {
-                let parts = stage.current.as_ref().map_or(0, |c| c.model.parts.len());
+                let parts = stage.current.as_ref().map_or(0, |c| c.model().parts.len());
                 if stage.revision() != rehearsal.model_revision + 1 || !stage.corrections.history.can_undo() {
                     return fail(&mut exit, format!("no strut from {board} to {fulcrum} ({parts} parts)"));
                 }

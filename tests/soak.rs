@@ -5,13 +5,13 @@ mod common;
 
 use bevy::prelude::*;
 use common::{create_app, run_until_idle, run_until_idle_within};
-use printready::balance::BalanceAnalysis;
-use printready::connectedness::ConnectednessAnalysis;
-use printready::history::{Corrections, Edit};
-use printready::model::{self, CurrentModel};
-use printready::strength::StrengthAnalysis;
-use printready::suggestions::SuggestionsAnalysis;
-use printready_core::corrections::Correction;
+use printready::editing::history::{Corrections, Edit};
+use printready::model::current::{CurrentModel, Profile};
+use printready::steps::balance::analysis::BalanceAnalysis;
+use printready::steps::connectedness::ConnectednessAnalysis;
+use printready::steps::strength::analysis::StrengthAnalysis;
+use printready::steps::suggestions::SuggestionsAnalysis;
+use printready_core::edit::corrections::Correction;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -82,7 +82,7 @@ fn soak(app: &mut App, ops: usize, mut seed: u64) -> usize {
     };
     for _ in 0..ops {
         let current = app.world().resource::<CurrentModel>();
-        let model = &current.model;
+        let model = current.model();
         let corner = |r: u64| model.positions[(r % model.positions.len() as u64) as usize];
         let deep = app.world().resource::<Corrections>().history.corrections().count() >= DEEPEST;
         let edit = match next() % 7 {
@@ -98,7 +98,7 @@ fn soak(app: &mut App, ops: usize, mut seed: u64) -> usize {
         for _ in 0..1 + next() % 3 {
             app.update();
             let world = app.world();
-            let revision = world.resource::<CurrentModel>().revision;
+            let revision = world.resource::<CurrentModel>().revision();
             let newest = [
                 world.resource::<ConnectednessAnalysis>().result.as_ref().map(|(r, _)| *r),
                 world.resource::<BalanceAnalysis>().result.as_ref().map(|(r, _)| *r),
@@ -114,15 +114,15 @@ fn soak(app: &mut App, ops: usize, mut seed: u64) -> usize {
     run_until_idle_within(app, 300);
     let world = app.world();
     let current = world.resource::<CurrentModel>();
-    let profile = &world.resource::<model::Profile>().0;
-    let recomputed = printready_core::balance::analyse(
-        &current.model,
-        &printready_core::solid::Solid::build(&current.model, profile),
+    let profile = &world.resource::<Profile>().0;
+    let recomputed = printready_core::analysis::balance::analyse(
+        current.model(),
+        &printready_core::volume::solid::Solid::build(current.model(), profile),
         profile,
     );
-    let balance = world.resource::<BalanceAnalysis>().current(current.revision).expect("the final model's balance");
+    let balance = world.resource::<BalanceAnalysis>().current(current.revision()).expect("the final model's balance");
     assert_eq!(*balance, recomputed, "shown for the final model");
-    let (revisions, triangles) = (current.revision, current.model.triangles.len());
+    let (revisions, triangles) = (current.revision(), current.model().triangles.len());
     while app.world().resource::<Corrections>().history.can_undo() {
         app.world_mut().write_message(Edit::Undo);
         app.update();

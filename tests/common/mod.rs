@@ -1,36 +1,60 @@
-//! What the headless app tests share: the app without a window, the bundled models, and waiting
-//! for the background analyses.
+//! What the headless app tests share: the app as users run it, without a window (the same
+//! `FeaturePlugins` the app adds), the bundled models, and waiting for the background analyses.
 
 // Each test binary uses only some of these.
 #![allow(dead_code)]
 
 use bevy::prelude::*;
-use printready::balance::{self, BalanceAnalysis};
-use printready::browser::{self, Library};
-use printready::connectedness::{self, ConnectednessAnalysis};
-use printready::model::{self, ModelSource};
-use printready::strength::{self, StrengthAnalysis};
-use printready::suggestions::{self, SuggestionsAnalysis};
-use printready::{cross_section, export, grab, history, stepper, tools};
-use std::path::PathBuf;
+use printready::FeaturePlugins;
+use printready::model::library::Library;
+use printready::model::load::ModelSource;
+use printready::steps::gate::AnalysesRunning;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-/// The app without a window: what every plugin test starts from.
+/// The folder a test's copy of a model lives in, kept as long as the app: the app saves its
+/// autosave beside the model it opens, never into `assets/` or the corpus.
+#[derive(Resource)]
+pub struct WorkingCopy(pub tempfile::TempDir);
+
+/// The app without a window: what every plugin test starts from. A model outside the test's own
+/// temporary folders (a bundled one, the corpus's) is opened from a copy.
 pub fn create_app(source: PathBuf) -> App {
     let mut app = App::new();
-    app.add_plugins((MinimalPlugins, AssetPlugin::default()))
+    let source = if source.is_file() && !source.starts_with(std::env::temp_dir()) {
+        let copy = WorkingCopy(tempfile::tempdir().unwrap());
+        let to = copy_model(&source, copy.0.path());
+        app.insert_resource(copy);
+        to
+    } else {
+        source
+    };
+    app.add_plugins((MinimalPlugins, AssetPlugin::default(), TransformPlugin))
         .init_asset::<Mesh>()
         .init_asset::<StandardMaterial>()
         .insert_resource(ModelSource(source))
-        .add_plugins((model::plugin, connectedness::plugin, balance::plugin, strength::plugin))
-        .add_plugins((suggestions::plugin, history::plugin, tools::plugin, stepper::plugin, export::plugin))
-        .add_plugins((browser::plugin, cross_section::plugin, grab::plugin))
+        .add_plugins(FeaturePlugins)
         .insert_resource(Library::every(Duration::from_millis(1)));
     app
 }
 
+fn bundled() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models")
+}
+
 pub fn asset(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models").join(name)
+    bundled().join(name)
+}
+
+/// Copies a model file and its material file, if it has one, into `folder`; the copy's path.
+pub fn copy_model(model: &Path, folder: &Path) -> PathBuf {
+    let to = folder.join(model.file_name().unwrap());
+    std::fs::copy(model, &to).unwrap();
+    let mtl = model.with_extension("mtl");
+    if mtl.exists() {
+        std::fs::copy(&mtl, to.with_extension("mtl")).unwrap();
+    }
+    to
 }
 
 /// Updates until the analyses running in the background have finished, and one more frame has
@@ -43,11 +67,7 @@ pub fn run_until_idle_within(app: &mut App, seconds: u64) {
     let mut idle_frames = 0;
     for _ in 0..seconds * 100 {
         app.update();
-        let world = app.world();
-        let busy = world.resource::<ConnectednessAnalysis>().busy()
-            || world.resource::<BalanceAnalysis>().busy()
-            || world.resource::<StrengthAnalysis>().busy()
-            || world.resource::<SuggestionsAnalysis>().busy();
+        let busy = app.world_mut().run_system_cached(|running: AnalysesRunning| running.any()).unwrap();
         idle_frames = if busy { 0 } else { idle_frames + 1 };
         if idle_frames == 2 {
             return;

@@ -3,7 +3,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use printready_core::Model;
-use printready_core::import::{ImportOptions, load_path, read_raw_path};
+use printready_core::io::import::{ImportOptions, load_path, read_raw_path};
 use std::path::PathBuf;
 use std::time::Duration;
 

@@ -1,14 +1,11 @@
-//! Work spread over the machine's cores with scoped threads.
+//! Work spread over the machine's cores with scoped threads, as many as the caller hands over.
 
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// The most threads one spread of work uses; 0 is one per core.
-static MAX_THREADS: AtomicUsize = AtomicUsize::new(0);
-
-/// Caps the threads each spread of the analyses' work uses: the app leaves a core to drawing
-/// frames, so a child's model never stutters while it is analysed.
-pub fn set_max_threads(threads: usize) {
-    MAX_THREADS.store(threads, Ordering::Relaxed);
+thread_local! {
+    /// The threads each spread of work started on this thread may use; 0 is one per core.
+    static THREADS: Cell<usize> = const { Cell::new(0) };
 }
 
 /// The cores of this machine.
@@ -16,11 +13,28 @@ pub fn cores() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
+/// Runs `work` with every spread of work in it (and in the threads those start) on at most
+/// `threads` threads: the app leaves a core to drawing frames, and the class report, which checks
+/// a model per core, gives each check one.
+///
+/// ```
+/// use printready_core::parallel::{map, with_threads};
+///
+/// let doubled = with_threads(1, || map(&[1, 2, 3], |x| x * 2));
+/// assert_eq!(doubled, vec![2, 4, 6]);
+/// ```
+pub fn with_threads<R>(threads: usize, work: impl FnOnce() -> R) -> R {
+    let before = THREADS.replace(threads.max(1));
+    let result = work();
+    THREADS.set(before);
+    result
+}
+
 /// `f` of every item, in order, computed on as many threads as there are cores (or as
-/// [`set_max_threads`] allows); each thread takes the next item when it is done with one, so
+/// [`with_threads`] allows); each thread takes the next item when it is done with one, so
 /// uneven items still keep every core busy.
 pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let cap = match MAX_THREADS.load(Ordering::Relaxed) {
+    let cap = match THREADS.get() {
         0 => cores(),
         n => n,
     };
@@ -31,6 +45,8 @@ pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> 
         let workers: Vec<_> = (0..threads)
             .map(|_| {
                 scope.spawn(|| {
+                    // A spread inside a spread shares this one's threads.
+                    THREADS.set(cap);
                     let mut done = Vec::new();
                     loop {
                         let i = next.fetch_add(1, Ordering::Relaxed);
@@ -49,4 +65,35 @@ pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> 
         }
     });
     results.into_iter().map(|r| r.expect("every item was taken by a thread")).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The most threads seen working at once by `map` on `items` items under `with_threads(n)`.
+    fn most_at_once(n: usize, items: usize) -> usize {
+        let (now, most) = (AtomicUsize::new(0), AtomicUsize::new(0));
+        with_threads(n, || {
+            map(&vec![(); items], |_| {
+                let at_once = now.fetch_add(1, Ordering::SeqCst) + 1;
+                most.fetch_max(at_once, Ordering::SeqCst);
+                std::thread::sleep(std::time::Duration::from_millis(5));
+                now.fetch_sub(1, Ordering::SeqCst);
+            })
+        });
+        most.load(Ordering::SeqCst)
+    }
+
+    #[test]
+    fn the_threads_handed_over_are_the_most_used() {
+        assert_eq!(most_at_once(1, 8), 1);
+        assert!(most_at_once(2, 8) <= 2);
+    }
+
+    #[test]
+    fn the_cap_ends_with_the_work() {
+        with_threads(1, || assert_eq!(THREADS.get(), 1));
+        assert_eq!(THREADS.get(), 0);
+    }
 }

@@ -1,14 +1,14 @@
 //! The JSON report of `check` (its schema is `schema/report.schema.json`) and its human summary.
 
-use crate::balance::{self, Balance};
-use crate::connectedness::{self, Connectedness};
-use crate::corrections::Correction;
-use crate::import::{ImportError, Loaded};
-use crate::model::{Cleanup, Model};
+use crate::analysis::balance::{self, Balance};
+use crate::analysis::connectedness::{self, Connectedness};
+use crate::edit::corrections::Correction;
+use crate::io::import::{ImportError, Loaded};
+use crate::mesh::model::{Cleanup, Model};
 use crate::profile::PrintProfile;
-use crate::solid::Solid;
-use crate::strength::{self, Strength};
-use crate::suggestions::{self, Suggestion};
+use crate::volume::solid::Solid;
+use crate::analysis::strength::{self, Strength};
+use crate::edit::suggestions::{self, Suggestion};
 use serde::Serialize;
 
 /// Facts about the model as read and cleaned.
@@ -172,61 +172,6 @@ impl ModelReport {
             .collect();
         self.suggestions = Some(list);
     }
-
-    /// A few lines for a person: what the model is and what is wrong with it, against the profile
-    /// the report was made with.
-    pub fn summary(&self, profile: &PrintProfile) -> String {
-        let mut out = String::new();
-        let Some(m) = &self.model else {
-            let e = self.error.as_ref().map_or_else(String::new, |e| match e.line {
-                Some(l) => format!("line {l}: {}", e.message),
-                None => e.message.clone(),
-            });
-            return format!("{}: cannot be read: {e}\n", self.file);
-        };
-        let verdict = if self.approved { "ok" } else { "rejected" };
-        let [x, y, z] = m.size_mm;
-        out += &format!(
-            "{}: {verdict}, {} triangles, {} vertices, {} parts, {x:.1} x {y:.1} x {z:.1} mm\n",
-            self.file, m.cleanup.triangles_read, m.vertices, m.parts
-        );
-        if m.closed {
-            out += "  surface: closed\n";
-        } else {
-            out += &format!(
-                "  surface: not closed ({} boundary edges, {} non-manifold edges)\n",
-                m.boundary_edges, m.nonmanifold_edges
-            );
-        }
-        let c = &m.cleanup;
-        let cleaned = [
-            (c.duplicate_triangles, "duplicate triangles ignored"),
-            (c.degenerate_triangles, "zero-area triangles ignored"),
-            (c.sheet_triangles, "triangles in zero-thickness sheets left out of the solid"),
-            (c.touching_face_triangles, "triangles where parts touch face to face, inside the solid"),
-            (c.reoriented_triangles, "triangles turned to match their neighbours"),
-            (c.flipped_shells, "inside-out shells turned outward"),
-        ];
-        for (count, what) in cleaned.iter().filter(|(c, _)| *c > 0) {
-            out += &format!("  clean-up: {count} {what}\n");
-        }
-        if let Some(c) = &self.connectedness {
-            out += &format!("  connectedness: {}\n", c.summary());
-        }
-        if let Some(b) = &self.balance {
-            out += &format!("  balance: {}\n", b.summary(profile.min_tip_angle_deg));
-        }
-        if let Some(s) = &self.strength {
-            out += &format!("  strength: {}\n", s.summary());
-        }
-        for s in self.suggestions.iter().flatten() {
-            out += &format!("  suggestion: {}\n", s.reason());
-        }
-        for w in &self.warnings {
-            out += &format!("  warning: {w}\n");
-        }
-        out
-    }
 }
 
 /// A suggested fix in the report: its kind, why, and its parameters in millimetres at print
@@ -263,7 +208,8 @@ impl SuggestionReport {
         }
     }
 
-    fn reason(&self) -> &str {
+    /// Why it is suggested, in words.
+    pub fn reason(&self) -> &str {
         match self {
             SuggestionReport::Strut { reason, .. }
             | SuggestionReport::Pedestal { reason, .. }

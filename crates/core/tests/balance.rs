@@ -4,9 +4,9 @@
 mod common;
 
 use common::{cuboid, load};
-use printready_core::balance::{self, Balance, solid_volume_and_com};
-use printready_core::import::{ImportOptions, load_path};
-use printready_core::solid::Solid;
+use printready_core::analysis::balance::{self, Balance, solid_volume_and_com};
+use printready_core::io::import::{ImportOptions, load_path};
+use printready_core::volume::solid::Solid;
 use printready_core::{Model, PrintProfile};
 use serde_json::Value;
 use std::path::PathBuf;
@@ -47,9 +47,11 @@ fn the_first_look_needs_no_solid() {
     let (model, profile) = load(&[cuboid([0.; 3], [20.; 3])]);
     let look = balance::first_look(&model, &profile);
     assert!((look.tip_angle_deg - 45.0).abs() < 1e-3 && look.floor_hull_mm.len() == 4);
+    assert!(look.approved);
     let tower: Vec<_> = (0..5).map(|i| cuboid([12.0 * i as f64, 30.0 * i as f64, 0.], [30.; 3])).collect();
     let (model, profile) = load(&tower);
-    assert!(balance::first_look(&model, &profile).margin_mm < 0.0);
+    let look = balance::first_look(&model, &profile);
+    assert!(look.margin_mm < 0.0 && !look.approved);
 }
 
 #[test]

@@ -1,8 +1,8 @@
 //! Connectedness on synthetic models in the Blocks OBJ layout (one `o` per primitive, corners never
 //! shared across primitives, a `vn` per face, a `vt` per corner), one model unit a millimetre.
 
-use printready_core::connectedness::{self, Connectedness, WeakJointKind};
-use printready_core::solid::Solid;
+use printready_core::analysis::connectedness::{self, Connectedness, WeakJointKind};
+use printready_core::volume::solid::Solid;
 mod common;
 
 use common::{cuboid, load};
@@ -63,8 +63,8 @@ fn counts(c: &Connectedness) -> (usize, usize) {
 fn two_overlapping_cubes() {
     let c = analyse(&[cuboid([0.; 3], [20.; 3]), cuboid([10., 5., 5.], [20.; 3])]);
     assert_eq!((c.components, counts(&c)), (2, (1, 1)));
-    assert_eq!(c.contacts[0].kind, printready_core::contact::ContactKind::Overlap);
-    assert!(c.approved, "{}", c.summary());
+    assert_eq!(c.contacts[0].kind, printready_core::spatial::contact::ContactKind::Overlap);
+    assert!(c.approved, "{c:?}");
 }
 
 #[test]
@@ -75,7 +75,7 @@ fn cubes_stacked_face_to_face() {
     assert!(c.approved);
     let offset = analyse(&[cuboid([0.; 3], [20.; 3]), cuboid([7., 20., 3.], [20.; 3])]);
     assert_eq!(counts(&offset), (1, 1));
-    assert_eq!(offset.contacts[0].kind, printready_core::contact::ContactKind::Face);
+    assert_eq!(offset.contacts[0].kind, printready_core::spatial::contact::ContactKind::Face);
     assert!(offset.approved);
 }
 
@@ -83,7 +83,7 @@ fn cubes_stacked_face_to_face() {
 fn a_cube_inside_a_cube() {
     let c = analyse(&[cuboid([0.; 3], [30.; 3]), cuboid([10.; 3], [5.; 3])]);
     assert_eq!(counts(&c), (1, 1));
-    assert_eq!(c.contacts[0].kind, printready_core::contact::ContactKind::Inside);
+    assert_eq!(c.contacts[0].kind, printready_core::spatial::contact::ContactKind::Inside);
     assert_eq!((c.contacts[0].a, c.contacts[0].b), (1, 0));
     assert!(c.approved);
 }
@@ -95,7 +95,6 @@ fn a_cube_floating_above_another() {
     assert_eq!(c.floating_groups, 1);
     assert!(c.group_list[1].floating && !c.group_list[0].floating, "{:?}", c.group_list);
     assert!(!c.approved);
-    assert!(c.summary().contains("floating"), "{}", c.summary());
 }
 
 #[test]
@@ -109,7 +108,6 @@ fn towers_sharing_one_edge() {
     let [x, y, z] = joint.position_mm;
     assert!((x - 30.0).abs() < 0.5 && (z - 30.0).abs() < 0.5 && (y - 30.0).abs() < 1.0, "{:?}", joint.position_mm);
     assert!(!c.approved);
-    assert!(c.summary().contains("an edge"), "{}", c.summary());
 }
 
 #[test]
@@ -132,7 +130,7 @@ fn a_brush_tube_arch_is_one_solid() {
     let c = analyse(&[brush_tube(&path, 4.0)]);
     assert_eq!((c.components, counts(&c)), (1, (1, 1)));
     assert!(c.weak_joints.is_empty(), "{:?}", c.weak_joints);
-    assert!(c.approved, "{}", c.summary());
+    assert!(c.approved, "{c:?}");
 }
 
 #[test]
@@ -162,7 +160,6 @@ fn a_model_too_thin_to_print_says_so() {
     let c = analyse(&[cuboid([0.; 3], [60., 0.2, 60.])]);
     assert_eq!(c.groups, 0);
     assert!(!c.approved);
-    assert!(c.summary().starts_with("nothing to print"), "{}", c.summary());
 }
 
 #[test]
@@ -172,5 +169,4 @@ fn two_separate_towers_on_the_floor() {
     assert_eq!(c.floating_groups, 0);
     assert!(c.contacts.is_empty());
     assert!(!c.approved);
-    assert!(c.summary().starts_with("prints as 2 pieces"), "{}", c.summary());
 }

@@ -4,10 +4,10 @@
 //! copied into the repository. Absent, the test says so and passes, except under CI.
 
 use printready_core::PrintProfile;
-use printready_core::axes::UpAxis;
-use printready_core::import::{ImportOptions, load_path, read_raw_path};
+use printready_core::mesh::axes::UpAxis;
+use printready_core::io::import::{ImportOptions, load_path, read_raw_path};
 use printready_core::report::ModelFacts;
-use printready_core::topology::Topology;
+use printready_core::mesh::topology::Topology;
 use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -69,7 +69,7 @@ fn every_corpus_model_matches_trimesh() {
         let c = loaded.model.cleanup;
         let int = |key: &str| facts[key].as_u64().unwrap() as usize;
         let (vertices, boundary, nonmanifold) = trimesh_way(&dir.join(name));
-        let (_, components) = printready_core::connectedness::vertex_components(&loaded.model);
+        let (_, components) = printready_core::analysis::connectedness::vertex_components(&loaded.model);
         let mut pairs = vec![
             ("triangles", got.cleanup.triangles_read, int("raw_faces")),
             ("components", components, int("bodies_edge")),
@@ -121,8 +121,8 @@ fn every_corpus_model_gets_a_sound_strength_report() {
     for (name, facts) in expected["models"].as_object().unwrap() {
         let up: UpAxis = facts["up"].as_str().unwrap().parse().unwrap();
         let model = load_path(&dir.join(name), &ImportOptions { up: Some(up) }).unwrap().model;
-        let solid = printready_core::solid::Solid::build(&model, &profile);
-        let report = printready_core::strength::analyse(&model, &solid, &profile);
+        let solid = printready_core::volume::solid::Solid::build(&model, &profile);
+        let report = printready_core::analysis::strength::analyse(&model, &solid, &profile);
         let min_feature = 2.0 * profile.nozzle_mm;
         assert!(report.thin_regions.iter().all(|t| t.thickness_mm <= min_feature), "{name}");
         assert!(report.min_thickness_mm.is_none_or(|t| t.is_finite() && t >= 0.0), "{name}");

@@ -4,10 +4,10 @@ mod common;
 
 use common::{cuboid, load};
 use glam::DVec3;
-use printready_core::balance;
-use printready_core::connectedness;
-use printready_core::corrections::{Correction, History};
-use printready_core::solid::Solid;
+use printready_core::analysis::balance;
+use printready_core::analysis::connectedness;
+use printready_core::edit::corrections::{Correction, History};
+use printready_core::volume::solid::Solid;
 use printready_core::{Model, PrintProfile};
 use proptest::prelude::*;
 
@@ -35,9 +35,9 @@ fn a_pedestal_makes_the_leaning_tower_stand_in_one_piece() {
     assert!(model.signed_volume() > before, "the pedestal is turned outward");
     let solid = Solid::build(&model, &profile);
     let b = balance::analyse(&model, &solid, &profile);
-    assert!(b.approved, "{}", b.summary(profile.min_tip_angle_deg));
+    assert!(b.approved, "{b:?}");
     let c = connectedness::analyse(&model, &solid, &profile);
-    assert!(c.approved, "{}", c.summary());
+    assert!(c.approved, "{c:?}");
     assert_eq!(model.opened_extent, leaning_tower().0.opened_extent, "the print scale does not change");
 }
 
@@ -53,7 +53,7 @@ fn a_strut_joins_the_floating_roof_to_its_frame() {
     history.apply(&mut model, strut).unwrap();
     assert_eq!(model.topology(), edges, "the strut is closed and adds no open or shared edge");
     let c = connectedness::analyse(&model, &Solid::build(&model, &profile), &profile);
-    assert_eq!(c.groups, 1, "{}", c.summary());
+    assert_eq!(c.groups, 1, "{c:?}");
 }
 
 #[test]
@@ -194,7 +194,7 @@ fn deleting_a_component_of_a_blocks_corpus_model() {
         eprintln!("corpus absent: test skipped");
         return;
     }
-    let original = printready_core::import::load_path(&path, &Default::default()).unwrap().model;
+    let original = printready_core::io::import::load_path(&path, &Default::default()).unwrap().model;
     let (component_of, count) = connectedness::vertex_components(&original);
     // The last triangle's component: any will do, this one is not the first.
     let victim = original.triangles.len() - 1;

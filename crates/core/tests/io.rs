@@ -2,8 +2,8 @@
 
 use glam::DVec3;
 use printready_core::Model;
-use printready_core::export::{ExportFormat, export};
-use printready_core::import::{ImportOptions, load_bytes, load_path};
+use printready_core::io::export::{ExportFormat, export};
+use printready_core::io::import::{ImportOptions, load_bytes, load_path};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

@@ -4,7 +4,7 @@
 
 use glam::DVec3;
 use printready_core::PrintProfile;
-use printready_core::import::{ImportOptions, load_bytes};
+use printready_core::io::import::{ImportOptions, load_bytes};
 use printready_core::report::ModelReport;
 use proptest::prelude::*;
 use std::fmt::Write as _;

@@ -3,8 +3,8 @@
 mod common;
 
 use common::{cuboid, load};
-use printready_core::import::{ImportOptions, load_path};
-use printready_core::sections::{Cut, Side, Slicer};
+use printready_core::io::import::{ImportOptions, load_path};
+use printready_core::volume::sections::{Cut, Side, Slicer};
 use std::path::Path;
 
 #[test]

@@ -37,7 +37,7 @@ pub fn cuboid(min: [f64; 3], size: [f64; 3]) -> Vec<Vec<[f64; 3]>> {
 
 /// Loads primitives as a model, with a profile that prints it at its own size (1 unit = 1 mm).
 pub fn load(primitives: &[Vec<Vec<[f64; 3]>>]) -> (printready_core::Model, printready_core::PrintProfile) {
-    use printready_core::import::{ImportOptions, load_bytes};
+    use printready_core::io::import::{ImportOptions, load_bytes};
     let text = blocks_obj(primitives);
     let model = load_bytes(text.as_bytes(), "test.obj", &ImportOptions::default()).unwrap().model;
     let profile = printready_core::PrintProfile { target_size_mm: model.opened_extent, ..Default::default() };

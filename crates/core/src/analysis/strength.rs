@@ -1,0 +1,660 @@
+//! Strength: does the print survive handling and a drop from table height (thesis chapter 4.5,
+//! and beyond it)?
+//!
+//! Three parts. The thesis's weakness detector runs as a baseline ([`crate::analysis::thesis_weakness`]):
+//! reported, not judged by. Walls thinner than the minimum feature come from the thickness field
+//! ([`crate::volume::thickness`]). Section loads follow Umetani and Schmidt 2013: the solid is cut by planes
+//! along each axis; each region of a cut carries the piece of the solid that hangs on it (the
+//! piece beyond the cut, attached to the region, that does not reach the build plate), that
+//! piece's as-printed weight times the profile's drop factor acts at its centre of mass, and the
+//! largest normal stress N/A + M c/I over the region, against the strength across layers for a
+//! horizontal cut and along them otherwise, gives a safety factor. Regions that hold up the same
+//! piece (a table's legs) carry it together, as one section. After a first pass at the profile's
+//! spacing the search cuts every cell boundary around the weakest place, so a joint's root is not
+//! missed between planes.
+//!
+//! The verdict: no thin region, and a safety factor of at least 1 everywhere.
+
+use crate::mesh::model::Model;
+use crate::numbers::{round_point, round_significant, round_to};
+use crate::profile::PrintProfile;
+use crate::volume::sections::{Cut, Region, Section, Side, Slicer, in_plane_axes};
+use crate::volume::solid::Solid;
+use crate::analysis::thesis_weakness::{self, ThesisWeakness};
+use crate::volume::thickness;
+use crate::spatial::union_find::UnionFind;
+use glam::{DVec2, DVec3};
+use serde::Serialize;
+
+const GRAVITY: f64 = 9.81;
+/// The weakest sections the report lists.
+const REPORTED_SECTIONS: usize = 5;
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Strength {
+    pub approved: bool,
+    pub thesis: ThesisWeakness,
+    /// The thinnest wall measured; none where nothing was (a model of sheets only).
+    pub min_thickness_mm: Option<f64>,
+    pub thin_regions: Vec<ThinSpot>,
+    /// Over every section that carries a hanging piece; none where nothing hangs.
+    pub min_safety_factor: Option<f64>,
+    /// Weakest first, each a different place.
+    pub weakest_sections: Vec<WeakSection>,
+    pub drop_factor: f64,
+    /// Every region that carries a load, internal frame: for the app's colours and section viewer.
+    #[serde(skip)]
+    pub loads: Vec<SectionLoad>,
+}
+
+/// A wall thinner than the minimum feature, the file's axes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ThinSpot {
+    pub position_mm: [f64; 3],
+    pub thickness_mm: f64,
+}
+
+/// A section in the report: which plane, in the file's axes, and how close it comes to breaking.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WeakSection {
+    pub axis: &'static str,
+    pub offset_mm: f64,
+    pub area_mm2: f64,
+    pub safety_factor: f64,
+    /// The region's centroid.
+    pub position_mm: [f64; 3],
+    pub stress_mpa: f64,
+    /// The hanging piece's weight times the drop factor.
+    pub load_n: f64,
+}
+
+/// One region of a cut with the load it carries, millimetres, internal frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SectionLoad {
+    pub cut: Cut,
+    pub area_mm2: f64,
+    pub centroid_mm: DVec3,
+    /// Mass of the hanging piece, grams, and its centre of mass.
+    pub hanging_mass_g: f64,
+    pub hanging_com_mm: DVec3,
+    pub load_n: f64,
+    /// The largest normal stress over the region, tension or compression.
+    pub stress_mpa: f64,
+    pub safety_factor: f64,
+}
+
+impl Strength {
+    /// For each triangle of `model` (printed `scale` mm per unit), the lowest safety factor of the
+    /// loaded cuts through it: those whose plane crosses the triangle near the cut region, within
+    /// twice the radius of a round region of its area. None where no cut carries a load.
+    pub fn triangle_safety_factors(&self, model: &Model, scale: f64) -> Vec<Option<f64>> {
+        let mut by_axis: [Vec<&SectionLoad>; 3] = Default::default();
+        for load in &self.loads {
+            by_axis[load.cut.axis].push(load);
+        }
+        for loads in &mut by_axis {
+            loads.sort_by(|a, b| a.cut.offset.total_cmp(&b.cut.offset));
+        }
+        model
+            .triangles
+            .iter()
+            .map(|t| {
+                let corners = t.vertices.map(|v| model.positions[v as usize] * scale);
+                let (lo, hi) = (corners[0].min(corners[1]).min(corners[2]), corners[0].max(corners[1]).max(corners[2]));
+                let centre = (corners[0] + corners[1] + corners[2]) / 3.0;
+                let size = (hi - lo).length();
+                (0..3)
+                    .flat_map(|axis| {
+                        let loads = &by_axis[axis];
+                        let first = loads.partition_point(|l| l.cut.offset < lo[axis]);
+                        let last = loads.partition_point(|l| l.cut.offset <= hi[axis]);
+                        loads[first..last].iter().filter(move |l| {
+                            let mut apart = centre - l.centroid_mm;
+                            apart[axis] = 0.0;
+                            apart.length() <= 2.0 * (l.area_mm2 / std::f64::consts::PI).sqrt() + size
+                        })
+                    })
+                    .map(|l| l.safety_factor)
+                    .min_by(f64::total_cmp)
+            })
+            .collect()
+    }
+
+}
+
+/// Runs the strength analysis.
+pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
+    // The three parts at once: each spreads over the cores, and together they leave none idle
+    // while one of them finishes its last task.
+    let (thesis, field, mut loads) = std::thread::scope(|scope| {
+        let thesis = scope.spawn(|| thesis_weakness::analyse(model));
+        let field = scope.spawn(|| thickness::measure(model, profile));
+        let loads = section_loads(model, solid, profile);
+        let thesis = thesis.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        let field = field.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        (thesis, field, loads)
+    });
+    loads.sort_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor));
+
+    let to_file = |p: DVec3| round_point(model.up.to_file(p).to_array());
+    let thin_regions: Vec<ThinSpot> = field
+        .thin_regions()
+        .iter()
+        .map(|r| ThinSpot { position_mm: to_file(r.position_mm), thickness_mm: round_to(r.thickness_mm, 1e-3) })
+        .collect();
+    let mut weakest: Vec<&SectionLoad> = Vec::new();
+    for load in &loads {
+        let apart = |w: &&SectionLoad| {
+            w.cut.axis != load.cut.axis
+                || (w.centroid_mm - load.centroid_mm).length() > 2.0 * profile.section_spacing_mm
+        };
+        if weakest.len() < REPORTED_SECTIONS && weakest.iter().all(apart) {
+            weakest.push(load);
+        }
+    }
+    let weakest_sections = weakest.iter().map(|l| weak_section(l, model)).collect();
+    let min_safety_factor = loads.first().map(|l| round_significant(l.safety_factor));
+    Strength {
+        approved: thin_regions.is_empty() && min_safety_factor.is_none_or(|f| f >= 1.0),
+        thesis,
+        min_thickness_mm: field.min_thickness_mm().map(|t| round_to(t, 1e-3)),
+        thin_regions,
+        min_safety_factor,
+        weakest_sections,
+        drop_factor: profile.drop_factor,
+        loads,
+    }
+}
+
+fn weak_section(load: &SectionLoad, model: &Model) -> WeakSection {
+    // The cut's axis in the file: the up-axis turn is a rotation, so it is one file axis, maybe reversed.
+    let mut normal = DVec3::ZERO;
+    normal[load.cut.axis] = 1.0;
+    let file_normal = model.up.to_file(normal).to_array();
+    let axis = (0..3).find(|&a| file_normal[a] != 0.0).unwrap_or(load.cut.axis);
+    let position = model.up.to_file(load.centroid_mm);
+    WeakSection {
+        axis: ["x", "y", "z"][axis],
+        offset_mm: round_to(position[axis], 1e-3),
+        area_mm2: round_to(load.area_mm2, 1e-3),
+        safety_factor: round_significant(load.safety_factor),
+        position_mm: round_point(position.to_array()),
+        stress_mpa: round_significant(load.stress_mpa),
+        load_n: round_significant(load.load_n),
+    }
+}
+
+/// Every loaded region of the cuts along all three axes, looking both ways, refined around the
+/// weakest place of each axis and side.
+pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> Vec<SectionLoad> {
+    let positions: Vec<DVec3> = model.positions.iter().map(|p| *p * solid.scale).collect();
+    let triangles = model.solid_triangles();
+    let slicer = Slicer::new(&positions, &triangles);
+    let grid = MassGrid::new(solid, profile, positions.iter().map(|p| p.y).fold(f64::INFINITY, f64::min));
+    let step = ((profile.section_spacing_mm / solid.cell_mm).round() as usize).max(1);
+    let offset = |axis: usize, k: usize| solid.origin[axis] + k as f64 * solid.cell_mm;
+    // The first pass's cuts, once per axis: looking the other way differs only where a vertex
+    // lies on the plane.
+    let first_pass = crate::parallel::map(&[0, 1, 2], |&axis| {
+        let ks: Vec<usize> = (step / 2..solid.dims[axis]).step_by(step).filter(|&k| k > 0).collect();
+        let offsets: Vec<f64> = ks.iter().map(|&k| offset(axis, k)).collect();
+        let above = slicer.sections(axis, &offsets, Side::Above);
+        let mut below: Vec<Section> = above
+            .iter()
+            .map(|s| Section { cut: Cut { side: Side::Below, ..s.cut }, regions: s.regions.clone() })
+            .collect();
+        let touching: Vec<usize> = (0..ks.len()).filter(|&i| slicer.touches_vertex(axis, offsets[i])).collect();
+        let touching_offsets: Vec<f64> = touching.iter().map(|&i| offsets[i]).collect();
+        for (i, section) in touching.into_iter().zip(slicer.sections(axis, &touching_offsets, Side::Below)) {
+            below[i] = section;
+        }
+        (ks, above, below)
+    });
+    let runs = Runs::of(&grid);
+    let tasks: Vec<(usize, Side)> = (0..3).flat_map(|axis| [(axis, Side::Above), (axis, Side::Below)]).collect();
+    crate::parallel::map(&tasks, |&(axis, side)| {
+        let pieces = PiecesBeyond::sweep(&runs[axis], side);
+        let (ks, above, below) = &first_pass[axis];
+        let sections = if side == Side::Above { above } else { below };
+        let loads = |ks: &[usize], sections: &[Section]| -> Vec<(usize, SectionLoad)> {
+            ks.iter().zip(sections).flat_map(|(&k, section)| loads_on(section, k, &pieces, &grid, profile)).collect()
+        };
+        let mut found = loads(ks, sections);
+        // Then every cell boundary around the weakest cut of the first pass.
+        if let Some(&(k, _)) = found.iter().min_by(|a, b| a.1.safety_factor.total_cmp(&b.1.safety_factor)) {
+            let around: Vec<usize> = (k.saturating_sub(step - 1).max(1)..(k + step).min(solid.dims[axis]))
+                .filter(|j| !ks.contains(j))
+                .collect();
+            let offsets: Vec<f64> = around.iter().map(|&k| offset(axis, k)).collect();
+            found.extend(loads(&around, &slicer.sections(axis, &offsets, side)));
+        }
+        found.into_iter().map(|(_, l)| l).collect::<Vec<_>>()
+    })
+    .into_iter()
+    .flatten()
+    .collect()
+}
+
+/// The loaded regions of one cut at cell boundary `k`: regions grouped by the piece they hold up,
+/// each group one section.
+fn loads_on(
+    section: &Section,
+    k: usize,
+    pieces: &PiecesBeyond,
+    grid: &MassGrid,
+    profile: &PrintProfile,
+) -> Vec<(usize, SectionLoad)> {
+    let cut = section.cut;
+    // The first layer of cells beyond the plane.
+    let layer = match cut.side {
+        Side::Above => k,
+        Side::Below => k - 1,
+    };
+    let mut groups: Vec<(u32, Vec<&Region>)> = Vec::new();
+    for region in &section.regions {
+        let Some(id) = pieces.piece_at(grid, layer, region) else { continue };
+        match groups.iter_mut().find(|(g, _)| *g == id) {
+            Some((_, members)) => members.push(region),
+            None => groups.push((id, vec![region])),
+        }
+    }
+    let strength = if cut.axis == 1 { profile.strength_between_layers_mpa } else { profile.strength_in_plane_mpa };
+    let mut out = Vec::new();
+    for (id, regions) in groups {
+        let piece = pieces.layers[layer][id as usize];
+        if piece.on_floor || piece.mass_g <= 0.0 {
+            continue; // the build plate holds it up, not this section
+        }
+        let load_n = piece.mass_g * 1e-3 * GRAVITY * profile.drop_factor;
+        let com = piece.moment / piece.mass_g;
+        let stress = Stress::new(&regions, cut, load_n, com);
+        for region in regions {
+            let stress_mpa = stress.largest_on(region);
+            if stress_mpa <= 0.0 {
+                continue; // the piece hangs straight over the region's centroid and pulls it evenly: nothing limits
+            }
+            out.push((
+                k,
+                SectionLoad {
+                    cut,
+                    area_mm2: region.area,
+                    centroid_mm: section.point(region.centroid),
+                    hanging_mass_g: piece.mass_g,
+                    hanging_com_mm: com,
+                    load_n,
+                    stress_mpa,
+                    safety_factor: strength / stress_mpa,
+                },
+            ));
+        }
+    }
+    out
+}
+
+/// The normal stress over a section carrying a downward load at a point: σ = N/A + a u + b w about
+/// the section's centroid, with (a, b) from the bending moment and the second moments of area.
+struct Stress {
+    centroid: DVec2,
+    axial: f64,
+    gradient: DVec2,
+}
+
+impl Stress {
+    fn new(regions: &[&Region], cut: Cut, load_n: f64, at: DVec3) -> Stress {
+        let area: f64 = regions.iter().map(|r| r.area).sum();
+        let centroid = regions.iter().map(|r| r.centroid * r.area).sum::<DVec2>() / area;
+        // Second moments of the whole section about its centroid (parallel axes).
+        let (mut i_uu, mut i_ww, mut i_uw) = (0.0, 0.0, 0.0);
+        for r in regions {
+            let d = r.centroid - centroid;
+            i_uu += r.i_uu + r.area * d.x * d.x;
+            i_ww += r.i_ww + r.area * d.y * d.y;
+            i_uw += r.i_uw + r.area * d.x * d.y;
+        }
+        let (u, w) = in_plane_axes(cut.axis);
+        let mut origin = [0.0; 3];
+        origin[cut.axis] = cut.offset;
+        origin[u] = centroid.x;
+        origin[w] = centroid.y;
+        let force = DVec3::new(0.0, -load_n, 0.0);
+        let moment = (at - DVec3::from_array(origin)).cross(force);
+        // The section's normal points toward the hanging piece. Balancing the piece: the normal
+        // force is the load along it, and the stresses' moments give
+        //   ∫σ u dA = -s M·e_w,  ∫σ w dA = s M·e_u,  with s the normal's sign along the axis.
+        let s = cut.side.sign();
+        let axial = s * force[cut.axis] / area;
+        let (m_u, m_w) = (-s * moment[w], s * moment[u]);
+        let det = i_uu * i_ww - i_uw * i_uw;
+        let gradient = if det > 0.0 {
+            DVec2::new((m_u * i_ww - m_w * i_uw) / det, (m_w * i_uu - m_u * i_uw) / det)
+        } else {
+            DVec2::ZERO
+        };
+        Stress { centroid, axial, gradient }
+    }
+
+    /// The largest stress magnitude over a region: the stress is linear, so at a corner.
+    fn largest_on(&self, region: &Region) -> f64 {
+        region
+            .contours
+            .iter()
+            .flatten()
+            .map(|&p| (self.axial + self.gradient.dot(p - self.centroid)).abs())
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The solid's filled cells with their as-printed masses, numbered compactly.
+struct MassGrid<'a> {
+    solid: &'a Solid,
+    /// Each filled cell's grid index, in index order, and how much of it the printer fills.
+    density: &'a [(usize, f64)],
+    grams_per_cell: f64,
+    /// Cells whose centre lies below this stand on the build plate.
+    floor_y: f64,
+}
+
+impl<'a> MassGrid<'a> {
+    /// `lowest_y`: the model's lowest point; cells whose centre is within the floor tolerance of it
+    /// stand on the build plate.
+    fn new(solid: &'a Solid, profile: &PrintProfile, lowest_y: f64) -> Self {
+        MassGrid {
+            solid,
+            density: solid.print_density(),
+            grams_per_cell: profile.density_g_cm3 * 1e-3 * solid.cell_mm.powi(3),
+            floor_y: lowest_y + profile.floor_tolerance_mm,
+        }
+    }
+
+    /// The `k`th filled cell's place in the grid and what it weighs.
+    fn cell(&self, k: usize) -> ([usize; 3], Piece) {
+        let (n, fill) = self.density[k];
+        let cell = self.solid.cell_at(n);
+        let (centre, mass_g) = (self.solid.centre(cell), fill * self.grams_per_cell);
+        (cell, Piece { mass_g, moment: centre * mass_g, on_floor: centre.y < self.floor_y })
+    }
+}
+
+/// What hangs on a cut: mass, first moment of mass (g mm), and whether it reaches the build plate.
+#[derive(Clone, Copy, Debug, Default)]
+struct Piece {
+    mass_g: f64,
+    moment: DVec3,
+    on_floor: bool,
+}
+
+impl Piece {
+    fn add(&mut self, other: Piece) {
+        self.mass_g += other.mass_g;
+        self.moment += other.moment;
+        self.on_floor |= other.on_floor;
+    }
+}
+
+/// A run of filled cells along a row of one layer: cells `start..end` along the run axis.
+#[derive(Clone, Copy)]
+struct Run {
+    row: u32,
+    start: u32,
+    end: u32,
+    piece: Piece,
+}
+
+/// The solid's filled cells as runs, layer by layer along one axis: far fewer than cells, so the
+/// sweeps join runs rather than cells.
+struct Runs {
+    axis: usize,
+    /// The in-layer axis runs go along, and the one rows are counted along.
+    run_axis: usize,
+    row_axis: usize,
+    /// Runs of layer `l` are `runs[layer_start[l]..layer_start[l + 1]]`, by row, then start.
+    layer_start: Vec<usize>,
+    runs: Vec<Run>,
+}
+
+impl Runs {
+    /// The runs for each of the three axes. Runs go along x where the layers allow it (along y
+    /// for layers across x), rows along the remaining axis.
+    fn of(grid: &MassGrid) -> [Runs; 3] {
+        let [across_x, along_z] = crate::parallel::map(&[0, 2], |&axis| Runs::new(grid, axis))
+            .try_into()
+            .unwrap_or_else(|_| unreachable!("two axes, two results"));
+        let across_y = along_z.regrouped(grid.solid.dims[1]);
+        [across_x, across_y, along_z]
+    }
+
+    fn new(grid: &MassGrid, axis: usize) -> Runs {
+        let solid = grid.solid;
+        let (u, w) = in_plane_axes(axis);
+        let (run_axis, row_axis) = if w == 0 { (w, u) } else { (u, w) };
+        let dims = solid.dims;
+        // The filled cells come in index order: z, then y, then x, which is already by layer, row
+        // and place along the run for layers across z; for layers across x they are sorted stably
+        // by their layer first.
+        let order: Vec<u32> = if axis == 2 {
+            (0..grid.density.len() as u32).collect()
+        } else {
+            let layer_of = |n: usize| n % dims[0];
+            let mut next = vec![0usize; dims[0] + 1];
+            for &(n, _) in grid.density {
+                next[layer_of(n) + 1] += 1;
+            }
+            for l in 0..dims[0] {
+                next[l + 1] += next[l];
+            }
+            let mut order = vec![0u32; grid.density.len()];
+            for (k, &(n, _)) in grid.density.iter().enumerate() {
+                order[next[layer_of(n)]] = k as u32;
+                next[layer_of(n)] += 1;
+            }
+            order
+        };
+        let mut runs: Vec<Run> = Vec::new();
+        let mut layer_start = vec![0usize; dims[axis] + 1];
+        let mut layer = 0;
+        for &k in &order {
+            let (c, cell) = grid.cell(k as usize);
+            while layer < c[axis] {
+                layer += 1;
+                layer_start[layer] = runs.len();
+            }
+            let (row, along) = (c[row_axis] as u32, c[run_axis] as u32);
+            let in_layer = runs.len() > layer_start[layer];
+            match runs.last_mut() {
+                Some(run) if in_layer && run.row == row && run.end == along => {
+                    run.end += 1;
+                    run.piece.add(cell);
+                }
+                _ => runs.push(Run { row, start: along, end: along + 1, piece: cell }),
+            }
+        }
+        layer_start[layer + 1..].fill(runs.len());
+        Runs { axis, run_axis, row_axis, layer_start, runs }
+    }
+
+    /// The runs along x of layers across z, regrouped as the runs of the `layers` layers across
+    /// y: the same runs, with their row (y) as the layer and their layer (z) as the row.
+    fn regrouped(&self, layers: usize) -> Runs {
+        let mut next = vec![0usize; layers + 1];
+        for r in &self.runs {
+            next[r.row as usize + 1] += 1;
+        }
+        for l in 0..layers {
+            next[l + 1] += next[l];
+        }
+        let layer_start = next.clone();
+        let mut runs = vec![Run { row: 0, start: 0, end: 0, piece: Piece::default() }; self.runs.len()];
+        for z in 0..self.layer_start.len() - 1 {
+            for r in &self.runs[self.layer(z)] {
+                runs[next[r.row as usize]] = Run { row: z as u32, ..*r };
+                next[r.row as usize] += 1;
+            }
+        }
+        Runs { axis: 1, run_axis: 0, row_axis: 2, layer_start, runs }
+    }
+
+    fn layer(&self, layer: usize) -> std::ops::Range<usize> {
+        self.layer_start[layer]..self.layer_start[layer + 1]
+    }
+
+    /// The run holding a cell of a layer, by its row and place along the run axis.
+    fn run_at(&self, layer: usize, row: usize, along: usize) -> Option<usize> {
+        let range = self.layer(layer);
+        let runs = &self.runs[range.clone()];
+        let k = runs.partition_point(|r| (r.row as usize, r.start as usize) <= (row, along));
+        (k > 0 && runs[k - 1].row as usize == row && along < runs[k - 1].end as usize).then(|| range.start + k - 1)
+    }
+}
+
+/// Calls `join` for every pair of runs, one from each list, that share a cell along the run axis
+/// (each list of one row, by start).
+fn overlapping(a: std::ops::Range<usize>, b: std::ops::Range<usize>, runs: &[Run], mut join: impl FnMut(usize, usize)) {
+    let (mut i, mut j) = (a.start, b.start);
+    while i < a.end && j < b.end {
+        let (x, y) = (runs[i], runs[j]);
+        if x.start < y.end && y.start < x.end {
+            join(i, j);
+        }
+        if x.end <= y.end { i += 1 } else { j += 1 }
+    }
+}
+
+/// Joins the pieces of two runs, adding up what the piece kept holds.
+fn join(sets: &mut UnionFind, totals: &mut [Piece], a: usize, b: usize) {
+    if let Some((kept, joined)) = sets.union(a, b) {
+        let moved = totals[joined];
+        totals[kept].add(moved);
+    }
+}
+
+/// The rows of a layer's runs: for each row, its runs' range.
+fn rows(runs: &[Run], range: std::ops::Range<usize>) -> Vec<(u32, std::ops::Range<usize>)> {
+    let mut out: Vec<(u32, std::ops::Range<usize>)> = Vec::new();
+    for k in range {
+        match out.last_mut() {
+            Some((row, r)) if *row == runs[k].row => r.end = k + 1,
+            _ => out.push((runs[k].row, k..k + 1)),
+        }
+    }
+    out
+}
+
+/// The connected pieces of the solid beyond every cell boundary along one axis, looking toward
+/// one side, from one sweep that adds the layers one by one to a union-find of runs.
+struct PiecesBeyond<'r> {
+    runs: &'r Runs,
+    /// For each run: the number, within its layer's list, of the piece that holds it when its
+    /// layer is the first beyond the cut.
+    piece_of: Vec<u32>,
+    /// For each layer: the pieces of all the layers from it onward.
+    layers: Vec<Vec<Piece>>,
+}
+
+impl<'r> PiecesBeyond<'r> {
+    fn sweep(runs: &'r Runs, side: Side) -> PiecesBeyond<'r> {
+        let count = runs.layer_start.len() - 1;
+        let order: Vec<usize> = match side {
+            Side::Above => (0..count).rev().collect(),
+            Side::Below => (0..count).collect(),
+        };
+        let all = &runs.runs;
+        let mut sets = UnionFind::new(all.len());
+        let mut totals: Vec<Piece> = all.iter().map(|r| r.piece).collect();
+        let mut piece_of = vec![0u32; all.len()];
+        let mut layers = vec![Vec::new(); count];
+        let mut seen_in = vec![usize::MAX; all.len()];
+        let mut local = vec![0u32; all.len()];
+        let mut previous_rows: Vec<(u32, std::ops::Range<usize>)> = Vec::new();
+        for &layer in &order {
+            let current_rows = rows(all, runs.layer(layer));
+            // Within the layer: runs of neighbouring rows that overlap.
+            for pair in current_rows.windows(2) {
+                if pair[1].0 == pair[0].0 + 1 {
+                    overlapping(pair[0].1.clone(), pair[1].1.clone(), all, |a, b| join(&mut sets, &mut totals, a, b));
+                }
+            }
+            // With the layer added before: runs of the same row that overlap.
+            let mut p = 0;
+            for (row, range) in &current_rows {
+                while p < previous_rows.len() && previous_rows[p].0 < *row {
+                    p += 1;
+                }
+                if p < previous_rows.len() && previous_rows[p].0 == *row {
+                    overlapping(range.clone(), previous_rows[p].1.clone(), all, |a, b| {
+                        join(&mut sets, &mut totals, a, b)
+                    });
+                }
+            }
+            for k in runs.layer(layer) {
+                let root = sets.find(k);
+                if seen_in[root] != layer {
+                    seen_in[root] = layer;
+                    local[root] = layers[layer].len() as u32;
+                    layers[layer].push(totals[root]);
+                }
+                piece_of[k] = local[root];
+            }
+            previous_rows = current_rows;
+        }
+        PiecesBeyond { runs, piece_of, layers }
+    }
+
+    /// The piece that a region of the cut holds up: the one holding the filled cells of the first
+    /// layer beyond it whose centres lie in the region (a region narrower than a cell takes the
+    /// filled cell nearest its centroid).
+    fn piece_at(&self, grid: &MassGrid, layer: usize, region: &Region) -> Option<u32> {
+        let solid = grid.solid;
+        let (u, w) = in_plane_axes(self.runs.axis);
+        let (lo, hi) = region
+            .contours
+            .iter()
+            .flatten()
+            .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let to_index = |x: f64, a: usize| ((x - solid.origin[a]) / solid.cell_mm - 0.5).round();
+        let range = |a: usize, lo: f64, hi: f64| {
+            let first = to_index(lo, a).max(0.0) as usize;
+            let last = (to_index(hi, a).max(0.0) as usize).min(solid.dims[a] - 1);
+            first..=last
+        };
+        let piece_of_cell = |iu: usize, iw: usize| {
+            let mut cell = [0; 3];
+            cell[u] = iu;
+            cell[w] = iw;
+            let run = self.runs.run_at(layer, cell[self.runs.row_axis], cell[self.runs.run_axis])?;
+            Some(self.piece_of[run])
+        };
+        let centre = |i: usize, a: usize| solid.origin[a] + (i as f64 + 0.5) * solid.cell_mm;
+        for iu in range(u, lo.x, hi.x) {
+            for iw in range(w, lo.y, hi.y) {
+                if let Some(piece) = piece_of_cell(iu, iw)
+                    && inside(region, DVec2::new(centre(iu, u), centre(iw, w)))
+                {
+                    return Some(piece);
+                }
+            }
+        }
+        let c = region.centroid;
+        let near = |a: usize, x: f64| range(a, x - solid.cell_mm, x + solid.cell_mm);
+        near(u, c.x)
+            .flat_map(|iu| near(w, c.y).map(move |iw| (iu, iw)))
+            .filter_map(|(iu, iw)| {
+                piece_of_cell(iu, iw).map(|piece| (piece, (DVec2::new(centre(iu, u), centre(iw, w)) - c).length()))
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(piece, _)| piece)
+    }
+}
+
+/// Whether a point lies in a region (even-odd over its outline and holes).
+fn inside(region: &Region, p: DVec2) -> bool {
+    let mut odd = false;
+    for contour in &region.contours {
+        for (k, &a) in contour.iter().enumerate() {
+            let b = contour[(k + 1) % contour.len()];
+            if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+                odd = !odd;
+            }
+        }
+    }
+    odd
+}

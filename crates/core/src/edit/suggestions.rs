@@ -1,0 +1,346 @@
+//! Suggested fixes from the analyses, each a ready correction: the shortest strut that joins
+//! each separate piece to the main one, the lowest pedestal that makes the model stand, and a
+//! strut through the weakest section that makes the model survive a drop.
+
+use crate::analysis::balance::{self, Balance};
+use crate::analysis::connectedness::Connectedness;
+use crate::edit::corrections::{Correction, History};
+use crate::mesh::model::Model;
+use crate::profile::PrintProfile;
+use crate::volume::solid::Solid;
+use crate::analysis::strength::{self, Strength};
+use crate::volume::thickness;
+use glam::DVec3;
+use rstar::RTree;
+use rstar::primitives::GeomWithData;
+
+/// The radius of a strut a child can hold without snapping it, millimetres at print scale.
+const STRUT_RADIUS_MM: f64 = 1.5;
+
+/// The radius of a strut that joins pieces: one a child can hold, and never thinner than prints.
+pub fn strut_radius_mm(profile: &PrintProfile) -> f64 {
+    profile.min_feature_mm().max(STRUT_RADIUS_MM)
+}
+
+/// A correction with the reason it is offered, in a child's words.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Suggestion {
+    pub reason: String,
+    pub correction: Correction,
+    /// The analysis whose verdict it is made to improve.
+    pub concern: Concern,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Concern {
+    Connectedness,
+    Balance,
+    Strength,
+}
+
+/// Suggestions for what the analyses reject: struts first (a piece apart cannot be balanced),
+/// then a pedestal, then, for a model that is connected and stands, a strut through the place
+/// that would break.
+pub fn suggest(
+    model: &Model,
+    connectedness: &Connectedness,
+    balance: &Balance,
+    strength: &Strength,
+    profile: &PrintProfile,
+) -> Vec<Suggestion> {
+    let mut out = struts(model, connectedness, profile);
+    if !balance.approved {
+        out.extend(pedestal(model, profile));
+        out.extend(flatten(model, profile));
+    }
+    // One piece, perhaps held by a neck: the strut through the weakest place thickens the neck too.
+    if out.is_empty() && connectedness.groups == 1 {
+        out.extend(reinforcement(model, strength, profile).or_else(|| thickening(model, strength, profile)));
+    }
+    out
+}
+
+/// Thickening around the thinnest wall, by enough that it comes out a quarter above the minimum
+/// feature, over a radius of 4 mm doubled up to the whole model: the smallest that leaves no wall
+/// too thin, or failing that the one that leaves the fewest (then the thickest), if that is better
+/// than before.
+fn thickening(model: &Model, strength: &Strength, profile: &PrintProfile) -> Option<Suggestion> {
+    let thinnest = strength.thin_regions.iter().min_by(|a, b| a.thickness_mm.total_cmp(&b.thickness_mm))?;
+    let scale = model.print_scale(profile.target_size_mm);
+    let centre = model.up.to_internal(DVec3::from_array(thinnest.position_mm)) / scale;
+    // Both faces of the wall move out, so each goes half the way.
+    let amount_mm = (1.25 * profile.min_feature_mm() - thinnest.thickness_mm) / 2.0;
+    let verdict = |field: &thickness::ThicknessField| {
+        let thin = field.thin_regions();
+        (thin.len(), -thin.iter().map(|r| r.thickness_mm).fold(f64::INFINITY, f64::min))
+    };
+    let before = (strength.thin_regions.len(), -thinnest.thickness_mm);
+    let (lo, hi) = model.bounds();
+    let extent_mm = (hi - lo).max_element() * scale;
+    let mut best: Option<((usize, f64), Suggestion)> = None;
+    let mut radius_mm = 4.0;
+    loop {
+        let correction = Correction::Thicken { centre, radius: radius_mm / scale, amount: amount_mm / scale };
+        let mut trial = model.clone();
+        if History::default().apply(&mut trial, correction.clone()).is_ok() {
+            let after = verdict(&thickness::measure(&trial, profile));
+            if best.as_ref().is_none_or(|(b, _)| after < *b) {
+                let reason = format!(
+                    "a wall is {:.1} mm thin, too thin to print: thickening it by {:.1} mm makes it {}",
+                    thinnest.thickness_mm,
+                    2.0 * amount_mm,
+                    if after.0 == 0 { "print" } else { "thicker" }
+                );
+                best = Some((after, Suggestion { reason, correction, concern: Concern::Strength }));
+            }
+            if after.0 == 0 {
+                break;
+            }
+        }
+        if radius_mm >= extent_mm {
+            break;
+        }
+        radius_mm *= 2.0;
+    }
+    best.filter(|(after, _)| *after < before).map(|(_, s)| s)
+}
+
+/// Points of each printed group: its triangles' corners and centres, model units.
+fn group_points(model: &Model, connectedness: &Connectedness, group: u32) -> Vec<DVec3> {
+    model
+        .triangles
+        .iter()
+        .zip(&connectedness.triangle_group)
+        .filter(|(_, g)| **g == Some(group))
+        .flat_map(|(t, _)| {
+            let [a, b, c] = t.vertices.map(|v| model.positions[v as usize]);
+            [a, b, c, (a + b + c) / 3.0]
+        })
+        .collect()
+}
+
+fn struts(model: &Model, connectedness: &Connectedness, profile: &PrintProfile) -> Vec<Suggestion> {
+    if connectedness.groups < 2 {
+        return Vec::new();
+    }
+    let scale = model.print_scale(profile.target_size_mm);
+    let radius_mm = strut_radius_mm(profile);
+    let main: Vec<GeomWithData<[f64; 3], ()>> =
+        group_points(model, connectedness, 0).into_iter().map(|p| GeomWithData::new(p.to_array(), ())).collect();
+    let main_centre = main.iter().map(|p| DVec3::from_array(*p.geom())).sum::<DVec3>() / main.len().max(1) as f64;
+    let tree = RTree::bulk_load(main);
+    (1..connectedness.groups as u32)
+        .filter_map(|g| {
+            let points = group_points(model, connectedness, g);
+            let (mut from, mut to) = points
+                .iter()
+                .filter_map(|&p| tree.nearest_neighbor(p.to_array()).map(|q| (p, DVec3::from_array(*q.geom()))))
+                .min_by(|a, b| a.0.distance(a.1).total_cmp(&b.0.distance(b.1)))?;
+            // Pieces that touch (along an edge, at a point) get a strut across the joint, from
+            // one piece into the other, two radii each way.
+            let radius = radius_mm / scale;
+            if from.distance(to) < 2.0 * radius {
+                let centre = points.iter().sum::<DVec3>() / points.len() as f64;
+                let across = (main_centre - centre).normalize_or(DVec3::Y);
+                let joint = (from + to) / 2.0;
+                (from, to) = (joint - across * 2.0 * radius, joint + across * 2.0 * radius);
+            }
+            let length_mm = from.distance(to) * scale;
+            let why = if connectedness.group_list[g as usize].floating { "floats" } else { "stands apart" };
+            Some(Suggestion {
+                reason: format!("a piece {why}: a {length_mm:.1} mm strut joins it to the main one"),
+                correction: Correction::AddStrut { from, to, radius },
+                concern: Concern::Connectedness,
+            })
+        })
+        .collect()
+}
+
+/// A strut along the weakest cut's normal through its region, thick enough that a round section
+/// would hold half again the load, and long enough (4 mm each way, doubled up to the whole model)
+/// that no section of the model is left too weak: the shortest that does, or failing that the one
+/// that leaves the model strongest, if it is stronger than before.
+fn reinforcement(model: &Model, strength: &Strength, profile: &PrintProfile) -> Option<Suggestion> {
+    let weakest = strength.loads.first().filter(|l| l.safety_factor < 1.0)?;
+    let scale = model.print_scale(profile.target_size_mm);
+    let mut normal = DVec3::ZERO;
+    normal[weakest.cut.axis] = 1.0;
+    // A round section's stress falls with the cube of its radius.
+    let equivalent_radius = (weakest.area_mm2 / std::f64::consts::PI).sqrt();
+    let radius_mm = (equivalent_radius * (1.5 / weakest.safety_factor).cbrt()).max(STRUT_RADIUS_MM);
+    let (lo, hi) = model.bounds();
+    let (lo, hi) = (lo[weakest.cut.axis] * scale, hi[weakest.cut.axis] * scale);
+    let centre = weakest.centroid_mm[weakest.cut.axis];
+    let extent = hi - lo;
+    let mut best: Option<(f64, Suggestion)> = None;
+    let mut half = 4.0;
+    loop {
+        // The strut's ends sink a radius into what they meet: keep them inside the model, so it
+        // never pokes out under the model's foot.
+        let (from, to) = ((centre - half).max(lo + radius_mm), (centre + half).min(hi - radius_mm));
+        let end = |at: f64| (weakest.centroid_mm + normal * (at - centre)) / scale;
+        let correction = Correction::AddStrut { from: end(from), to: end(to), radius: radius_mm / scale };
+        let mut trial = model.clone();
+        if History::default().apply(&mut trial, correction.clone()).is_ok() {
+            let result = strength::analyse(&trial, &Solid::build(&trial, profile), profile);
+            let factor = result.min_safety_factor.unwrap_or(f64::INFINITY);
+            if best.as_ref().is_none_or(|(f, _)| factor > *f) {
+                let reason = format!(
+                    "it would break in a drop where it is thinnest across: a {:.1} mm thick strut {:.0} mm long through it makes it hold",
+                    2.0 * radius_mm,
+                    to - from
+                );
+                best = Some((factor, Suggestion { reason, correction, concern: Concern::Strength }));
+            }
+            if factor >= 1.0 {
+                break;
+            }
+        }
+        if half >= extent {
+            break;
+        }
+        half *= 2.0;
+    }
+    best.filter(|(f, _)| *f > weakest.safety_factor).map(|(_, s)| s)
+}
+
+/// The least flattening of the model's foot, in steps of 5% of its height up to half of it, that
+/// makes the model stand: the alternative to a pedestal that keeps the model's height.
+fn flatten(model: &Model, profile: &PrintProfile) -> Option<Suggestion> {
+    (1..=10).map(|step| f64::from(step) / 20.0).find_map(|fraction| {
+        let correction = Correction::FlattenGround { fraction };
+        let mut trial = model.clone();
+        let stands = History::default().apply(&mut trial, correction.clone()).is_ok()
+            && balance::analyse(&trial, &Solid::build(&trial, profile), profile).approved;
+        stands.then(|| Suggestion {
+            reason: format!(
+                "it would fall over: flattening the bottom {:.0}% of its height gives it a foot to stand on",
+                fraction * 100.0
+            ),
+            correction,
+            concern: Concern::Balance,
+        })
+    })
+}
+
+/// The lowest pedestal, in whole millimetres at print scale and no higher than the model, that
+/// makes the model stand: doubled until one does, then halved back (a higher pedestal lowers the
+/// centre of mass, so it never stands less).
+fn pedestal(model: &Model, profile: &PrintProfile) -> Option<Suggestion> {
+    let scale = model.print_scale(profile.target_size_mm);
+    let (lo, hi) = model.bounds();
+    let limit = ((hi.y - lo.y) * scale).ceil().max(1.0) as u32;
+    let stands = |h: u32| {
+        let mut trial = model.clone();
+        History::default().apply(&mut trial, Correction::AddPedestal { height: f64::from(h) / scale }).is_ok()
+            && balance::analyse(&trial, &Solid::build(&trial, profile), profile).approved
+    };
+    let mut high = 1;
+    while !stands(high) {
+        if high >= limit {
+            return None;
+        }
+        high = (high * 2).min(limit);
+    }
+    let mut low = high / 2; // does not stand (or is zero)
+    while high - low > 1 {
+        let mid = (low + high) / 2;
+        if stands(mid) { high = mid } else { low = mid }
+    }
+    Some(Suggestion {
+        reason: format!("it would fall over: a {high} mm pedestal under the whole model makes it stand"),
+        correction: Correction::AddPedestal { height: f64::from(high) / scale },
+        concern: Concern::Balance,
+    })
+}
+
+/// What `fix --auto` did: the corrected model, its history and each reason acted on.
+pub struct AutoFix {
+    pub model: Model,
+    pub history: History,
+    pub done: Vec<String>,
+    pub approved: bool,
+}
+
+/// Applies the first suggestion, re-analyses, and again, until every analysis approves or nothing
+/// more is suggested (at most `max_steps` corrections).
+pub fn auto_fix(model: &Model, profile: &PrintProfile, max_steps: usize) -> AutoFix {
+    let mut fixed = AutoFix { model: model.clone(), history: History::default(), done: Vec::new(), approved: false };
+    for _ in 0..=max_steps {
+        let solid = Solid::build(&fixed.model, profile);
+        let connectedness = crate::analysis::connectedness::analyse(&fixed.model, &solid, profile);
+        let balance = balance::analyse(&fixed.model, &solid, profile);
+        let strength = strength::analyse(&fixed.model, &solid, profile);
+        fixed.approved = connectedness.approved && balance.approved && strength.approved;
+        if fixed.approved || fixed.done.len() == max_steps {
+            break;
+        }
+        let Some(first) = suggest(&fixed.model, &connectedness, &balance, &strength, profile).into_iter().next() else {
+            break;
+        };
+        if fixed.history.apply(&mut fixed.model, first.correction).is_err() {
+            break;
+        }
+        fixed.done.push(first.reason);
+    }
+    fixed
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::axes::UpAxis;
+    use crate::mesh::model::RawMesh;
+    use crate::mesh::model::tests::raw_cube;
+
+    fn boxes(list: &[(DVec3, DVec3)]) -> Model {
+        let mut raw = RawMesh::default();
+        for &(at, size) in list {
+            let mut cube = raw_cube(DVec3::ZERO, 1.0);
+            cube.positions.iter_mut().for_each(|p| *p = at + *p * size);
+            let base = raw.positions.len() as u32;
+            raw.positions.extend(cube.positions);
+            raw.triangles.extend(cube.triangles.iter().map(|t| t.map(|v| v + base)));
+        }
+        Model::from_raw(raw, UpAxis::Y).unwrap()
+    }
+
+    #[test]
+    fn the_overhang_gets_a_pedestal_and_stands() {
+        let model =
+            boxes(&[(DVec3::ZERO, DVec3::splat(20.0)), (DVec3::new(0.0, 20.0, 0.0), DVec3::new(60.0, 20.0, 20.0))]);
+        let profile = PrintProfile { target_size_mm: 60.0, ..PrintProfile::default() };
+        let fixed = auto_fix(&model, &profile, 4);
+        assert!(fixed.approved, "{:?}", fixed.done);
+        assert_eq!(fixed.done.len(), 1);
+        assert!(fixed.done[0].contains("pedestal"), "{:?}", fixed.done);
+    }
+
+    #[test]
+    fn the_overhang_can_stand_on_a_flattened_foot_instead() {
+        let model =
+            boxes(&[(DVec3::ZERO, DVec3::splat(20.0)), (DVec3::new(0.0, 20.0, 0.0), DVec3::new(60.0, 20.0, 20.0))]);
+        let profile = PrintProfile { target_size_mm: 60.0, ..PrintProfile::default() };
+        let flat = flatten(&model, &profile).expect("a flattened foot that stands");
+        let Correction::FlattenGround { fraction } = flat.correction else { panic!("{flat:?}") };
+        // Up to the foot's top (half the height) the foot shrinks to nothing and the box stands on
+        // its whole underside; less leaves it on the foot.
+        assert_eq!(fraction, 0.5, "{}", flat.reason);
+        let mut fixed = model.clone();
+        History::default().apply(&mut fixed, flat.correction).unwrap();
+        assert!(balance::analyse(&fixed, &Solid::build(&fixed, &profile), &profile).approved);
+    }
+
+    #[test]
+    fn a_floating_cube_gets_a_strut() {
+        let model = boxes(&[(DVec3::ZERO, DVec3::splat(20.0)), (DVec3::new(0.0, 25.0, 0.0), DVec3::splat(20.0))]);
+        let profile = PrintProfile { target_size_mm: 45.0, ..PrintProfile::default() };
+        let fixed = auto_fix(&model, &profile, 4);
+        assert!(fixed.done.first().is_some_and(|r| r.contains("strut")), "{:?}", fixed.done);
+        // The shortest strut joins the cubes' nearest corners, where it must bend to hold the
+        // upper cube and would break in a drop: a thicker strut through it follows.
+        assert_eq!(fixed.done.len(), 2, "{:?}", fixed.done);
+        assert!(fixed.done[1].contains("would break in a drop"), "{:?}", fixed.done);
+        assert!(fixed.approved, "{:?}", fixed.done);
+    }
+}

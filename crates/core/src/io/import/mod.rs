@@ -1,0 +1,155 @@
+//! Reading models: OBJ (with MTL), STL (ASCII and binary), PLY and 3MF.
+//!
+//! Every reader produces a [`RawMesh`] in the file's axes; [`Model::from_raw`] then welds, cleans
+//! and turns it Y up. A file that cannot be read gives an [`ImportError`] naming the line where
+//! the format has lines, never a panic.
+
+mod obj;
+mod ply;
+mod stl;
+mod threemf;
+
+use crate::mesh::axes::UpAxis;
+use crate::mesh::model::{Model, RawMesh};
+use std::fmt;
+use std::path::Path;
+
+/// Files above this size are refused before they are read: a model this large is not a Blocks
+/// model, and reading it would take the machine's memory.
+pub const MAX_FILE_BYTES: u64 = 1 << 30;
+
+/// The formats printready reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    Obj,
+    Stl,
+    Ply,
+    ThreeMf,
+}
+
+impl Format {
+    /// The format a file name's extension names.
+    pub fn from_path(path: &Path) -> Option<Format> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        match ext.as_str() {
+            "obj" => Some(Format::Obj),
+            "stl" => Some(Format::Stl),
+            "ply" => Some(Format::Ply),
+            "3mf" => Some(Format::ThreeMf),
+            _ => None,
+        }
+    }
+
+    /// OBJ files are Y up (Blocks and most modelling tools); the rest Z up.
+    pub fn default_up(self) -> UpAxis {
+        match self {
+            Format::Obj => UpAxis::Y,
+            Format::Stl | Format::Ply | Format::ThreeMf => UpAxis::Z,
+        }
+    }
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct ImportOptions {
+    /// Overrides the format's up axis (`--up`).
+    pub up: Option<UpAxis>,
+}
+
+/// A model read from a file, with what the reader noticed but could work around.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    pub model: Model,
+    pub format: Format,
+    /// For example a missing MTL file, or comma decimals converted.
+    pub warnings: Vec<String>,
+}
+
+/// Why a file could not be read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ImportError {
+    pub message: String,
+    /// 1-based line of the problem, where the format has lines.
+    pub line: Option<usize>,
+}
+
+impl ImportError {
+    pub(crate) fn new(message: impl Into<String>) -> Self {
+        Self { message: message.into(), line: None }
+    }
+
+    pub(crate) fn at_line(line: usize, message: impl Into<String>) -> Self {
+        Self { message: message.into(), line: Some(line) }
+    }
+}
+
+impl fmt::Display for ImportError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(line) => write!(f, "line {line}: {}", self.message),
+            None => f.write_str(&self.message),
+        }
+    }
+}
+
+impl std::error::Error for ImportError {}
+
+/// Reads a model file; sibling files (an OBJ's MTL) are looked up beside it.
+pub fn load_path(path: &Path, options: &ImportOptions) -> Result<Loaded, ImportError> {
+    let (raw, format, warnings) = read_raw_path(path)?;
+    build(raw, format, warnings, options)
+}
+
+/// Reads a model file as the triangle soup it holds, before welding and clean-up, in the file's
+/// axes: what another tool that reads the same file sees.
+pub fn read_raw_path(path: &Path) -> Result<(RawMesh, Format, Vec<String>), ImportError> {
+    let format = Format::from_path(path)
+        .ok_or_else(|| ImportError::new("unknown file type: printready reads .obj, .stl, .ply and .3mf files"))?;
+    let metadata = std::fs::metadata(path).map_err(|e| ImportError::new(format!("cannot open the file: {e}")))?;
+    if metadata.is_dir() {
+        return Err(ImportError::new("this is a folder, not a model file"));
+    }
+    if metadata.len() > MAX_FILE_BYTES {
+        return Err(ImportError::new(format!(
+            "the file is {:.1} GB; printready opens models up to {} GB",
+            metadata.len() as f64 / 1e9,
+            MAX_FILE_BYTES >> 30
+        )));
+    }
+    let bytes = std::fs::read(path).map_err(|e| ImportError::new(format!("cannot read the file: {e}")))?;
+    read_raw(&bytes, format, path.parent())
+}
+
+/// Reads a model from memory; `name` gives the format by its extension. An OBJ's MTL is not
+/// looked for.
+pub fn load_bytes(bytes: &[u8], name: &str, options: &ImportOptions) -> Result<Loaded, ImportError> {
+    let format =
+        Format::from_path(Path::new(name)).ok_or_else(|| ImportError::new(format!("unknown file type of '{name}'")))?;
+    let (raw, format, warnings) = read_raw(bytes, format, None)?;
+    build(raw, format, warnings, options)
+}
+
+fn read_raw(bytes: &[u8], format: Format, dir: Option<&Path>) -> Result<(RawMesh, Format, Vec<String>), ImportError> {
+    if bytes.is_empty() {
+        return Err(ImportError::new("the file is empty"));
+    }
+    let mut warnings = Vec::new();
+    let raw: RawMesh = match format {
+        Format::Obj => obj::read(bytes, dir, &mut warnings)?,
+        Format::Stl => stl::read(bytes)?,
+        Format::Ply => ply::read(bytes)?,
+        Format::ThreeMf => threemf::read(bytes)?,
+    };
+    if raw.triangles.is_empty() {
+        return Err(ImportError::new("the file has no triangles"));
+    }
+    Ok((raw, format, warnings))
+}
+
+fn build(raw: RawMesh, format: Format, warnings: Vec<String>, options: &ImportOptions) -> Result<Loaded, ImportError> {
+    let up = options.up.unwrap_or(format.default_up());
+    let model = Model::from_raw(raw, up).map_err(|e| ImportError::new(e.to_string()))?;
+    if model.triangles.is_empty() {
+        return Err(ImportError::new("every triangle of the file has zero area"));
+    }
+    Ok(Loaded { model, format, warnings })
+}

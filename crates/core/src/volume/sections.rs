@@ -1,0 +1,327 @@
+//! Cross-sections of the model by axis-aligned planes: closed outlines from the triangles the
+//! plane cuts, the overlapping outlines of one plane unioned (nonzero rule, with `i_overlay`), and
+//! per region its area, centroid and second moments of area.
+//!
+//! A plane never passes exactly through a vertex: a vertex on it counts as lying on the side the
+//! cut looks at ([`Side`]), so every cut triangle gives one segment between two of its edges, and
+//! segments chain through the edges they share. Where an edge has more than two triangles (Blocks
+//! brush strokes keep a hidden ring polygon), the walk takes the rightmost turn, which keeps to the
+//! outline, as the thesis's outline rule does.
+//!
+//! ```
+//! use glam::DVec3;
+//! use printready_core::volume::sections::{Cut, Side, Slicer};
+//! // A unit cube's corners and its twelve triangles, facing out.
+//! let p: Vec<DVec3> = (0..8).map(|i| DVec3::new((i & 1) as f64, (i >> 1 & 1) as f64, (i >> 2 & 1) as f64)).collect();
+//! let t = [[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4],
+//!          [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]];
+//! let slicer = Slicer::new(&p, &t);
+//! let section = slicer.section(Cut { axis: 1, offset: 0.5, side: Side::Above });
+//! assert_eq!(section.regions.len(), 1);
+//! assert!((section.regions[0].area - 1.0).abs() < 1e-12);
+//! ```
+
+use foldhash::{HashMap, HashMapExt};
+use glam::{DVec2, DVec3};
+use i_overlay::core::fill_rule::FillRule;
+use i_overlay::float::simplify::SimplifyShape;
+
+/// Which side of the plane a cut looks at: its section is that of the material just beyond the
+/// plane on that side, so a plane on the face between a cube and an arm sees the arm's root when
+/// it looks toward the arm.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// Toward greater coordinates.
+    Above,
+    /// Toward smaller coordinates.
+    Below,
+}
+
+impl Side {
+    /// The unit normal's sign along the axis.
+    pub fn sign(self) -> f64 {
+        match self {
+            Side::Above => 1.0,
+            Side::Below => -1.0,
+        }
+    }
+}
+
+/// A plane perpendicular to `axis` (0, 1, 2 for x, y, z) at `offset`, looking toward `side`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cut {
+    pub axis: usize,
+    pub offset: f64,
+    pub side: Side,
+}
+
+/// The two in-plane axes (u, w) of a plane perpendicular to `axis`, ordered so that u x w points
+/// along `axis`: section coordinates are then seen from the axis's positive side.
+pub fn in_plane_axes(axis: usize) -> (usize, usize) {
+    ((axis + 1) % 3, (axis + 2) % 3)
+}
+
+/// One connected region of a section: an outer outline and its holes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Region {
+    /// Outline first, then holes; counterclockwise outlines, clockwise holes, in (u, w).
+    pub contours: Vec<Vec<DVec2>>,
+    pub area: f64,
+    pub centroid: DVec2,
+    /// Second moments of area about the centroid: the integrals of u², w² and u w.
+    pub i_uu: f64,
+    pub i_ww: f64,
+    pub i_uw: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Section {
+    pub cut: Cut,
+    pub regions: Vec<Region>,
+}
+
+impl Section {
+    pub fn area(&self) -> f64 {
+        self.regions.iter().map(|r| r.area).sum()
+    }
+
+    /// A point in section coordinates, as a point in space on the plane.
+    pub fn point(&self, p: DVec2) -> DVec3 {
+        let (u, w) = in_plane_axes(self.cut.axis);
+        let mut out = [0.0; 3];
+        out[self.cut.axis] = self.cut.offset;
+        out[u] = p.x;
+        out[w] = p.y;
+        DVec3::from_array(out)
+    }
+}
+
+/// Cuts one triangle mesh (positions and outward-facing triangles, as indices) by planes.
+pub struct Slicer<'a> {
+    positions: &'a [DVec3],
+    triangles: &'a [[u32; 3]],
+    /// A vertex this close to a plane lies on it: planes placed by arithmetic (on a grid's cell
+    /// boundaries) miss a face at a round coordinate by a rounding error.
+    on_plane: f64,
+    /// The vertices' coordinates along each axis, sorted.
+    sorted: [Vec<f64>; 3],
+}
+
+/// A point where the plane crosses a mesh edge, named by the edge's vertices (lower first).
+type Node = (u32, u32);
+
+/// One cut triangle's piece of outline, from where the triangle enters the cut to where it leaves.
+#[derive(Clone, Copy)]
+struct Segment {
+    from: Node,
+    to: Node,
+}
+
+impl<'a> Slicer<'a> {
+    pub fn new(positions: &'a [DVec3], triangles: &'a [[u32; 3]]) -> Self {
+        let (lo, hi) =
+            positions.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let on_plane = if lo.x <= hi.x { 1e-9 * (hi - lo).length() } else { 0.0 };
+        let sorted = std::array::from_fn(|axis| {
+            let mut along: Vec<f64> = positions.iter().map(|p| p[axis]).collect();
+            along.sort_by(f64::total_cmp);
+            along
+        });
+        Slicer { positions, triangles, on_plane, sorted }
+    }
+
+    /// The section of the mesh by one plane, testing every triangle.
+    pub fn section(&self, cut: Cut) -> Section {
+        self.section_of(cut, 0..self.triangles.len())
+    }
+
+    /// Sections by many planes perpendicular to one axis: each triangle is handed only to the
+    /// planes between its lowest and highest corner.
+    pub fn sections(&self, axis: usize, offsets: &[f64], side: Side) -> Vec<Section> {
+        let mut order: Vec<usize> = (0..offsets.len()).collect();
+        order.sort_by(|&a, &b| offsets[a].total_cmp(&offsets[b]));
+        let sorted: Vec<f64> = order.iter().map(|&k| offsets[k]).collect();
+        let mut candidates: Vec<Vec<usize>> = vec![Vec::new(); offsets.len()];
+        for (t, tri) in self.triangles.iter().enumerate() {
+            let h = tri.map(|v| self.positions[v as usize][axis]);
+            let (lo, hi) = (h[0].min(h[1]).min(h[2]), h[0].max(h[1]).max(h[2]));
+            let (lo, hi) = (lo - self.on_plane, hi + self.on_plane);
+            for k in sorted.partition_point(|&o| o < lo)..sorted.partition_point(|&o| o <= hi) {
+                candidates[order[k]].push(t);
+            }
+        }
+        offsets
+            .iter()
+            .zip(candidates)
+            .map(|(&offset, triangles)| self.section_of(Cut { axis, offset, side }, triangles.into_iter()))
+            .collect()
+    }
+
+    fn section_of(&self, cut: Cut, triangles: impl Iterator<Item = usize>) -> Section {
+        let contours = self.outlines(cut, triangles);
+        let shapes = contours.simplify_shape(FillRule::NonZero);
+        let regions =
+            shapes.into_iter().filter_map(|shape| region(shape.into_iter().map(to_dvec2).collect())).collect();
+        Section { cut, regions }
+    }
+
+    /// Whether a vertex lies above the plane moved a hair toward the side the cut looks at.
+    fn above(&self, v: u32, cut: Cut) -> bool {
+        let h = self.positions[v as usize][cut.axis] - cut.offset;
+        match cut.side {
+            Side::Above => h > self.on_plane,
+            Side::Below => h >= -self.on_plane,
+        }
+    }
+
+    /// Whether some vertex lies on the plane, so that the cuts looking either way differ.
+    pub fn touches_vertex(&self, axis: usize, offset: f64) -> bool {
+        let along = &self.sorted[axis];
+        along.get(along.partition_point(|&x| x < offset - self.on_plane)).is_some_and(|&x| x <= offset + self.on_plane)
+    }
+
+    fn crossing(&self, (a, b): Node, cut: Cut) -> [f64; 2] {
+        let (pa, pb) = (self.positions[a as usize], self.positions[b as usize]);
+        let t = (cut.offset - pa[cut.axis]) / (pb[cut.axis] - pa[cut.axis]);
+        let p = pa + (pb - pa) * t.clamp(0.0, 1.0);
+        let (u, w) = in_plane_axes(cut.axis);
+        [p[u], p[w]]
+    }
+
+    /// The closed outlines of the cut, as polygons in section coordinates. An open run (a mesh
+    /// with holes) is closed by a straight line from its end back to its start.
+    fn outlines(&self, cut: Cut, triangles: impl Iterator<Item = usize>) -> Vec<Vec<[f64; 2]>> {
+        let mut segments = Vec::new();
+        for t in triangles {
+            let tri = self.triangles[t];
+            let above = tri.map(|v| self.above(v, cut));
+            if above[0] == above[1] && above[1] == above[2] {
+                continue;
+            }
+            // Going round the triangle (counterclockwise seen from outside), the outline of the
+            // section runs from the edge that leaves the far side to the edge that returns to it:
+            // that keeps the material on its left seen from the positive side of the axis.
+            let edge = |k: usize| {
+                let (a, b) = (tri[k], tri[(k + 1) % 3]);
+                (a.min(b), a.max(b))
+            };
+            let leaving = (0..3).find(|&k| above[k] && !above[(k + 1) % 3]).map(edge);
+            let returning = (0..3).find(|&k| !above[k] && above[(k + 1) % 3]).map(edge);
+            let (Some(from), Some(to)) = (leaving, returning) else { continue };
+            segments.push(Segment { from, to });
+        }
+        let mut outgoing: HashMap<Node, Vec<usize>> = HashMap::with_capacity(segments.len());
+        for (s, seg) in segments.iter().enumerate() {
+            outgoing.entry(seg.from).or_default().push(s);
+        }
+        let point = |n: Node| DVec2::from(self.crossing(n, cut));
+        let mut used = vec![false; segments.len()];
+        let mut contours = Vec::new();
+        for start in 0..segments.len() {
+            if used[start] {
+                continue;
+            }
+            used[start] = true;
+            let mut contour = vec![self.crossing(segments[start].from, cut)];
+            let mut current = start;
+            loop {
+                let seg = segments[current];
+                if seg.to == segments[start].from {
+                    break;
+                }
+                contour.push(self.crossing(seg.to, cut));
+                let heading = point(seg.to) - point(seg.from);
+                let next =
+                    outgoing.get(&seg.to).into_iter().flatten().copied().filter(|&s| !used[s]).max_by(|&a, &b| {
+                        let turn = |s: usize| right_turn(heading, point(segments[s].to) - point(segments[s].from));
+                        turn(a).total_cmp(&turn(b))
+                    });
+                let Some(next) = next else { break };
+                used[next] = true;
+                current = next;
+            }
+            if contour.len() >= 3 {
+                contours.push(contour);
+            }
+        }
+        contours
+    }
+}
+
+/// How far `next` turns clockwise from `heading`, in (-pi, pi]: larger is further right.
+fn right_turn(heading: DVec2, next: DVec2) -> f64 {
+    -heading.perp_dot(next).atan2(heading.dot(next))
+}
+
+fn to_dvec2(contour: Vec<[f64; 2]>) -> Vec<DVec2> {
+    contour.into_iter().map(DVec2::from).collect()
+}
+
+/// Area, centroid and second moments of a polygon with holes (any orientation of the outline;
+/// holes run the other way, as `i_overlay` returns them).
+fn region(contours: Vec<Vec<DVec2>>) -> Option<Region> {
+    // Integrals over the polygon of 1, u, w, u², w², u w by the shoelace sums of Green's theorem.
+    let mut sums = [0.0f64; 6];
+    for contour in &contours {
+        for (k, &a) in contour.iter().enumerate() {
+            let b = contour[(k + 1) % contour.len()];
+            let cross = a.perp_dot(b);
+            sums[0] += cross / 2.0;
+            sums[1] += cross * (a.x + b.x) / 6.0;
+            sums[2] += cross * (a.y + b.y) / 6.0;
+            sums[3] += cross * (a.x * a.x + a.x * b.x + b.x * b.x) / 12.0;
+            sums[4] += cross * (a.y * a.y + a.y * b.y + b.y * b.y) / 12.0;
+            sums[5] += cross * (a.x * b.y + 2.0 * a.x * a.y + 2.0 * b.x * b.y + b.x * a.y) / 24.0;
+        }
+    }
+    let sign = sums[0].signum();
+    let [area, su, sw, suu, sww, suw] = sums.map(|s| s * sign);
+    if area <= 0.0 {
+        return None;
+    }
+    let centroid = DVec2::new(su / area, sw / area);
+    Some(Region {
+        contours,
+        area,
+        centroid,
+        i_uu: suu - area * centroid.x * centroid.x,
+        i_ww: sww - area * centroid.y * centroid.y,
+        i_uw: suw - area * centroid.x * centroid.y,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_rectangles_second_moments_are_the_textbook_ones() {
+        let r = region(vec![vec![
+            DVec2::new(1.0, 2.0),
+            DVec2::new(4.0, 2.0),
+            DVec2::new(4.0, 10.0),
+            DVec2::new(1.0, 10.0),
+        ]])
+        .unwrap();
+        assert!((r.area - 24.0).abs() < 1e-12);
+        assert!((r.centroid - DVec2::new(2.5, 6.0)).length() < 1e-12);
+        // b h³ / 12 about each centroidal axis, and no product for a symmetric section.
+        assert!((r.i_uu - 8.0 * 27.0 / 12.0).abs() < 1e-9);
+        assert!((r.i_ww - 3.0 * 512.0 / 12.0).abs() < 1e-9);
+        assert!(r.i_uw.abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_right_triangles_product_moment() {
+        // Legs b along u and h along w: I_uw about the centroid is -b² h² / 72.
+        let r = region(vec![vec![DVec2::ZERO, DVec2::new(3.0, 0.0), DVec2::new(0.0, 6.0)]]).unwrap();
+        assert!((r.i_uw + 9.0 * 36.0 / 72.0).abs() < 1e-9, "{}", r.i_uw);
+    }
+
+    #[test]
+    fn right_turns_rank_above_left_turns() {
+        let east = DVec2::X;
+        assert!(right_turn(east, -DVec2::Y) > right_turn(east, DVec2::X));
+        assert!(right_turn(east, DVec2::X) > right_turn(east, DVec2::Y));
+    }
+}

@@ -1,0 +1,473 @@
+//! The solid the printer will make: the union of all shells as an occupancy grid at print scale.
+//!
+//! Built once per model revision and shared by the analyses. Cells are one nozzle width by default
+//! (the printer forms nothing finer), capped in number (a large model gets coarser cells). Closed
+//! shells fill by the nonzero winding rule along vertical rays, so overlapping primitives count
+//! once; open shells fill where their generalised winding number is at least one half. Sheets of
+//! zero thickness and duplicate triangles are left out (the model has removed them).
+
+use crate::mesh::model::Model;
+use crate::profile::PrintProfile;
+use crate::mesh::topology::{EdgeTable, closed_shells, shells};
+use glam::{DVec2, DVec3};
+use std::sync::OnceLock;
+
+/// An occupancy grid in millimetres at print scale, in the internal Y-up frame.
+#[derive(Clone, Debug)]
+pub struct Solid {
+    /// The outer corner of cell (0, 0, 0).
+    pub origin: DVec3,
+    pub cell_mm: f64,
+    /// Cells along x, y and z.
+    pub dims: [usize; 3],
+    /// Millimetres per model unit.
+    pub scale: f64,
+    /// Where closed shells overlap, the volume counted more than once by summing each shell's
+    /// own volume (cells times the excess winding), and its first moment: what exact per-shell
+    /// integrals must subtract to give the union.
+    pub overlap_volume_mm3: f64,
+    pub overlap_moment_mm4: DVec3,
+    /// Every solid triangle belongs to a closed shell, so the per-shell integrals are exact.
+    pub all_shells_closed: bool,
+    filled: Vec<u64>,
+    /// The profile it was built for: its walls, skins and infill give the print density.
+    profile: PrintProfile,
+    /// Computed by the first analysis that needs it (balance and strength both do).
+    print_density: OnceLock<Vec<(usize, f64)>>,
+}
+
+/// A cell's integer position in the grid.
+pub type Cell = [usize; 3];
+
+impl Solid {
+    /// Builds the solid of `model` at the profile's target size.
+    pub fn build(model: &Model, profile: &PrintProfile) -> Solid {
+        let scale = model.print_scale(profile.target_size_mm);
+        let (lo, hi) = model.bounds();
+        let (lo, hi) = (lo * scale, hi * scale);
+        let cell_mm = cell_size(hi - lo, profile.solid_cell_mm, profile.max_solid_cells);
+        // One empty cell of margin on every side, so pieces never touch the grid's edge.
+        let origin = lo - DVec3::splat(cell_mm);
+        let dims = ((hi - lo) / cell_mm).ceil().as_uvec3().to_array().map(|n| n as usize + 2);
+        let mut solid = Solid {
+            origin,
+            cell_mm,
+            dims,
+            scale,
+            overlap_volume_mm3: 0.0,
+            overlap_moment_mm4: DVec3::ZERO,
+            all_shells_closed: true,
+            filled: vec![0; (dims[0] * dims[1] * dims[2]).div_ceil(64)],
+            profile: profile.clone(),
+            print_density: OnceLock::new(),
+        };
+        solid.fill(model);
+        solid
+    }
+
+    pub fn index(&self, [i, j, k]: Cell) -> usize {
+        (k * self.dims[1] + j) * self.dims[0] + i
+    }
+
+    pub fn cell_count(&self) -> usize {
+        self.dims[0] * self.dims[1] * self.dims[2]
+    }
+
+    pub fn cell_at(&self, index: usize) -> Cell {
+        let i = index % self.dims[0];
+        let j = (index / self.dims[0]) % self.dims[1];
+        [i, j, index / (self.dims[0] * self.dims[1])]
+    }
+
+    pub fn is_filled(&self, cell: Cell) -> bool {
+        let n = self.index(cell);
+        self.filled[n / 64] >> (n % 64) & 1 == 1
+    }
+
+    fn set(&mut self, cell: Cell) {
+        let n = self.index(cell);
+        self.filled[n / 64] |= 1 << (n % 64);
+    }
+
+    /// The centre of a cell in millimetres, internal frame.
+    pub fn centre(&self, [i, j, k]: Cell) -> DVec3 {
+        self.origin + (DVec3::new(i as f64, j as f64, k as f64) + 0.5) * self.cell_mm
+    }
+
+    /// The cell holding a point in millimetres, if it is in the grid.
+    pub fn cell_of(&self, p: DVec3) -> Option<Cell> {
+        let c = ((p - self.origin) / self.cell_mm).floor();
+        let cell = [c.x, c.y, c.z];
+        (0..3).all(|a| cell[a] >= 0.0 && (cell[a] as usize) < self.dims[a]).then(|| cell.map(|x| x as usize))
+    }
+
+    pub fn filled_cells(&self) -> usize {
+        self.filled.iter().map(|w| w.count_ones() as usize).sum()
+    }
+
+    pub fn volume_mm3(&self) -> f64 {
+        self.filled_cells() as f64 * self.cell_mm.powi(3)
+    }
+
+    /// Each filled cell's grid index, in index order, with how much of it the printer fills (walls
+    /// and skins solid, infill inside) for the profile the solid was built for.
+    pub fn print_density(&self) -> &[(usize, f64)] {
+        self.print_density.get_or_init(|| print_density(self, &self.profile))
+    }
+
+    /// The index of every filled cell, in index order. Filled cells never lie on the grid's edge:
+    /// it has a margin of empty cells on every side.
+    pub fn filled_indices(&self) -> Vec<usize> {
+        let mut out = Vec::with_capacity(self.filled_cells());
+        for (w, &word) in self.filled.iter().enumerate() {
+            let mut bits = word;
+            while bits != 0 {
+                out.push(w * 64 + bits.trailing_zeros() as usize);
+                bits &= bits - 1;
+            }
+        }
+        out
+    }
+
+    fn fill(&mut self, model: &Model) {
+        let indices = model.solid_triangles();
+        let triangles: Vec<[DVec3; 3]> =
+            indices.iter().map(|t| t.map(|v| model.positions[v as usize] * self.scale)).collect();
+        let table = EdgeTable::new(&indices);
+        let (shell_of, shell_count) = shells(&table, indices.len());
+        let closed = closed_shells(&table, &shell_of, shell_count);
+
+        // Cell centres are nudged up by an irrational fraction of a cell before they are compared
+        // with crossings, so a face exactly through a row of centres fills on one side only.
+        let nudge = 5f64.sqrt() * 1e-6 * self.cell_mm;
+        let columns = self.dims[0] * self.dims[2];
+        let mut crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
+        let mut open_crossings: Vec<Vec<f64>> = vec![Vec::new(); columns];
+        let mut open_triangles = Vec::new();
+        self.all_shells_closed = closed.iter().all(|c| *c);
+        for (t, tri) in triangles.iter().enumerate() {
+            let is_open = !closed[shell_of[t] as usize];
+            if is_open {
+                open_triangles.push(*tri);
+            }
+            self.rasterise(tri, |column, y, sign| {
+                if is_open {
+                    open_crossings[column].push(y);
+                } else {
+                    crossings[column].push((y, sign));
+                }
+            });
+        }
+        for (column, list) in crossings.iter_mut().enumerate() {
+            if list.is_empty() {
+                continue;
+            }
+            list.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let (i, k) = (column % self.dims[0], column / self.dims[0]);
+            let mut winding = 0;
+            let mut next = 0;
+            for j in 0..self.dims[1] {
+                let y = self.centre([i, j, k]).y + nudge;
+                while next < list.len() && list[next].0 < y {
+                    winding += list[next].1;
+                    next += 1;
+                }
+                if winding != 0 {
+                    self.set([i, j, k]);
+                }
+                if winding > 1 {
+                    let excess = f64::from(winding - 1) * self.cell_mm.powi(3);
+                    self.overlap_volume_mm3 += excess;
+                    self.overlap_moment_mm4 += excess * self.centre([i, j, k]);
+                }
+            }
+        }
+        let open_surface = WindingClusters::new(open_triangles, 4.0 * self.cell_mm.max(1.0));
+        for (column, list) in open_crossings.iter_mut().enumerate() {
+            if list.len() < 2 {
+                continue;
+            }
+            list.sort_by(f64::total_cmp);
+            let (i, k) = (column % self.dims[0], column / self.dims[0]);
+            let base = self.centre([i, 0, k]);
+            for pair in list.windows(2) {
+                let cells: Vec<usize> = (0..self.dims[1])
+                    .filter(|&j| {
+                        let y = self.centre([i, j, k]).y + nudge;
+                        y > pair[0] && y < pair[1]
+                    })
+                    .collect();
+                if cells.iter().all(|&j| self.is_filled([i, j, k])) {
+                    continue;
+                }
+                let probe = DVec3::new(base.x, (pair[0] + pair[1]) / 2.0, base.z);
+                if open_surface.winding_number(probe).abs() >= 0.5 {
+                    cells.into_iter().for_each(|j| self.set([i, j, k]));
+                }
+            }
+        }
+    }
+
+    /// Calls `cross(column, y, sign)` for each column whose vertical ray crosses the triangle:
+    /// sign +1 where the ray enters an outward shell (the face looks down), -1 where it leaves.
+    fn rasterise(&self, [a, b, c]: &[DVec3; 3], mut cross: impl FnMut(usize, f64, i32)) {
+        let flat = |p: DVec3| DVec2::new(p.x, p.z);
+        let (pa, pb, pc) = (flat(*a), flat(*b), flat(*c));
+        let area = (pb - pa).perp_dot(pc - pa);
+        if area.abs() < 1e-18 {
+            return; // vertical: the rays run along it
+        }
+        // Ray positions are nudged off the cell centres by irrational fractions of a cell, so no
+        // ray runs exactly through the axis-aligned edges and corners Blocks models are full of.
+        let nudge = DVec2::new(std::f64::consts::SQRT_2, 3f64.sqrt()) * 1e-6 * self.cell_mm;
+        // The columns whose rays lie within [lo, hi] along one axis.
+        let column_range = |lo: f64, hi: f64, axis: usize| {
+            let o = if axis == 0 { self.origin.x + nudge.x } else { self.origin.z + nudge.y };
+            let first = ((lo - o) / self.cell_mm - 0.5).ceil().max(0.0) as usize;
+            let end = (((hi - o) / self.cell_mm - 0.5).floor() + 1.0).clamp(0.0, self.dims[axis] as f64) as usize;
+            first..end.max(first)
+        };
+        let (lo, hi) = (pa.min(pb).min(pc), pa.max(pb).max(pc));
+        let xs = column_range(lo.x, hi.x, 0);
+        let zs = column_range(lo.y, hi.y, 2);
+        let sign = if area > 0.0 { 1 } else { -1 };
+        for k in zs {
+            for i in xs.clone() {
+                let p = DVec2::new(
+                    self.origin.x + (i as f64 + 0.5) * self.cell_mm + nudge.x,
+                    self.origin.z + (k as f64 + 0.5) * self.cell_mm + nudge.y,
+                );
+                let wa = (pc - pb).perp_dot(p - pb) / area;
+                let wb = (pa - pc).perp_dot(p - pc) / area;
+                let wc = 1.0 - wa - wb;
+                if wa < 0.0 || wb < 0.0 || wc < 0.0 {
+                    continue;
+                }
+                let y = wa * a.y + wb * b.y + wc * c.y;
+                cross(k * self.dims[0] + i, y, sign);
+            }
+        }
+    }
+}
+
+/// The cell size: the profile's, or coarser so the grid stays under the cap.
+fn cell_size(extent: DVec3, cell_mm: f64, max_cells: u64) -> f64 {
+    let count = |c: f64| ((extent / c).ceil() + 2.0).to_array().iter().product::<f64>();
+    let mut c = cell_mm;
+    while count(c) > max_cells as f64 {
+        c *= (count(c) / max_cells as f64).cbrt().max(1.01);
+    }
+    c
+}
+
+/// Triangles grouped in clusters by a grid, for a fast generalised winding number (after Barill
+/// et al. 2018): a cluster far from the query point counts as the dipole of its area-weighted
+/// normals, a near one triangle by triangle.
+struct WindingClusters {
+    clusters: Vec<Cluster>,
+}
+
+struct Cluster {
+    centre: DVec3,
+    radius: f64,
+    /// Sum of area times unit normal, i.e. half the sum of the cross products.
+    area_normal: DVec3,
+    triangles: Vec<[DVec3; 3]>,
+}
+
+impl WindingClusters {
+    fn new(triangles: Vec<[DVec3; 3]>, cell: f64) -> Self {
+        let mut by_cell: std::collections::BTreeMap<[i64; 3], Vec<[DVec3; 3]>> = std::collections::BTreeMap::new();
+        for t in triangles {
+            let key = ((t[0] + t[1] + t[2]) / (3.0 * cell)).floor().as_i64vec3().to_array();
+            by_cell.entry(key).or_default().push(t);
+        }
+        let clusters = by_cell
+            .into_values()
+            .map(|triangles| {
+                let centre =
+                    triangles.iter().map(|[a, b, c]| (*a + *b + *c) / 3.0).sum::<DVec3>() / triangles.len() as f64;
+                let radius = triangles.iter().flat_map(|t| t.iter()).map(|p| p.distance(centre)).fold(0.0, f64::max);
+                let area_normal = triangles.iter().map(|[a, b, c]| (*b - *a).cross(*c - *a) / 2.0).sum();
+                Cluster { centre, radius, area_normal, triangles }
+            })
+            .collect();
+        WindingClusters { clusters }
+    }
+
+    fn winding_number(&self, p: DVec3) -> f64 {
+        // Far enough that the dipole term is within a few percent of the exact sum.
+        const FAR: f64 = 3.0;
+        self.clusters
+            .iter()
+            .map(|c| {
+                let d = c.centre - p;
+                let distance = d.length();
+                if distance > FAR * c.radius {
+                    c.area_normal.dot(d) / (4.0 * std::f64::consts::PI * distance.powi(3))
+                } else {
+                    winding_number(&c.triangles, p)
+                }
+            })
+            .sum()
+    }
+}
+
+/// The generalised winding number of `triangles` at `p`: 1 inside a closed outward surface, 0
+/// outside, and a smooth value between for an open one (Jacobson et al. 2013).
+pub fn winding_number(triangles: &[[DVec3; 3]], p: DVec3) -> f64 {
+    let mut total = 0.0;
+    for [a, b, c] in triangles {
+        let (a, b, c) = (*a - p, *b - p, *c - p);
+        let (la, lb, lc) = (a.length(), b.length(), c.length());
+        let numerator = a.dot(b.cross(c));
+        let denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+        total += 2.0 * numerator.atan2(denominator);
+    }
+    total / (4.0 * std::f64::consts::PI)
+}
+
+/// How much of each filled cell the printer fills, 0..1: walls (perimeters x line width, measured
+/// across each layer) and top and bottom skins (layers x layer height, measured up and down) are
+/// solid, the rest is infill. A cell partly in the wall counts by the part that is.
+fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<(usize, f64)> {
+    let c = solid.cell_mm;
+    let wall = f64::from(profile.perimeters) * profile.line_width_mm;
+    let skin = f64::from(profile.top_bottom_layers) * profile.layer_height_mm;
+    let filled = solid.filled_indices();
+    let [_, dy, dz] = solid.dims;
+    let reach = (wall / c).ceil() as usize + 1;
+    let vertical_reach = (skin / c).ceil() as usize + 1;
+    // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
+    let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
+    // Along x, each cell's distance in cells to the nearest empty cell of its row (0 when empty,
+    // capped past the reach): filled cells come in index order, so rows of x come as runs.
+    let far = (reach + 1) as u8;
+    let mut along_x = vec![0u8; solid.cell_count()];
+    let mut k = 0;
+    while k < filled.len() {
+        let mut end = k + 1;
+        while end < filled.len() && filled[end] == filled[end - 1] + 1 {
+            end += 1;
+        }
+        // Cells filled[k]..=filled[end - 1] are one run; the cells just outside it are empty
+        // (the grid's margin is empty, so a run never wraps onto the next row).
+        for (offset, &n) in filled[k..end].iter().enumerate() {
+            let to_empty = (offset + 1).min(end - k - offset);
+            along_x[n] = to_empty.min(far as usize) as u8;
+        }
+        k = end;
+    }
+    let chunks: Vec<&[usize]> = filled.chunks(1 << 16).collect();
+    let along_x = &along_x;
+    let density_of = |n: usize| {
+        let [i, j, k] = solid.cell_at(n);
+        // Across the layer: the nearest empty cell centre over the rows of z within reach (exact
+        // Euclidean distance from the distances along x); the surface lies half a cell short of it.
+        let mut nearest = f64::INFINITY;
+        for kk in k.saturating_sub(reach)..=(k + reach).min(dz - 1) {
+            let dx = along_x[solid.index([i, j, kk])];
+            if dx < far {
+                let dk = kk as f64 - k as f64;
+                nearest = nearest.min((f64::from(dx) * f64::from(dx) + dk * dk).sqrt() * c);
+            }
+        }
+        let wall_part = part(nearest - c / 2.0, wall);
+        let mut vertical = f64::INFINITY;
+        for d in 1..=vertical_reach {
+            let up = j + d < dy && !solid.is_filled([i, j + d, k]);
+            let down = j >= d && !solid.is_filled([i, j - d, k]);
+            if up || down {
+                vertical = d as f64 * c;
+                break;
+            }
+        }
+        let skin_part = part(vertical - c / 2.0, skin);
+        let shell = wall_part.max(skin_part);
+        (n, shell + (1.0 - shell) * profile.infill)
+    };
+    crate::parallel::map(&chunks, |chunk| chunk.iter().map(|&n| density_of(n)).collect::<Vec<_>>()).concat()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::axes::UpAxis;
+    use crate::mesh::model::RawMesh;
+    use crate::mesh::model::tests::raw_cube;
+
+    fn profile(cell: f64) -> PrintProfile {
+        PrintProfile { solid_cell_mm: cell, ..PrintProfile::default() }
+    }
+
+    fn merge(parts: Vec<RawMesh>) -> RawMesh {
+        let mut all = RawMesh::default();
+        for (p, raw) in parts.into_iter().enumerate() {
+            let base = all.positions.len() as u32;
+            all.positions.extend(raw.positions);
+            for t in raw.triangles {
+                all.triangles.push(t.map(|v| v + base));
+                all.triangle_part.push(p as u32);
+            }
+        }
+        all
+    }
+
+    #[test]
+    fn a_cube_fills_its_volume() {
+        let model = Model::from_raw(raw_cube(DVec3::ZERO, 10.0), UpAxis::Y).unwrap();
+        let solid = Solid::build(&model, &PrintProfile { target_size_mm: 10.0, ..profile(0.5) });
+        assert_eq!(solid.filled_cells(), 20 * 20 * 20);
+        assert!((solid.volume_mm3() - 1000.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn overlapping_cubes_count_once() {
+        let raw = merge(vec![raw_cube(DVec3::ZERO, 10.0), raw_cube(DVec3::new(5.0, 0.0, 0.0), 10.0)]);
+        let model = Model::from_raw(raw, UpAxis::Y).unwrap();
+        let solid = Solid::build(&model, &PrintProfile { target_size_mm: 15.0, ..profile(0.5) });
+        assert!((solid.volume_mm3() - 1500.0).abs() < 1e-9, "{}", solid.volume_mm3());
+    }
+
+    #[test]
+    fn an_open_box_fills_by_winding_number() {
+        let mut raw = raw_cube(DVec3::ZERO, 10.0);
+        raw.triangles.truncate(10); // one face missing
+        let model = Model::from_raw(raw, UpAxis::Y).unwrap();
+        let solid = Solid::build(&model, &PrintProfile { target_size_mm: 10.0, ..profile(0.5) });
+        let volume = solid.volume_mm3();
+        assert!((volume - 1000.0).abs() < 60.0, "{volume}");
+    }
+
+    #[test]
+    fn the_cap_coarsens_the_cells() {
+        let model = Model::from_raw(raw_cube(DVec3::ZERO, 1.0), UpAxis::Y).unwrap();
+        let solid = Solid::build(&model, &PrintProfile { max_solid_cells: 10_000, ..profile(0.4) });
+        assert!(solid.cell_count() <= 10_000);
+        assert!(solid.cell_mm > 4.0);
+        assert!((solid.volume_mm3() / 1e6 - 1.0).abs() < 0.35);
+    }
+
+    #[test]
+    fn clustered_winding_number_matches_the_exact_sum() {
+        let mut raw = raw_cube(DVec3::ZERO, 10.0);
+        raw.triangles.truncate(10);
+        let model = Model::from_raw(raw, UpAxis::Y).unwrap();
+        let tris: Vec<[DVec3; 3]> =
+            model.solid_triangles().iter().map(|t| t.map(|v| model.positions[v as usize])).collect();
+        let clusters = WindingClusters::new(tris.clone(), 2.0);
+        for p in [DVec3::splat(5.0), DVec3::new(2.0, 9.0, 3.0), DVec3::splat(40.0), DVec3::new(-30.0, 5.0, 5.0)] {
+            let (fast, exact) = (clusters.winding_number(p), winding_number(&tris, p));
+            assert!((fast - exact).abs() < 0.03, "{p}: {fast} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn winding_number_of_a_cube() {
+        let model = Model::from_raw(raw_cube(DVec3::ZERO, 2.0), UpAxis::Y).unwrap();
+        let tris: Vec<[DVec3; 3]> =
+            model.solid_triangles().iter().map(|t| t.map(|v| model.positions[v as usize])).collect();
+        assert!((winding_number(&tris, DVec3::ONE) - 1.0).abs() < 1e-9);
+        assert!(winding_number(&tris, DVec3::splat(5.0)).abs() < 1e-9);
+    }
+}

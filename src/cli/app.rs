@@ -1,0 +1,108 @@
+//! Opening the app as the command line asks: in the headset or on the flat screen, said once,
+//! and only where a window can open.
+
+use super::Cli;
+use crate::steps::step::Step;
+use crate::third_party::openxr::probe_runtime;
+use std::fmt;
+
+/// Runs the app until its window closes; an error when it has nowhere to run.
+pub(super) fn open(cli: Cli) -> Result<u8, String> {
+    let choice = match (cli.flat, cli.xr) {
+        (true, _) => XrChoice::Flat,
+        (_, true) => XrChoice::Required,
+        _ => XrChoice::Auto,
+    };
+    let display = choose(choice, probe_runtime)?;
+    window_display()?;
+    eprintln!("{display}");
+    let profile = cli.profile.load()?;
+    let class_folders = cli.class.folders(&profile);
+    Ok(crate::run_app(crate::AppPlugin {
+        model: cli.model.unwrap_or_else(crate::sample_model_path),
+        screenshot: cli.screenshot,
+        step: if cli.simulate { Step::Balance } else { cli.step.unwrap_or_default() },
+        simulate: cli.simulate,
+        picture: cli.picture,
+        profile,
+        class_folders,
+        language: cli.language.language(),
+        headset: matches!(display, Display::Headset { .. }),
+    }))
+}
+
+/// The display the app's window opens on, or why there is none (winit would panic without one).
+pub fn window_display() -> Result<String, String> {
+    if !cfg!(target_os = "linux") {
+        return Ok("the desktop".to_owned());
+    }
+    let named = |key: &str| std::env::var(key).ok().filter(|v| !v.is_empty());
+    match (named("WAYLAND_DISPLAY"), named("DISPLAY")) {
+        (Some(wayland), _) => Ok(format!("Wayland display {wayland}")),
+        (None, Some(x)) => Ok(format!("X display {x}")),
+        (None, None) => Err("no display to open a window on: neither DISPLAY nor WAYLAND_DISPLAY is set".to_owned()),
+    }
+}
+
+/// What the command line asks for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum XrChoice {
+    /// A headset if there is one.
+    #[default]
+    Auto,
+    /// The flat screen (`--flat`).
+    Flat,
+    /// A headset or an error (`--xr`).
+    Required,
+}
+
+/// Where the app runs.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Display {
+    /// In a headset, through this OpenXR runtime.
+    Headset { runtime: String },
+    /// On the flat screen, and why.
+    FlatScreen { because: String },
+}
+
+impl fmt::Display for Display {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Display::Headset { runtime } => write!(f, "printready: in the headset, through {runtime}"),
+            Display::FlatScreen { because } => write!(f, "printready: on the flat screen ({because})"),
+        }
+    }
+}
+
+/// Where to run, given the choice and what `probe` says of the OpenXR runtime (its name, or why
+/// there is none). An error only when `--xr` asked for a runtime that is not there.
+pub fn choose(choice: XrChoice, probe: impl FnOnce() -> Result<String, String>) -> Result<Display, String> {
+    match choice {
+        XrChoice::Flat => Ok(Display::FlatScreen { because: "--flat".to_owned() }),
+        XrChoice::Auto => Ok(match probe() {
+            Ok(runtime) => Display::Headset { runtime },
+            Err(why) => Display::FlatScreen { because: why },
+        }),
+        XrChoice::Required => probe()
+            .map(|runtime| Display::Headset { runtime })
+            .map_err(|why| format!("--xr needs an OpenXR runtime and a headset: {why}")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_choice_and_the_runtime_decide_where_it_runs() {
+        let none = || Err("no OpenXR loader".to_owned());
+        let monado = || Ok("Monado 25.0".to_owned());
+        assert_eq!(choose(XrChoice::Auto, monado), Ok(Display::Headset { runtime: "Monado 25.0".to_owned() }));
+        assert_eq!(choose(XrChoice::Auto, none), Ok(Display::FlatScreen { because: "no OpenXR loader".to_owned() }));
+        assert_eq!(choose(XrChoice::Flat, monado), Ok(Display::FlatScreen { because: "--flat".to_owned() }));
+        assert_eq!(
+            choose(XrChoice::Required, none),
+            Err("--xr needs an OpenXR runtime and a headset: no OpenXR loader".to_owned())
+        );
+    }
+}

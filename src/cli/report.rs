@@ -1,0 +1,401 @@
+//! `printready report FOLDER... -o report.html`: every model of a class checked (in parallel, with
+//! a progress bar), written as one self-contained page a teacher opens in a browser and prints:
+//! per model a picture in the colours of the step that fails (the app's own `--picture`
+//! screenshot), the three verdicts and what to fix in a child's words, the suggested fixes, the
+//! size and, where PrusaSlicer is installed, its print time and filament. The models that need the
+//! child's attention come first; one that cannot be read gets a row that says why.
+
+use super::{ERROR, LanguageArg, OK, ProfileArg, REJECTED, display};
+use crate::steps::step::Step;
+use crate::text::lang::{Language, Texts};
+use crate::text::words;
+use clap::Args;
+use base64::Engine;
+use indicatif::{ProgressBar, ProgressStyle};
+use printready_core::io::export::{ExportFormat, export_solid, write_atomically};
+use printready_core::io::import::{ImportOptions, load_path};
+use printready_core::io::library::find_models;
+use printready_core::report::ModelReport;
+use printready_core::edit::suggestions::{Suggestion, suggest};
+use printready_core::{Model, PrintProfile, parallel};
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+#[derive(Args, Debug)]
+pub struct ReportArgs {
+    /// The class's folders (their `.printready` autosave folders are left out).
+    #[arg(required = true, value_name = "FOLDER")]
+    pub folders: Vec<PathBuf>,
+    /// The page to write.
+    #[arg(short, long, value_name = "report.html")]
+    pub output: PathBuf,
+    /// Ask PrusaSlicer for the print time of at most this many models (all by default).
+    #[arg(long, value_name = "N")]
+    pub estimates: Option<usize>,
+    #[command(flatten)]
+    pub profile: ProfileArg,
+    #[command(flatten)]
+    pub language: LanguageArg,
+}
+
+pub(super) fn run(args: &ReportArgs) -> Result<u8, String> {
+    let profile = args.profile.load()?;
+    let written = write_report(
+        &args.folders,
+        &args.output,
+        &profile,
+        args.profile.profile.as_deref(),
+        args.language.language(),
+        args.estimates,
+    )?;
+    println!(
+        "wrote {}: {} need attention, {} could not be read, {} ready to print",
+        display(&args.output),
+        written.rejected,
+        written.unreadable,
+        written.ready
+    );
+    Ok(if written.unreadable > 0 {
+        ERROR
+    } else if written.rejected > 0 {
+        REJECTED
+    } else {
+        OK
+    })
+}
+
+/// The longest a picture may take before the report goes on without it.
+const PICTURE_TIMEOUT: Duration = Duration::from_secs(120);
+
+/// One model, checked.
+struct Row {
+    path: PathBuf,
+    checked: Result<Checked, String>,
+    picture: Option<Vec<u8>>,
+    estimate: Option<Estimate>,
+}
+
+struct Checked {
+    model: Model,
+    report: ModelReport,
+    suggestions: Vec<Suggestion>,
+}
+
+impl Checked {
+    /// The first step that rejects the model: its picture shows that step's colours.
+    fn failing_step(&self) -> Option<Step> {
+        let r = &self.report;
+        [
+            (Step::Connectedness, r.connectedness.as_ref().is_some_and(|c| c.approved)),
+            (Step::Balance, r.balance.as_ref().is_some_and(|b| b.approved)),
+            (Step::Strength, r.strength.as_ref().is_some_and(|s| s.approved)),
+        ]
+        .into_iter()
+        .find(|(_, approved)| !approved)
+        .map(|(step, _)| step)
+    }
+}
+
+impl Row {
+    /// Unreadable first, then rejected with the most failing steps, then ready to print.
+    fn attention(&self) -> (u8, usize) {
+        match &self.checked {
+            Err(_) => (0, 0),
+            Ok(c) if !c.report.approved => (1, verdicts(&c.report).iter().filter(|v| **v).count()),
+            Ok(_) => (2, 0),
+        }
+    }
+}
+
+fn verdicts(r: &ModelReport) -> [bool; 3] {
+    [
+        r.connectedness.as_ref().is_some_and(|c| c.approved),
+        r.balance.as_ref().is_some_and(|b| b.approved),
+        r.strength.as_ref().is_some_and(|s| s.approved),
+    ]
+}
+
+/// What PrusaSlicer says printing it takes.
+struct Estimate {
+    time: String,
+    filament_m: f64,
+    filament_g: f64,
+}
+
+/// The outcome of a report: how many models were unreadable, rejected and ready.
+pub struct Written {
+    pub unreadable: usize,
+    pub rejected: usize,
+    pub ready: usize,
+}
+
+/// Checks the models in `folders` and writes the page to `output`. `estimates`: at most this many
+/// models get PrusaSlicer's estimate (slicing takes a while per model).
+pub fn write_report(
+    folders: &[PathBuf],
+    output: &Path,
+    profile: &PrintProfile,
+    profile_file: Option<&Path>,
+    language: Language,
+    estimates: Option<usize>,
+) -> Result<Written, String> {
+    let files: Vec<PathBuf> = find_models(folders).into_iter().map(|f| f.path).collect();
+    if files.is_empty() {
+        return Err(format!("no models found in {}", list(folders)));
+    }
+    let texts = Texts::of(language);
+    let progress = ProgressBar::new(files.len() as u64 * 2)
+        .with_style(ProgressStyle::with_template("{msg:>10} [{bar:30}] {pos}/{len}").map_err(|e| e.to_string())?);
+    progress.set_message("checking");
+    // One model per core, each analysis on one thread: many small models spread best that way.
+    let checked = parallel::map(&files, |path| {
+        let done = parallel::with_threads(1, || check(path, profile));
+        progress.inc(1);
+        done
+    });
+    progress.set_message("pictures");
+    let display = super::window_display().ok();
+    let models: Vec<(&PathBuf, &Result<Checked, String>)> = files.iter().zip(&checked).collect();
+    let pictures = parallel::map(&models, |(path, checked)| {
+        let picture = match (checked, &display) {
+            (Ok(c), Some(_)) => picture(path, c.failing_step().unwrap_or(Step::Import), language, profile_file),
+            _ => None,
+        };
+        progress.inc(1);
+        picture
+    });
+    progress.finish_and_clear();
+    let mut rows: Vec<Row> = files
+        .into_iter()
+        .zip(checked)
+        .zip(pictures)
+        .map(|((path, checked), picture)| Row { path, checked, picture, estimate: None })
+        .collect();
+    rows.sort_by(|a, b| a.attention().cmp(&b.attention()).then_with(|| a.path.cmp(&b.path)));
+    let slicer = which_slicer();
+    if let Some(slicer) = &slicer {
+        let readable = rows.iter_mut().filter_map(|r| r.checked.as_ref().ok().map(|c| (c, &mut r.estimate)));
+        for (c, estimate) in readable.take(estimates.unwrap_or(usize::MAX)) {
+            *estimate = estimate_print(slicer, &c.model, profile);
+        }
+    }
+    let notes = [
+        display.is_none().then(|| texts.get("report_no_pictures").to_owned()),
+        slicer.is_none().then(|| texts.get("report_no_slicer").to_owned()),
+    ];
+    let html = page(&rows, folders, profile, &texts, &notes.into_iter().flatten().collect::<Vec<_>>());
+    write_atomically(output, |w| w.write_all(html.as_bytes())).map_err(|e| e.to_string())?;
+    let count = |level: u8| rows.iter().filter(|r| r.attention().0 == level).count();
+    Ok(Written { unreadable: count(0), rejected: count(1), ready: count(2) })
+}
+
+fn list(folders: &[PathBuf]) -> String {
+    folders.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", ")
+}
+
+fn check(path: &Path, profile: &PrintProfile) -> Result<Checked, String> {
+    let loaded = load_path(path, &ImportOptions::default());
+    let report = ModelReport::new(&path.display().to_string(), &loaded, profile);
+    let loaded = loaded.map_err(|e| e.to_string())?;
+    let suggestions = match (&report.connectedness, &report.balance, &report.strength) {
+        (Some(c), Some(b), Some(s)) if !report.approved => suggest(&loaded.model, c, b, s, profile),
+        _ => Vec::new(),
+    };
+    Ok(Checked { model: loaded.model, report, suggestions })
+}
+
+/// The app's own screenshot of the model at `step` (`--picture`), as PNG bytes.
+fn picture(path: &Path, step: Step, language: Language, profile_file: Option<&Path>) -> Option<Vec<u8>> {
+    let out = tempfile::Builder::new().suffix(".png").tempfile().ok()?;
+    let exe = std::env::current_exe().ok()?;
+    let mut command = Command::new(exe);
+    command
+        .args(["--flat", "--picture", "--step", step.key(), "--lang", language.key(), "--screenshot"])
+        .arg(out.path())
+        .arg(path)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null());
+    if let Some(file) = profile_file {
+        command.arg("--profile").arg(file);
+    }
+    let mut child = command.spawn().ok()?;
+    let started = Instant::now();
+    loop {
+        match child.try_wait() {
+            Ok(Some(status)) if status.success() => break,
+            Ok(None) if started.elapsed() < PICTURE_TIMEOUT => std::thread::sleep(Duration::from_millis(100)),
+            _ => {
+                let _ = child.kill();
+                let _ = child.wait();
+                return None;
+            }
+        }
+    }
+    std::fs::read(out.path()).ok().filter(|png| !png.is_empty())
+}
+
+fn which_slicer() -> Option<PathBuf> {
+    let found = Command::new("prusa-slicer").arg("--help").stdout(Stdio::null()).stderr(Stdio::null()).status();
+    found.is_ok().then(|| PathBuf::from("prusa-slicer"))
+}
+
+/// PrusaSlicer's estimate for the model's solid at print size, through its command line.
+fn estimate_print(slicer: &Path, model: &Model, profile: &PrintProfile) -> Option<Estimate> {
+    let dir = tempfile::tempdir().ok()?;
+    let (stl, gcode) = (dir.path().join("print.stl"), dir.path().join("print.gcode"));
+    export_solid(model, &stl, ExportFormat::StlBinary, profile).ok()?;
+    let sliced = Command::new(slicer)
+        .args(["--export-gcode", "--output"])
+        .arg(&gcode)
+        .arg(&stl)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .ok()?;
+    if !sliced.success() {
+        return None;
+    }
+    let text = std::fs::read_to_string(&gcode).ok()?;
+    let value = |key: &str| text.lines().find_map(|l| l.strip_prefix(key)).map(str::trim);
+    let number = |key: &str| value(key).and_then(|v| v.parse::<f64>().ok());
+    Some(Estimate {
+        time: value("; estimated printing time (normal mode) =")?.to_owned(),
+        filament_m: number("; filament used [mm] =")? / 1000.0,
+        filament_g: number("; filament used [cm3] =")? * profile.density_g_cm3,
+    })
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+const STYLE: &str = "
+body { font-family: system-ui, sans-serif; margin: 2em; color: #222; }
+h1 { font-size: 1.6em; margin-bottom: 0.2em; }
+p.summary { margin-top: 0; color: #555; }
+table { border-collapse: collapse; width: 100%; }
+th, td { border-bottom: 1px solid #ccc; padding: 0.5em; vertical-align: top; text-align: left; }
+th { background: #f3f3f3; }
+tr { break-inside: avoid; }
+td.picture img { width: 240px; border-radius: 4px; display: block; }
+td.name b { font-size: 1.1em; }
+.folder, .small { color: #666; font-size: 0.85em; }
+.yes { color: #1a7f37; font-weight: bold; }
+.no { color: #c0392b; font-weight: bold; }
+tr.unreadable td { background: #fdecea; }
+ul { margin: 0; padding-left: 1.2em; }
+@media print { body { margin: 1cm; } td.picture img { width: 180px; } }
+";
+
+fn page(rows: &[Row], folders: &[PathBuf], profile: &PrintProfile, t: &Texts, notes: &[String]) -> String {
+    let count = |level: u8| rows.iter().filter(|r| r.attention().0 == level).count();
+    let mut html = String::new();
+    let _ = write!(
+        html,
+        "<!doctype html>\n<html lang=\"{}\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{}</h1>\n<p class=\"summary\">{}</p>\n",
+        t.get("language_code"),
+        escape(t.get("report_title")),
+        escape(t.get("report_title")),
+        escape(&t.fill(
+            "report_summary",
+            &[
+                ("n", rows.len().to_string()),
+                ("folders", list(folders)),
+                ("attention", count(1).to_string()),
+                ("unreadable", count(0).to_string()),
+                ("ready", count(2).to_string()),
+                ("size", format!("{:.0}", profile.target_size_mm)),
+            ]
+        ))
+    );
+    for note in notes {
+        let _ = writeln!(html, "<p class=\"small\">{}</p>", escape(note));
+    }
+    let headings = [
+        "report_model",
+        "report_picture",
+        "step_connectedness",
+        "step_balance",
+        "step_strength",
+        "report_todo",
+        "report_size",
+        "report_print",
+    ];
+    html += "<table>\n<thead><tr>";
+    for key in headings {
+        let _ = write!(html, "<th>{}</th>", escape(t.get(key)));
+    }
+    html += "</tr></thead>\n<tbody>\n";
+    for row in rows {
+        html += &table_row(row, profile, t);
+    }
+    html += "</tbody>\n</table>\n</body>\n</html>\n";
+    html
+}
+
+fn table_row(row: &Row, profile: &PrintProfile, t: &Texts) -> String {
+    let name = row.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let folder = row.path.parent().map_or_else(String::new, |p| p.display().to_string());
+    let name_cell = format!(
+        "<td class=\"name\"><b>{}</b><br><span class=\"folder\">{}</span></td>",
+        escape(&name),
+        escape(&folder)
+    );
+    let checked = match &row.checked {
+        Ok(checked) => checked,
+        Err(why) => {
+            return format!(
+                "<tr class=\"model unreadable\">{name_cell}<td colspan=\"7\">{}</td></tr>\n",
+                escape(&t.fill("report_unreadable", &[("why", why.clone())]))
+            );
+        }
+    };
+    let r = &checked.report;
+    let picture = row.picture.as_ref().map_or_else(String::new, |png| {
+        format!(
+            "<img alt=\"{}\" src=\"data:image/png;base64,{}\">",
+            escape(&name),
+            base64::engine::general_purpose::STANDARD.encode(png)
+        )
+    });
+    let verdict = |approved: bool, said: Option<String>| {
+        let (class, mark) = if approved { ("yes", "✔") } else { ("no", "✖") };
+        format!("<td><span class=\"{class}\">{mark}</span> {}</td>", escape(&said.unwrap_or_default()))
+    };
+    let [one_piece, stands, strong] = verdicts(r);
+    let todo = if r.approved {
+        escape(t.get("report_ready"))
+    } else if checked.suggestions.is_empty() {
+        escape(t.get("report_no_fix"))
+    } else {
+        let scale = checked.model.print_scale(profile.target_size_mm);
+        let items: String = checked
+            .suggestions
+            .iter()
+            .map(|s| format!("<li>{}</li>", escape(&words::suggestion(t, s, scale))))
+            .collect();
+        format!("<ul>{items}</ul>")
+    };
+    let size = r.model.as_ref().map_or_else(String::new, |m| {
+        format!(
+            "{:.0} × {:.0} × {:.0} mm<br><span class=\"small\">{} {}</span>",
+            m.size_mm[0],
+            m.size_mm[1],
+            m.size_mm[2],
+            checked.model.triangles.len(),
+            escape(t.get("report_triangles"))
+        )
+    });
+    let estimate = row.estimate.as_ref().map_or_else(String::new, |e| {
+        format!("{}<br><span class=\"small\">{:.1} m, {:.0} g</span>", escape(&e.time), e.filament_m, e.filament_g)
+    });
+    format!(
+        "<tr class=\"model\">{name_cell}<td class=\"picture\">{picture}</td>{}{}{}<td>{todo}</td><td>{size}</td><td>{estimate}</td></tr>\n",
+        verdict(one_piece, r.connectedness.as_ref().map(|c| words::connectedness(t, c))),
+        verdict(stands, r.balance.as_ref().map(|b| words::balance(t, b))),
+        verdict(strong, r.strength.as_ref().map(|s| words::strength(t, s))),
+    )
+}

@@ -1,0 +1,146 @@
+//! The autosave: after every correction, undo or redo, the corrected model and its history
+//! are written to `.printready/NAME.autosave.json` beside the original (never over it; the
+//! browser and the class report leave that folder out), atomically and in the background. Opening
+//! a model that has one offers to restore it, so a crash or a killed process loses no correction.
+
+use super::history::Corrections;
+use crate::model::current::{ChangeModel, CurrentModel, ModelChanged, ModelOpened};
+use crate::schedule::AppSystems;
+use bevy::prelude::*;
+use bevy::tasks::{IoTaskPool, Task, futures::check_ready};
+use printready_core::Model;
+use printready_core::edit::corrections::History;
+use printready_core::io::export::write_atomically;
+use serde::{Deserialize, Serialize};
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::{SystemTime, UNIX_EPOCH};
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_message::<Restore>()
+        .init_resource::<Saving>()
+        .add_systems(
+            Update,
+            (offer_restore.run_if(on_message::<ModelOpened>), answer_offer).chain().in_set(AppSystems::Change),
+        )
+        .add_systems(Update, save_changes.in_set(AppSystems::Show));
+}
+
+/// Where the autosave of the model at `path` goes.
+pub fn autosave_path(path: &Path) -> PathBuf {
+    let name = path.file_name().map_or_else(|| "model".into(), |n| n.to_string_lossy().into_owned());
+    path.with_file_name(".printready").join(format!("{name}.autosave.json"))
+}
+
+/// What is saved: the corrected model, the corrections to undo and redo, and when.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Autosave {
+    pub model: Model,
+    pub history: History,
+    pub saved_unix_s: u64,
+}
+
+/// An autosave found when its model was opened, offered to the child.
+#[derive(Resource, Clone, Debug)]
+pub struct RestoreOffer {
+    pub file: PathBuf,
+    pub saved: Autosave,
+}
+
+impl RestoreOffer {
+    /// Minutes since it was saved.
+    pub fn minutes_ago(&self) -> u64 {
+        let now = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
+        now.saturating_sub(self.saved.saved_unix_s) / 60
+    }
+}
+
+/// The answer to a [`RestoreOffer`].
+#[derive(Message, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Restore {
+    /// Go on from the saved corrections.
+    Accept,
+    /// Start afresh from the file, and forget the autosave.
+    Decline,
+}
+
+/// The save being written, and whether a change came while it was.
+#[derive(Resource, Default)]
+struct Saving {
+    running: Option<Task<Result<(), String>>>,
+    /// A change is waiting to be saved.
+    pending: bool,
+}
+
+fn offer_restore(mut commands: Commands, mut opened: MessageReader<ModelOpened>) {
+    let Some(ModelOpened { path, .. }) = opened.read().last() else { return };
+    commands.remove_resource::<RestoreOffer>();
+    let file = autosave_path(path);
+    let Ok(text) = std::fs::read_to_string(&file) else { return };
+    match serde_json::from_str::<Autosave>(&text) {
+        Ok(saved) => commands.insert_resource(RestoreOffer { file, saved }),
+        Err(e) => warn!("{}: not an autosave printready can read ({e}); left as it is", file.display()),
+    }
+}
+
+fn answer_offer(
+    mut commands: Commands,
+    mut answers: MessageReader<Restore>,
+    offer: Option<Res<RestoreOffer>>,
+    mut change: ChangeModel,
+    mut corrections: ResMut<Corrections>,
+) {
+    let (Some(answer), Some(offer)) = (answers.read().last(), offer) else { return };
+    if change.current().is_none() {
+        return;
+    }
+    commands.remove_resource::<RestoreOffer>();
+    match answer {
+        Restore::Accept => {
+            change.edit(|model| {
+                *model = offer.saved.model.clone();
+                true
+            });
+            *corrections = Corrections { history: offer.saved.history.clone(), refused: None };
+        }
+        Restore::Decline => {
+            if let Err(e) = std::fs::remove_file(&offer.file) {
+                warn!("{}: cannot be removed: {e}", offer.file.display());
+            }
+        }
+    }
+}
+
+/// After each change with corrections to keep, the model and its history are written in the
+/// background; one save at a time, the latest change last.
+fn save_changes(
+    mut changes: MessageReader<ModelChanged>,
+    mut saving: ResMut<Saving>,
+    current: Option<Res<CurrentModel>>,
+    corrections: Res<Corrections>,
+) {
+    if changes.read().last().is_some() && (corrections.history.can_undo() || corrections.history.can_redo()) {
+        saving.pending = true;
+    }
+    if let Some(task) = saving.running.as_mut() {
+        match check_ready(task) {
+            None => return,
+            Some(Err(e)) => error!("the autosave failed: {e}"),
+            Some(Ok(())) => {}
+        }
+        saving.running = None;
+    }
+    let Some(current) = current.filter(|_| saving.pending) else { return };
+    saving.pending = false;
+    let file = autosave_path(current.path());
+    let saved_unix_s = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    let autosave = Autosave { model: current.model().clone(), history: corrections.history.clone(), saved_unix_s };
+    saving.running = Some(IoTaskPool::get().spawn(async move { save(&file, &autosave) }));
+}
+
+fn save(file: &Path, autosave: &Autosave) -> Result<(), String> {
+    let folder = file.parent().ok_or("no folder for the autosave")?;
+    std::fs::create_dir_all(folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+    let json = serde_json::to_vec(autosave).map_err(|e| e.to_string())?;
+    write_atomically(file, |w| w.write_all(&json)).map_err(|e| e.to_string())
+}

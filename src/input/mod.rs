@@ -1,0 +1,13 @@
+//! The input layer: every device the tools listen to writes a [`controller::Controller`]: the
+//! mouse on a flat screen, OpenXR's hands in a headset, and the tests directly. The tools read
+//! controllers without knowing their source.
+
+pub mod controller;
+pub mod headset;
+pub mod mouse;
+
+use bevy::prelude::*;
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_plugins((controller::plugin, mouse::plugin));
+}

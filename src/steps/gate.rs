@@ -1,0 +1,85 @@
+//! The step gate: whether each step approves the current revision, and the one place the step the
+//! child is at changes. The next step opens only when every step before it approves the model;
+//! going back is always allowed; another model starts at the import.
+
+use super::balance::analysis::BalanceAnalysis;
+use super::connectedness::ConnectednessAnalysis;
+use super::step::Step;
+use super::strength::analysis::StrengthAnalysis;
+use super::suggestions::SuggestionsAnalysis;
+use crate::model::current::{CurrentModel, ModelOpened};
+use crate::model::load::LoadStatus;
+use crate::schedule::AppSystems;
+use bevy::ecs::system::SystemParam;
+use bevy::prelude::*;
+use std::path::PathBuf;
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_message::<GoTo>().add_systems(Update, (start_over, go_to_step).chain().in_set(AppSystems::Change));
+}
+
+/// Asks to go to a step: granted when every step before it approves the current model.
+#[derive(Message, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GoTo(pub Step);
+
+/// Whether each step approves the current model: `None` while it is still being analysed.
+#[derive(SystemParam)]
+pub struct Verdicts<'w> {
+    current: Option<Res<'w, CurrentModel>>,
+    status: Res<'w, LoadStatus>,
+    connectedness: Res<'w, ConnectednessAnalysis>,
+    balance: Res<'w, BalanceAnalysis>,
+    strength: Res<'w, StrengthAnalysis>,
+}
+
+impl Verdicts<'_> {
+    pub fn of(&self, step: Step) -> Option<bool> {
+        let revision = self.current.as_ref()?.revision();
+        match step {
+            Step::Import => Some(matches!(*self.status, LoadStatus::Loaded { .. })),
+            Step::Connectedness => self.connectedness.current(revision).map(|c| c.approved),
+            Step::Balance => self.balance.current(revision).map(|b| b.approved),
+            Step::Strength => self.strength.current(revision).map(|s| s.approved),
+            Step::Export => Some(true),
+        }
+    }
+
+    /// Every step before `step` approves the model.
+    pub fn open(&self, step: Step) -> bool {
+        Step::ALL.iter().take_while(|s| **s < step).all(|s| self.of(*s) == Some(true))
+    }
+}
+
+/// Whether any analysis of the model is still running.
+#[derive(SystemParam)]
+pub struct AnalysesRunning<'w> {
+    connectedness: Res<'w, ConnectednessAnalysis>,
+    balance: Res<'w, BalanceAnalysis>,
+    strength: Res<'w, StrengthAnalysis>,
+    suggestions: Res<'w, SuggestionsAnalysis>,
+}
+
+impl AnalysesRunning<'_> {
+    pub fn any(&self) -> bool {
+        self.connectedness.busy() || self.balance.busy() || self.strength.busy() || self.suggestions.busy()
+    }
+}
+
+/// Another model starts at the import; the same file opened again (saved anew) keeps its step.
+fn start_over(mut opened: MessageReader<ModelOpened>, mut step: ResMut<Step>, mut last: Local<Option<PathBuf>>) {
+    for ModelOpened { path, .. } in opened.read() {
+        if last.as_ref().is_some_and(|l| l != path) {
+            *step = Step::Import;
+        }
+        *last = Some(path.clone());
+    }
+}
+
+fn go_to_step(mut requests: MessageReader<GoTo>, mut step: ResMut<Step>, verdicts: Verdicts) {
+    for GoTo(wanted) in requests.read() {
+        // Going back is always allowed; going on only past approved steps.
+        if *wanted <= *step || verdicts.open(*wanted) {
+            *step = *wanted;
+        }
+    }
+}

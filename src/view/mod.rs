@@ -1,0 +1,22 @@
+//! The views layer: the model painted in its step's colours and the grab that moves it (both run
+//! in the headless tests), then what needs a window: the camera and the plate, the panels, the
+//! world panel in the headset and the `--screenshot` mode.
+
+pub mod camera;
+pub mod grab;
+pub mod paint;
+pub mod panel;
+pub mod screenshot;
+pub mod world_panel;
+
+use bevy::prelude::*;
+
+/// What the app shows and how the model is moved, with or without a window.
+pub(super) fn plugin(app: &mut App) {
+    app.add_plugins((paint::plugin, grab::plugin));
+}
+
+/// What needs a window to draw in.
+pub(super) fn window_plugin(app: &mut App) {
+    app.add_plugins((camera::plugin, panel::plugin, screenshot::plugin));
+}

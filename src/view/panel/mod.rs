@@ -1,0 +1,22 @@
+//! The panels on the flat screen (and, in the headset, on the world panel): the steps' panel, the
+//! class's models and the offer to restore an autosave. Hidden for `--picture`.
+
+mod models;
+mod restore;
+mod steps;
+mod widgets;
+
+use bevy::prelude::*;
+use bevy_egui::EguiPrimaryContextPass;
+
+pub(super) fn plugin(app: &mut App) {
+    crate::third_party::egui::plugin(app);
+    app.add_systems(
+        EguiPrimaryContextPass,
+        (steps::show_panel, models::show_models, restore::show_restore_offer).run_if(not(resource_exists::<PictureOnly>)),
+    );
+}
+
+/// The model alone, no panels: a picture for the class report.
+#[derive(Resource)]
+pub struct PictureOnly;

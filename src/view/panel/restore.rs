@@ -1,0 +1,37 @@
+//! After a crash or a killed session: the corrections kept, and whether to go on from them.
+
+use super::widgets::how_long_ago;
+use crate::editing::autosave::{Restore, RestoreOffer};
+use crate::text::lang::Texts;
+use bevy::prelude::*;
+use bevy_egui::{EguiContexts, egui};
+
+pub(super) fn show_restore_offer(
+    mut contexts: EguiContexts,
+    offer: Option<Res<RestoreOffer>>,
+    texts: Res<Texts>,
+    mut answers: MessageWriter<Restore>,
+) -> Result {
+    let Some(offer) = offer else { return Ok(()) };
+    let ctx = contexts.ctx_mut()?;
+    egui::Window::new(texts.get("restore_title"))
+        .anchor(egui::Align2::CENTER_TOP, [0.0, 40.0])
+        .collapsible(false)
+        .resizable(false)
+        .show(ctx, |ui| {
+            let n = offer.saved.history.corrections().count();
+            ui.label(
+                texts
+                    .fill("restore_text", &[("n", n.to_string()), ("when", how_long_ago(&texts, offer.minutes_ago()))]),
+            );
+            ui.horizontal(|ui| {
+                if ui.button(texts.get("restore_accept")).clicked() {
+                    answers.write(Restore::Accept);
+                }
+                if ui.button(texts.get("restore_decline")).clicked() {
+                    answers.write(Restore::Decline);
+                }
+            });
+        });
+    Ok(())
+}
