@@ -15,7 +15,8 @@ const LAYERS: &[&[&str]] = &[
     &["input"],
     &["steps::step"],
     &["steps::connectedness", "steps::balance", "steps::strength", "steps::suggestions", "steps::export"],
-    &["steps::gate"],
+    // `steps` itself gathers the steps' plugins, gate's included.
+    &["steps::gate", "steps"],
     &["editing"],
     &["view"],
     &["crate"],
@@ -111,7 +112,8 @@ fn paths_used(module: &str, source: &str) -> Vec<String> {
         {
             continue;
         }
-        let path: String = code[at + 7..].chars().take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':').collect();
+        let path: String =
+            code[at + 7..].chars().take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':').collect();
         used.push(path.trim_end_matches(':').to_owned());
     }
     used
@@ -120,7 +122,11 @@ fn paths_used(module: &str, source: &str) -> Vec<String> {
 /// The module a path names: its longest prefix that is a module, or the crate's root.
 fn module_named(path: &str, modules: &BTreeMap<String, String>) -> String {
     let parts: Vec<&str> = path.split("::").collect();
-    (1..=parts.len()).rev().map(|n| parts[..n].join("::")).find(|m| modules.contains_key(m)).unwrap_or_else(|| "crate".to_owned())
+    (1..=parts.len())
+        .rev()
+        .map(|n| parts[..n].join("::"))
+        .find(|m| modules.contains_key(m))
+        .unwrap_or_else(|| "crate".to_owned())
 }
 
 /// Each module and the modules it uses (itself and its own children left out).
@@ -210,7 +216,10 @@ fn the_reader_finds_uses_of_every_kind() {
     assert_eq!(paths_used("view::paint", source), ["view::x::Y", "model::current::A", "steps::step::Step", "run_app"]);
     // A reversed import is caught, naming both files.
     let uses = BTreeMap::from([("model::load".to_owned(), BTreeSet::from(["view::camera".to_owned()]))]);
-    assert_eq!(against_the_layers(&uses), ["src/model/load(.rs|/mod.rs) uses src/view/camera(.rs|/mod.rs), a layer below it"]);
+    assert_eq!(
+        against_the_layers(&uses),
+        ["src/model/load(.rs|/mod.rs) uses src/view/camera(.rs|/mod.rs), a layer below it"]
+    );
     let circle = BTreeMap::from([
         ("steps::balance::a".to_owned(), BTreeSet::from(["steps::balance::b".to_owned()])),
         ("steps::balance::b".to_owned(), BTreeSet::from(["steps::balance::a".to_owned()])),

@@ -77,7 +77,11 @@ mod tests {
 
     #[test]
     fn strength_goes_from_red_through_yellow_to_green() {
-        let colours = strength_colours(&[Some(0.5), Some(1.0), Some(2.0), Some(9.0), None]);
-        assert_eq!(colours, vec![BREAKS, JUST_STRONG_ENOUGH, STRONG, STRONG, STRONG]);
+        let colours = strength_colours(&[Some(0.5), Some(0.75), Some(1.0), Some(2.0), Some(9.0), None]);
+        let halfway = [0, 1, 2].map(|i| (BREAKS[i] + JUST_STRONG_ENOUGH[i]) / 2.0);
+        let wanted = [BREAKS, halfway, JUST_STRONG_ENOUGH, STRONG, STRONG, STRONG];
+        for (colour, wanted) in colours.iter().zip(wanted) {
+            assert!(colour.iter().zip(wanted).all(|(c, w)| (c - w).abs() < 1e-6), "{colours:?}");
+        }
     }
 }

@@ -176,7 +176,7 @@ fn a_controller_draws_a_strut_and_undo_takes_it_back() {
     app.world_mut().write_message(Edit::Undo);
     app.update();
     let current = app.world().resource::<CurrentModel>();
-    assert_eq!((current.revision(), &current.model()), (3, &original), "undo restores the model exactly");
+    assert_eq!((current.revision(), current.model()), (3, &original), "undo restores the model exactly");
     assert!(app.world().resource::<Corrections>().history.can_redo());
 }
 
@@ -422,10 +422,10 @@ fn the_stick_pushed_left_undoes_and_right_redoes_once_per_push() {
     };
     push(&mut app, -1.0);
     push(&mut app, -1.0);
-    assert_eq!(app.world().resource::<CurrentModel>().model(), original, "one undo for one push held");
+    assert_eq!(app.world().resource::<CurrentModel>().model(), &original, "one undo for one push held");
     push(&mut app, 0.0);
     push(&mut app, 1.0);
-    assert_eq!(app.world().resource::<CurrentModel>().model(), corrected, "redo on the right");
+    assert_eq!(app.world().resource::<CurrentModel>().model(), &corrected, "redo on the right");
 }
 
 #[test]
@@ -571,7 +571,7 @@ fn an_app_dropped_mid_session_offers_its_corrections_back_undoable_and_declining
     assert_eq!(offer.saved.history.corrections().count(), 1);
     app.world_mut().write_message(Restore::Accept);
     app.update();
-    assert_eq!(app.world().resource::<CurrentModel>().model(), corrected, "restored as it was");
+    assert_eq!(app.world().resource::<CurrentModel>().model(), &corrected, "restored as it was");
     assert!(app.world().resource::<Corrections>().history.can_undo(), "and the strut can be undone");
     assert!(app.world().get_resource::<RestoreOffer>().is_none());
 
@@ -653,7 +653,7 @@ fn kill_a_session_and_restore(delay: Duration) {
     assert_eq!(offer.saved.model, replayed, "the model of revision {revision}");
     app.world_mut().write_message(Restore::Accept);
     app.update();
-    assert_eq!(app.world().resource::<CurrentModel>().model(), replayed, "restored");
+    assert_eq!(app.world().resource::<CurrentModel>().model(), &replayed, "restored");
 }
 
 /// The child's part: edits and reports each edit once its autosave is on disk, until killed.
@@ -689,5 +689,5 @@ fn a_model_over_the_triangle_limit_is_refused_with_the_reason_and_the_model_in_h
         LoadStatus::Failed { message, .. } => assert!(message.contains("72 triangles, more than the 30"), "{message}"),
         other => panic!("not refused: {other:?}"),
     }
-    assert_eq!(app.world().resource::<CurrentModel>().model(), seesaw, "the model in hand is kept");
+    assert_eq!(app.world().resource::<CurrentModel>().model(), &seesaw, "the model in hand is kept");
 }

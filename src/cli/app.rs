@@ -16,8 +16,8 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
     let display = choose(choice, probe_runtime)?;
     window_display()?;
     eprintln!("{display}");
-    let profile = cli.profile.load()?;
-    let class_folders = cli.class.folders(&profile);
+    let profile = cli.session.profile.load()?;
+    let class_folders = cli.session.class_folders(&profile);
     Ok(crate::run_app(crate::AppPlugin {
         model: cli.model.unwrap_or_else(crate::sample_model_path),
         screenshot: cli.screenshot,
@@ -26,7 +26,7 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
         picture: cli.picture,
         profile,
         class_folders,
-        language: cli.language.language(),
+        language: cli.session.language.language(),
         headset: matches!(display, Display::Headset { .. }),
     }))
 }

@@ -1,8 +1,8 @@
 //! `printready doctor`: before a class, says in plain words what is ready and what is not: the
 //! OpenXR runtime and headset (and with `--xr-frames N` a real headset session of N frames), the
-//! graphics adapter, the Blocks save folder, the print profile and the ui's language.
+//! graphics adapter, the Blocks save folder, the print profile and the app's language.
 
-use super::{ClassArg, ERROR, LanguageArg, OK, ProfileArg, REJECTED};
+use super::{ERROR, OK, REJECTED, SessionArgs};
 use crate::input::controller::{Controller, Hand};
 use crate::input::headset::HeadsetSession;
 use crate::text::lang::Language;
@@ -28,17 +28,15 @@ pub struct DoctorArgs {
     #[arg(long, value_name = "N")]
     pub xr_frames: Option<u64>,
     #[command(flatten)]
-    pub class: ClassArg,
-    #[command(flatten)]
-    pub profile: ProfileArg,
-    #[command(flatten)]
-    pub language: LanguageArg,
+    pub session: SessionArgs,
 }
 
 pub(super) fn run(args: &DoctorArgs) -> Result<u8, String> {
-    let profile = args.profile.load()?;
-    let folders = args.class.folders(&profile);
-    let checkup = examine(&profile, args.profile.profile.clone(), folders, args.language.language(), args.xr_frames);
+    let session = &args.session;
+    let profile = session.profile.load()?;
+    let folders = session.class_folders(&profile);
+    let file = session.profile.profile.clone();
+    let checkup = examine(&profile, file, folders, session.language.language(), args.xr_frames);
     if args.json {
         let json = serde_json::json!({ "doctor": checkup });
         println!("{}", serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?);
@@ -121,7 +119,7 @@ pub struct ProfileCheck {
 pub fn examine(
     profile: &PrintProfile,
     profile_file: Option<PathBuf>,
-    model_folders: Vec<PathBuf>,
+    class_folders: Vec<PathBuf>,
     language: Language,
     xr_frames: Option<u64>,
 ) -> Checkup {
@@ -139,14 +137,14 @@ pub fn examine(
         (true, true) => Readiness::Headset,
         (false, true) => Readiness::FlatScreen,
     };
-    let models = find_models(&model_folders);
+    let models = find_models(&class_folders);
     let newest = models.first();
     Checkup {
         headset: HeadsetCheck { runtime, problem, session },
         window: WindowCheck { problem: display.as_ref().err().cloned(), display: display.ok() },
         graphics,
         blocks: BlocksCheck {
-            folders: model_folders.iter().map(|f| f.display().to_string()).collect(),
+            folders: class_folders.iter().map(|f| f.display().to_string()).collect(),
             models: models.len(),
             newest: newest.map(|m| m.path.display().to_string()),
             newest_minutes_ago: newest
@@ -263,12 +261,11 @@ fn check_session(
     exit.write(AppExit::Success);
 }
 
-impl Checkup {
-    /// What was found, in plain words, a line each.
-    pub fn lines(&self) -> Vec<String> {
+impl HeadsetCheck {
+    /// The runtime and its headset, or why there is none, and what a session reached.
+    fn lines(&self) -> Vec<String> {
         let mut lines = Vec::new();
-        let h = &self.headset;
-        match (&h.runtime, &h.problem) {
+        match (&self.runtime, &self.problem) {
             (Some(r), _) => lines.push(format!(
                 "Headset: {} reports \"{}\"; controllers bound: {}.",
                 r.runtime,
@@ -282,7 +279,7 @@ impl Checkup {
             (None, Some(why)) => lines.push(format!("Headset: none ({why}).")),
             (None, None) => {}
         }
-        if let Some(s) = &h.session {
+        if let Some(s) = &self.session {
             let controllers: Vec<String> = s
                 .controllers
                 .iter()
@@ -302,6 +299,14 @@ impl Checkup {
                 if controllers.is_empty() { "no controllers".to_owned() } else { controllers.join("; ") }
             ));
         }
+        lines
+    }
+}
+
+impl Checkup {
+    /// What was found, in plain words, a line each.
+    pub fn lines(&self) -> Vec<String> {
+        let mut lines = self.headset.lines();
         if let Some(display) = &self.window.display {
             lines.push(format!("Window: on the {display}."));
         }

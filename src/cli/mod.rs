@@ -14,9 +14,9 @@ use crate::steps::step::Step;
 use crate::text::lang::Language;
 use clap::{Args, Parser, Subcommand};
 use printready_core::PrintProfile;
-use printready_core::mesh::axes::UpAxis;
 use printready_core::io::import::ImportOptions;
 use printready_core::io::library::blocks_save_folders;
+use printready_core::mesh::axes::UpAxis;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -55,11 +55,7 @@ pub struct Cli {
     #[arg(long, requires = "screenshot")]
     pub picture: bool,
     #[command(flatten)]
-    pub class: ClassArg,
-    #[command(flatten)]
-    pub profile: ProfileArg,
-    #[command(flatten)]
-    pub language: LanguageArg,
+    pub session: SessionArgs,
     /// Keep to the flat screen even when a headset is there.
     #[arg(long, conflicts_with = "xr")]
     pub flat: bool,
@@ -133,18 +129,22 @@ impl LanguageArg {
     }
 }
 
-/// `--models`, for the app and the doctor.
+/// What a class's session takes, for the app and the doctor: its models, profile and language.
 #[derive(Args, Debug, Clone, Default)]
-pub struct ClassArg {
+pub struct SessionArgs {
     /// The class folder (Blocks' save folder, or the profile's `models_dir`, otherwise).
     #[arg(long = "models", value_name = "DIR")]
-    pub folder: Option<PathBuf>,
+    pub class_folder: Option<PathBuf>,
+    #[command(flatten)]
+    pub profile: ProfileArg,
+    #[command(flatten)]
+    pub language: LanguageArg,
 }
 
-impl ClassArg {
+impl SessionArgs {
     /// The class folders: the one given, the profile's `models_dir`, or Blocks' save folders.
-    fn folders(&self, profile: &PrintProfile) -> Vec<PathBuf> {
-        match self.folder.clone().or_else(|| profile.models_dir.clone()) {
+    fn class_folders(&self, profile: &PrintProfile) -> Vec<PathBuf> {
+        match self.class_folder.clone().or_else(|| profile.models_dir.clone()) {
             Some(dir) => vec![dir],
             None => blocks_save_folders(),
         }

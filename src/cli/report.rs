@@ -9,14 +9,14 @@ use super::{ERROR, LanguageArg, OK, ProfileArg, REJECTED, display};
 use crate::steps::step::Step;
 use crate::text::lang::{Language, Texts};
 use crate::text::words;
-use clap::Args;
 use base64::Engine;
+use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use printready_core::edit::suggestions::{Suggestion, suggest};
 use printready_core::io::export::{ExportFormat, export_solid, write_atomically};
 use printready_core::io::import::{ImportOptions, load_path};
 use printready_core::io::library::find_models;
 use printready_core::report::ModelReport;
-use printready_core::edit::suggestions::{Suggestion, suggest};
 use printready_core::{Model, PrintProfile, parallel};
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -336,6 +336,23 @@ fn page(rows: &[Row], folders: &[PathBuf], profile: &PrintProfile, t: &Texts, no
     html
 }
 
+/// What the child is to do: nothing, or the suggested fixes, or that no fix was found.
+fn what_to_do(checked: &Checked, profile: &PrintProfile, t: &Texts) -> String {
+    if checked.report.approved {
+        escape(t.get("report_ready"))
+    } else if checked.suggestions.is_empty() {
+        escape(t.get("report_no_fix"))
+    } else {
+        let scale = checked.model.print_scale(profile.target_size_mm);
+        let items: String = checked
+            .suggestions
+            .iter()
+            .map(|s| format!("<li>{}</li>", escape(&words::suggestion(t, s, scale))))
+            .collect();
+        format!("<ul>{items}</ul>")
+    }
+}
+
 fn table_row(row: &Row, profile: &PrintProfile, t: &Texts) -> String {
     let name = row.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
     let folder = row.path.parent().map_or_else(String::new, |p| p.display().to_string());
@@ -366,19 +383,7 @@ fn table_row(row: &Row, profile: &PrintProfile, t: &Texts) -> String {
         format!("<td><span class=\"{class}\">{mark}</span> {}</td>", escape(&said.unwrap_or_default()))
     };
     let [one_piece, stands, strong] = verdicts(r);
-    let todo = if r.approved {
-        escape(t.get("report_ready"))
-    } else if checked.suggestions.is_empty() {
-        escape(t.get("report_no_fix"))
-    } else {
-        let scale = checked.model.print_scale(profile.target_size_mm);
-        let items: String = checked
-            .suggestions
-            .iter()
-            .map(|s| format!("<li>{}</li>", escape(&words::suggestion(t, s, scale))))
-            .collect();
-        format!("<ul>{items}</ul>")
-    };
+    let todo = what_to_do(checked, profile, t);
     let size = r.model.as_ref().map_or_else(String::new, |m| {
         format!(
             "{:.0} × {:.0} × {:.0} mm<br><span class=\"small\">{} {}</span>",

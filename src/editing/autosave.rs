@@ -1,6 +1,6 @@
 //! The autosave: after every correction, undo or redo, the corrected model and its history
 //! are written to `.printready/NAME.autosave.json` beside the original (never over it; the
-//! browser and the class report leave that folder out), atomically and in the background. Opening
+//! Models window and the class report leave that folder out), atomically and in the background. Opening
 //! a model that has one offers to restore it, so a crash or a killed process loses no correction.
 
 use super::history::Corrections;

@@ -54,7 +54,13 @@ pub fn build_mesh(model: &Model) -> Mesh {
 
 /// The material every model mesh is drawn with: its colours are the mesh's own.
 pub fn model_material() -> StandardMaterial {
-    StandardMaterial { base_color: Color::WHITE, perceptual_roughness: 0.8, double_sided: true, cull_mode: None, ..default() }
+    StandardMaterial {
+        base_color: Color::WHITE,
+        perceptual_roughness: 0.8,
+        double_sided: true,
+        cull_mode: None,
+        ..default()
+    }
 }
 
 fn show_model(

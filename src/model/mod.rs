@@ -12,5 +12,12 @@ pub mod placement;
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_plugins((current::plugin, background::plugin, load::plugin, placement::plugin, mesh::plugin, library::plugin));
+    app.add_plugins((
+        current::plugin,
+        background::plugin,
+        load::plugin,
+        placement::plugin,
+        mesh::plugin,
+        library::plugin,
+    ));
 }

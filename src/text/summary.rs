@@ -5,8 +5,8 @@
 use printready_core::PrintProfile;
 use printready_core::analysis::balance::Balance;
 use printready_core::analysis::connectedness::{Connectedness, WeakJointKind};
-use printready_core::report::{ModelFacts, ModelReport};
 use printready_core::analysis::strength::Strength;
+use printready_core::report::{ModelFacts, ModelReport};
 use printready_core::volume::union::Repairs;
 
 /// A few lines for a person: what the model is and what is wrong with it, against the profile
@@ -49,7 +49,10 @@ fn surface(m: &ModelFacts) -> String {
     let mut out = if m.closed {
         "  surface: closed\n".to_owned()
     } else {
-        format!("  surface: not closed ({} boundary edges, {} non-manifold edges)\n", m.boundary_edges, m.nonmanifold_edges)
+        format!(
+            "  surface: not closed ({} boundary edges, {} non-manifold edges)\n",
+            m.boundary_edges, m.nonmanifold_edges
+        )
     };
     let c = &m.cleanup;
     let cleaned = [

@@ -1,11 +1,11 @@
-//! What the analyses found, in a child's words (the ui's language): the panel says it, and the
+//! What the analyses found, in a child's words (the app's language): the panel says it, and the
 //! class report writes it, from the same figures.
 
 use super::lang::Texts;
 use printready_core::analysis::balance::Balance;
 use printready_core::analysis::connectedness::Connectedness;
-use printready_core::edit::corrections::Correction;
 use printready_core::analysis::strength::Strength;
+use printready_core::edit::corrections::Correction;
 use printready_core::edit::suggestions::{Concern, Suggestion};
 
 fn one_decimal(x: f64) -> String {

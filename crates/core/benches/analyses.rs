@@ -7,17 +7,17 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec3;
+use printready_core::PrintProfile;
 use printready_core::analysis::balance;
 use printready_core::analysis::connectedness::{self, as_modelled};
+use printready_core::analysis::{strength, thesis_weakness};
 use printready_core::io::import::{ImportOptions, load_path};
+use printready_core::mesh::axes::UpAxis;
 use printready_core::mesh::model::{Model, RawMesh};
 use printready_core::volume::sections::{Side, Slicer};
 use printready_core::volume::solid::Solid;
-use printready_core::volume::union::union_of_shells;
-use printready_core::PrintProfile;
-use printready_core::mesh::axes::UpAxis;
-use printready_core::analysis::{strength, thesis_weakness};
 use printready_core::volume::thickness;
+use printready_core::volume::union::union_of_shells;
 use std::path::PathBuf;
 use std::time::Duration;
 

@@ -2,13 +2,13 @@
 
 use crate::analysis::balance::{self, Balance};
 use crate::analysis::connectedness::{self, Connectedness};
+use crate::analysis::strength::{self, Strength};
 use crate::edit::corrections::Correction;
+use crate::edit::suggestions::{self, Suggestion};
 use crate::io::import::{ImportError, Loaded};
 use crate::mesh::model::{Cleanup, Model};
 use crate::profile::PrintProfile;
 use crate::volume::solid::Solid;
-use crate::analysis::strength::{self, Strength};
-use crate::edit::suggestions::{self, Suggestion};
 use serde::Serialize;
 
 /// Facts about the model as read and cleaned.

@@ -4,10 +4,10 @@
 //! copied into the repository. Absent, the test says so and passes, except under CI.
 
 use printready_core::PrintProfile;
-use printready_core::mesh::axes::UpAxis;
 use printready_core::io::import::{ImportOptions, load_path, read_raw_path};
-use printready_core::report::ModelFacts;
+use printready_core::mesh::axes::UpAxis;
 use printready_core::mesh::topology::Topology;
+use printready_core::report::ModelFacts;
 use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};

@@ -3,10 +3,10 @@
 mod common;
 
 use common::{blocks_obj, cuboid, load};
-use printready_core::io::import::{ImportOptions, load_bytes, load_path};
-use printready_core::volume::solid::Solid;
 use printready_core::analysis::strength::{self, SectionLoad};
 use printready_core::analysis::thesis_weakness;
+use printready_core::io::import::{ImportOptions, load_bytes, load_path};
+use printready_core::volume::solid::Solid;
 use printready_core::{Model, PrintProfile};
 use std::f64::consts::TAU;
 use std::path::Path;

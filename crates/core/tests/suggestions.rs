@@ -3,11 +3,11 @@
 //! safety factor, thickening leaves fewer walls too thin (or the thinnest thicker). On the bundled test models in every run; on the corpus with `--ignored`
 //! (`cargo make suggestions`), which prints the counts.
 
+use printready_core::analysis::{balance, connectedness, strength};
 use printready_core::edit::corrections::{Correction, History};
+use printready_core::edit::suggestions::{Concern, suggest};
 use printready_core::io::import::{ImportOptions, load_path};
 use printready_core::volume::solid::Solid;
-use printready_core::edit::suggestions::{Concern, suggest};
-use printready_core::analysis::{balance, connectedness, strength};
 use printready_core::{Model, PrintProfile};
 use std::path::{Path, PathBuf};
 

@@ -6,9 +6,9 @@
 //! changed the model, an undo that does not give the model back, a union with open edges.
 
 use printready_core::edit::corrections::{Correction, History};
+use printready_core::edit::suggestions::suggest;
 use printready_core::io::import::{ImportError, ImportOptions, Loaded, load_bytes, load_path};
 use printready_core::report::{ModelFacts, ModelReport};
-use printready_core::edit::suggestions::suggest;
 use printready_core::volume::union::union_of_shells;
 use printready_core::{Model, PrintProfile};
 use std::sync::LazyLock;

@@ -13,7 +13,8 @@ pub(super) fn plugin(app: &mut App) {
 fn delete_component(mut ended: MessageReader<GestureEnded>, target: Target, mut edits: MessageWriter<Edit>) {
     let (Some(current), Some(placement)) = (&target.current, &target.placement) else { return };
     for GestureEnded { gesture, .. } in ended.read().filter(|e| e.tool == Tool::Delete) {
-        let clicked = placement.nearest_triangle(gesture.start, REACH_M).filter(|&t| t < current.model().triangles.len());
+        let clicked =
+            placement.nearest_triangle(gesture.start, REACH_M).filter(|&t| t < current.model().triangles.len());
         edits.write_batch(clicked.map(|triangle| Edit::Apply(Correction::DeleteComponent { triangle })));
     }
 }

@@ -14,6 +14,9 @@ pub mod thicken;
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_plugins((gesture::plugin, strut::plugin, thicken::plugin, delete_component::plugin))
-        .add_plugins((draft::plugin, pedestal::plugin, flatten_ground::plugin));
+    app.add_plugins((gesture::plugin, strut::plugin, thicken::plugin, delete_component::plugin)).add_plugins((
+        draft::plugin,
+        pedestal::plugin,
+        flatten_ground::plugin,
+    ));
 }

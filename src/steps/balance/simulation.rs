@@ -500,7 +500,8 @@ mod tests {
             let up = facts["up"].as_str().unwrap().parse().unwrap();
             let Ok(loaded) = load_path(&dir.join(name), &ImportOptions { up: Some(up) }) else { continue };
             let model = loaded.model;
-            let balance = printready_core::analysis::balance::analyse(&model, &Solid::build(&model, &profile), &profile);
+            let balance =
+                printready_core::analysis::balance::analyse(&model, &Solid::build(&model, &profile), &profile);
             let Some(outcome) =
                 DroppedModel::new(&model, &balance, &profile).and_then(|d| simulate(d, Start::Upright, 3.0))
             else {

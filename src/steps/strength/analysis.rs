@@ -55,7 +55,9 @@ fn finish_analysis(
     {
         let (model, result) = (current.model().clone(), result.clone());
         let scale = model.print_scale(profile.0.target_size_mm);
-        colouring.start(*revision, *threads, move || palette::strength_colours(&result.triangle_safety_factors(&model, scale)));
+        colouring.start(*revision, *threads, move || {
+            palette::strength_colours(&result.triangle_safety_factors(&model, scale))
+        });
     }
     if colouring.finish(Some(current.revision()))
         && let Some((revision, painted)) = colouring.result.take()

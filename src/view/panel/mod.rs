@@ -13,7 +13,8 @@ pub(super) fn plugin(app: &mut App) {
     crate::third_party::egui::plugin(app);
     app.add_systems(
         EguiPrimaryContextPass,
-        (steps::show_panel, models::show_models, restore::show_restore_offer).run_if(not(resource_exists::<PictureOnly>)),
+        (steps::show_panel, models::show_models, restore::show_restore_offer)
+            .run_if(not(resource_exists::<PictureOnly>)),
     );
 }
 

@@ -28,7 +28,7 @@ use printready_core::edit::suggestions::Concern;
 
 /// What the analyses of the current model say.
 #[derive(SystemParam)]
-struct Analyses<'w> {
+pub(super) struct Analyses<'w> {
     profile: Res<'w, Profile>,
     connectedness: Res<'w, ConnectednessAnalysis>,
     connectedness_first: Res<'w, ConnectednessFirstLook>,
@@ -71,7 +71,7 @@ impl Analyses<'_> {
 
 /// The corrections made, the tool in hand, and the ways to ask for more.
 #[derive(SystemParam)]
-struct Editing<'w> {
+pub(super) struct Editing<'w> {
     corrections: Res<'w, Corrections>,
     tool: ResMut<'w, Tool>,
     edits: MessageWriter<'w, Edit>,

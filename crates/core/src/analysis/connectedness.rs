@@ -8,13 +8,13 @@
 //! splits a piece in two. (The thickness field flags every thin place, wedge tips and plate rims
 //! too; only a thin place that holds two thick parts together is a joint.)
 
-use crate::spatial::bvh::TriangleTree;
-use crate::spatial::contact::{ContactKind, triangle_contact};
 use crate::mesh::model::Model;
 use crate::numbers::round_point;
 use crate::profile::PrintProfile;
-use crate::volume::solid::{Solid, winding_number};
+use crate::spatial::bvh::TriangleTree;
+use crate::spatial::contact::{ContactKind, triangle_contact};
 use crate::spatial::union_find::UnionFind;
+use crate::volume::solid::{Solid, winding_number};
 use glam::DVec3;
 use rstar::{AABB, RTree, primitives::GeomWithData, primitives::Rectangle};
 use serde::Serialize;

@@ -15,14 +15,14 @@
 //!
 //! The verdict: no thin region, and a safety factor of at least 1 everywhere.
 
+use crate::analysis::thesis_weakness::{self, ThesisWeakness};
 use crate::mesh::model::Model;
 use crate::numbers::{round_point, round_significant, round_to};
 use crate::profile::PrintProfile;
+use crate::spatial::union_find::UnionFind;
 use crate::volume::sections::{Cut, Region, Section, Side, Slicer, in_plane_axes};
 use crate::volume::solid::Solid;
-use crate::analysis::thesis_weakness::{self, ThesisWeakness};
 use crate::volume::thickness;
-use crate::spatial::union_find::UnionFind;
 use glam::{DVec2, DVec3};
 use serde::Serialize;
 
@@ -119,7 +119,6 @@ impl Strength {
             })
             .collect()
     }
-
 }
 
 /// Runs the strength analysis.

@@ -4,11 +4,11 @@
 
 use crate::analysis::balance::{self, Balance};
 use crate::analysis::connectedness::Connectedness;
+use crate::analysis::strength::{self, Strength};
 use crate::edit::corrections::{Correction, History};
 use crate::mesh::model::Model;
 use crate::profile::PrintProfile;
 use crate::volume::solid::Solid;
-use crate::analysis::strength::{self, Strength};
 use crate::volume::thickness;
 use glam::DVec3;
 use rstar::RTree;

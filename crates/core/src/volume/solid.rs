@@ -7,8 +7,8 @@
 //! zero thickness and duplicate triangles are left out (the model has removed them).
 
 use crate::mesh::model::Model;
-use crate::profile::PrintProfile;
 use crate::mesh::topology::{EdgeTable, closed_shells, shells};
+use crate::profile::PrintProfile;
 use glam::{DVec2, DVec3};
 use std::sync::OnceLock;
 
@@ -158,6 +158,13 @@ impl Solid {
                 }
             });
         }
+        self.fill_closed(&mut crossings, nudge);
+        self.fill_open(open_triangles, &mut open_crossings, nudge);
+    }
+
+    /// Fills each column by the nonzero winding rule over the closed shells' crossings, counting
+    /// where shells overlap.
+    fn fill_closed(&mut self, crossings: &mut [Vec<(f64, i32)>], nudge: f64) {
         for (column, list) in crossings.iter_mut().enumerate() {
             if list.is_empty() {
                 continue;
@@ -182,6 +189,11 @@ impl Solid {
                 }
             }
         }
+    }
+
+    /// Fills the stretches of each column between open shells' crossings whose middle the open
+    /// surface winds around (generalised winding number at least a half).
+    fn fill_open(&mut self, open_triangles: Vec<[DVec3; 3]>, open_crossings: &mut [Vec<f64>], nudge: f64) {
         let open_surface = WindingClusters::new(open_triangles, 4.0 * self.cell_mm.max(1.0));
         for (column, list) in open_crossings.iter_mut().enumerate() {
             if list.len() < 2 {

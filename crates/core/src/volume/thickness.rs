@@ -7,9 +7,9 @@
 //! to the inward normal: on a plate every ray then gives the plate's thickness, where a plain
 //! average of lengths would overstate it.
 
-use crate::spatial::bvh::TriangleTree;
 use crate::mesh::model::Model;
 use crate::profile::PrintProfile;
+use crate::spatial::bvh::TriangleTree;
 use glam::DVec3;
 use std::collections::HashMap;
 

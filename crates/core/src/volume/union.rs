@@ -36,9 +36,9 @@
 //! ```
 
 use crate::mesh::axes::UpAxis;
-use crate::spatial::bvh::TriangleTree;
 use crate::mesh::model::{Model, RawMesh};
 use crate::profile::PrintProfile;
+use crate::spatial::bvh::TriangleTree;
 use crate::spatial::union_find::UnionFind;
 use glam::DVec3;
 use manifold_rust::manifold::Manifold;
@@ -82,7 +82,6 @@ pub struct Repairs {
     /// Hollows sealed inside the model, filled: nobody sees them, and a slicer takes each for a part.
     pub hollows_filled: usize,
 }
-
 
 /// Bodies closer than this at print size are joined. PrusaSlicer closes gaps up to twice its
 /// slice closing radius (0.049 mm) in every layer anyway; closing them in the file makes the
