@@ -36,8 +36,8 @@ fn layer_of(module: &str) -> Option<usize> {
 }
 
 /// Every module of the crate (`a::b` for `src/a/b.rs` or `src/a/b/mod.rs`; `crate` for `lib.rs`)
-/// and its source.
-fn modules(src: &Path) -> BTreeMap<String, String> {
+/// with its file and source.
+fn modules(src: &Path) -> BTreeMap<String, (String, String)> {
     let mut found = BTreeMap::new();
     let mut folders = vec![src.to_path_buf()];
     while let Some(folder) = folders.pop() {
@@ -55,7 +55,8 @@ fn modules(src: &Path) -> BTreeMap<String, String> {
                 [folder @ .., last] if last == "mod" => folder.join("::"),
                 all => all.join("::"),
             };
-            found.insert(module, std::fs::read_to_string(&entry).unwrap());
+            let file = format!("src/{}", entry.strip_prefix(src).unwrap().display());
+            found.insert(module, (file, std::fs::read_to_string(&entry).unwrap()));
         }
     }
     found
@@ -83,10 +84,11 @@ fn expand(path: &str) -> Vec<String> {
 }
 
 /// The paths a module's source names in the crate: its `use` items and inline `crate::` paths,
-/// with `super::` made absolute. Comments and tests are left out.
+/// with `super::` made absolute. Comments, attributes and tests are left out.
 fn paths_used(module: &str, source: &str) -> Vec<String> {
     let code = source.split("#[cfg(test)]").next().unwrap_or(source);
-    let code: String = code.lines().filter(|l| !l.trim_start().starts_with("//")).collect::<Vec<_>>().join("\n");
+    let is_code = |l: &&str| !l.trim_start().starts_with("//") && !l.trim_start().starts_with("#[");
+    let code: String = code.lines().filter(is_code).collect::<Vec<_>>().join("\n");
     let parent = module.rsplit_once("::").map_or("", |(p, _)| p);
     let mut used = Vec::new();
     for statement in code.split(';') {
@@ -120,7 +122,7 @@ fn paths_used(module: &str, source: &str) -> Vec<String> {
 }
 
 /// The module a path names: its longest prefix that is a module, or the crate's root.
-fn module_named(path: &str, modules: &BTreeMap<String, String>) -> String {
+fn module_named<T>(path: &str, modules: &BTreeMap<String, T>) -> String {
     let parts: Vec<&str> = path.split("::").collect();
     (1..=parts.len())
         .rev()
@@ -130,14 +132,13 @@ fn module_named(path: &str, modules: &BTreeMap<String, String>) -> String {
 }
 
 /// Each module and the modules it uses (itself and its own children left out).
-fn uses(src: &Path) -> BTreeMap<String, BTreeSet<String>> {
-    let modules = modules(src);
+fn uses(modules: &BTreeMap<String, (String, String)>) -> BTreeMap<String, BTreeSet<String>> {
     modules
         .iter()
-        .map(|(module, source)| {
+        .map(|(module, (_, source))| {
             let used = paths_used(module, source)
                 .iter()
-                .map(|p| module_named(p, &modules))
+                .map(|p| module_named(p, modules))
                 .filter(|m| m != module && !m.starts_with(&format!("{module}::")))
                 .collect();
             (module.clone(), used)
@@ -145,26 +146,17 @@ fn uses(src: &Path) -> BTreeMap<String, BTreeSet<String>> {
         .collect()
 }
 
-/// A module's file, for the messages.
-fn file(module: &str) -> String {
-    match module {
-        "crate" => "src/lib.rs".to_owned(),
-        m => format!("src/{}(.rs|/mod.rs)", m.replace("::", "/")),
-    }
-}
-
-/// Every use against the layers, as "A uses B, a layer below it".
-fn against_the_layers(uses: &BTreeMap<String, BTreeSet<String>>) -> Vec<String> {
+/// Every use against the layers: the module, and the one it uses that is in a layer below it (or
+/// itself alone when it is in no layer).
+fn against_the_layers(uses: &BTreeMap<String, BTreeSet<String>>) -> Vec<(String, String)> {
     let mut wrong = Vec::new();
     for (module, used) in uses {
         let Some(rank) = layer_of(module) else {
-            wrong.push(format!("{} is in no layer of LAYERS", file(module)));
+            wrong.push((module.clone(), module.clone()));
             continue;
         };
-        for other in used {
-            if layer_of(other).is_some_and(|r| r > rank) {
-                wrong.push(format!("{} uses {}, a layer below it", file(module), file(other)));
-            }
+        for other in used.iter().filter(|other| layer_of(other).is_some_and(|r| r > rank)) {
+            wrong.push((module.clone(), other.clone()));
         }
     }
     wrong
@@ -193,16 +185,29 @@ fn a_cycle(uses: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
     uses.keys().find_map(|m| visit(m, uses, &mut Vec::new(), &mut done))
 }
 
+/// The crate's modules, and the file of each for the messages.
+fn the_crate() -> (BTreeMap<String, BTreeSet<String>>, impl Fn(&str) -> String) {
+    let modules = modules(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"));
+    let uses = uses(&modules);
+    (uses, move |m: &str| modules.get(m).map_or_else(|| m.to_owned(), |(file, _)| file.clone()))
+}
+
 #[test]
 fn each_module_uses_only_its_layer_and_those_above() {
-    let uses = uses(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"));
-    let wrong = against_the_layers(&uses);
+    let (uses, file) = the_crate();
+    let wrong: Vec<String> = against_the_layers(&uses)
+        .into_iter()
+        .map(|(module, other)| match module == other {
+            true => format!("{} is in no layer of LAYERS", file(&module)),
+            false => format!("{} uses {}, a layer below it", file(&module), file(&other)),
+        })
+        .collect();
     assert!(wrong.is_empty(), "against the layers:\n{}", wrong.join("\n"));
 }
 
 #[test]
 fn no_modules_use_each_other_in_a_circle() {
-    let uses = uses(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"));
+    let (uses, file) = the_crate();
     if let Some(cycle) = a_cycle(&uses) {
         let files: Vec<String> = cycle.iter().map(|m| file(m)).collect();
         panic!("a cycle: {}", files.join(" uses "));
@@ -212,14 +217,14 @@ fn no_modules_use_each_other_in_a_circle() {
 #[test]
 fn the_reader_finds_uses_of_every_kind() {
     assert_eq!(expand("a::{b, c::{d, e}}"), ["a::b", "a::c::d", "a::c::e"]);
-    let source = "use super::x::Y;\nuse crate::{model::current::A, steps::step::Step};\nfn f() { crate::run_app(); }\n";
-    assert_eq!(paths_used("view::paint", source), ["view::x::Y", "model::current::A", "steps::step::Step", "run_app"]);
-    // A reversed import is caught, naming both files.
-    let uses = BTreeMap::from([("model::load".to_owned(), BTreeSet::from(["view::camera".to_owned()]))]);
+    let source = "use super::x::Y;\nuse crate::{model::current::A, steps::step::Step};\n#[allow(unused)]\npub(crate) use crate::view::V;\nfn f() { crate::run_app(); }\n";
     assert_eq!(
-        against_the_layers(&uses),
-        ["src/model/load(.rs|/mod.rs) uses src/view/camera(.rs|/mod.rs), a layer below it"]
+        paths_used("view::paint", source),
+        ["view::x::Y", "model::current::A", "steps::step::Step", "view::V", "run_app"]
     );
+    // A reversed import is caught, naming both modules.
+    let uses = BTreeMap::from([("model::load".to_owned(), BTreeSet::from(["view::camera".to_owned()]))]);
+    assert_eq!(against_the_layers(&uses), [("model::load".to_owned(), "view::camera".to_owned())]);
     let circle = BTreeMap::from([
         ("steps::balance::a".to_owned(), BTreeSet::from(["steps::balance::b".to_owned()])),
         ("steps::balance::b".to_owned(), BTreeSet::from(["steps::balance::a".to_owned()])),
