@@ -241,6 +241,41 @@ fn the_stepper_refuses_a_rejected_step_and_advances_on_an_approved_one() {
     }
 }
 
+/// The seesaw at the export step, a strut drawn in the air above it, undone and redone: each
+/// time a check rejects it the child is back at that check; approved again, the child stays there.
+#[test]
+fn a_step_that_stops_approving_takes_the_child_back_to_it() {
+    let mut app = create_app(printready::sample_model_path());
+    run_until_idle(&mut app);
+    for step in [Step::Connectedness, Step::Balance, Step::Strength, Step::Export] {
+        app.world_mut().write_message(GoTo(step));
+        app.update();
+    }
+    assert_eq!(*app.world().resource::<Step>(), Step::Export);
+    let step_after = |app: &mut App, edit: Edit| {
+        app.world_mut().write_message(edit);
+        app.update();
+        run_until_idle(app);
+        *app.world().resource::<Step>()
+    };
+    let in_the_air =
+        Correction::AddStrut { from: DVec3::new(-10.0, 80.0, 0.0), to: DVec3::new(10.0, 80.0, 0.0), radius: 1.5 };
+    assert_eq!(step_after(&mut app, Edit::Apply(in_the_air)), Step::Connectedness, "a piece floats: not ready");
+    assert_eq!(step_after(&mut app, Edit::Undo), Step::Connectedness, "approved again, the child goes on by hand");
+    app.world_mut().write_message(GoTo(Step::Export));
+    app.update();
+    assert_eq!(*app.world().resource::<Step>(), Step::Export);
+    assert_eq!(step_after(&mut app, Edit::Redo), Step::Connectedness, "a redo that breaks it, too");
+}
+
+#[test]
+fn a_rejected_model_opened_at_the_export_step_is_taken_to_the_check_it_fails() {
+    let mut app = create_app(asset("floating-roof.obj"));
+    app.insert_resource(Step::Export);
+    run_until_idle(&mut app);
+    assert_eq!(*app.world().resource::<Step>(), Step::Connectedness);
+}
+
 #[test]
 fn export_saves_the_print_beside_the_model() {
     let dir = tempfile::tempdir().unwrap();

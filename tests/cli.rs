@@ -295,6 +295,16 @@ fn simulate_json_says_what_falls_over_which_edge_in_the_schema() {
 }
 
 #[test]
+fn simulate_refuses_seconds_it_cannot_be_asked_for() {
+    for seconds in ["1e9", "61", "0", "nan"] {
+        let out = printready(&["simulate", &sample(), "--seconds", seconds]);
+        assert_eq!(out.status.code(), Some(2), "--seconds {seconds}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("--seconds must be more than 0 and at most 60"), "{seconds}: {err}");
+    }
+}
+
+#[test]
 fn doctor_without_a_runtime_says_the_flat_screen_only_in_the_schema() {
     let models = asset("");
     let out = Command::new(env!("CARGO_BIN_EXE_printready"))

@@ -10,11 +10,14 @@ use printready_core::volume::solid::Solid;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
+/// The longest simulation asked for: a fall is over in a few seconds, and each second is 60 steps.
+const MOST_SECONDS: f32 = 60.0;
+
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
     #[arg(required = true, value_name = "MODEL")]
     pub models: Vec<PathBuf>,
-    /// Simulated seconds.
+    /// Simulated seconds, at most 60.
     #[arg(long, default_value_t = 3.0, value_name = "S")]
     pub seconds: f32,
     /// Tilt each model over its tipping edge by a little less than its tipping angle first.
@@ -73,8 +76,8 @@ fn simulate_one(path: &Path, args: &SimulateArgs, profile: &PrintProfile) -> Sim
 
 pub(super) fn run(args: &SimulateArgs) -> Result<u8, String> {
     let profile = args.options.profile()?;
-    if !(args.seconds.is_finite() && args.seconds > 0.0) {
-        return Err(format!("--seconds must be a positive number, not {}", args.seconds));
+    if !(args.seconds > 0.0 && args.seconds <= MOST_SECONDS) {
+        return Err(format!("--seconds must be more than 0 and at most {MOST_SECONDS}, not {}", args.seconds));
     }
     let simulated: Vec<Simulated> = args.models.iter().map(|path| simulate_one(path, args, &profile)).collect();
     if args.json {

@@ -1,6 +1,7 @@
 //! The step gate: whether each step approves the current revision, and the one place the step the
 //! child is at changes. The next step opens only when every step before it approves the model;
-//! going back is always allowed; another model starts at the import.
+//! going back is always allowed; a step that stops approving (after an undo, or when Blocks saves
+//! a broken version) takes the child back to it; another model starts at the import.
 
 use super::balance::analysis::BalanceAnalysis;
 use super::connectedness::ConnectednessAnalysis;
@@ -15,7 +16,8 @@ use bevy::prelude::*;
 use std::path::PathBuf;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_message::<GoTo>().add_systems(Update, (start_over, go_to_step).chain().in_set(AppSystems::Change));
+    app.add_message::<GoTo>()
+        .add_systems(Update, (start_over, go_to_step, follow_verdicts).chain().in_set(AppSystems::Change));
 }
 
 /// Asks to go to a step: granted when every step before it approves the current model.
@@ -40,7 +42,18 @@ impl Verdicts<'_> {
             Step::Connectedness => self.connectedness.current(revision).map(|c| c.approved),
             Step::Balance => self.balance.current(revision).map(|b| b.approved),
             Step::Strength => self.strength.current(revision).map(|s| s.approved),
-            Step::Export => Some(true),
+            Step::Export => self.all_checks(),
+        }
+    }
+
+    /// The three checks together: rejected when one rejects, approved when all approve, `None`
+    /// while one is still being analysed.
+    fn all_checks(&self) -> Option<bool> {
+        let checks = Step::CHECKS.map(|step| self.of(step));
+        if checks.contains(&Some(false)) {
+            Some(false)
+        } else {
+            checks.into_iter().collect::<Option<Vec<bool>>>().map(|_| true)
         }
     }
 
@@ -81,5 +94,15 @@ fn go_to_step(mut requests: MessageReader<GoTo>, mut step: ResMut<Step>, verdict
         if *wanted <= *step || verdicts.open(*wanted) {
             *step = *wanted;
         }
+    }
+}
+
+/// Back to the first check before the child's step that rejects the current model. The import's
+/// verdict is the last load's: a file that cannot be read keeps the model in hand, and its step.
+fn follow_verdicts(mut step: ResMut<Step>, verdicts: Verdicts) {
+    let rejecting =
+        Step::CHECKS.into_iter().filter(|check| *check < *step).find(|check| verdicts.of(*check) == Some(false));
+    if let Some(check) = rejecting {
+        *step = check;
     }
 }

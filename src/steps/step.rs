@@ -22,6 +22,8 @@ pub enum Step {
 
 impl Step {
     pub const ALL: [Step; 5] = [Step::Import, Step::Connectedness, Step::Balance, Step::Strength, Step::Export];
+    /// The steps that check the model, each with its analysis.
+    pub const CHECKS: [Step; 3] = [Step::Connectedness, Step::Balance, Step::Strength];
 
     pub fn next(self) -> Option<Step> {
         Step::ALL.get(self as usize + 1).copied()

@@ -198,7 +198,7 @@ fn step_body(
                 _ => "import_none",
             }));
         }
-        Step::Export => export_step(ui, current, t, editing),
+        Step::Export => export_step(ui, current, verdicts, t, editing),
         analysed => {
             ui.horizontal_wrapped(|ui| {
                 mark(ui, verdicts.of(analysed));
@@ -364,7 +364,16 @@ fn tools(ui: &mut egui::Ui, t: &Texts, editing: &mut Editing) {
     }
 }
 
-fn export_step(ui: &mut egui::Ui, current: &CurrentModel, t: &Texts, editing: &mut Editing) {
+/// Ready to print only when all three checks approve this revision; while one is worked out
+/// again (after an undo), the step waits for it and offers no Save.
+fn export_step(ui: &mut egui::Ui, current: &CurrentModel, verdicts: &Verdicts, t: &Texts, editing: &mut Editing) {
+    if verdicts.of(Step::Export) != Some(true) {
+        ui.horizontal(|ui| {
+            ui.spinner();
+            ui.label(t.get("checking"));
+        });
+        return;
+    }
     ui.label(t.get("ready"));
     if ui.button(t.fill("save", &[("name", file_name(&print_path(current.path())))])).clicked() {
         editing.exports.write(ExportPrint);

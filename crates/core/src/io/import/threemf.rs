@@ -6,14 +6,21 @@ use crate::mesh::model::{RawMesh, Unit};
 use glam::{DAffine3, DMat3, DVec3};
 use threemf::model::{Model as ThreeMfModel, Object};
 
+/// Components nest at most this deep...
+const DEEPEST: usize = 16;
+/// ...and place at most this many objects in all: a few components each, nested, would otherwise
+/// place billions (ten of ten of ... sixteen deep).
+const MOST_PLACED: usize = 100_000;
+
 pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
     let models = threemf::read(std::io::Cursor::new(bytes))
         .map_err(|e| ImportError::new(format!("not a readable 3MF file: {e}")))?;
     let mut raw = RawMesh::default();
+    let mut placed = 0;
     for model in &models {
         raw.unit = unit(&model.unit);
         for item in &model.build.item {
-            place(model, item.objectid, transform(item.transform), &mut raw, 0)?;
+            place(model, item.objectid, transform(item.transform), &mut raw, (0, &mut placed))?;
         }
     }
     Ok(raw)
@@ -41,9 +48,21 @@ fn transform(m: Option<[f64; 12]>) -> DAffine3 {
     })
 }
 
-fn place(model: &ThreeMfModel, id: usize, at: DAffine3, raw: &mut RawMesh, depth: usize) -> Result<(), ImportError> {
-    if depth > 16 {
-        return Err(ImportError::new("3MF components nest too deep (a cycle?)"));
+/// Places object `id` and its components; `depth` is how deep it is nested, `placed` how many
+/// objects are placed so far.
+fn place(
+    model: &ThreeMfModel,
+    id: usize,
+    at: DAffine3,
+    raw: &mut RawMesh,
+    (depth, placed): (usize, &mut usize),
+) -> Result<(), ImportError> {
+    if depth > DEEPEST {
+        return Err(ImportError::new(format!("3MF components nest more than {DEEPEST} deep (a cycle?)")));
+    }
+    *placed += 1;
+    if *placed > MOST_PLACED {
+        return Err(ImportError::new(format!("3MF components place more than {MOST_PLACED} objects")));
     }
     let object: &Object = model
         .resources
@@ -67,7 +86,43 @@ fn place(model: &ThreeMfModel, id: usize, at: DAffine3, raw: &mut RawMesh, depth
         }
     }
     for component in object.components.iter().flat_map(|c| &c.component) {
-        place(model, component.objectid, at * transform(component.transform), raw, depth + 1)?;
+        place(model, component.objectid, at * transform(component.transform), raw, (depth + 1, &mut *placed))?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use threemf::model::{Component, Components, Item, Mesh, Triangle, Triangles, Vertex, Vertices};
+
+    /// A 3MF of one triangle, placed through `levels` objects of ten components each.
+    fn nested(levels: usize) -> Vec<u8> {
+        let vertex = |x, y| Vertex { x, y, z: 0.0 };
+        let mesh = Mesh {
+            vertices: Vertices { vertex: vec![vertex(0.0, 0.0), vertex(1.0, 0.0), vertex(0.0, 1.0)] },
+            triangles: Triangles { triangle: vec![Triangle { v1: 0, v2: 1, v3: 2 }] },
+        };
+        let mut model = ThreeMfModel::default();
+        model.resources.object.push(Object { id: 1, mesh: Some(mesh), ..Default::default() });
+        for id in 2..=levels + 1 {
+            let component = (0..10).map(|_| Component { objectid: id - 1, transform: None }).collect();
+            model.resources.object.push(Object {
+                id,
+                components: Some(Components { component }),
+                ..Default::default()
+            });
+        }
+        model.build.item.push(Item { objectid: levels + 1, transform: None, partnumber: None });
+        let mut bytes = std::io::Cursor::new(Vec::new());
+        threemf::write(&mut bytes, model).unwrap();
+        bytes.into_inner()
+    }
+
+    #[test]
+    fn components_that_place_too_many_objects_are_an_error() {
+        assert_eq!(read(&nested(2)).unwrap().triangles.len(), 100);
+        let message = read(&nested(9)).unwrap_err().to_string();
+        assert!(message.contains("more than 100000 objects"), "{message}");
+    }
 }
