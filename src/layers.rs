@@ -1,7 +1,7 @@
 //! The house rule, kept by a test: the app's modules form layers, each using only those above it,
-//! and no modules use each other in a circle. It reads every `use crate::`, `use super::` and
-//! inline `crate::` path in `src/` and fails naming both files of a use against the layers, or the
-//! files of a cycle.
+//! and no modules use each other in a circle. It reads every `crate::` and `super::` path in
+//! `src/`, in `use` or written out, and fails naming both files of a use against the layers, or
+//! the files of a cycle.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -83,8 +83,8 @@ fn expand(path: &str) -> Vec<String> {
     items.into_iter().filter(|i| !i.is_empty()).flat_map(|i| expand(&format!("{prefix}{i}"))).collect()
 }
 
-/// The paths a module's source names in the crate: its `use` items and inline `crate::` paths,
-/// with `super::` made absolute. Comments, attributes and tests are left out.
+/// The paths a module's source names in the crate, in its `use` items and written out in its
+/// code, with `super::` made absolute. Comments, attributes and tests are left out.
 fn paths_used(module: &str, source: &str) -> Vec<String> {
     let code = source.split("#[cfg(test)]").next().unwrap_or(source);
     let is_code = |l: &&str| !l.trim_start().starts_with("//") && !l.trim_start().starts_with("#[");
@@ -106,17 +106,24 @@ fn paths_used(module: &str, source: &str) -> Vec<String> {
         }
     }
     // Paths written out in the code, outside `use`.
-    for (at, _) in code.match_indices("crate::") {
-        let before = &code[..at];
-        if before.ends_with(|c: char| c.is_alphanumeric() || c == '_' || c == '{' || c == ':')
-            || before.trim_end().ends_with("use")
-            || before.trim_end().ends_with(',')
-        {
-            continue;
+    for prefix in ["crate::", "super::"] {
+        for (at, _) in code.match_indices(prefix) {
+            let before = &code[..at];
+            if before.ends_with(|c: char| c.is_alphanumeric() || c == '_' || c == ':')
+                || before.trim_end().ends_with("use")
+            {
+                continue;
+            }
+            let path: String = code[at + prefix.len()..]
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':')
+                .collect();
+            let path = path.trim_end_matches(':');
+            used.push(match (prefix, parent) {
+                ("super::", "") | ("crate::", _) => path.to_owned(),
+                _ => format!("{parent}::{path}"),
+            });
         }
-        let path: String =
-            code[at + 7..].chars().take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':').collect();
-        used.push(path.trim_end_matches(':').to_owned());
     }
     used
 }
@@ -217,10 +224,10 @@ fn no_modules_use_each_other_in_a_circle() {
 #[test]
 fn the_reader_finds_uses_of_every_kind() {
     assert_eq!(expand("a::{b, c::{d, e}}"), ["a::b", "a::c::d", "a::c::e"]);
-    let source = "use super::x::Y;\nuse crate::{model::current::A, steps::step::Step};\n#[allow(unused)]\npub(crate) use crate::view::V;\nfn f() { crate::run_app(); }\n";
+    let source = "use super::x::Y;\nuse crate::{model::current::A, steps::step::Step};\n#[allow(unused)]\npub(crate) use crate::view::V;\nfn f() { crate::run_app(); super::grab::go(); }\n";
     assert_eq!(
         paths_used("view::paint", source),
-        ["view::x::Y", "model::current::A", "steps::step::Step", "view::V", "run_app"]
+        ["view::x::Y", "model::current::A", "steps::step::Step", "view::V", "run_app", "view::grab::go"]
     );
     // A reversed import is caught, naming both modules.
     let uses = BTreeMap::from([("model::load".to_owned(), BTreeSet::from(["view::camera".to_owned()]))]);
