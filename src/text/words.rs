@@ -54,10 +54,10 @@ pub fn strength(t: &Texts, s: &Strength) -> String {
     if let Some(f) = s.min_safety_factor.filter(|f| *f < 1.0) {
         problems.push(t.fill("breaks", &[("percent", format!("{:.0}", f * 100.0))]));
     }
-    if problems.is_empty() {
-        t.fill("strong", &[("factor", s.min_safety_factor.map_or_else(|| "many".to_owned(), one_decimal))])
-    } else {
-        problems.join(" ")
+    match (problems.is_empty(), s.min_safety_factor) {
+        (false, _) => problems.join(" "),
+        (true, Some(f)) => t.fill("strong", &[("factor", one_decimal(f))]),
+        (true, None) => t.get("strong_nothing_hangs").to_owned(),
     }
 }
 
@@ -76,5 +76,27 @@ pub fn suggestion(t: &Texts, suggestion: &Suggestion, mm_per_unit: f64) -> Strin
         (Correction::Thicken { amount, .. }, _) => t.fill("fix_thicken", &[mm(2.0 * amount)]),
         // Never suggested: deleting is the child's choice.
         (Correction::DeleteComponent { .. }, _) => suggestion.reason.clone(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::text::lang::Language;
+    use printready_core::PrintProfile;
+    use printready_core::io::import::{ImportOptions, load_path};
+    use printready_core::volume::solid::Solid;
+
+    #[test]
+    fn a_model_with_nothing_hanging_is_strong_in_the_words_of_each_language() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/seesaw.obj");
+        let model = load_path(&path, &ImportOptions::default()).unwrap().model;
+        let profile = PrintProfile::default();
+        let mut strong =
+            printready_core::analysis::strength::analyse(&model, &Solid::build(&model, &profile), &profile);
+        strong.thin_regions.clear();
+        strong.min_safety_factor = None;
+        assert_eq!(strength(&Texts::of(Language::Nl), &strong), "Het is stevig: geen deel hangt aan een ander.");
+        assert_eq!(strength(&Texts::of(Language::En), &strong), "It is strong: no part of it hangs on another.");
     }
 }
