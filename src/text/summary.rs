@@ -57,7 +57,7 @@ fn surface(m: &ModelFacts) -> String {
     let c = &m.cleanup;
     let cleaned = [
         (c.duplicate_triangles, "duplicate triangles ignored"),
-        (c.degenerate_triangles, "zero-area triangles ignored"),
+        (c.degenerate_triangles, "triangles whose corners weld together ignored"),
         (c.sheet_triangles, "triangles in zero-thickness sheets left out of the solid"),
         (c.touching_face_triangles, "triangles where parts touch face to face, inside the solid"),
         (c.reoriented_triangles, "triangles turned to match their neighbours"),
@@ -226,6 +226,16 @@ mod tests {
     fn two_towers_print_as_two_pieces() {
         let c = connectedness_of(&[([0.; 3], [20., 50., 20.]), ([40., 0., 0.], [20., 50., 20.])]);
         assert!(connectedness(&c).starts_with("prints as 2 pieces"), "{}", connectedness(&c));
+    }
+
+    #[test]
+    fn the_clean_up_says_which_triangles_it_ignored() {
+        let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 1 1 2\n";
+        let loaded = load_bytes(obj.as_bytes(), "tetra.obj", &ImportOptions::default());
+        let profile = PrintProfile::default();
+        let report = ModelReport::new("tetra.obj", &loaded, &profile);
+        let said = model_report(&report, &profile);
+        assert!(said.contains("clean-up: 1 triangles whose corners weld together ignored"), "{said}");
     }
 
     #[test]
