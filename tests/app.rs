@@ -6,7 +6,7 @@ use bevy::prelude::*;
 use bevy_egui::egui;
 use bevy_egui::input::EguiInputEvent;
 use bevy_rapier3d::plugin::TimestepMode;
-use printready::editing::autosave::{self, Restore, RestoreOffer, autosave_path};
+use printready::editing::autosave::{self, Restore, RestoreOffer, SetAside, autosave_path, set_aside_path};
 use printready::editing::history::{Corrections, Edit};
 use printready::editing::tools::draft::{Draft, DraftView};
 use printready::editing::tools::gesture::Tool;
@@ -580,23 +580,8 @@ fn an_app_dropped_mid_session_offers_its_corrections_back_undoable_and_declining
     let original_file = std::fs::read(&model).unwrap();
     let strut =
         Correction::AddStrut { from: DVec3::new(-40.0, 32.0, 0.0), to: DVec3::new(0.0, 10.0, 12.0), radius: 1.5 };
-    let corrected = {
-        let mut app = create_app(model.clone());
-        app.update();
-        app.world_mut().write_message(Edit::Apply(strut));
-        app.update();
-        let saved = autosave_path(&model);
-        for _ in 0..500 {
-            app.update();
-            if saved.is_file() {
-                break;
-            }
-            std::thread::sleep(Duration::from_millis(10));
-        }
-        assert!(saved.is_file(), "saved in .printready beside the model");
-        app.world().resource::<CurrentModel>().model().clone()
-        // The app is dropped here without closing: as a killed process, nothing more is written.
-    };
+    // The app is dropped without closing: as a killed process, nothing more is written.
+    let corrected = corrected_and_saved(&model, strut);
     assert_eq!(std::fs::read(&model).unwrap(), original_file, "the original is never written over");
 
     let mut app = create_app(model.clone());
@@ -617,6 +602,46 @@ fn an_app_dropped_mid_session_offers_its_corrections_back_undoable_and_declining
     app.world_mut().write_message(Restore::Decline);
     app.update();
     assert!(!autosave_path(&model).exists());
+}
+
+/// The model at `model` with `correction` made in an app that autosaves it: the corrected model.
+fn corrected_and_saved(model: &std::path::Path, correction: Correction) -> printready_core::Model {
+    let mut app = create_app(model.to_path_buf());
+    app.update();
+    app.world_mut().write_message(Edit::Apply(correction));
+    app.update();
+    let saved = autosave_path(model);
+    for _ in 0..500 {
+        app.update();
+        if saved.is_file() {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    assert!(saved.is_file(), "saved in .printready beside the model");
+    app.world().resource::<CurrentModel>().model().clone()
+}
+
+#[test]
+fn an_autosave_of_another_version_of_the_file_is_set_aside_and_never_offered() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = seesaw_copy_in(dir.path());
+    let strut =
+        Correction::AddStrut { from: DVec3::new(-40.0, 32.0, 0.0), to: DVec3::new(0.0, 10.0, 12.0), radius: 1.5 };
+    corrected_and_saved(&model, strut);
+    let saved_at = serde_json::from_str::<autosave::Autosave>(&std::fs::read_to_string(autosave_path(&model)).unwrap())
+        .unwrap()
+        .saved_unix_s;
+    // Blocks saves a changed model under the same name.
+    std::fs::copy(asset("slide.obj"), &model).unwrap();
+    let mut app = create_app(model.clone());
+    app.update();
+    app.update();
+    assert!(app.world().get_resource::<RestoreOffer>().is_none(), "not offered over the newer model");
+    assert_eq!(app.world().resource::<CurrentModel>().model().triangles.len(), 72, "the slide, as Blocks saved it");
+    let aside = app.world().resource::<SetAside>().file.clone();
+    assert_eq!(aside, set_aside_path(&autosave_path(&model), saved_at));
+    assert!(aside.is_file() && !autosave_path(&model).exists(), "the old corrections kept aside");
 }
 
 /// The edits of the killed session below, in order: struts, every fourth an undo.

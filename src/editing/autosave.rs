@@ -1,10 +1,13 @@
 //! The autosave: after every correction, undo or redo, the corrected model and its history
 //! are written to `.printready/NAME.autosave.json` beside the original (never over it; the
-//! Models window and the class report leave that folder out), atomically and in the background. Opening
-//! a model that has one offers to restore it, so a crash or a killed process loses no correction.
+//! Models window and the class report leave that folder out), atomically and in the background, with
+//! the source file it was made from. Opening that same file again offers to restore it, so a crash
+//! or a killed process loses no correction; a file changed since (a newer save from Blocks) opens as
+//! it is, and the autosave is set aside beside it, never offered over the newer model.
 
 use super::history::Corrections;
 use crate::model::current::{ChangeModel, CurrentModel, ModelChanged, ModelOpened};
+use crate::model::source::SourceFile;
 use crate::schedule::AppSystems;
 use bevy::prelude::*;
 use bevy::tasks::{IoTaskPool, Task, futures::check_ready};
@@ -19,6 +22,7 @@ use std::time::{SystemTime, UNIX_EPOCH};
 pub(super) fn plugin(app: &mut App) {
     app.add_message::<Restore>()
         .init_resource::<Saving>()
+        .init_resource::<OpenedSource>()
         .add_systems(
             Update,
             (offer_restore.run_if(on_message::<ModelOpened>), answer_offer).chain().in_set(AppSystems::Change),
@@ -32,12 +36,33 @@ pub fn autosave_path(path: &Path) -> PathBuf {
     path.with_file_name(".printready").join(format!("{name}.autosave.json"))
 }
 
-/// What is saved: the corrected model, the corrections to undo and redo, and when.
+/// Where an autosave made from another version of the model's file is set aside.
+pub fn set_aside_path(autosave: &Path, saved_unix_s: u64) -> PathBuf {
+    let name = autosave.file_name().map_or_else(|| "model".into(), |n| n.to_string_lossy().into_owned());
+    let stem = name.strip_suffix(".json").unwrap_or(&name);
+    autosave.with_file_name(format!("{stem}-{saved_unix_s}.json"))
+}
+
+/// What is saved: the corrected model, the corrections to undo and redo, when, and the file the
+/// model was read from (none in an autosave of an earlier printready).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Autosave {
     pub model: Model,
     pub history: History,
     pub saved_unix_s: u64,
+    #[serde(default)]
+    pub source: Option<SourceFile>,
+}
+
+/// The open model's file as it was read: what its autosaves are made from.
+#[derive(Resource, Default)]
+struct OpenedSource(Option<SourceFile>);
+
+/// An autosave made from another version of the file just opened, moved to `file`: the child is
+/// told the model changed in Blocks, and where the old corrections are.
+#[derive(Resource, Clone, Debug, PartialEq)]
+pub struct SetAside {
+    pub file: PathBuf,
 }
 
 /// An autosave found when its model was opened, offered to the child.
@@ -72,14 +97,32 @@ struct Saving {
     pending: bool,
 }
 
-fn offer_restore(mut commands: Commands, mut opened: MessageReader<ModelOpened>) {
-    let Some(ModelOpened { path, .. }) = opened.read().last() else { return };
+/// Offers the autosave of the file just opened if it was made from this very file; sets it aside
+/// if it was made from another version (or one it cannot tell).
+fn offer_restore(
+    mut commands: Commands,
+    mut opened: MessageReader<ModelOpened>,
+    mut opened_source: ResMut<OpenedSource>,
+) {
+    let Some(ModelOpened { path, source, .. }) = opened.read().last() else { return };
     commands.remove_resource::<RestoreOffer>();
+    commands.remove_resource::<SetAside>();
+    opened_source.0 = source.clone();
     let file = autosave_path(path);
     let Ok(text) = std::fs::read_to_string(&file) else { return };
-    match serde_json::from_str::<Autosave>(&text) {
-        Ok(saved) => commands.insert_resource(RestoreOffer { file, saved }),
-        Err(e) => warn!("{}: not an autosave printready can read ({e}); left as it is", file.display()),
+    let saved = match serde_json::from_str::<Autosave>(&text) {
+        Ok(saved) => saved,
+        Err(e) => return warn!("{}: not an autosave printready can read ({e}); left as it is", file.display()),
+    };
+    let same_file = matches!((&saved.source, source), (Some(then), Some(now)) if then.same_contents(now));
+    if same_file {
+        commands.insert_resource(RestoreOffer { file, saved });
+        return;
+    }
+    let aside = set_aside_path(&file, saved.saved_unix_s);
+    match std::fs::rename(&file, &aside) {
+        Ok(()) => commands.insert_resource(SetAside { file: aside }),
+        Err(e) => warn!("{}: made from another version of the model, and cannot be set aside: {e}", file.display()),
     }
 }
 
@@ -116,7 +159,7 @@ fn answer_offer(
 fn save_changes(
     mut changes: MessageReader<ModelChanged>,
     mut saving: ResMut<Saving>,
-    current: Option<Res<CurrentModel>>,
+    (current, opened_source): (Option<Res<CurrentModel>>, Res<OpenedSource>),
     corrections: Res<Corrections>,
 ) {
     if changes.read().last().is_some() && (corrections.history.can_undo() || corrections.history.can_redo()) {
@@ -134,7 +177,12 @@ fn save_changes(
     saving.pending = false;
     let file = autosave_path(current.path());
     let saved_unix_s = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
-    let autosave = Autosave { model: current.model().clone(), history: corrections.history.clone(), saved_unix_s };
+    let autosave = Autosave {
+        model: current.model().clone(),
+        history: corrections.history.clone(),
+        saved_unix_s,
+        source: opened_source.0.clone(),
+    };
     saving.running = Some(IoTaskPool::get().spawn(async move { save(&file, &autosave) }));
 }
 

@@ -2,6 +2,7 @@
 //! [`ChangeModel`] is the only way it changes, and every change bumps the revision, drops the
 //! solid of the old model and sends [`ModelChanged`], so no analysis keeps a stale result.
 
+use super::source::SourceFile;
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use printready_core::volume::solid::Solid;
@@ -76,6 +77,8 @@ pub struct ModelOpened {
     pub path: PathBuf,
     /// Its size as shown, in metres.
     pub size: Vec3,
+    /// The file as it was read, if it could be read again to know it by.
+    pub source: Option<SourceFile>,
 }
 
 /// The one way the current model changes.

@@ -3,6 +3,7 @@
 
 use super::current::{ChangeModel, ModelOpened, Profile};
 use super::placement::display_scale;
+use super::source::SourceFile;
 use crate::schedule::AppSystems;
 use bevy::prelude::*;
 use printready_core::io::import::{ImportOptions, Loaded, load_path};
@@ -86,7 +87,7 @@ fn open_models(
             *status = LoadStatus::Loaded { warnings: loaded.warnings };
             let (lo, hi) = loaded.model.bounds();
             let size = (hi - lo).as_vec3() * display_scale(&loaded.model, &profile.0);
-            opened.write(ModelOpened { path: path.clone(), size });
+            opened.write(ModelOpened { path: path.clone(), size, source: SourceFile::of(path).ok() });
             change.replace(loaded.model, path.clone());
         }
         Err(message) => {

@@ -1,7 +1,8 @@
-//! After a crash or a killed session: the corrections kept, and whether to go on from them.
+//! After a crash or a killed session: the corrections kept, and whether to go on from them; or,
+//! when the model changed in Blocks since, that it opened as it is now and where they were kept.
 
 use super::widgets::how_long_ago;
-use crate::editing::autosave::{Restore, RestoreOffer};
+use crate::editing::autosave::{Restore, RestoreOffer, SetAside};
 use crate::text::lang::Texts;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, egui};
@@ -32,6 +33,27 @@ pub(super) fn show_restore_offer(
                     answers.write(Restore::Decline);
                 }
             });
+        });
+    Ok(())
+}
+
+pub(super) fn show_set_aside(
+    mut contexts: EguiContexts,
+    mut commands: Commands,
+    set_aside: Option<Res<SetAside>>,
+    texts: Res<Texts>,
+) -> Result {
+    let Some(set_aside) = set_aside else { return Ok(()) };
+    let ctx = contexts.ctx_mut()?;
+    egui::Window::new(texts.get("set_aside_title"))
+        .anchor(egui::Align2::CENTER_TOP, [0.0, 40.0])
+        .collapsible(false)
+        .resizable(false)
+        .show(ctx, |ui| {
+            ui.label(texts.fill("set_aside_text", &[("file", set_aside.file.display().to_string())]));
+            if ui.button(texts.get("set_aside_ok")).clicked() {
+                commands.remove_resource::<SetAside>();
+            }
         });
     Ok(())
 }
