@@ -23,11 +23,34 @@ pub mod view;
 
 use bevy::app::PluginGroupBuilder;
 use bevy::prelude::*;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-/// The bundled sample model, opened when no model is named.
+/// The sample model, opened when no model is named: beside the binary (`assets/models/` next to
+/// an installed one), else in the source folder it was built from, else the copy built into the
+/// binary, written out to the temporary folder.
 pub fn sample_model_path() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/seesaw.obj"))
+    let beside = std::env::current_exe().ok().and_then(|exe| exe.parent().map(|dir| dir.join("assets")));
+    let source = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets"));
+    sample_in(beside.iter().chain([&source]), &std::env::temp_dir().join("printready-sample"))
+}
+
+/// The sample in the first of `assets` folders that has it, or the built-in copy written to
+/// `fallback` (a folder printready may write in).
+fn sample_in<'a>(assets: impl IntoIterator<Item = &'a PathBuf>, fallback: &Path) -> PathBuf {
+    const MODEL: (&str, &[u8]) = ("seesaw.obj", include_bytes!("../assets/models/seesaw.obj"));
+    const MATERIALS: (&str, &[u8]) = ("seesaw.mtl", include_bytes!("../assets/models/seesaw.mtl"));
+    if let Some(found) = assets.into_iter().map(|dir| dir.join("models").join(MODEL.0)).find(|p| p.is_file()) {
+        return found;
+    }
+    for (name, bytes) in [MODEL, MATERIALS] {
+        let file = fallback.join(name);
+        if std::fs::read(&file).ok().as_deref() != Some(bytes) {
+            // A folder that cannot be written leaves the path to a file that is not there: the app
+            // then says it cannot be read, as for any other missing model.
+            let _ = std::fs::create_dir_all(fallback).and_then(|()| std::fs::write(&file, bytes));
+        }
+    }
+    fallback.join(MODEL.0)
 }
 
 /// Every feature of the app that runs without a window: the model, the input devices, the steps
@@ -114,5 +137,24 @@ pub fn run_app(app: AppPlugin) -> u8 {
     match App::new().add_plugins(app).run() {
         AppExit::Success => 0,
         AppExit::Error(code) => code.get(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_sample_is_found_beside_the_binary_or_written_from_the_built_in_copy() {
+        let bundled = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets"));
+        let nowhere = PathBuf::from("/no/such/folder");
+        let temporary = tempfile::tempdir().unwrap();
+        assert_eq!(sample_in([&nowhere, &bundled], temporary.path()), bundled.join("models/seesaw.obj"));
+        // Neither beside the binary nor in a source folder: the copy built in, materials too.
+        let written = sample_in([&nowhere], temporary.path());
+        assert_eq!(written, temporary.path().join("seesaw.obj"));
+        let loaded = printready_core::io::import::load_path(&written, &Default::default()).unwrap();
+        assert_eq!(loaded.model.triangles.len(), 24);
+        assert!(loaded.warnings.is_empty(), "the materials are there: {:?}", loaded.warnings);
     }
 }
