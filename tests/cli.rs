@@ -136,7 +136,7 @@ fn blocks_model(relative: &str) -> Option<PathBuf> {
 }
 
 /// Runs a tool that checks meshes, or `None` (said) when it is not installed; `.ci/run` installs both.
-fn mesh_tool(program: &str, args: &[&str]) -> Option<String> {
+fn outside_tool(program: &str, args: &[&str]) -> Option<String> {
     match Command::new(program).args(args).output() {
         Ok(out) => Some(String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr)),
         Err(_) => {
@@ -149,7 +149,7 @@ fn mesh_tool(program: &str, args: &[&str]) -> Option<String> {
 
 /// admesh finds nothing to repair in the STL file and PrusaSlicer reads one manifold part.
 fn assert_slicer_needs_no_repair(stl: &str) {
-    if let Some(report) = mesh_tool("admesh", &[stl]) {
+    if let Some(report) = outside_tool("admesh", &[stl]) {
         let figure = |label: &str| -> Option<u64> {
             let line = report.lines().find(|l| l.trim_start().starts_with(label))?;
             line.split(':').nth(1)?.split_whitespace().next()?.parse().ok()
@@ -167,7 +167,7 @@ fn assert_slicer_needs_no_repair(stl: &str) {
         }
         assert_eq!(figure("Number of parts"), Some(1), "{stl}\n{report}");
     }
-    if let Some(info) = mesh_tool("prusa-slicer", &["--info", stl]) {
+    if let Some(info) = outside_tool("prusa-slicer", &["--info", stl]) {
         let value = |key: &str| info.lines().find_map(|l| l.strip_prefix(key)?.trim().strip_prefix('=').map(str::trim));
         assert_eq!((value("manifold"), value("number_of_parts")), (Some("yes"), Some("1")), "{stl}\n{info}");
     }
@@ -304,25 +304,44 @@ fn simulate_refuses_seconds_it_cannot_be_asked_for() {
     }
 }
 
-#[test]
-fn doctor_without_a_runtime_says_the_flat_screen_only_in_the_schema() {
+/// `printready doctor --json` with no OpenXR runtime to find, under `xvfb-run` when it is given.
+fn doctor(display: &str, under_xvfb: bool) -> (Output, serde_json::Value) {
     let models = asset("");
-    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
-        .args(["doctor", "--json", "--models", &models, "--lang", "nl"])
-        // A display to open a window on, and no OpenXR runtime to find.
-        .env("DISPLAY", ":0")
+    let doctor = [env!("CARGO_BIN_EXE_printready"), "doctor", "--json", "--models", &models, "--lang", "nl"];
+    let mut command = if under_xvfb { Command::new("xvfb-run") } else { Command::new(doctor[0]) };
+    if under_xvfb {
+        command.args(["-a", doctor[0]]);
+    }
+    let out = command
+        .args(&doctor[1..])
+        .env("DISPLAY", display)
+        .env("WGPU_BACKEND", "vulkan")
         .env("XR_RUNTIME_JSON", "/nonexistent/openxr_runtime.json")
         .output()
         .unwrap();
     let json = stdout_json(&out);
     assert_valid(&json);
-    let doctor = &json["doctor"];
-    if doctor["headset"]["runtime"].is_null() {
-        assert_eq!(out.status.code(), Some(1), "flat screen only: {doctor:#}");
-        assert_eq!(doctor["ready"], "flat_screen");
-        assert!(doctor["headset"]["problem"].as_str().unwrap().contains("OpenXR"));
+    (out, json)
+}
+
+#[test]
+fn doctor_without_a_runtime_says_the_flat_screen_only_in_the_schema() {
+    // A display named that nothing answers on: no window opens, so there is nowhere to draw.
+    let (out, json) = doctor(":97", false);
+    let window = &json["doctor"]["window"];
+    assert_eq!(out.status.code(), Some(2), "{window:#}");
+    assert!(window["problem"].as_str().unwrap().contains("did not open"), "{window:#}");
+    if outside_tool("xvfb-run", &["--help"]).is_some() {
+        let (out, json) = doctor(":97", true);
+        let doctor = &json["doctor"];
+        assert!(doctor["window"]["display"].as_str().unwrap().starts_with("X display :"), "{doctor:#}");
+        if doctor["headset"]["runtime"].is_null() {
+            assert_eq!(out.status.code(), Some(1), "flat screen only: {doctor:#}");
+            assert_eq!(doctor["ready"], "flat_screen");
+            assert!(doctor["headset"]["problem"].as_str().unwrap().contains("OpenXR"));
+        }
     }
-    assert_eq!(doctor["window"]["display"], "X display :0");
+    let doctor = &json["doctor"];
     assert!(doctor["blocks"]["models"].as_u64().unwrap() >= 11, "the bundled models: {doctor:#}");
     assert_eq!(doctor["language"], "nl");
 

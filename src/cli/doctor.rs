@@ -82,7 +82,7 @@ pub struct HeadsetCheck {
     pub session: Option<SessionSeen>,
 }
 
-/// The display the window opens on, or why there is none.
+/// The display a window opened and drew on, or why none did.
 #[derive(Clone, Debug, Serialize)]
 pub struct WindowCheck {
     pub display: Option<String>,
@@ -127,7 +127,7 @@ pub fn examine(
         Ok(facts) => (Some(facts), None),
         Err(why) => (None, Some(why)),
     };
-    let display = super::window_display();
+    let display = super::window_check::window_opens();
     let session = xr_frames.filter(|_| runtime.is_some() && display.is_ok()).map(|frames| run_session(profile, frames));
     let graphics = graphics_adapters();
     let headset_runs = runtime.is_some()
@@ -308,7 +308,7 @@ impl Checkup {
     pub fn lines(&self) -> Vec<String> {
         let mut lines = self.headset.lines();
         if let Some(display) = &self.window.display {
-            lines.push(format!("Window: on the {display}."));
+            lines.push(format!("Window: opens and draws on the {display}."));
         }
         if let Some(why) = &self.window.problem {
             lines.push(format!("Window: {why}."));

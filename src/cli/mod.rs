@@ -9,6 +9,7 @@ mod export;
 mod fix;
 pub mod report;
 mod simulate;
+mod window_check;
 
 use crate::steps::step::Step;
 use crate::text::lang::Language;
@@ -62,11 +63,17 @@ pub struct Cli {
     /// Run in the headset: no OpenXR runtime is an error (exit 2).
     #[arg(long)]
     pub xr: bool,
+    /// Open a small window, draw a few frames and exit: how the doctor knows a window opens.
+    #[arg(long, hide = true)]
+    pub window_check: bool,
 }
 
 impl Cli {
     /// Runs the command, or opens the app when none is given.
     pub fn run(self) -> ExitCode {
+        if self.window_check {
+            return ExitCode::from(window_check::open_one_window());
+        }
         match self.command {
             Some(Command::Check(args)) => exit_status(check::run(&args)),
             Some(Command::Export(args)) => exit_status(export::run(&args)),
