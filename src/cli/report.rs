@@ -75,7 +75,8 @@ struct Row {
     path: PathBuf,
     checked: Result<Checked, String>,
     picture: Option<Vec<u8>>,
-    estimate: Option<Estimate>,
+    /// PrusaSlicer's estimate, or why there is none; `None` when it was not asked.
+    estimate: Option<Result<Estimate, String>>,
 }
 
 struct Checked {
@@ -179,7 +180,7 @@ pub fn write_report(
     if let Some(slicer) = &slicer {
         let readable = rows.iter_mut().filter_map(|r| r.checked.as_ref().ok().map(|c| (c, &mut r.estimate)));
         for (c, estimate) in readable.take(estimates.unwrap_or(usize::MAX)) {
-            *estimate = estimate_print(slicer, &c.model, profile);
+            *estimate = Some(slice(slicer, &c.model, profile).and_then(|gcode| estimate_of(&gcode)));
         }
     }
     let notes = [
@@ -242,29 +243,54 @@ fn which_slicer() -> Option<PathBuf> {
     found.is_ok().then(|| PathBuf::from("prusa-slicer"))
 }
 
-/// PrusaSlicer's estimate for the model's solid at print size, through its command line.
-fn estimate_print(slicer: &Path, model: &Model, profile: &PrintProfile) -> Option<Estimate> {
-    let dir = tempfile::tempdir().ok()?;
+/// PrusaSlicer's option for each setting of the profile it has a setting for, so the print time
+/// and filament are for the print the analyses checked.
+fn slicer_options(profile: &PrintProfile) -> Vec<String> {
+    [
+        ("nozzle-diameter", profile.nozzle_mm.to_string()),
+        ("extrusion-width", profile.line_width_mm.to_string()),
+        ("layer-height", profile.layer_height_mm.to_string()),
+        ("perimeters", profile.perimeters.to_string()),
+        ("top-solid-layers", profile.top_bottom_layers.to_string()),
+        ("bottom-solid-layers", profile.top_bottom_layers.to_string()),
+        ("fill-density", format!("{}%", profile.infill * 100.0)),
+        ("filament-density", profile.density_g_cm3.to_string()),
+    ]
+    .into_iter()
+    .map(|(option, value)| format!("--{option}={value}"))
+    .collect()
+}
+
+/// The G-code PrusaSlicer makes of the model's solid at print size, or why it made none.
+fn slice(slicer: &Path, model: &Model, profile: &PrintProfile) -> Result<String, String> {
+    let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
     let (stl, gcode) = (dir.path().join("print.stl"), dir.path().join("print.gcode"));
-    export_solid(model, &stl, ExportFormat::StlBinary, profile).ok()?;
+    export_solid(model, &stl, ExportFormat::StlBinary, profile).map_err(|e| e.to_string())?;
     let sliced = Command::new(slicer)
+        .args(slicer_options(profile))
         .args(["--export-gcode", "--output"])
         .arg(&gcode)
         .arg(&stl)
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .status()
-        .ok()?;
-    if !sliced.success() {
-        return None;
+        .stdin(Stdio::null())
+        .output()
+        .map_err(|e| format!("PrusaSlicer does not start: {e}"))?;
+    if !sliced.status.success() {
+        let said = String::from_utf8_lossy(&sliced.stderr);
+        let why = said.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("no reason given");
+        return Err(format!("PrusaSlicer could not slice it: {}", why.trim()));
     }
-    let text = std::fs::read_to_string(&gcode).ok()?;
-    let value = |key: &str| text.lines().find_map(|l| l.strip_prefix(key)).map(str::trim);
+    std::fs::read_to_string(&gcode).map_err(|e| format!("PrusaSlicer wrote no G-code: {e}"))
+}
+
+/// What PrusaSlicer's G-code says printing it takes.
+fn estimate_of(gcode: &str) -> Result<Estimate, String> {
+    let value = |key: &str| gcode.lines().find_map(|l| l.strip_prefix(key)).map(str::trim);
     let number = |key: &str| value(key).and_then(|v| v.parse::<f64>().ok());
-    Some(Estimate {
-        time: value("; estimated printing time (normal mode) =")?.to_owned(),
-        filament_m: number("; filament used [mm] =")? / 1000.0,
-        filament_g: number("; filament used [cm3] =")? * profile.density_g_cm3,
+    let missing = |what: &str| format!("PrusaSlicer's G-code gives no {what}");
+    Ok(Estimate {
+        time: value("; estimated printing time (normal mode) =").ok_or_else(|| missing("print time"))?.to_owned(),
+        filament_m: number("; filament used [mm] =").ok_or_else(|| missing("filament length"))? / 1000.0,
+        filament_g: number("; filament used [g] =").ok_or_else(|| missing("filament weight"))?,
     })
 }
 
@@ -394,13 +420,62 @@ fn table_row(row: &Row, profile: &PrintProfile, t: &Texts) -> String {
             escape(t.get("report_triangles"))
         )
     });
-    let estimate = row.estimate.as_ref().map_or_else(String::new, |e| {
-        format!("{}<br><span class=\"small\">{:.1} m, {:.0} g</span>", escape(&e.time), e.filament_m, e.filament_g)
-    });
+    let estimate = match &row.estimate {
+        Some(Ok(e)) => {
+            format!("{}<br><span class=\"small\">{:.1} m, {:.0} g</span>", escape(&e.time), e.filament_m, e.filament_g)
+        }
+        Some(Err(why)) => format!("<span class=\"small\">{}</span>", escape(why)),
+        None => String::new(),
+    };
     format!(
         "<tr class=\"model\">{name_cell}<td class=\"picture\">{picture}</td>{}{}{}<td>{todo}</td><td>{size}</td><td>{estimate}</td></tr>\n",
         verdict(one_piece, r.connectedness.as_ref().map(|c| words::connectedness(t, c))),
         verdict(stands, r.balance.as_ref().map(|b| words::balance(t, b))),
         verdict(strong, r.strength.as_ref().map(|s| words::strength(t, s))),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_slicer_prints_with_the_profiles_settings_and_weighs_its_filament() {
+        let Some(slicer) = which_slicer() else {
+            assert!(std::env::var("CI").is_err(), "prusa-slicer missing under CI");
+            return eprintln!("prusa-slicer not installed: the slicing check skipped");
+        };
+        let model = load_path(&crate::sample_model_path(), &ImportOptions::default()).unwrap().model;
+        let profile = PrintProfile {
+            layer_height_mm: 0.3,
+            perimeters: 3,
+            top_bottom_layers: 5,
+            infill: 0.35,
+            density_g_cm3: 2.0,
+            ..PrintProfile::default()
+        };
+        let gcode = slice(&slicer, &model, &profile).unwrap();
+        for setting in [
+            "; layer_height = 0.3",
+            "; perimeters = 3",
+            "; top_solid_layers = 5",
+            "; bottom_solid_layers = 5",
+            "; fill_density = 35%",
+            "; nozzle_diameter = 0.4",
+            "; extrusion_width = 0.45",
+            "; filament_density = 2",
+        ] {
+            assert!(gcode.lines().any(|l| l == setting), "{setting} not in the G-code's settings");
+        }
+        let estimate = estimate_of(&gcode).unwrap();
+        let cm3: f64 =
+            gcode.lines().find_map(|l| l.strip_prefix("; filament used [cm3] =")).unwrap().trim().parse().unwrap();
+        assert!((estimate.filament_g - 2.0 * cm3).abs() < 0.1, "{} g of {cm3} cm3", estimate.filament_g);
+    }
+
+    #[test]
+    fn g_code_without_an_estimate_says_what_is_missing() {
+        let missing = estimate_of("G1 X0\n").err().unwrap();
+        assert_eq!(missing, "PrusaSlicer's G-code gives no print time");
+    }
 }
