@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(obj obj_mtl stl profile mesh)
+[ ${#targets[@]} -gt 0 ] || targets=(obj obj_mtl stl ply threemf profile mesh)
 llvm_cov=$(find "$(rustc --print sysroot)" -name llvm-cov -type f | head -1)
 [ -n "$llvm_cov" ] || { echo "no llvm-cov: rustup component add llvm-tools"; exit 1; }
 host=$(rustc -vV | sed -n 's/^host: //p')

@@ -17,8 +17,15 @@ use std::sync::LazyLock;
 pub type Check = fn(&[u8]);
 
 /// The targets by name, as `fuzz/fuzz_targets/` and `regressions/` name them.
-pub const TARGETS: [(&str, Check); 5] =
-    [("obj", obj), ("obj_mtl", obj_with_mtl), ("stl", stl), ("profile", profile), ("mesh", mesh)];
+pub const TARGETS: [(&str, Check); 7] = [
+    ("obj", obj),
+    ("obj_mtl", obj_with_mtl),
+    ("stl", stl),
+    ("ply", ply),
+    ("threemf", threemf),
+    ("profile", profile),
+    ("mesh", mesh),
+];
 
 /// The solid's cells in the analyses of a fuzzed input: few, so the analyses take milliseconds
 /// (the profile target ran 168 inputs a second). The same code runs as at full resolution, on
@@ -33,6 +40,16 @@ pub fn obj(data: &[u8]) {
 /// The STL reader, ASCII and binary (it tells them apart itself): any bytes.
 pub fn stl(data: &[u8]) {
     check_loaded(&load_bytes(data, "fuzz.stl", &ImportOptions::default()));
+}
+
+/// The PLY reader, ASCII and binary: any bytes.
+pub fn ply(data: &[u8]) {
+    check_loaded(&load_bytes(data, "fuzz.ply", &ImportOptions::default()));
+}
+
+/// The 3MF reader (a zip of XML, its objects placed through components): any bytes.
+pub fn threemf(data: &[u8]) {
+    check_loaded(&load_bytes(data, "fuzz.3mf", &ImportOptions::default()));
 }
 
 /// The OBJ reader with its MTL: the input is the OBJ, a NUL byte, then the MTL (an OBJ with a NUL
