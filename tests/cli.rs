@@ -249,11 +249,12 @@ fn export_writes_the_file_and_says_so() {
 
 #[test]
 fn xr_without_a_runtime_is_an_error_and_says_why() {
-    if std::env::var_os("XR_RUNTIME_JSON").is_some() {
-        eprintln!("an OpenXR runtime is set: skipped");
-        return;
-    }
-    let out = printready(&["--xr", &sample()]);
+    // The OpenXR loader takes the runtime this names over any the system has.
+    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
+        .args(["--xr", &sample()])
+        .env("XR_RUNTIME_JSON", "/nonexistent/openxr_runtime.json")
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("--xr needs an OpenXR runtime"), "{err}");

@@ -25,6 +25,7 @@ use printready::steps::step::Step;
 use printready::view::grab::two_hand_grab;
 use printready::view::world_panel::{PANEL_M, PANEL_PIXELS, PanelPointer, WorldPanel};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Where Monado's simulated controllers are held.
 const LEFT_AT: Vec3 = Vec3::new(-0.2, 1.3, -0.5);
@@ -63,13 +64,20 @@ fn main() -> ExitCode {
     })
     .add_systems(Update, rehearse.in_set(ControllerSystems::Read).after(ReadHeadset));
     match app.run() {
-        AppExit::Success => {
+        AppExit::Success if REHEARSED.load(Ordering::Relaxed) => {
             println!("headset test passed");
             ExitCode::SUCCESS
+        }
+        AppExit::Success => {
+            eprintln!("headset test failed: the app closed before the rehearsal finished");
+            ExitCode::FAILURE
         }
         AppExit::Error(_) => ExitCode::FAILURE,
     }
 }
+
+/// Set when the rehearsal's last part is done: only then did the test pass.
+static REHEARSED: AtomicBool = AtomicBool::new(false);
 
 /// The rehearsal's parts, in order.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -274,6 +282,7 @@ fn rehearse(
                     return fail(&mut exit, format!("the seesaw fell over in the headset: {} degrees", fall.tilt_deg));
                 }
                 println!("the seesaw let go in the headset stands: tilted {:.2} degrees", fall.tilt_deg);
+                REHEARSED.store(true, Ordering::Relaxed);
                 exit.write(AppExit::Success);
             }
         }
