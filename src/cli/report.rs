@@ -446,9 +446,12 @@ mod tests {
             return eprintln!("prusa-slicer not installed: the slicing check skipped");
         };
         let model = load_path(&crate::sample_model_path(), &ImportOptions::default()).unwrap().model;
+        // Each away from PrusaSlicer's own default, and from our profile's.
         let profile = PrintProfile {
-            layer_height_mm: 0.3,
-            perimeters: 3,
+            nozzle_mm: 0.5,
+            line_width_mm: 0.55,
+            layer_height_mm: 0.25,
+            perimeters: 4,
             top_bottom_layers: 5,
             infill: 0.35,
             density_g_cm3: 2.0,
@@ -456,13 +459,13 @@ mod tests {
         };
         let gcode = slice(&slicer, &model, &profile).unwrap();
         for setting in [
-            "; layer_height = 0.3",
-            "; perimeters = 3",
+            "; layer_height = 0.25",
+            "; perimeters = 4",
             "; top_solid_layers = 5",
             "; bottom_solid_layers = 5",
             "; fill_density = 35%",
-            "; nozzle_diameter = 0.4",
-            "; extrusion_width = 0.45",
+            "; nozzle_diameter = 0.5",
+            "; extrusion_width = 0.55",
             "; filament_density = 2",
         ] {
             assert!(gcode.lines().any(|l| l == setting), "{setting} not in the G-code's settings");

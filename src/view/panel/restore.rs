@@ -7,6 +7,11 @@ use crate::text::lang::Texts;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, egui};
 
+/// A window at the top in the middle, for what the child is told on opening a model.
+fn notice(title: &str) -> egui::Window<'_> {
+    egui::Window::new(title).anchor(egui::Align2::CENTER_TOP, [0.0, 40.0]).collapsible(false).resizable(false)
+}
+
 pub(super) fn show_restore_offer(
     mut contexts: EguiContexts,
     offer: Option<Res<RestoreOffer>>,
@@ -15,25 +20,20 @@ pub(super) fn show_restore_offer(
 ) -> Result {
     let Some(offer) = offer else { return Ok(()) };
     let ctx = contexts.ctx_mut()?;
-    egui::Window::new(texts.get("restore_title"))
-        .anchor(egui::Align2::CENTER_TOP, [0.0, 40.0])
-        .collapsible(false)
-        .resizable(false)
-        .show(ctx, |ui| {
-            let n = offer.saved.history.corrections().count();
-            ui.label(
-                texts
-                    .fill("restore_text", &[("n", n.to_string()), ("when", how_long_ago(&texts, offer.minutes_ago()))]),
-            );
-            ui.horizontal(|ui| {
-                if ui.button(texts.get("restore_accept")).clicked() {
-                    answers.write(Restore::Accept);
-                }
-                if ui.button(texts.get("restore_decline")).clicked() {
-                    answers.write(Restore::Decline);
-                }
-            });
+    notice(texts.get("restore_title")).show(ctx, |ui| {
+        let n = offer.saved.history.corrections().count();
+        ui.label(
+            texts.fill("restore_text", &[("n", n.to_string()), ("when", how_long_ago(&texts, offer.minutes_ago()))]),
+        );
+        ui.horizontal(|ui| {
+            if ui.button(texts.get("restore_accept")).clicked() {
+                answers.write(Restore::Accept);
+            }
+            if ui.button(texts.get("restore_decline")).clicked() {
+                answers.write(Restore::Decline);
+            }
         });
+    });
     Ok(())
 }
 
@@ -45,15 +45,11 @@ pub(super) fn show_set_aside(
 ) -> Result {
     let Some(set_aside) = set_aside else { return Ok(()) };
     let ctx = contexts.ctx_mut()?;
-    egui::Window::new(texts.get("set_aside_title"))
-        .anchor(egui::Align2::CENTER_TOP, [0.0, 40.0])
-        .collapsible(false)
-        .resizable(false)
-        .show(ctx, |ui| {
-            ui.label(texts.fill("set_aside_text", &[("file", set_aside.file.display().to_string())]));
-            if ui.button(texts.get("set_aside_ok")).clicked() {
-                commands.remove_resource::<SetAside>();
-            }
-        });
+    notice(texts.get("set_aside_title")).show(ctx, |ui| {
+        ui.label(texts.fill("set_aside_text", &[("file", set_aside.file.display().to_string())]));
+        if ui.button(texts.get("set_aside_ok")).clicked() {
+            commands.remove_resource::<SetAside>();
+        }
+    });
     Ok(())
 }
