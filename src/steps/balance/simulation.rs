@@ -59,7 +59,7 @@ const FOOT_BALL_M: f32 = 0.00005;
 const FRICTION: f32 = 0.5;
 
 /// What the simulation drops: the model's hull at print size (metres, Y up, standing on the floor
-/// at y = 0 as the model plugin places it at the workspace's origin), its as-printed mass, centre
+/// at y = 0 as the model's placement puts it at the workspace's origin), its as-printed mass, centre
 /// of mass and inertia, and the analysis's floor hull and tipping edge.
 #[derive(Clone, Debug)]
 pub struct DroppedModel {
