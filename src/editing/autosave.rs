@@ -38,9 +38,9 @@ pub fn autosave_path(path: &Path) -> PathBuf {
 
 /// Where an autosave made from another version of the model's file is set aside.
 pub fn set_aside_path(autosave: &Path, saved_unix_s: u64) -> PathBuf {
-    let name = autosave.file_name().map_or_else(|| "model".into(), |n| n.to_string_lossy().into_owned());
-    let stem = name.strip_suffix(".json").unwrap_or(&name);
-    autosave.with_file_name(format!("{stem}-{saved_unix_s}.json"))
+    let mut aside = autosave.with_extension("").into_os_string();
+    aside.push(format!("-{saved_unix_s}.json"));
+    aside.into()
 }
 
 /// What is saved: the corrected model, the corrections to undo and redo, when, and the file the
@@ -54,7 +54,7 @@ pub struct Autosave {
     pub source: Option<SourceFile>,
 }
 
-/// The open model's file as it was read: what its autosaves are made from.
+/// The open model's file as it was read (none before one is): what its autosaves are made from.
 #[derive(Resource, Default)]
 struct OpenedSource(Option<SourceFile>);
 
@@ -107,14 +107,14 @@ fn offer_restore(
     let Some(ModelOpened { path, source, .. }) = opened.read().last() else { return };
     commands.remove_resource::<RestoreOffer>();
     commands.remove_resource::<SetAside>();
-    opened_source.0 = source.clone();
+    opened_source.0 = Some(source.clone());
     let file = autosave_path(path);
     let Ok(text) = std::fs::read_to_string(&file) else { return };
     let saved = match serde_json::from_str::<Autosave>(&text) {
         Ok(saved) => saved,
         Err(e) => return warn!("{}: not an autosave printready can read ({e}); left as it is", file.display()),
     };
-    let same_file = matches!((&saved.source, source), (Some(then), Some(now)) if then.same_contents(now));
+    let same_file = saved.source.as_ref().is_some_and(|then| then.same_contents(source));
     if same_file {
         commands.insert_resource(RestoreOffer { file, saved });
         return;

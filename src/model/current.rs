@@ -77,8 +77,8 @@ pub struct ModelOpened {
     pub path: PathBuf,
     /// Its size as shown, in metres.
     pub size: Vec3,
-    /// The file as it was read, if it could be read again to know it by.
-    pub source: Option<SourceFile>,
+    /// The file as it was read.
+    pub source: SourceFile,
 }
 
 /// The one way the current model changes.

@@ -6,7 +6,7 @@ use super::placement::display_scale;
 use super::source::SourceFile;
 use crate::schedule::AppSystems;
 use bevy::prelude::*;
-use printready_core::io::import::{ImportOptions, Loaded, load_path};
+use printready_core::io::import::{ImportOptions, Loaded, load_file_bytes, read_file};
 use std::path::{Path, PathBuf};
 
 pub(super) fn plugin(app: &mut App) {
@@ -58,9 +58,10 @@ fn open_model_source(source: Option<Res<ModelSource>>, mut open: MessageWriter<O
     }
 }
 
-/// The file read, or why the app does not open it.
-fn read(path: &Path, limit: TriangleLimit) -> Result<Loaded, String> {
-    let loaded = load_path(path, &ImportOptions::default()).map_err(|e| e.to_string())?;
+/// The file read, and what it was, or why the app does not open it.
+fn read(path: &Path, limit: TriangleLimit) -> Result<(Loaded, SourceFile), String> {
+    let bytes = read_file(path).map_err(|e| e.to_string())?;
+    let loaded = load_file_bytes(&bytes, path, &ImportOptions::default()).map_err(|e| e.to_string())?;
     let n = loaded.model.triangles.len();
     if n > limit.0 {
         return Err(format!(
@@ -68,7 +69,7 @@ fn read(path: &Path, limit: TriangleLimit) -> Result<Loaded, String> {
             limit.0
         ));
     }
-    Ok(loaded)
+    Ok((loaded, SourceFile::of(path, &bytes)))
 }
 
 fn open_models(
@@ -80,14 +81,14 @@ fn open_models(
 ) {
     let Some(OpenModel(path)) = requests.read().last() else { return };
     match read(path, *limit) {
-        Ok(loaded) => {
+        Ok((loaded, source)) => {
             for w in &loaded.warnings {
                 warn!("{}: {w}", path.display());
             }
             *status = LoadStatus::Loaded { warnings: loaded.warnings };
             let (lo, hi) = loaded.model.bounds();
             let size = (hi - lo).as_vec3() * display_scale(&loaded.model, &profile.0);
-            opened.write(ModelOpened { path: path.clone(), size, source: SourceFile::of(path).ok() });
+            opened.write(ModelOpened { path: path.clone(), size, source });
             change.replace(loaded.model, path.clone());
         }
         Err(message) => {

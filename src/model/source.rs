@@ -3,7 +3,6 @@
 //! the same name.
 
 use serde::{Deserialize, Serialize};
-use std::io::Read as _;
 use std::path::Path;
 use std::time::UNIX_EPOCH;
 
@@ -11,28 +10,21 @@ use std::time::UNIX_EPOCH;
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct SourceFile {
     pub size: u64,
-    /// When it was last written, seconds since 1970.
-    pub modified_unix_s: u64,
+    /// When it was last written, seconds since 1970, where the file system says.
+    pub modified_unix_s: Option<u64>,
     /// Its contents' BLAKE3 hash, in hex.
     pub blake3: String,
 }
 
 impl SourceFile {
-    /// The file at `path` as it is now.
-    pub fn of(path: &Path) -> std::io::Result<SourceFile> {
-        let mut file = std::fs::File::open(path)?;
-        let metadata = file.metadata()?;
-        let modified_unix_s = metadata.modified()?.duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
-        let mut hasher = blake3::Hasher::new();
-        let mut chunk = vec![0; 1 << 20];
-        loop {
-            let n = file.read(&mut chunk)?;
-            if n == 0 {
-                break;
-            }
-            hasher.update(&chunk[..n]);
+    /// The file at `path`, whose contents were read as `bytes` (the very bytes the model came from).
+    pub fn of(path: &Path, bytes: &[u8]) -> SourceFile {
+        let modified = std::fs::metadata(path).and_then(|m| m.modified()).ok();
+        SourceFile {
+            size: bytes.len() as u64,
+            modified_unix_s: modified.and_then(|t| t.duration_since(UNIX_EPOCH).ok()).map(|d| d.as_secs()),
+            blake3: blake3::hash(bytes).to_hex().to_string(),
         }
-        Ok(SourceFile { size: metadata.len(), modified_unix_s, blake3: hasher.finalize().to_hex().to_string() })
     }
 
     /// The same contents: the same size and hash, whenever it was written (a copy is the same file).
@@ -50,11 +42,9 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let (a, b) = (dir.path().join("a.obj"), dir.path().join("b.obj"));
         std::fs::write(&a, "v 0 0 0\n").unwrap();
-        std::fs::write(&b, "v 0 0 0\n").unwrap();
-        let (first, copy) = (SourceFile::of(&a).unwrap(), SourceFile::of(&b).unwrap());
-        assert!(first.same_contents(&copy));
-        std::fs::write(&b, "v 0 0 1\n").unwrap();
-        assert!(!first.same_contents(&SourceFile::of(&b).unwrap()), "one byte changed");
-        assert!(SourceFile::of(&dir.path().join("none.obj")).is_err());
+        let first = SourceFile::of(&a, b"v 0 0 0\n");
+        assert!(first.modified_unix_s.is_some() && first.size == 8);
+        assert!(first.same_contents(&SourceFile::of(&b, b"v 0 0 0\n")), "a copy, not yet written anywhere");
+        assert!(!first.same_contents(&SourceFile::of(&b, b"v 0 0 1\n")), "one byte changed");
     }
 }

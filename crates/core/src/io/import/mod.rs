@@ -95,15 +95,19 @@ impl std::error::Error for ImportError {}
 
 /// Reads a model file; sibling files (an OBJ's MTL) are looked up beside it.
 pub fn load_path(path: &Path, options: &ImportOptions) -> Result<Loaded, ImportError> {
-    let (raw, format, warnings) = read_raw_path(path)?;
-    build(raw, format, warnings, options)
+    load_file_bytes(&read_file(path)?, path, options)
 }
 
 /// Reads a model file as the triangle soup it holds, before welding and clean-up, in the file's
 /// axes: what another tool that reads the same file sees.
 pub fn read_raw_path(path: &Path) -> Result<(RawMesh, Format, Vec<String>), ImportError> {
-    let format = Format::from_path(path)
-        .ok_or_else(|| ImportError::new("unknown file type: printready reads .obj, .stl, .ply and .3mf files"))?;
+    read_raw(&read_file(path)?, format_of(path)?, path.parent())
+}
+
+/// The bytes of a model file, or why printready does not open it (a type it does not read, a
+/// folder, a file over the size it opens).
+pub fn read_file(path: &Path) -> Result<Vec<u8>, ImportError> {
+    format_of(path)?;
     let metadata = std::fs::metadata(path).map_err(|e| ImportError::new(format!("cannot open the file: {e}")))?;
     if metadata.is_dir() {
         return Err(ImportError::new("this is a folder, not a model file"));
@@ -115,8 +119,19 @@ pub fn read_raw_path(path: &Path) -> Result<(RawMesh, Format, Vec<String>), Impo
             MAX_FILE_BYTES >> 30
         )));
     }
-    let bytes = std::fs::read(path).map_err(|e| ImportError::new(format!("cannot read the file: {e}")))?;
-    read_raw(&bytes, format, path.parent())
+    std::fs::read(path).map_err(|e| ImportError::new(format!("cannot read the file: {e}")))
+}
+
+/// A model from the bytes [`read_file`] read of the file at `path`: sibling files (an OBJ's MTL)
+/// are looked up beside it. For a caller that needs the bytes too, without reading them twice.
+pub fn load_file_bytes(bytes: &[u8], path: &Path, options: &ImportOptions) -> Result<Loaded, ImportError> {
+    let (raw, format, warnings) = read_raw(bytes, format_of(path)?, path.parent())?;
+    build(raw, format, warnings, options)
+}
+
+fn format_of(path: &Path) -> Result<Format, ImportError> {
+    Format::from_path(path)
+        .ok_or_else(|| ImportError::new("unknown file type: printready reads .obj, .stl, .ply and .3mf files"))
 }
 
 /// Reads a model from memory; `name` gives the format by its extension. An OBJ's MTL is not
