@@ -31,7 +31,7 @@ use printready::view::world_panel::{self, PanelPointer, WorldPanel};
 use printready_core::edit::corrections::{Correction, History};
 mod common;
 
-use common::{asset, create_app, run_until_idle};
+use common::{asset, copy_model, create_app, run_until_idle};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -299,13 +299,6 @@ fn export_saves_the_print_beside_the_model() {
 }
 
 /// Copies a bundled model and its MTL into `dir` under `name`.
-fn copy_model(model: &str, dir: &std::path::Path, name: &str) -> PathBuf {
-    let to = dir.join(name);
-    std::fs::copy(asset(model), &to).unwrap();
-    std::fs::copy(asset(model).with_extension("mtl"), to.with_extension("mtl")).unwrap();
-    to
-}
-
 /// Updates for a while with the clock running, so the browser rescans (in the background) several
 /// times over.
 fn rescan(app: &mut App) {
@@ -318,9 +311,9 @@ fn rescan(app: &mut App) {
 #[test]
 fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
     let dir = tempfile::tempdir().unwrap();
-    let open = copy_model("seesaw.obj", dir.path(), "seesaw.obj");
+    let open = copy_model(&asset("seesaw.obj"), &dir.path().join("seesaw.obj"));
     std::fs::create_dir(dir.path().join(".printready")).unwrap();
-    copy_model("seesaw.obj", &dir.path().join(".printready"), "autosave.obj");
+    copy_model(&asset("seesaw.obj"), &dir.path().join(".printready/autosave.obj"));
     let mut app = create_app(open.clone());
     rescan(&mut app);
     let listed = |app: &App| -> Vec<PathBuf> {
@@ -329,7 +322,7 @@ fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
     assert_eq!(listed(&app), vec![open.clone()], "autosaves are not listed");
 
     std::thread::sleep(Duration::from_millis(20));
-    let tower = copy_model("leaning-tower.obj", dir.path(), "tower.obj");
+    let tower = copy_model(&asset("leaning-tower.obj"), &dir.path().join("tower.obj"));
     rescan(&mut app);
     assert_eq!(listed(&app), vec![tower, open.clone()], "newest first");
 
@@ -567,10 +560,7 @@ fn rapier_leaves_a_balanced_model_standing_even_after_a_nudge() {
 
 /// The sample, copied into `dir` (the app autosaves beside the model it opens).
 fn seesaw_copy_in(dir: &std::path::Path) -> PathBuf {
-    for ext in ["obj", "mtl"] {
-        std::fs::copy(asset(&format!("seesaw.{ext}")), dir.join(format!("seesaw.{ext}"))).unwrap();
-    }
-    dir.join("seesaw.obj")
+    copy_model(&asset("seesaw.obj"), &dir.join("seesaw.obj"))
 }
 
 #[test]

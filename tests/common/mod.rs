@@ -23,7 +23,7 @@ pub fn create_app(source: PathBuf) -> App {
     let mut app = App::new();
     let source = if source.is_file() && !source.starts_with(std::env::temp_dir()) {
         let copy = WorkingCopy(tempfile::tempdir().unwrap());
-        let to = copy_model(&source, copy.0.path());
+        let to = copy_model(&source, &copy.0.path().join(source.file_name().unwrap()));
         app.insert_resource(copy);
         to
     } else {
@@ -46,15 +46,14 @@ pub fn asset(name: &str) -> PathBuf {
     bundled().join(name)
 }
 
-/// Copies a model file and its material file, if it has one, into `folder`; the copy's path.
-pub fn copy_model(model: &Path, folder: &Path) -> PathBuf {
-    let to = folder.join(model.file_name().unwrap());
-    std::fs::copy(model, &to).unwrap();
+/// Copies a model file to `to`, and its material file, if it has one, beside it; the copy's path.
+pub fn copy_model(model: &Path, to: &Path) -> PathBuf {
+    std::fs::copy(model, to).unwrap();
     let mtl = model.with_extension("mtl");
     if mtl.exists() {
         std::fs::copy(&mtl, to.with_extension("mtl")).unwrap();
     }
-    to
+    to.to_path_buf()
 }
 
 /// Updates until the analyses running in the background have finished, and one more frame has
