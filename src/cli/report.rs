@@ -88,15 +88,7 @@ struct Checked {
 impl Checked {
     /// The first step that rejects the model: its picture shows that step's colours.
     fn failing_step(&self) -> Option<Step> {
-        let r = &self.report;
-        [
-            (Step::Connectedness, r.connectedness.as_ref().is_some_and(|c| c.approved)),
-            (Step::Balance, r.balance.as_ref().is_some_and(|b| b.approved)),
-            (Step::Strength, r.strength.as_ref().is_some_and(|s| s.approved)),
-        ]
-        .into_iter()
-        .find(|(_, approved)| !approved)
-        .map(|(step, _)| step)
+        Step::CHECKS.into_iter().zip(verdicts(&self.report)).find(|(_, approved)| !approved).map(|(step, _)| step)
     }
 }
 
@@ -111,6 +103,7 @@ impl Row {
     }
 }
 
+/// Whether each of the three checks approves, in the order of [`Step::CHECKS`].
 fn verdicts(r: &ModelReport) -> [bool; 3] {
     [
         r.connectedness.as_ref().is_some_and(|c| c.approved),
