@@ -134,7 +134,12 @@ impl Plugin for AppPlugin {
 
 /// Opens the window and runs until it is closed (or the screenshot is saved); the exit status.
 pub fn run_app(app: AppPlugin) -> u8 {
-    match App::new().add_plugins(app).run() {
+    exit_status(App::new().add_plugins(app).run())
+}
+
+/// The process's exit status for how an app ended.
+pub fn exit_status(exit: AppExit) -> u8 {
+    match exit {
         AppExit::Success => 0,
         AppExit::Error(code) => code.get(),
     }

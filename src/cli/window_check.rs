@@ -28,10 +28,7 @@ pub(super) fn open_one_window() -> u8 {
             }
         })
         .run();
-    match exit {
-        AppExit::Success => 0,
-        AppExit::Error(code) => code.get(),
-    }
+    crate::exit_status(exit)
 }
 
 /// The display a window opened and drew on, or why none did.
