@@ -17,6 +17,9 @@ pub const STRONG: Srgb = MAIN_PIECE;
 pub const JUST_STRONG_ENOUGH: Srgb = [0.95, 0.8, 0.2];
 pub const BREAKS: Srgb = OTHER_PIECE;
 
+/// A loose piece's ring and number, and the one whose fix is pointed at.
+pub const LOOSE_PIECE: Color = Color::srgb(1.0, 0.3, 0.25);
+pub const POINTED_PIECE: Color = Color::srgb(1.0, 1.0, 0.4);
 /// A weak joint between pieces.
 pub const WEAK_JOINT: Color = Color::srgb(1.0, 0.9, 0.1);
 /// The floor hull, and a cut that holds.

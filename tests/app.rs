@@ -27,6 +27,7 @@ use printready::steps::step::Step;
 use printready::steps::strength::analysis::StrengthAnalysis;
 use printready::steps::strength::cross_section::{CrossSection, CutView};
 use printready::steps::suggestions::SuggestionsAnalysis;
+use printready::text::problems::LoadError;
 use printready::view::world_panel::{self, PanelPointer, WorldPanel};
 use printready_core::edit::corrections::{Correction, History};
 mod common;
@@ -67,8 +68,9 @@ fn an_unreadable_file_is_reported_and_nothing_panics() {
     assert!(app.world().get_resource::<CurrentModel>().is_none());
     assert!(sent_changes(&app).is_empty());
     match app.world().resource::<LoadStatus>() {
-        LoadStatus::Failed { path: failed, message } => {
+        LoadStatus::Failed { path: failed, error } => {
             assert_eq!(failed, &path);
+            let message = error.to_string();
             assert!(message.starts_with("line 2:"), "{message}");
         }
         other => panic!("{other:?}"),
@@ -736,7 +738,9 @@ fn a_model_over_the_triangle_limit_is_refused_with_the_reason_and_the_model_in_h
     app.world_mut().write_message(OpenModel(asset("slide.obj")));
     app.update();
     match app.world().resource::<LoadStatus>() {
-        LoadStatus::Failed { message, .. } => assert!(message.contains("72 triangles, more than the 30"), "{message}"),
+        LoadStatus::Failed { error, .. } => {
+            assert_eq!(error, &LoadError::TooManyTriangles { triangles: 72, limit: 30 });
+        }
         other => panic!("not refused: {other:?}"),
     }
     assert_eq!(app.world().resource::<CurrentModel>().model(), &seesaw, "the model in hand is kept");

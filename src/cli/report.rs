@@ -362,11 +362,11 @@ fn what_to_do(checked: &Checked, profile: &PrintProfile, t: &Texts) -> String {
     } else if checked.suggestions.is_empty() {
         escape(t.get("report_no_fix"))
     } else {
-        let scale = checked.model.print_scale(profile.target_size_mm);
+        let pieces = checked.report.connectedness.as_ref().map_or(&[][..], |c| &c.group_list);
         let items: String = checked
             .suggestions
             .iter()
-            .map(|s| format!("<li>{}</li>", escape(&words::suggestion(t, s, scale))))
+            .map(|s| format!("<li>{}</li>", escape(&words::suggestion(t, s, &checked.model, profile, pieces))))
             .collect();
         format!("<ul>{items}</ul>")
     }

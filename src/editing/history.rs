@@ -6,7 +6,7 @@ use crate::input::controller::{Controller, ControllerSystems};
 use crate::model::current::{ChangeModel, ModelOpened};
 use crate::schedule::AppSystems;
 use bevy::prelude::*;
-use printready_core::edit::corrections::{Correction, History};
+use printready_core::edit::corrections::{Correction, CorrectionError, History};
 use std::collections::HashSet;
 
 pub(super) fn plugin(app: &mut App) {
@@ -64,7 +64,7 @@ pub enum Edit {
 #[derive(Resource, Default)]
 pub struct Corrections {
     pub history: History,
-    pub refused: Option<String>,
+    pub refused: Option<CorrectionError>,
 }
 
 /// A newly opened model has no corrections to undo.
@@ -85,7 +85,7 @@ fn apply_edits(mut edits: MessageReader<Edit>, mut change: ChangeModel, mut corr
                 Edit::Apply(correction) => match history.apply(model, correction) {
                     Ok(()) => true,
                     Err(e) => {
-                        *refused = Some(e.to_string());
+                        *refused = Some(e);
                         false
                     }
                 },

@@ -5,6 +5,7 @@ use super::current::{ChangeModel, ModelOpened, Profile};
 use super::placement::display_scale;
 use super::source::SourceFile;
 use crate::schedule::AppSystems;
+use crate::text::problems::LoadError;
 use bevy::prelude::*;
 use printready_core::io::import::{ImportOptions, Loaded, load_file_bytes, read_file};
 use std::path::{Path, PathBuf};
@@ -48,7 +49,7 @@ pub enum LoadStatus {
     },
     Failed {
         path: PathBuf,
-        message: String,
+        error: LoadError,
     },
 }
 
@@ -59,15 +60,12 @@ fn open_model_source(source: Option<Res<ModelSource>>, mut open: MessageWriter<O
 }
 
 /// The file read, and what it was, or why the app does not open it.
-fn read(path: &Path, limit: TriangleLimit) -> Result<(Loaded, SourceFile), String> {
-    let bytes = read_file(path).map_err(|e| e.to_string())?;
-    let loaded = load_file_bytes(&bytes, path, &ImportOptions::default()).map_err(|e| e.to_string())?;
-    let n = loaded.model.triangles.len();
-    if n > limit.0 {
-        return Err(format!(
-            "it has {n} triangles, more than the {} the app works with at once; make it simpler in Blocks, or check it with `printready check`, which has no limit",
-            limit.0
-        ));
+fn read(path: &Path, limit: TriangleLimit) -> Result<(Loaded, SourceFile), LoadError> {
+    let bytes = read_file(path)?;
+    let loaded = load_file_bytes(&bytes, path, &ImportOptions::default())?;
+    let triangles = loaded.model.triangles.len();
+    if triangles > limit.0 {
+        return Err(LoadError::TooManyTriangles { triangles, limit: limit.0 });
     }
     Ok((loaded, SourceFile::of(path, &bytes)))
 }
@@ -91,9 +89,9 @@ fn open_models(
             opened.write(ModelOpened { path: path.clone(), size, source });
             change.replace(loaded.model, path.clone());
         }
-        Err(message) => {
-            error!("{}: cannot be read: {message}", path.display());
-            *status = LoadStatus::Failed { path: path.clone(), message };
+        Err(error) => {
+            error!("{}: cannot be read: {error}", path.display());
+            *status = LoadStatus::Failed { path: path.clone(), error };
         }
     }
 }

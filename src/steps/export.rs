@@ -5,7 +5,7 @@ use crate::model::background::{AnalysisThreads, Background};
 use crate::model::current::{CurrentModel, Profile};
 use crate::schedule::AppSystems;
 use bevy::prelude::*;
-use printready_core::io::export::{ExportFormat, Exported, export_solid};
+use printready_core::io::export::{ExportError, ExportFormat, Exported, export_solid};
 use std::path::{Path, PathBuf};
 
 pub(super) fn plugin(app: &mut App) {
@@ -19,7 +19,7 @@ pub(super) fn plugin(app: &mut App) {
 #[derive(Message, Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ExportPrint;
 
-pub type PrintExport = Background<Result<Exported, String>>;
+pub type PrintExport = Background<Result<Exported, ExportError>>;
 
 /// Where the print of the model at `model` goes: beside it, so the child finds it where the model
 /// is (`robot.obj` gives `robot-print.stl`).
@@ -37,9 +37,7 @@ fn start_export(
     requests.clear();
     let Some(current) = current else { return };
     let (model, profile, path) = (current.model().clone(), profile.0.clone(), print_path(current.path()));
-    export.start(current.revision(), *threads, move || {
-        export_solid(&model, &path, ExportFormat::StlBinary, &profile).map_err(|e| e.to_string())
-    });
+    export.start(current.revision(), *threads, move || export_solid(&model, &path, ExportFormat::StlBinary, &profile));
 }
 
 fn finish_export(current: Option<Res<CurrentModel>>, mut export: ResMut<PrintExport>) {

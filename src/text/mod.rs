@@ -2,5 +2,9 @@
 //! figures into sentences for the panel, the class report and the command line.
 
 pub mod lang;
+pub mod problems;
 pub mod summary;
 pub mod words;
+
+#[cfg(test)]
+mod every_sentence;

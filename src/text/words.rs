@@ -2,11 +2,13 @@
 //! class report writes it, from the same figures.
 
 use super::lang::Texts;
+use bevy::math::DVec3;
 use printready_core::analysis::balance::Balance;
-use printready_core::analysis::connectedness::Connectedness;
+use printready_core::analysis::connectedness::{Connectedness, Group};
 use printready_core::analysis::strength::Strength;
 use printready_core::edit::corrections::Correction;
-use printready_core::edit::suggestions::{Concern, Suggestion};
+use printready_core::edit::suggestions::{Aim, Suggestion};
+use printready_core::{Model, PrintProfile};
 
 fn one_decimal(x: f64) -> String {
     format!("{x:.1}")
@@ -61,22 +63,106 @@ pub fn strength(t: &Texts, s: &Strength) -> String {
     }
 }
 
-/// A suggested fix: what it does and how big, at print size.
-pub fn suggestion(t: &Texts, suggestion: &Suggestion, mm_per_unit: f64) -> String {
+/// A suggested fix: what it does and how big, at print size; a strut that joins a loose piece
+/// says which piece (by the number beside its marker), where it is and how big.
+pub fn suggestion(
+    t: &Texts,
+    suggestion: &Suggestion,
+    model: &Model,
+    profile: &PrintProfile,
+    pieces: &[Group],
+) -> String {
+    let mm_per_unit = model.print_scale(profile.target_size_mm);
     let mm = |x: f64| ("mm", one_decimal(x * mm_per_unit));
-    match (&suggestion.correction, suggestion.concern) {
-        (Correction::AddStrut { from, to, .. }, Concern::Connectedness) => {
-            t.fill("fix_strut", &[mm(from.distance(*to))])
-        }
+    match (&suggestion.correction, suggestion.aim) {
+        (Correction::AddStrut { from, to, .. }, Aim::JoinPiece { piece: p }) => t.fill(
+            "fix_strut",
+            &[("number", piece_number(p)), mm(from.distance(*to)), ("piece", piece(t, model, mm_per_unit, pieces, p))],
+        ),
         (Correction::AddStrut { radius, .. }, _) => t.fill("fix_reinforce", &[mm(2.0 * radius)]),
         (Correction::AddPedestal { height }, _) => t.fill("fix_pedestal", &[mm(*height)]),
-        (Correction::FlattenGround { fraction }, _) => {
-            t.fill("fix_flatten", &[("percent", format!("{:.0}", fraction * 100.0))])
-        }
+        (Correction::FlattenGround { fraction }, _) => t.fill("fix_flatten", &[percent(*fraction)]),
         (Correction::Thicken { amount, .. }, _) => t.fill("fix_thicken", &[mm(2.0 * amount)]),
-        // Never suggested: deleting is the child's choice.
-        (Correction::DeleteComponent { .. }, _) => suggestion.reason.clone(),
+        (Correction::DeleteComponent { .. }, _) => t.get("tool_delete").to_owned(),
     }
+}
+
+/// Why a fix is suggested and what it does, at print size: the words shown when it is pointed at.
+pub fn suggestion_why(
+    t: &Texts,
+    suggestion: &Suggestion,
+    model: &Model,
+    profile: &PrintProfile,
+    pieces: &[Group],
+) -> String {
+    let mm_per_unit = model.print_scale(profile.target_size_mm);
+    let mm = |name: &'static str, x: f64| (name, one_decimal(x * mm_per_unit));
+    match (&suggestion.correction, suggestion.aim) {
+        (Correction::AddStrut { .. }, Aim::JoinPiece { piece: p }) => {
+            let floats = pieces.get(p).is_some_and(|g| g.floating);
+            t.fill(if floats { "why_join_floating" } else { "why_join_apart" }, &[("number", piece_number(p))])
+        }
+        (Correction::AddStrut { from, to, radius }, Aim::Hold { holds }) => t.fill(
+            if holds { "why_hold" } else { "why_hold_more" },
+            &[mm("mm", 2.0 * radius), mm("length", from.distance(*to))],
+        ),
+        (Correction::AddPedestal { height }, _) => t.fill("why_pedestal", &[mm("mm", *height)]),
+        (Correction::FlattenGround { fraction }, _) => t.fill("why_flatten", &[percent(*fraction)]),
+        (Correction::Thicken { amount, .. }, Aim::Thicken { from_mm, prints }) => t.fill(
+            if prints { "why_thicken" } else { "why_thicken_more" },
+            &[("mm", one_decimal(from_mm)), mm("by", 2.0 * amount)],
+        ),
+        // An aim no such correction serves: said as what it does.
+        _ => self::suggestion(t, suggestion, model, profile, pieces),
+    }
+}
+
+fn percent(fraction: f64) -> (&'static str, String) {
+    ("percent", format!("{:.0}", fraction * 100.0))
+}
+
+/// The number a piece is shown with: the main piece is 1, the loose ones 2, 3 and so on.
+pub fn piece_number(piece: usize) -> String {
+    (piece + 1).to_string()
+}
+
+/// A piece in words a child can follow: whether it floats or stands apart, where it is on the
+/// model as the app first shows it (seen from the front) and how big it is.
+pub fn piece(t: &Texts, model: &Model, mm_per_unit: f64, pieces: &[Group], piece: usize) -> String {
+    let Some(group) = pieces.get(piece) else { return piece_number(piece) };
+    let (lo, hi) = model.bounds();
+    let at = model.up.to_internal(DVec3::from_array(group.centroid_mm)) / mm_per_unit;
+    let key = if group.floating { "piece_floating" } else { "piece_standing" };
+    t.fill(key, &[("place", place(t, at, lo, hi)), ("size", one_decimal(group.extent_mm))])
+}
+
+/// Where `at` is in the box from `lo` to `hi` (the internal frame, Y up, the front towards +Z,
+/// where the camera first looks from): high up, halfway or low down, and on which side.
+fn place(t: &Texts, at: DVec3, lo: DVec3, hi: DVec3) -> String {
+    let share = (at - lo) / (hi - lo).max(DVec3::splat(1e-9)) - 0.5;
+    let height = match share.y {
+        y if y > 1.0 / 6.0 => "place_high",
+        y if y < -1.0 / 6.0 => "place_low",
+        _ => "place_halfway",
+    };
+    let side = match (share.x, share.z) {
+        (x, z) if x.abs().max(z.abs()) <= 1.0 / 6.0 => "side_middle",
+        (x, z) if x.abs() >= z.abs() => {
+            if x < 0.0 {
+                "side_left"
+            } else {
+                "side_right"
+            }
+        }
+        (_, z) => {
+            if z > 0.0 {
+                "side_front"
+            } else {
+                "side_back"
+            }
+        }
+    };
+    t.fill("place", &[("height", t.get(height).to_owned()), ("side", t.get(side).to_owned())])
 }
 
 #[cfg(test)]

@@ -31,11 +31,9 @@ pub struct ModelFacts {
 }
 
 impl ModelFacts {
-    /// The first of its figures (size and bounds) that is not a finite number, by name.
-    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
-        let size = self.size_mm.map(|x| ("size_mm", x));
-        let bounds = self.bounds_min.iter().chain(&self.bounds_max).map(|x| ("bounds", *x));
-        size.into_iter().chain(bounds).find(|(_, x)| !x.is_finite())
+    /// The first of its figures that is not a finite number, by its path in the report.
+    pub fn first_non_finite(&self) -> Option<(String, f64)> {
+        crate::finite::first_non_finite(self)
     }
 
     pub fn new(model: &Model, profile: &PrintProfile) -> Self {
@@ -112,53 +110,18 @@ impl ModelReport {
                 balance: None,
                 strength: None,
                 suggestions: None,
-                error: Some(ErrorInfo { message: e.message.clone(), line: e.line }),
+                error: Some(ErrorInfo { message: e.problem.to_string(), line: e.line }),
                 warnings: Vec::new(),
                 approved: false,
             },
         }
     }
 
-    /// The first figure of the report that is not a finite number, by name: every figure should be
-    /// one, whatever the model (the property tests and the fuzz targets check it).
-    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
-        if let Some(bad) = self.model.as_ref().and_then(ModelFacts::first_non_finite) {
-            return Some(bad);
-        }
-        let mut figures: Vec<(&'static str, f64)> = Vec::new();
-        if let Some(c) = &self.connectedness {
-            figures.push(("solid_cell_mm", c.solid_cell_mm));
-        }
-        if let Some(b) = &self.balance {
-            figures.extend([
-                ("margin_mm", b.margin_mm),
-                ("tip_angle_deg", b.tip_angle_deg),
-                ("mass_g", b.mass_g),
-                ("contact_area_mm2", b.contact_area_mm2),
-            ]);
-            let centres = [
-                ("com_print_mm", b.com_print_mm),
-                ("com_solid_mm", b.com_solid_mm),
-                ("com_surface_mm", b.com_surface_mm),
-            ];
-            figures.extend(centres.iter().flat_map(|(name, point)| point.map(|x| (*name, x))));
-            figures.extend(b.inertia_print.iter().flatten().map(|x| ("inertia_print", *x)));
-            figures.extend(b.tip_edge_mm.iter().flatten().map(|x| ("tip_edge_mm", *x)));
-            figures.extend(b.floor_hull_mm.iter().flatten().map(|x| ("floor_hull_mm", *x)));
-        }
-        if let Some(s) = &self.strength {
-            figures.extend(s.min_thickness_mm.map(|x| ("min_thickness_mm", x)));
-            figures.extend(s.min_safety_factor.map(|x| ("min_safety_factor", x)));
-            figures.extend(s.thin_regions.iter().map(|t| ("thin_regions.thickness_mm", t.thickness_mm)));
-            for w in &s.weakest_sections {
-                figures.extend([
-                    ("weakest_sections.offset_mm", w.offset_mm),
-                    ("weakest_sections.area_mm2", w.area_mm2),
-                    ("weakest_sections.safety_factor", w.safety_factor),
-                ]);
-            }
-        }
-        figures.into_iter().find(|(_, x)| !x.is_finite())
+    /// The first figure of the report that is not a finite number, by its path (every number the
+    /// report writes is walked): every figure should be one, whatever the model (the property
+    /// tests and the fuzz targets check it).
+    pub fn first_non_finite(&self) -> Option<(String, f64)> {
+        crate::finite::first_non_finite(self)
     }
 
     /// Adds the suggested fixes for what the analyses rejected.

@@ -3,7 +3,7 @@
 use glam::DVec3;
 use printready_core::Model;
 use printready_core::io::export::{ExportFormat, export};
-use printready_core::io::import::{ImportOptions, load_bytes, load_path};
+use printready_core::io::import::{Format, ImportOptions, Problem, load_bytes, load_path};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -157,11 +157,13 @@ fn load_error(bytes: &[u8], name: &str) -> String {
 fn bad_input_gives_clear_errors() {
     assert_eq!(load_error(b"", "empty.obj"), "the file is empty");
     assert_eq!(load_error(b"", "empty.stl"), "the file is empty");
+    // Random bytes are refused as what they are not, each format by its own reader.
     let random: Vec<u8> = (0..4096u32).map(|i| (i.wrapping_mul(2_654_435_761) >> 13) as u8).collect();
-    for name in ["random.stl", "random.obj", "random.ply", "random.3mf"] {
-        let message = load_error(&random, name);
-        assert!(!message.is_empty(), "{name}");
-    }
+    let refusal = |name: &str| load_bytes(&random, name, &ImportOptions::default()).err().map(|e| e.problem);
+    assert!(matches!(refusal("random.stl"), Some(Problem::Truncated { needed, bytes: 4096, .. }) if needed > 4096));
+    assert!(matches!(refusal("random.obj"), Some(Problem::NotText(Format::Obj))));
+    assert!(matches!(refusal("random.ply"), Some(Problem::Unreadable { format: Format::Ply, .. })));
+    assert!(matches!(refusal("random.3mf"), Some(Problem::Unreadable { format: Format::ThreeMf, .. })));
     let mut truncated = vec![0u8; 80];
     truncated.extend(10u32.to_le_bytes());
     truncated.extend([0u8; 50 * 3]);

@@ -4,7 +4,8 @@
 
 use glam::DVec3;
 use printready_core::PrintProfile;
-use printready_core::io::import::{ImportOptions, load_bytes};
+use printready_core::analysis::connectedness::{WeakJoint, WeakJointKind};
+use printready_core::io::import::{ImportOptions, Problem, load_bytes};
 use printready_core::report::ModelReport;
 use proptest::prelude::*;
 use std::fmt::Write as _;
@@ -89,15 +90,45 @@ proptest! {
     }
 }
 
+/// What a hostile case must give: a model of this many triangles (its figures all finite), or
+/// this refusal.
+#[derive(Debug)]
+enum Outcome {
+    Model { triangles: usize },
+    Refused(Problem),
+}
+
 #[test]
 fn the_hostile_corner_cases_one_by_one() {
     let profile = PrintProfile::default();
     let (cube, cube_triangles) = cuboid(DVec3::ZERO, DVec3::splat(10.0), 0);
-    let cases: Vec<(&str, Mesh)> = vec![
-        ("a single triangle", (vec![DVec3::ZERO, DVec3::X, DVec3::Y], vec![[0, 1, 2]])),
-        ("zero-area triangles only", (vec![DVec3::ZERO, DVec3::X, DVec3::X * 2.0], vec![[0, 1, 2], [0, 0, 1]])),
-        ("a cube 1e-12 across", (cube.iter().map(|p| *p * 1e-13).collect(), cube_triangles.clone())),
-        ("a cube 1e9 across", (cube.iter().map(|p| *p * 1e8).collect(), cube_triangles.clone())),
+    let cases: Vec<(&str, Mesh, Outcome)> = vec![
+        (
+            "a single triangle",
+            (vec![DVec3::ZERO, DVec3::X, DVec3::Y], vec![[0, 1, 2]]),
+            Outcome::Model { triangles: 1 },
+        ),
+        // Only a triangle whose corners weld together is dropped: the collinear one stays.
+        (
+            "a collinear triangle and one with a corner twice",
+            (vec![DVec3::ZERO, DVec3::X, DVec3::X * 2.0], vec![[0, 1, 2], [0, 0, 1]]),
+            Outcome::Model { triangles: 1 },
+        ),
+        (
+            "triangles whose corners all weld together",
+            (vec![DVec3::ZERO, DVec3::X], vec![[0, 0, 1], [1, 1, 1]]),
+            Outcome::Refused(Problem::AllZeroArea),
+        ),
+        (
+            "a cube 1e-12 across",
+            (cube.iter().map(|p| *p * 1e-13).collect(), cube_triangles.clone()),
+            Outcome::Model { triangles: 12 },
+        ),
+        (
+            "a cube 1e9 across",
+            (cube.iter().map(|p| *p * 1e8).collect(), cube_triangles.clone()),
+            Outcome::Model { triangles: 12 },
+        ),
         (
             "a cube twice over",
             (cube.iter().chain(&cube).copied().collect(), {
@@ -105,16 +136,53 @@ fn the_hostile_corner_cases_one_by_one() {
                 t.extend(cube_triangles.iter().map(|t| t.map(|v| v + 8)));
                 t
             }),
+            Outcome::Model { triangles: 12 },
         ),
-        ("every triangle twice", (cube.clone(), cube_triangles.iter().chain(&cube_triangles).copied().collect())),
+        (
+            "every triangle twice",
+            (cube.clone(), cube_triangles.iter().chain(&cube_triangles).copied().collect()),
+            Outcome::Model { triangles: 12 },
+        ),
     ];
-    for (name, (positions, triangles)) in cases {
+    for (name, (positions, triangles), outcome) in cases {
         let text = obj(&positions, &triangles);
         let loaded = load_bytes(text.as_bytes(), "case.obj", &ImportOptions::default());
         let report = ModelReport::new(name, &loaded, &profile);
-        match loaded {
-            Ok(_) => assert_eq!(report.first_non_finite(), None, "{name}"),
-            Err(e) => assert!(!e.to_string().is_empty(), "{name}: an error that says why"),
+        match (loaded, outcome) {
+            (Ok(loaded), Outcome::Model { triangles }) => {
+                assert_eq!(loaded.model.triangles.len(), triangles, "{name}");
+                assert_eq!(report.first_non_finite(), None, "{name}");
+                assert!(report.connectedness.is_some() && report.balance.is_some(), "{name}: analysed");
+            }
+            (Err(e), Outcome::Refused(problem)) => assert_eq!(e.problem, problem, "{name}"),
+            (got, wanted) => panic!("{name}: wanted {wanted:?}, got {:?}", got.map(|l| l.model.triangles.len())),
         }
     }
+}
+
+#[test]
+fn a_figure_the_report_writes_anywhere_is_checked_for_being_finite() {
+    let profile = PrintProfile::default();
+    let (cube, triangles) = cuboid(DVec3::ZERO, DVec3::splat(10.0), 0);
+    let text = obj(&cube, &triangles);
+    let report =
+        ModelReport::new("cube.obj", &load_bytes(text.as_bytes(), "cube.obj", &ImportOptions::default()), &profile);
+    assert_eq!(report.first_non_finite(), None);
+    // Figures deep in lists: a weak joint's position, a piece's centre, a thin spot.
+    let mut joint = report.clone();
+    let connectedness = joint.connectedness.as_mut().unwrap();
+    connectedness.weak_joints.push(WeakJoint { kind: WeakJointKind::Point, position_mm: [0.0, f64::NAN, 0.0] });
+    assert_eq!(
+        joint.first_non_finite().map(|(path, _)| path),
+        Some("connectedness.weak_joints[0].position_mm[1]".to_owned())
+    );
+    let mut piece = report.clone();
+    piece.connectedness.as_mut().unwrap().group_list[0].centroid_mm[2] = f64::INFINITY;
+    assert_eq!(
+        piece.first_non_finite().map(|(path, _)| path),
+        Some("connectedness.group_list[0].centroid_mm[2]".to_owned())
+    );
+    let mut thesis = report.clone();
+    thesis.strength.as_mut().unwrap().drop_factor = f64::NAN;
+    assert_eq!(thesis.first_non_finite().map(|(path, _)| path), Some("strength.drop_factor".to_owned()));
 }

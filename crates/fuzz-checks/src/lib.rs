@@ -158,7 +158,7 @@ fn check_loaded(loaded: &Result<Loaded, ImportError>) {
             check_model(&loaded.model);
             assert_eq!(ModelFacts::new(&loaded.model, &PrintProfile::default()).first_non_finite(), None);
         }
-        Err(e) => assert!(!e.message.trim().is_empty(), "an error without a reason"),
+        Err(e) => assert!(!e.to_string().trim().is_empty(), "an error without a reason"),
     }
 }
 

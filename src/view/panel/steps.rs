@@ -12,7 +12,7 @@ use crate::model::current::{CurrentModel, Profile};
 use crate::model::load::LoadStatus;
 use crate::steps::balance::analysis::{BalanceAnalysis, BalanceFirstLook};
 use crate::steps::balance::simulation::{Fall, Simulate, Start};
-use crate::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook};
+use crate::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook, PointedPiece};
 use crate::steps::export::{ExportPrint, PrintExport, print_path};
 use crate::steps::gate::{GoTo, Verdicts};
 use crate::steps::step::Step;
@@ -20,11 +20,11 @@ use crate::steps::strength::analysis::StrengthAnalysis;
 use crate::steps::strength::cross_section::{CrossSection, CutView};
 use crate::steps::suggestions::SuggestionsAnalysis;
 use crate::text::lang::Texts;
-use crate::text::words;
+use crate::text::{problems, words};
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, egui};
-use printready_core::edit::suggestions::Concern;
+use printready_core::edit::suggestions::{Aim, Concern};
 
 /// What the analyses of the current model say.
 #[derive(SystemParam)]
@@ -84,6 +84,7 @@ pub(super) struct Editing<'w> {
     plane: ResMut<'w, CrossSection>,
     fall: Option<Res<'w, Fall>>,
     simulate: MessageWriter<'w, Simulate>,
+    pointed: ResMut<'w, PointedPiece>,
 }
 
 pub(super) fn show_panel(
@@ -103,9 +104,12 @@ pub(super) fn show_panel(
         .default_width(340.0)
         .show(ctx, |ui| {
             let t = &analyses.texts;
-            if let LoadStatus::Failed { path, message } = &*status {
+            if let LoadStatus::Failed { path, error } = &*status {
                 let file = path.display().to_string();
-                ui.colored_label(RED, t.fill("cannot_read", &[("file", file), ("why", message.clone())]));
+                ui.colored_label(
+                    RED,
+                    t.fill("cannot_read", &[("file", file), ("why", problems::load_error(t, error))]),
+                );
             }
             let Some(current) = current else { return };
             model_heading(ui, &current, &analyses);
@@ -205,8 +209,7 @@ fn step_body(
                 let said = analyses.verdict(analysed, revision).or_else(|| analyses.first_look(analysed, revision));
                 ui.label(said.unwrap_or_else(|| t.get("checking").to_owned()));
             });
-            let mm_per_unit = current.model().print_scale(analyses.profile.0.target_size_mm);
-            fixes(ui, analysed, revision, mm_per_unit, analyses, editing);
+            fixes(ui, analysed, current, analyses, editing);
             if analysed == Step::Balance {
                 test_balance(ui, t, revision, analyses, editing);
                 foot(ui, t, editing);
@@ -230,22 +233,32 @@ fn for_the_teacher(ui: &mut egui::Ui, current: &CurrentModel, t: &Texts, editing
     });
 }
 
-/// The current step's suggested fixes as buttons, or a spinner while they are worked out.
-fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, mm_per_unit: f64, analyses: &Analyses, editing: &mut Editing) {
+/// The current step's suggested fixes as buttons, or a spinner while they are worked out; a
+/// strut's button pointed at picks out the piece it joins.
+fn fixes(ui: &mut egui::Ui, step: Step, current: &CurrentModel, analyses: &Analyses, editing: &mut Editing) {
     let t = &analyses.texts;
+    let revision = current.revision();
     let concern = match step {
         Step::Connectedness => Concern::Connectedness,
         Step::Balance => Concern::Balance,
         _ => Concern::Strength,
     };
+    let mut pointed = None;
     match analyses.suggestions.current(revision) {
         Some(offered) => {
+            let pieces = analyses.connectedness.current(revision).map_or(&[][..], |c| &c.group_list);
+            let (model, profile) = (current.model(), &analyses.profile.0);
             let offered: Vec<_> = offered.iter().filter(|s| s.concern == concern).collect();
             if !offered.is_empty() {
                 ui.strong(t.get("fix_it"));
             }
             for suggestion in offered {
-                let button = ui.button(words::suggestion(t, suggestion, mm_per_unit)).on_hover_text(&suggestion.reason);
+                let button = ui
+                    .button(words::suggestion(t, suggestion, model, profile, pieces))
+                    .on_hover_text(words::suggestion_why(t, suggestion, model, profile, pieces));
+                if let (true, Aim::JoinPiece { piece }) = (button.hovered(), suggestion.aim) {
+                    pointed = Some(piece);
+                }
                 if button.clicked() {
                     editing.edits.write(Edit::Apply(suggestion.correction.clone()));
                 }
@@ -259,6 +272,7 @@ fn fixes(ui: &mut egui::Ui, step: Step, revision: u64, mm_per_unit: f64, analyse
         }
         None => {}
     }
+    editing.pointed.set_if_neq(PointedPiece(pointed));
 }
 
 /// The balance test: let the model go and watch it stand or fall; again, a nudge, and back.
@@ -360,7 +374,7 @@ fn tools(ui: &mut egui::Ui, t: &Texts, editing: &mut Editing) {
         }
     });
     if let Some(refused) = &editing.corrections.refused {
-        ui.colored_label(RED, t.fill("refused", &[("why", refused.clone())]));
+        ui.colored_label(RED, t.fill("refused", &[("why", problems::correction_error(t, refused))]));
     }
 }
 
@@ -405,8 +419,8 @@ fn export_result(ui: &mut egui::Ui, current: &CurrentModel, t: &Texts, editing: 
                 }
             }
         }
-        Some(Err(message)) => {
-            ui.colored_label(RED, t.fill("not_saved", &[("why", message.clone())]));
+        Some(Err(error)) => {
+            ui.colored_label(RED, t.fill("not_saved", &[("why", problems::export_error(t, error))]));
         }
         None => {}
     }

@@ -9,7 +9,7 @@
 //! too; only a thin place that holds two thick parts together is a joint.)
 
 use crate::mesh::model::Model;
-use crate::numbers::round_point;
+use crate::numbers::{round_point, round_to};
 use crate::profile::PrintProfile;
 use crate::spatial::bvh::TriangleTree;
 use crate::spatial::contact::{ContactKind, triangle_contact};
@@ -50,6 +50,8 @@ pub struct Group {
     pub triangles: usize,
     pub floating: bool,
     pub centroid_mm: [f64; 3],
+    /// The longest side of the box around it, millimetres at print scale: how big it looks.
+    pub extent_mm: f64,
 }
 
 /// The connectedness report.
@@ -85,6 +87,7 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Connecte
             triangles: triangle_group.iter().filter(|g| **g == Some(p as u32)).count(),
             floating: pieces.floating[p],
             centroid_mm: round_point(to_file_mm(pieces.centroid[p])),
+            extent_mm: round_to(pieces.extent_mm[p], 1e-3),
         })
         .collect();
     let contacts_between_pieces = pieces.joints.values().map(|(kind, sum, n)| (*kind, *sum / *n as f64));
@@ -243,6 +246,8 @@ struct Pieces {
     /// No cell within the floor tolerance of the lowest piece's lowest cell.
     floating: Vec<bool>,
     centroid: Vec<DVec3>,
+    /// The longest side of the box around its cells, millimetres.
+    extent_mm: Vec<f64>,
     /// Per pair of pieces: the joint's kind, the sum of its contact points and their number.
     joints: BTreeMap<(u32, u32), (WeakJointKind, DVec3, usize)>,
 }
@@ -319,6 +324,7 @@ impl Pieces {
         let floating = order.iter().map(|&p| floats(p)).collect();
         let mut sum = vec![DVec3::ZERO; count];
         let mut cells = vec![0usize; count];
+        let mut boxes = vec![(DVec3::INFINITY, DVec3::NEG_INFINITY); count];
         let mut joints = BTreeMap::new();
         let diagonals = diagonal_offsets(solid);
         for &n in &filled {
@@ -329,6 +335,8 @@ impl Pieces {
             let centre = solid.centre(solid.cell_at(n));
             sum[p as usize] += centre;
             cells[p as usize] += 1;
+            let (lo, hi) = &mut boxes[p as usize];
+            (*lo, *hi) = (lo.min(centre), hi.max(centre));
             for &(o, kind) in &diagonals {
                 let m = step(n, o);
                 let q = label[m];
@@ -347,7 +355,9 @@ impl Pieces {
             }
         }
         let centroid = (0..count).map(|p| sum[p] / cells[p] as f64).collect();
-        Pieces { count, label, floating, centroid, joints }
+        // Cell centres span one cell less than the cells do.
+        let extent_mm = boxes.iter().map(|(lo, hi)| (*hi - *lo).max_element() + solid.cell_mm).collect();
+        Pieces { count, label, floating, centroid, extent_mm, joints }
     }
 }
 

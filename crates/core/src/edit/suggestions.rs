@@ -22,13 +22,29 @@ pub fn strut_radius_mm(profile: &PrintProfile) -> f64 {
     profile.min_feature_mm().max(STRUT_RADIUS_MM)
 }
 
-/// A correction with the reason it is offered, in a child's words.
+/// A correction with the reason it is offered.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Suggestion {
+    /// Why, in English, for the report and the command line.
     pub reason: String,
     pub correction: Correction,
     /// The analysis whose verdict it is made to improve.
     pub concern: Concern,
+    /// What it is for, with the figures the app's words need.
+    pub aim: Aim,
+}
+
+/// What a suggestion is for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Aim {
+    /// Joins the loose piece `group_list[piece]` of the connectedness report to the main one.
+    JoinPiece { piece: usize },
+    /// Makes the model stand.
+    Stand,
+    /// Strengthens the section that would break in a drop: enough that it holds, or only more.
+    Hold { holds: bool },
+    /// Thickens the thinnest wall, `from_mm` thick: enough that every wall prints, or only more.
+    Thicken { from_mm: f64, prints: bool },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -91,7 +107,8 @@ fn thickening(model: &Model, strength: &Strength, profile: &PrintProfile) -> Opt
                     2.0 * amount_mm,
                     if after.0 == 0 { "print" } else { "thicker" }
                 );
-                best = Some((after, Suggestion { reason, correction, concern: Concern::Strength }));
+                let aim = Aim::Thicken { from_mm: thinnest.thickness_mm, prints: after.0 == 0 };
+                best = Some((after, Suggestion { reason, correction, concern: Concern::Strength, aim }));
             }
             if after.0 == 0 {
                 break;
@@ -151,6 +168,7 @@ fn struts(model: &Model, connectedness: &Connectedness, profile: &PrintProfile) 
                 reason: format!("a piece {why}: a {length_mm:.1} mm strut joins it to the main one"),
                 correction: Correction::AddStrut { from, to, radius },
                 concern: Concern::Connectedness,
+                aim: Aim::JoinPiece { piece: g as usize },
             })
         })
         .collect()
@@ -186,11 +204,13 @@ fn reinforcement(model: &Model, strength: &Strength, profile: &PrintProfile) -> 
             let factor = result.min_safety_factor.unwrap_or(f64::INFINITY);
             if best.as_ref().is_none_or(|(f, _)| factor > *f) {
                 let reason = format!(
-                    "it would break in a drop where it is thinnest across: a {:.1} mm thick strut {:.0} mm long through it makes it hold",
+                    "it would break in a drop where it is thinnest across: a {:.1} mm thick strut {:.0} mm long through it makes it {}",
                     2.0 * radius_mm,
-                    to - from
+                    to - from,
+                    if factor >= 1.0 { "hold" } else { "stronger" }
                 );
-                best = Some((factor, Suggestion { reason, correction, concern: Concern::Strength }));
+                let aim = Aim::Hold { holds: factor >= 1.0 };
+                best = Some((factor, Suggestion { reason, correction, concern: Concern::Strength, aim }));
             }
             if factor >= 1.0 {
                 break;
@@ -219,6 +239,7 @@ fn flatten(model: &Model, profile: &PrintProfile) -> Option<Suggestion> {
             ),
             correction,
             concern: Concern::Balance,
+            aim: Aim::Stand,
         })
     })
 }
@@ -251,6 +272,7 @@ fn pedestal(model: &Model, profile: &PrintProfile) -> Option<Suggestion> {
         reason: format!("it would fall over: a {high} mm pedestal under the whole model makes it stand"),
         correction: Correction::AddPedestal { height: f64::from(high) / scale },
         concern: Concern::Balance,
+        aim: Aim::Stand,
     })
 }
 

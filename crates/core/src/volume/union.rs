@@ -51,7 +51,7 @@ use std::collections::HashMap;
 /// it: Blocks writes 7 significant digits, so a T-junction is off its edge by about 1e-7.
 const ON_EDGE_TOLERANCE: f64 = 1e-5;
 
-#[derive(Debug, thiserror::Error, PartialEq)]
+#[derive(Clone, Debug, thiserror::Error, PartialEq)]
 pub enum UnionError {
     #[error("the model has no solid triangles")]
     Empty,

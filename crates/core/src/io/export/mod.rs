@@ -5,6 +5,7 @@ mod obj;
 mod stl;
 mod threemf;
 
+use crate::io::FileTrouble;
 use crate::mesh::axes::UpAxis;
 use crate::mesh::model::Model;
 use crate::profile::PrintProfile;
@@ -39,12 +40,12 @@ impl ExportFormat {
     }
 }
 
-#[derive(Debug, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ExportError {
     #[error("{0}")]
     Usage(String),
-    #[error("cannot write {path}: {source}")]
-    Io { path: String, source: std::io::Error },
+    #[error("cannot write {path}: {trouble}")]
+    Io { path: String, trouble: FileTrouble },
     #[error("the model has no solid triangles to export")]
     Empty,
     #[error("cannot make one solid of the model: {0}")]
@@ -128,7 +129,7 @@ pub fn write_atomically(
     path: &Path,
     write: impl FnOnce(&mut std::io::BufWriter<&mut std::fs::File>) -> std::io::Result<()>,
 ) -> Result<(), ExportError> {
-    let io_error = |source| ExportError::Io { path: path.display().to_string(), source };
+    let io_error = |e: std::io::Error| ExportError::Io { path: path.display().to_string(), trouble: (&e).into() };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),

@@ -6,8 +6,11 @@
 
 mod obj;
 mod ply;
+mod problem;
 mod stl;
 mod threemf;
+
+pub use problem::{Element, Problem};
 
 use crate::mesh::axes::UpAxis;
 use crate::mesh::model::{Model, RawMesh};
@@ -64,29 +67,29 @@ pub struct Loaded {
     pub warnings: Vec<String>,
 }
 
-/// Why a file could not be read.
+/// Why a file could not be read, and where.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ImportError {
-    pub message: String,
+    pub problem: Problem,
     /// 1-based line of the problem, where the format has lines.
     pub line: Option<usize>,
 }
 
 impl ImportError {
-    pub(crate) fn new(message: impl Into<String>) -> Self {
-        Self { message: message.into(), line: None }
+    pub(crate) fn new(problem: Problem) -> Self {
+        Self { problem, line: None }
     }
 
-    pub(crate) fn at_line(line: usize, message: impl Into<String>) -> Self {
-        Self { message: message.into(), line: Some(line) }
+    pub(crate) fn at_line(line: usize, problem: Problem) -> Self {
+        Self { problem, line: Some(line) }
     }
 }
 
 impl fmt::Display for ImportError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.line {
-            Some(line) => write!(f, "line {line}: {}", self.message),
-            None => f.write_str(&self.message),
+            Some(line) => write!(f, "line {line}: {}", self.problem),
+            None => write!(f, "{}", self.problem),
         }
     }
 }
@@ -108,18 +111,17 @@ pub fn read_raw_path(path: &Path) -> Result<(RawMesh, Format, Vec<String>), Impo
 /// folder, a file over the size it opens).
 pub fn read_file(path: &Path) -> Result<Vec<u8>, ImportError> {
     format_of(path)?;
-    let metadata = std::fs::metadata(path).map_err(|e| ImportError::new(format!("cannot open the file: {e}")))?;
+    let metadata = std::fs::metadata(path).map_err(|e| ImportError::new(Problem::CannotOpen((&e).into())))?;
     if metadata.is_dir() {
-        return Err(ImportError::new("this is a folder, not a model file"));
+        return Err(ImportError::new(Problem::Folder));
     }
     if metadata.len() > MAX_FILE_BYTES {
-        return Err(ImportError::new(format!(
-            "the file is {:.1} GB; printready opens models up to {} GB",
-            metadata.len() as f64 / 1e9,
-            MAX_FILE_BYTES >> 30
-        )));
+        return Err(ImportError::new(Problem::TooLarge {
+            gigabytes: metadata.len() as f64 / 1e9,
+            limit_gb: MAX_FILE_BYTES >> 30,
+        }));
     }
-    std::fs::read(path).map_err(|e| ImportError::new(format!("cannot read the file: {e}")))
+    std::fs::read(path).map_err(|e| ImportError::new(Problem::CannotRead((&e).into())))
 }
 
 /// A model from the bytes [`read_file`] read of the file at `path`: sibling files (an OBJ's MTL)
@@ -130,22 +132,20 @@ pub fn load_file_bytes(bytes: &[u8], path: &Path, options: &ImportOptions) -> Re
 }
 
 fn format_of(path: &Path) -> Result<Format, ImportError> {
-    Format::from_path(path)
-        .ok_or_else(|| ImportError::new("unknown file type: printready reads .obj, .stl, .ply and .3mf files"))
+    Format::from_path(path).ok_or_else(|| ImportError::new(Problem::UnknownType))
 }
 
 /// Reads a model from memory; `name` gives the format by its extension. An OBJ's MTL is not
 /// looked for.
 pub fn load_bytes(bytes: &[u8], name: &str, options: &ImportOptions) -> Result<Loaded, ImportError> {
-    let format =
-        Format::from_path(Path::new(name)).ok_or_else(|| ImportError::new(format!("unknown file type of '{name}'")))?;
+    let format = Format::from_path(Path::new(name)).ok_or_else(|| ImportError::new(Problem::UnknownType))?;
     let (raw, format, warnings) = read_raw(bytes, format, None)?;
     build(raw, format, warnings, options)
 }
 
 fn read_raw(bytes: &[u8], format: Format, dir: Option<&Path>) -> Result<(RawMesh, Format, Vec<String>), ImportError> {
     if bytes.is_empty() {
-        return Err(ImportError::new("the file is empty"));
+        return Err(ImportError::new(Problem::Empty));
     }
     let mut warnings = Vec::new();
     let raw: RawMesh = match format {
@@ -155,16 +155,16 @@ fn read_raw(bytes: &[u8], format: Format, dir: Option<&Path>) -> Result<(RawMesh
         Format::ThreeMf => threemf::read(bytes)?,
     };
     if raw.triangles.is_empty() {
-        return Err(ImportError::new("the file has no triangles"));
+        return Err(ImportError::new(Problem::NoTriangles));
     }
     Ok((raw, format, warnings))
 }
 
 fn build(raw: RawMesh, format: Format, warnings: Vec<String>, options: &ImportOptions) -> Result<Loaded, ImportError> {
     let up = options.up.unwrap_or(format.default_up());
-    let model = Model::from_raw(raw, up).map_err(|e| ImportError::new(e.to_string()))?;
+    let model = Model::from_raw(raw, up).map_err(|e| ImportError::new(e.into()))?;
     if model.triangles.is_empty() {
-        return Err(ImportError::new("every triangle of the file has zero area"));
+        return Err(ImportError::new(Problem::AllZeroArea));
     }
     Ok(Loaded { model, format, warnings })
 }

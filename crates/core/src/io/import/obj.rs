@@ -1,7 +1,7 @@
 //! OBJ through tobj, after a validation pass that names the first malformed line, and with comma
 //! decimals (old Blocks exports from Dutch machines) turned into points first.
 
-use super::ImportError;
+use super::{Element, Format, ImportError, Problem};
 use crate::mesh::model::{Material, RawMesh};
 use glam::DVec3;
 use std::cell::RefCell;
@@ -19,7 +19,7 @@ const NUMERIC_KEYWORDS: &[&str] = &["v", "vt", "vn", "vp", "Ka", "Kd", "Ks", "Ke
 
 pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<String>) -> Result<RawMesh, ImportError> {
     if let Some(line) = line_with_nul(bytes) {
-        return Err(ImportError::at_line(line, "binary data: this is not a text OBJ file"));
+        return Err(ImportError::at_line(line, Problem::NotText(Format::Obj)));
     }
     let text = prepare_lines(&String::from_utf8_lossy(bytes));
     let text = if has_comma_decimals(&text) {
@@ -53,7 +53,7 @@ pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<String>)
         ..tobj::LoadOptions::default()
     };
     let (models, materials) = tobj::load_obj_buf(&mut text.as_bytes(), &options, load_mtl)
-        .map_err(|e| ImportError::new(format!("not a readable OBJ file: {e}")))?;
+        .map_err(|e| ImportError::new(Problem::Unreadable { format: Format::Obj, detail: e.to_string() }))?;
     warnings.extend(mtl_warnings.into_inner());
     let materials: Vec<Material> = materials
         .unwrap_or_default()
@@ -128,11 +128,9 @@ fn prepare_colours(text: &str) -> Result<String, ImportError> {
         let mut words = line.split_whitespace();
         match (words.next(), words.collect::<Vec<_>>().as_slice()) {
             (Some(key @ ("Ka" | "Kd" | "Ks" | "Ke")), [grey]) => out.push_str(&format!("{key} {grey} {grey} {grey}")),
-            (Some(key @ ("Ka" | "Kd" | "Ks" | "Ke")), args) if args.len() < 3 => {
-                return Err(ImportError::at_line(
-                    number + 1,
-                    format!("the colour {key} needs 3 numbers, this one has {}", args.len()),
-                ));
+            (Some("Ka" | "Kd" | "Ks" | "Ke"), args) if args.len() < 3 => {
+                let problem = Problem::WrongNumberCount { element: Element::Colour, needed: 3, found: args.len() };
+                return Err(ImportError::at_line(number + 1, problem));
             }
             _ => out.push_str(line),
         }
@@ -202,15 +200,15 @@ fn validate(text: &str) -> Result<(), ImportError> {
         let args: Vec<&str> = words.collect();
         match keyword {
             "v" => {
-                check_numbers(number, "vertex", &args, 3, 6)?;
+                check_numbers(number, Element::Vertex, &args, 3, 6)?;
                 seen[0] += 1;
             }
             "vt" => {
-                check_numbers(number, "texture coordinate", &args, 2, 3)?;
+                check_numbers(number, Element::TextureCoordinate, &args, 2, 3)?;
                 seen[1] += 1;
             }
             "vn" => {
-                check_numbers(number, "normal", &args, 3, 3)?;
+                check_numbers(number, Element::Normal, &args, 3, 3)?;
                 seen[2] += 1;
             }
             "f" => check_face(number, &args, seen, totals)?,
@@ -220,18 +218,17 @@ fn validate(text: &str) -> Result<(), ImportError> {
     Ok(())
 }
 
-fn check_numbers(line: usize, what: &str, args: &[&str], min: usize, max: usize) -> Result<(), ImportError> {
+fn check_numbers(line: usize, element: Element, args: &[&str], min: usize, max: usize) -> Result<(), ImportError> {
     if args.len() < min || args.len() > max {
-        return Err(ImportError::at_line(line, format!("a {what} needs {min} numbers, this one has {}", args.len())));
+        let problem = Problem::WrongNumberCount { element, needed: min, found: args.len() };
+        return Err(ImportError::at_line(line, problem));
     }
     for arg in args {
+        let text = arg.to_string();
         let value: f64 =
-            arg.parse().map_err(|_| ImportError::at_line(line, format!("'{arg}' in a {what} is not a number")))?;
+            arg.parse().map_err(|_| ImportError::at_line(line, Problem::NotANumber { element, text: text.clone() }))?;
         if !value.is_finite() {
-            return Err(ImportError::at_line(
-                line,
-                format!("a {what} has the coordinate '{arg}', which is not a finite number"),
-            ));
+            return Err(ImportError::at_line(line, Problem::NotFinite { element, text }));
         }
     }
     Ok(())
@@ -239,12 +236,9 @@ fn check_numbers(line: usize, what: &str, args: &[&str], min: usize, max: usize)
 
 fn check_face(line: usize, args: &[&str], seen: [usize; 3], totals: [usize; 3]) -> Result<(), ImportError> {
     if args.len() < 3 {
-        return Err(ImportError::at_line(
-            line,
-            format!("a face needs at least 3 corners, this one has {}", args.len()),
-        ));
+        return Err(ImportError::at_line(line, Problem::TooFewCorners { element: Element::Face, found: args.len() }));
     }
-    const WHAT: [&str; 3] = ["vertex", "texture coordinate", "normal"];
+    const TARGET: [Element; 3] = [Element::Vertex, Element::TextureCoordinate, Element::Normal];
     for arg in args {
         for (slot, reference) in arg.split('/').enumerate().take(3) {
             if reference.is_empty() && slot > 0 {
@@ -252,7 +246,7 @@ fn check_face(line: usize, args: &[&str], seen: [usize; 3], totals: [usize; 3]) 
             }
             let index: i64 = reference
                 .parse()
-                .map_err(|_| ImportError::at_line(line, format!("face corner '{arg}' is not a vertex number")))?;
+                .map_err(|_| ImportError::at_line(line, Problem::NotAnIndex { text: arg.to_string() }))?;
             let ok = match index {
                 0 => false,
                 i if i < 0 => i.unsigned_abs() as usize <= seen[slot],
@@ -260,10 +254,9 @@ fn check_face(line: usize, args: &[&str], seen: [usize; 3], totals: [usize; 3]) 
             };
             if !ok {
                 let count = if index < 0 { seen[slot] } else { totals[slot] };
-                return Err(ImportError::at_line(
-                    line,
-                    format!("face corner '{arg}' refers to {} {index}, but the file has {count}", WHAT[slot]),
-                ));
+                let (element, target) = (Element::Face, TARGET[slot]);
+                let problem = Problem::BadReference { element, number: None, target, index, count };
+                return Err(ImportError::at_line(line, problem));
             }
         }
     }
@@ -310,12 +303,12 @@ mod tests {
         assert_eq!(err.line, Some(2));
         let err = read_str("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n").unwrap_err();
         assert_eq!(err.line, Some(4));
-        assert!(err.message.contains("has 3"), "{err}");
+        assert!(err.problem.to_string().contains("has 3"), "{err}");
         let err = read_str("v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n").unwrap_err();
         assert_eq!(err.line, Some(2));
-        assert!(err.message.contains("finite"), "{err}");
+        assert!(err.problem.to_string().contains("finite"), "{err}");
         let err = read_str("v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n").unwrap_err();
-        assert!(err.message.contains("finite"), "{err}");
+        assert!(err.problem.to_string().contains("finite"), "{err}");
         let err = read_str("v 0 0 0\nf 1 x 3\n").unwrap_err();
         assert_eq!(err.line, Some(2));
         let err = read(b"v 0 0 0\n\0\x01\x02", None, &mut Vec::new()).unwrap_err();

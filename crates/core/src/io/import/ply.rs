@@ -1,6 +1,6 @@
 //! PLY, ASCII and binary, through ply-rs-bw.
 
-use super::ImportError;
+use super::{Element, Format, ImportError, Problem};
 use crate::mesh::model::RawMesh;
 use glam::DVec3;
 use ply_rs_bw::parser::Parser;
@@ -8,28 +8,26 @@ use ply_rs_bw::ply::{DefaultElement, Property};
 
 pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
     let parser = Parser::<DefaultElement>::new();
-    let ply = parser
-        .read_ply(&mut std::io::Cursor::new(bytes))
-        .map_err(|e| ImportError::new(format!("not a readable PLY file: {e}")))?;
-    let vertices = ply.payload.get("vertex").ok_or_else(|| ImportError::new("the PLY file has no vertex element"))?;
+    let ply = parser.read_ply(&mut std::io::Cursor::new(bytes)).map_err(|e| unreadable(e.to_string()))?;
+    let vertices = ply.payload.get("vertex").ok_or_else(|| unreadable("it has no vertex element".to_owned()))?;
     let mut raw = RawMesh::default();
     for (i, v) in vertices.iter().enumerate() {
-        let coordinate = |name: &str| {
+        let coordinate = |name: &'static str| {
             v.get(name)
                 .and_then(scalar)
-                .ok_or_else(|| ImportError::new(format!("PLY vertex {i} has no number '{name}'")))
+                .ok_or_else(|| ImportError::new(Problem::Missing { element: Element::Vertex, number: i, what: name }))
         };
         raw.positions.push(DVec3::new(coordinate("x")?, coordinate("y")?, coordinate("z")?));
     }
     let count = raw.positions.len();
     for (f, face) in ply.payload.get("face").into_iter().flatten().enumerate() {
-        let list = face
-            .get("vertex_indices")
-            .or_else(|| face.get("vertex_index"))
-            .and_then(indices)
-            .ok_or_else(|| ImportError::new(format!("PLY face {f} has no vertex_indices list")))?;
+        let list =
+            face.get("vertex_indices").or_else(|| face.get("vertex_index")).and_then(indices).ok_or_else(|| {
+                ImportError::new(Problem::Missing { element: Element::Face, number: f, what: "vertex_indices" })
+            })?;
         if let Some(&bad) = list.iter().find(|&&i| i < 0 || i as usize >= count) {
-            return Err(ImportError::new(format!("PLY face {f} refers to vertex {bad}, but there are {count}")));
+            let (element, number, target) = (Element::Face, Some(f), Element::Vertex);
+            return Err(ImportError::new(Problem::BadReference { element, number, target, index: bad, count }));
         }
         let list: Vec<u32> = list.iter().map(|&i| i as u32).collect();
         for k in 1..list.len().saturating_sub(1) {
@@ -37,6 +35,10 @@ pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
         }
     }
     Ok(raw)
+}
+
+fn unreadable(detail: String) -> ImportError {
+    ImportError::new(Problem::Unreadable { format: Format::Ply, detail })
 }
 
 fn scalar(p: &Property) -> Option<f64> {

@@ -1,7 +1,7 @@
 //! STL, ASCII and binary. Line ends may be LF, CRLF or CR. A binary file's triangle count is
 //! checked against the file's size before anything is allocated.
 
-use super::ImportError;
+use super::{Element, Format, ImportError, Problem};
 use crate::mesh::model::RawMesh;
 use glam::DVec3;
 
@@ -19,15 +19,13 @@ pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
         return read_ascii(bytes);
     }
     match (claimed, binary_size) {
-        (Some(n), Some(needed)) if needed > bytes.len() as u64 => Err(ImportError::new(format!(
-            "not an STL file, or a truncated binary STL: its header says {n} triangles, which take {needed} bytes, \
-             but the file has {} bytes",
-            bytes.len()
-        ))),
+        (Some(triangles), Some(needed)) if needed > bytes.len() as u64 => {
+            Err(ImportError::new(Problem::Truncated { triangles, needed, bytes: bytes.len() }))
+        }
         // Trailing bytes after the last record: some exporters pad. The header's count is what
         // the file means.
         (Some(n), Some(_)) => Ok(read_binary(bytes, n as usize)),
-        _ => Err(ImportError::new(format!("too short to be an STL file ({} bytes)", bytes.len()))),
+        _ => Err(ImportError::new(Problem::TooShort { bytes: bytes.len() })),
     }
 }
 
@@ -77,7 +75,7 @@ fn words(text: &str) -> impl Iterator<Item = (usize, &str)> {
 }
 
 fn read_ascii(bytes: &[u8]) -> Result<RawMesh, ImportError> {
-    let text = std::str::from_utf8(bytes).map_err(|_| ImportError::new("an ASCII STL file with non-text bytes"))?;
+    let text = std::str::from_utf8(bytes).map_err(|_| ImportError::new(Problem::NotText(Format::Stl)))?;
     let mut raw = RawMesh::default();
     let mut words = words(text).peekable();
     let mut facet: Vec<DVec3> = Vec::new();
@@ -97,12 +95,17 @@ fn read_ascii(bytes: &[u8]) -> Result<RawMesh, ImportError> {
             }
             "vertex" => {
                 let mut p = [0.0; 3];
-                for slot in &mut p {
-                    let (l, w) = words.next().ok_or_else(|| ImportError::at_line(line, "a vertex needs 3 numbers"))?;
-                    let value: f64 =
-                        w.parse().map_err(|_| ImportError::at_line(l, format!("'{w}' in a vertex is not a number")))?;
+                for (found, slot) in p.iter_mut().enumerate() {
+                    let element = Element::Vertex;
+                    let (l, w) = words.next().ok_or_else(|| {
+                        ImportError::at_line(line, Problem::WrongNumberCount { element, needed: 3, found })
+                    })?;
+                    let text = w.to_string();
+                    let value: f64 = w
+                        .parse()
+                        .map_err(|_| ImportError::at_line(l, Problem::NotANumber { element, text: text.clone() }))?;
                     if !value.is_finite() {
-                        return Err(ImportError::at_line(l, format!("the coordinate '{w}' is not a finite number")));
+                        return Err(ImportError::at_line(l, Problem::NotFinite { element, text }));
                     }
                     *slot = value;
                 }
@@ -110,7 +113,8 @@ fn read_ascii(bytes: &[u8]) -> Result<RawMesh, ImportError> {
             }
             "endfacet" => {
                 if facet.len() < 3 {
-                    return Err(ImportError::at_line(facet_line, format!("a facet with {} vertices", facet.len())));
+                    let problem = Problem::TooFewCorners { element: Element::Facet, found: facet.len() };
+                    return Err(ImportError::at_line(facet_line, problem));
                 }
                 let base = raw.positions.len() as u32;
                 raw.positions.append(&mut facet);
@@ -191,10 +195,10 @@ mod tests {
     #[test]
     fn truncated_and_lying_headers_are_refused_before_allocating() {
         let err = read(&binary(3, 2)).unwrap_err();
-        assert!(err.message.contains("truncated"), "{err}");
+        assert!(err.problem.to_string().contains("truncated"), "{err}");
         let err = read(&binary(u32::MAX, 1)).unwrap_err();
-        assert!(err.message.contains("4294967295 triangles"), "{err}");
+        assert!(err.problem.to_string().contains("4294967295 triangles"), "{err}");
         let err = read(b"tiny").unwrap_err();
-        assert!(err.message.contains("too short"), "{err}");
+        assert!(err.problem.to_string().contains("too short"), "{err}");
     }
 }

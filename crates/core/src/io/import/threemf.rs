@@ -1,7 +1,7 @@
 //! 3MF (core specification) through the threemf crate: every mesh object placed by the build
 //! items, through components, with their transforms.
 
-use super::ImportError;
+use super::{Element, Format, ImportError, Problem};
 use crate::mesh::model::{RawMesh, Unit};
 use glam::{DAffine3, DMat3, DVec3};
 use threemf::model::{Model as ThreeMfModel, Object};
@@ -14,7 +14,7 @@ const MOST_PLACED: usize = 100_000;
 
 pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
     let models = threemf::read(std::io::Cursor::new(bytes))
-        .map_err(|e| ImportError::new(format!("not a readable 3MF file: {e}")))?;
+        .map_err(|e| ImportError::new(Problem::Unreadable { format: Format::ThreeMf, detail: e.to_string() }))?;
     let mut raw = RawMesh::default();
     let mut placed = 0;
     for model in &models {
@@ -58,18 +58,18 @@ fn place(
     (depth, placed): (usize, &mut usize),
 ) -> Result<(), ImportError> {
     if depth > DEEPEST {
-        return Err(ImportError::new(format!("3MF components nest more than {DEEPEST} deep (a cycle?)")));
+        return Err(ImportError::new(Problem::NestedTooDeep { limit: DEEPEST }));
     }
     *placed += 1;
     if *placed > MOST_PLACED {
-        return Err(ImportError::new(format!("3MF components place more than {MOST_PLACED} objects")));
+        return Err(ImportError::new(Problem::TooManyPlaced { limit: MOST_PLACED }));
     }
     let object: &Object = model
         .resources
         .object
         .iter()
         .find(|o| o.id == id)
-        .ok_or_else(|| ImportError::new(format!("3MF build refers to object {id}, which is not there")))?;
+        .ok_or_else(|| ImportError::new(Problem::MissingObject { id }))?;
     if let Some(mesh) = &object.mesh {
         let count = mesh.vertices.vertex.len();
         let part = raw.parts.len() as u32;
@@ -78,7 +78,8 @@ fn place(
         raw.positions.extend(mesh.vertices.vertex.iter().map(|v| at.transform_point3(DVec3::new(v.x, v.y, v.z))));
         for t in &mesh.triangles.triangle {
             if let Some(&bad) = [t.v1, t.v2, t.v3].iter().find(|&&v| v >= count) {
-                return Err(ImportError::new(format!("3MF object {id} has a triangle on vertex {bad} of {count}")));
+                let (element, number, target, index) = (Element::Object, Some(id), Element::Vertex, bad as i64);
+                return Err(ImportError::new(Problem::BadReference { element, number, target, index, count }));
             }
             raw.triangles.push([t.v1, t.v2, t.v3].map(|v| base + v as u32));
             raw.triangle_part.push(part);

@@ -1,0 +1,124 @@
+//! Why a file could not be read, as a kind with its figures: the command line and the report say
+//! it in English (its `Display`), the app in the child's language.
+
+use super::Format;
+use crate::io::FileTrouble;
+use crate::mesh::model::BuildError;
+use std::fmt;
+
+/// What in the file a problem is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Element {
+    Vertex,
+    TextureCoordinate,
+    Normal,
+    Colour,
+    Face,
+    Facet,
+    Triangle,
+    Object,
+}
+
+impl fmt::Display for Element {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Element::Vertex => "vertex",
+            Element::TextureCoordinate => "texture coordinate",
+            Element::Normal => "normal",
+            Element::Colour => "colour",
+            Element::Face => "face",
+            Element::Facet => "facet",
+            Element::Triangle => "triangle",
+            Element::Object => "object",
+        })
+    }
+}
+
+impl fmt::Display for Format {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Format::Obj => "OBJ",
+            Format::Stl => "STL",
+            Format::Ply => "PLY",
+            Format::ThreeMf => "3MF",
+        })
+    }
+}
+
+/// Why a file is not a model printready can open.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Problem {
+    #[error("cannot open the file: {0}")]
+    CannotOpen(FileTrouble),
+    #[error("cannot read the file: {0}")]
+    CannotRead(FileTrouble),
+    #[error("this is a folder, not a model file")]
+    Folder,
+    #[error("the file is {gigabytes:.1} GB; printready opens models up to {limit_gb} GB")]
+    TooLarge { gigabytes: f64, limit_gb: u64 },
+    #[error("unknown file type: printready reads .obj, .stl, .ply and .3mf files")]
+    UnknownType,
+    #[error("the file is empty")]
+    Empty,
+    #[error("the file has no triangles")]
+    NoTriangles,
+    #[error("every triangle of the file has zero area")]
+    AllZeroArea,
+    #[error("binary data: this is not a text {0} file")]
+    NotText(Format),
+    /// The reader's own words, English, for the command line.
+    #[error("not a readable {format} file: {detail}")]
+    Unreadable { format: Format, detail: String },
+    #[error("too short to be an STL file ({bytes} bytes)")]
+    TooShort { bytes: usize },
+    #[error(
+        "not an STL file, or a truncated binary STL: its header says {triangles} triangles, which take {needed} bytes, but the file has {bytes} bytes"
+    )]
+    Truncated { triangles: u32, needed: u64, bytes: usize },
+    #[error("a {element} needs {needed} numbers, this one has {found}")]
+    WrongNumberCount { element: Element, needed: usize, found: usize },
+    #[error("'{text}' in a {element} is not a number")]
+    NotANumber { element: Element, text: String },
+    #[error("a {element} has the coordinate '{text}', which is not a finite number")]
+    NotFinite { element: Element, text: String },
+    #[error("a {element} needs at least 3 corners, this one has {found}")]
+    TooFewCorners { element: Element, found: usize },
+    #[error("face corner '{text}' is not a vertex number")]
+    NotAnIndex { text: String },
+    /// `number` is the element's own number where the format counts them (an OBJ names the line).
+    #[error("{} refers to {target} {index}, but the file has {count}", which(.element, .number))]
+    BadReference { element: Element, number: Option<usize>, target: Element, index: i64, count: usize },
+    #[error("{element} {number} has no {what}")]
+    Missing { element: Element, number: usize, what: &'static str },
+    #[error("the 3MF file's build places object {id}, which is not there")]
+    MissingObject { id: usize },
+    #[error("3MF components nest more than {limit} deep (a cycle?)")]
+    NestedTooDeep { limit: usize },
+    #[error("3MF components place more than {limit} objects")]
+    TooManyPlaced { limit: usize },
+}
+
+impl From<BuildError> for Problem {
+    fn from(e: BuildError) -> Self {
+        match e {
+            BuildError::NonFinite { value, .. } => {
+                let text = value.iter().find(|x| !x.is_finite()).map_or_else(String::new, |x| x.to_string());
+                Problem::NotFinite { element: Element::Vertex, text }
+            }
+            BuildError::IndexOutOfRange { triangle, index, count } => Problem::BadReference {
+                element: Element::Triangle,
+                number: Some(triangle),
+                target: Element::Vertex,
+                index: i64::from(index),
+                count,
+            },
+        }
+    }
+}
+
+fn which(element: &Element, number: &Option<usize>) -> String {
+    match number {
+        Some(n) => format!("{element} {n}"),
+        None => format!("a {element}"),
+    }
+}

@@ -1,0 +1,214 @@
+//! Every message and every sentence the app builds, in both languages: none of the Dutch ones has
+//! an English word in it (a word of the English catalogue that no Dutch message uses, or one of
+//! English's commonest words), so no English from the core or a hard-coded string reaches a Dutch
+//! child.
+
+use super::lang::{Language, Texts};
+use super::problems::{self, LoadError};
+use super::words;
+use printready_core::PrintProfile;
+use printready_core::analysis::{balance, connectedness, strength};
+use printready_core::edit::corrections::CorrectionError;
+use printready_core::edit::suggestions;
+use printready_core::io::FileTrouble;
+use printready_core::io::export::ExportError;
+use printready_core::io::import::{Element, Format, ImportError, ImportOptions, Problem, load_path};
+use printready_core::volume::solid::Solid;
+use printready_core::volume::union::UnionError;
+use std::collections::BTreeSet;
+
+/// Words that are the same in both languages, or names: never a sign of English.
+const SHARED: &[&str] = &["mm", "gb", "obj", "stl", "ply", "3mf", "printready", "blocks", "check", "export", "object"];
+/// English's commonest words, which a Dutch sentence never has.
+const ENGLISH: &[&str] = &["the", "and", "is", "of", "it", "to", "not", "with", "cannot", "has", "this", "there"];
+
+/// The words of a text, but for what it quotes from a file ('abc', 'vertex_indices').
+fn words_of(text: &str) -> impl Iterator<Item = String> + '_ {
+    text.split('\'')
+        .step_by(2)
+        .flat_map(|unquoted| unquoted.split(|c: char| !c.is_alphanumeric()))
+        .filter(|w| !w.is_empty())
+        .map(str::to_lowercase)
+}
+
+/// Words only English says: those of the English catalogue that no Dutch message has.
+fn english_only() -> BTreeSet<String> {
+    let of = |language| -> BTreeSet<String> {
+        let texts = Texts::of(language);
+        Texts::placeholders(language).iter().flat_map(|(key, _)| words_of(texts.get(key)).collect::<Vec<_>>()).collect()
+    };
+    let dutch = of(Language::Nl);
+    let mut only: BTreeSet<String> = of(Language::En).difference(&dutch).cloned().collect();
+    only.extend(ENGLISH.iter().map(|w| (*w).to_owned()));
+    only.retain(|w| !SHARED.contains(&w.as_str()) && !w.chars().all(|c| c.is_ascii_digit()));
+    only
+}
+
+/// One example of every problem a file can have: `problem_number` below fails to compile when a
+/// kind is added, and the test then fails until it has an example here.
+fn every_import_problem() -> Vec<Problem> {
+    let (element, text) = (Element::TextureCoordinate, "abc".to_owned());
+    vec![
+        Problem::CannotOpen(FileTrouble::NotFound),
+        Problem::CannotRead(FileTrouble::Other("Input/output error (os error 5)".to_owned())),
+        Problem::Folder,
+        Problem::TooLarge { gigabytes: 2.1, limit_gb: 1 },
+        Problem::UnknownType,
+        Problem::Empty,
+        Problem::NoTriangles,
+        Problem::AllZeroArea,
+        Problem::NotText(Format::Obj),
+        Problem::Unreadable { format: Format::Ply, detail: "unexpected end of file".to_owned() },
+        Problem::TooShort { bytes: 12 },
+        Problem::Truncated { triangles: 10, needed: 584, bytes: 200 },
+        Problem::WrongNumberCount { element, needed: 2, found: 1 },
+        Problem::NotANumber { element: Element::Colour, text: text.clone() },
+        Problem::NotFinite { element: Element::Vertex, text: "NaN".to_owned() },
+        Problem::TooFewCorners { element: Element::Facet, found: 2 },
+        Problem::NotAnIndex { text },
+        Problem::BadReference { element: Element::Face, number: None, target: Element::Normal, index: 9, count: 3 },
+        Problem::Missing { element: Element::Triangle, number: 4, what: "vertex_indices" },
+        Problem::MissingObject { id: 7 },
+        Problem::NestedTooDeep { limit: 16 },
+        Problem::TooManyPlaced { limit: 100_000 },
+    ]
+}
+
+fn problem_number(problem: &Problem) -> usize {
+    match problem {
+        Problem::CannotOpen(_) => 0,
+        Problem::CannotRead(_) => 1,
+        Problem::Folder => 2,
+        Problem::TooLarge { .. } => 3,
+        Problem::UnknownType => 4,
+        Problem::Empty => 5,
+        Problem::NoTriangles => 6,
+        Problem::AllZeroArea => 7,
+        Problem::NotText(_) => 8,
+        Problem::Unreadable { .. } => 9,
+        Problem::TooShort { .. } => 10,
+        Problem::Truncated { .. } => 11,
+        Problem::WrongNumberCount { .. } => 12,
+        Problem::NotANumber { .. } => 13,
+        Problem::NotFinite { .. } => 14,
+        Problem::TooFewCorners { .. } => 15,
+        Problem::NotAnIndex { .. } => 16,
+        Problem::BadReference { .. } => 17,
+        Problem::Missing { .. } => 18,
+        Problem::MissingObject { .. } => 19,
+        Problem::NestedTooDeep { .. } => 20,
+        Problem::TooManyPlaced { .. } => 21,
+    }
+}
+
+/// What goes wrong, said by the problems' builders.
+fn problem_sentences(t: &Texts) -> Vec<String> {
+    let mut said: Vec<String> = every_import_problem()
+        .into_iter()
+        .enumerate()
+        .map(|(n, problem)| {
+            let line = (n % 2 == 0).then_some(n + 1);
+            problems::load_error(t, &LoadError::Import(ImportError { problem, line }))
+        })
+        .collect();
+    said.push(problems::load_error(t, &LoadError::TooManyTriangles { triangles: 3_000_000, limit: 2_000_000 }));
+    let refusals = [
+        CorrectionError::NoSuchTriangle(3),
+        CorrectionError::LastComponent,
+        CorrectionError::NotPositive("pedestal height"),
+        CorrectionError::Fraction(1.5),
+        CorrectionError::ZeroLength,
+    ];
+    said.extend(refusals.iter().map(|e| problems::correction_error(t, e)));
+    let troubles = [
+        FileTrouble::NotFound,
+        FileTrouble::NoPermission,
+        FileTrouble::DiskFull,
+        FileTrouble::Other("Read-only file system".to_owned()),
+    ];
+    let mut exports: Vec<ExportError> =
+        troubles.into_iter().map(|trouble| ExportError::Io { path: "robot.stl".to_owned(), trouble }).collect();
+    exports.extend([
+        ExportError::Empty,
+        ExportError::Usage("--ascii is only for .stl files".to_owned()),
+        ExportError::Union(UnionError::Empty),
+        ExportError::Union(UnionError::NothingLeft),
+        ExportError::Union(UnionError::Engine("the boolean failed".to_owned())),
+    ]);
+    said.extend(exports.iter().map(|e| problems::export_error(t, e)));
+    said
+}
+
+/// What the analyses of every bundled model say, their fixes (what each does and why) and their
+/// pieces, and the verdicts no bundled model reaches, made from them.
+fn analysis_sentences(t: &Texts) -> Vec<String> {
+    let profile = PrintProfile::default();
+    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models");
+    let mut said = Vec::new();
+    let mut paths: Vec<_> = std::fs::read_dir(&folder).unwrap().map(|e| e.unwrap().path()).collect();
+    paths.retain(|p| p.extension().is_some_and(|e| e == "obj"));
+    paths.sort();
+    for path in paths {
+        let model = load_path(&path, &ImportOptions::default()).unwrap().model;
+        let solid = Solid::build(&model, &profile);
+        let c = connectedness::analyse(&model, &solid, &profile);
+        let b = balance::analyse(&model, &solid, &profile);
+        let mut s = strength::analyse(&model, &solid, &profile);
+        let mm_per_unit = model.print_scale(profile.target_size_mm);
+        said.extend([words::connectedness(t, &c), words::balance(t, &b), words::strength(t, &s)]);
+        for fix in suggestions::suggest(&model, &c, &b, &s, &profile) {
+            said.push(words::suggestion(t, &fix, &model, &profile, &c.group_list));
+            said.push(words::suggestion_why(t, &fix, &model, &profile, &c.group_list));
+        }
+        said.extend((0..c.group_list.len()).map(|p| words::piece(t, &model, mm_per_unit, &c.group_list, p)));
+        s.thin_regions.clear();
+        s.min_safety_factor = None;
+        said.push(words::strength(t, &s));
+    }
+    said
+}
+
+fn every_message(t: &Texts, language: Language) -> Vec<String> {
+    Texts::placeholders(language)
+        .into_iter()
+        .map(|(key, names)| t.fill(&key, &names.iter().map(|n| (n.as_str(), "3".to_owned())).collect::<Vec<_>>()))
+        .collect()
+}
+
+#[test]
+fn every_import_problem_has_an_example() {
+    let numbers: BTreeSet<usize> = every_import_problem().iter().map(problem_number).collect();
+    assert_eq!(numbers, (0..22).collect());
+}
+
+#[test]
+fn no_dutch_message_or_sentence_has_an_english_word() {
+    let (english, dutch) = (Texts::of(Language::En), Texts::of(Language::Nl));
+    let english_only = english_only();
+    let mut sentences = every_message(&dutch, Language::Nl);
+    sentences.extend(problem_sentences(&dutch));
+    sentences.extend(analysis_sentences(&dutch));
+    let leaks: Vec<String> = sentences
+        .iter()
+        .filter_map(|s| {
+            let found: Vec<String> = words_of(s).filter(|w| english_only.contains(w)).collect();
+            (!found.is_empty()).then(|| format!("{found:?} in \"{s}\""))
+        })
+        .collect();
+    assert!(leaks.is_empty(), "English in the Dutch app:\n{}", leaks.join("\n"));
+    // The check can fail: the same sentences in English are full of such words.
+    let english_sentences = problem_sentences(&english);
+    assert!(english_sentences.iter().all(|s| words_of(s).any(|w| english_only.contains(&w))), "{english_sentences:?}");
+}
+
+#[test]
+fn every_sentence_is_filled_in_both_languages() {
+    for language in [Language::En, Language::Nl] {
+        let t = Texts::of(language);
+        let mut sentences = problem_sentences(&t);
+        sentences.extend(analysis_sentences(&t));
+        for s in sentences {
+            assert!(!s.contains('{') && !s.contains('}') && !s.trim().is_empty(), "{language:?}: \"{s}\"");
+        }
+    }
+}
