@@ -238,3 +238,18 @@ fn the_reader_finds_uses_of_every_kind() {
     ]);
     assert_eq!(a_cycle(&circle).map(|c| c.len()), Some(3));
 }
+
+#[test]
+fn the_analyses_of_a_revision_share_one_solid_only_the_current_model_builds() {
+    // The command line checks files, not the app's revisions; tests build what they check.
+    let modules = modules(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"));
+    let building: Vec<&str> = modules
+        .iter()
+        .filter(|(module, (_, source))| {
+            let code = source.split("#[cfg(test)]").next().unwrap_or(source);
+            !module.starts_with("cli") && code.contains("Solid::build")
+        })
+        .map(|(_, (file, _))| file.as_str())
+        .collect();
+    assert_eq!(building, ["src/model/current.rs"], "a solid built apart from the revision's shared one");
+}

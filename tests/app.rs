@@ -13,23 +13,26 @@ use printready::editing::tools::gesture::Tool;
 use printready::editing::tools::pedestal::PedestalHeight;
 use printready::editing::tools::strut::StrutPreview;
 use printready::input::controller::Controller;
-use printready::model::current::{CurrentModel, ModelChanged};
+use printready::model::current::{CurrentModel, ModelChanged, Profile};
 use printready::model::library::Library;
 use printready::model::load::{LoadStatus, OpenModel, TriangleLimit};
 use printready::model::mesh::ModelView;
 use printready::model::placement::{ModelPlacement, Workspace};
 use printready::steps::balance::analysis::{BalanceAnalysis, BalanceFirstLook};
 use printready::steps::balance::simulation::{self, Fall, Simulate, Start};
-use printready::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook};
+use printready::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook, PointedPiece, piece_marks};
 use printready::steps::export::{ExportPrint, PrintExport};
 use printready::steps::gate::GoTo;
 use printready::steps::step::Step;
 use printready::steps::strength::analysis::StrengthAnalysis;
 use printready::steps::strength::cross_section::{CrossSection, CutView};
 use printready::steps::suggestions::SuggestionsAnalysis;
+use printready::text::lang::{Language, Texts};
 use printready::text::problems::LoadError;
+use printready::text::words;
 use printready::view::world_panel::{self, PanelPointer, WorldPanel};
 use printready_core::edit::corrections::{Correction, History};
+use printready_core::edit::suggestions::Aim;
 mod common;
 
 use common::{asset, copy_model, create_app, run_until_idle};
@@ -744,4 +747,61 @@ fn a_model_over_the_triangle_limit_is_refused_with_the_reason_and_the_model_in_h
         other => panic!("not refused: {other:?}"),
     }
     assert_eq!(app.world().resource::<CurrentModel>().model(), &seesaw, "the model in hand is kept");
+}
+
+/// The number after `before` in `text`, as millimetres.
+fn mm_after(text: &str, before: &str) -> f64 {
+    let rest = &text[text.find(before).unwrap_or_else(|| panic!("'{before}' in \"{text}\"")) + before.len()..];
+    rest.split_whitespace().next().unwrap().replace(',', ".").parse().unwrap()
+}
+
+#[test]
+fn each_loose_piece_is_marked_however_small_and_its_fix_says_which_piece_where_and_how_big() {
+    let mut app = create_app(asset("loose-pieces.obj"));
+    run_until_idle(&mut app);
+    let world = app.world();
+    let current = world.resource::<CurrentModel>();
+    let revision = current.revision();
+    let pieces = world.resource::<ConnectednessAnalysis>().current(revision).expect("the pieces");
+    assert_eq!((pieces.groups, pieces.floating_groups), (4, 2));
+
+    // A ring around every piece but the main one, big enough to see: the pointed one picked out.
+    let placement = world.resource::<ModelPlacement>();
+    let marks = piece_marks(pieces, placement, PointedPiece(Some(2)));
+    assert_eq!(marks.iter().map(|m| m.piece).collect::<Vec<_>>(), [1, 2, 3]);
+    for mark in &marks {
+        let piece = &pieces.group_list[mark.piece];
+        assert!(mark.radius >= placement.marker(1.0 / 20.0), "{mark:?} is too small to find");
+        assert!(mark.radius >= placement.print_length(piece.extent_mm / 2.0), "{mark:?} is inside its piece");
+        assert!(mark.centre.distance(placement.report_point(piece.centroid_mm)) < 1e-6);
+    }
+    assert_eq!(marks.iter().filter(|m| m.pointed).map(|m| m.piece).collect::<Vec<_>>(), [2]);
+
+    // Each fix names its piece by the number beside its ring, where it is and how big, in both
+    // languages: the block standing apart (the one on the plate comes first), then the specks.
+    let profile = &world.resource::<Profile>().0;
+    let mm_per_unit = current.model().print_scale(profile.target_size_mm);
+    let offered = world.resource::<SuggestionsAnalysis>().current(revision).expect("the fixes");
+    let joins: Vec<_> = offered.iter().filter(|s| matches!(s.aim, Aim::JoinPiece { .. })).collect();
+    assert_eq!(joins.len(), 3);
+    let said = |language| -> Vec<String> {
+        let t = Texts::of(language);
+        joins.iter().map(|s| words::suggestion(&t, s, current.model(), profile, &pieces.group_list)).collect()
+    };
+    let (english, dutch) = (said(Language::En), said(Language::Nl));
+    let expected = [
+        ("piece 2 ", "it stands apart low down on the right and is", "stuk 2 ", "het staat los laag rechts en is", 4.0),
+        ("piece 3 ", "it floats high up on the left and is", "stuk 3 ", "het zweeft hoog links en is", 3.0),
+        ("piece 4 ", "it floats halfway up at the front and is", "stuk 4 ", "het zweeft halverwege vooraan en is", 2.0),
+    ];
+    for ((en, nl), (number, place, nummer, plek, size)) in english.iter().zip(&dutch).zip(expected) {
+        assert!(en.contains(number) && en.contains(place), "{en}");
+        assert!(nl.contains(nummer) && nl.contains(plek), "{nl}");
+        // The size at print scale, to within the solid's cells.
+        let cell = pieces.solid_cell_mm;
+        for (text, before) in [(en, place), (nl, plek)] {
+            let mm = mm_after(text, before);
+            assert!((mm - size * mm_per_unit).abs() <= 2.0 * cell, "{text}: {mm} mm, not {}", size * mm_per_unit);
+        }
+    }
 }

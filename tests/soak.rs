@@ -9,6 +9,7 @@ use printready::editing::history::{Corrections, Edit};
 use printready::model::current::{CurrentModel, Profile};
 use printready::steps::balance::analysis::BalanceAnalysis;
 use printready::steps::connectedness::ConnectednessAnalysis;
+use printready::steps::step::StepColours;
 use printready::steps::strength::analysis::StrengthAnalysis;
 use printready::steps::suggestions::SuggestionsAnalysis;
 use printready_core::edit::corrections::Correction;
@@ -68,8 +69,9 @@ fn peak_resident_mib() -> u64 {
 /// `ops` random corrections, undos and redos on the Blocks mailbox with the analyses running (a
 /// few frames between, so most results arrive for a model already changed again), at most
 /// `DEEPEST` corrections deep so the model stays the size a child's would. Checks that no result
-/// is ever for a revision the model has not reached and that the results in the end are those of
-/// the final model; returns the live memory (MiB) with everything undone and analysed again.
+/// is ever for a revision the model has not reached, that what is shown is of the model as it is
+/// then, and that the results in the end are those of the final model; returns the live memory
+/// (MiB) with everything undone and analysed again.
 fn soak(app: &mut App, ops: usize, mut seed: u64) -> usize {
     const DEEPEST: usize = 12;
     run_until_idle(app);
@@ -80,7 +82,7 @@ fn soak(app: &mut App, ops: usize, mut seed: u64) -> usize {
         seed ^= seed << 17;
         seed
     };
-    for _ in 0..ops {
+    for op in 0..ops {
         let current = app.world().resource::<CurrentModel>();
         let model = current.model();
         let corner = |r: u64| model.positions[(r % model.positions.len() as u64) as usize];
@@ -109,6 +111,7 @@ fn soak(app: &mut App, ops: usize, mut seed: u64) -> usize {
                 newest.iter().flatten().all(|r| *r <= revision),
                 "a result from the future: {newest:?} at {revision}"
             );
+            shows_only_the_current_model(world, op % 10 == 0);
         }
     }
     run_until_idle_within(app, 300);
@@ -135,6 +138,25 @@ fn soak(app: &mut App, ops: usize, mut seed: u64) -> usize {
         peak_resident_mib()
     );
     live_undone
+}
+
+/// What is shown is of the current model: the step's colours one per triangle it has, the pieces
+/// of every triangle it has, and (where `recompute`) its balance what the core finds for it now.
+fn shows_only_the_current_model(world: &World, recompute: bool) {
+    let current = world.resource::<CurrentModel>();
+    let (revision, triangles) = (current.revision(), current.model().triangles.len());
+    for (step, (painted, colours)) in &world.resource::<StepColours>().0 {
+        assert!(*painted != revision || colours.len() == triangles, "{step:?}'s colours are of another model");
+    }
+    if let Some(pieces) = world.resource::<ConnectednessAnalysis>().current(revision) {
+        assert_eq!(pieces.triangle_group.len(), triangles, "the pieces shown are of another model");
+    }
+    if let (true, Some(shown)) = (recompute, world.resource::<BalanceAnalysis>().current(revision)) {
+        let profile = &world.resource::<Profile>().0;
+        let solid = printready_core::volume::solid::Solid::build(current.model(), profile);
+        let now = printready_core::analysis::balance::analyse(current.model(), &solid, profile);
+        assert_eq!(*shown, now, "the balance shown is of another model");
+    }
 }
 
 /// The mailbox soaked twice: the memory live with everything undone is what it was when the model

@@ -7,20 +7,19 @@ use super::lang::{Language, Texts};
 use super::problems::{self, LoadError};
 use super::words;
 use printready_core::PrintProfile;
-use printready_core::analysis::{balance, connectedness, strength};
 use printready_core::edit::corrections::CorrectionError;
 use printready_core::edit::suggestions;
 use printready_core::io::FileTrouble;
 use printready_core::io::export::ExportError;
 use printready_core::io::import::{Element, Format, ImportError, ImportOptions, Problem, load_path};
-use printready_core::volume::solid::Solid;
+use printready_core::report::ModelReport;
 use printready_core::volume::union::UnionError;
 use std::collections::BTreeSet;
 
 /// Words that are the same in both languages, or names: never a sign of English.
 const SHARED: &[&str] = &["mm", "gb", "obj", "stl", "ply", "3mf", "printready", "blocks", "check", "export", "object"];
 /// English's commonest words, which a Dutch sentence never has.
-const ENGLISH: &[&str] = &["the", "and", "is", "of", "it", "to", "not", "with", "cannot", "has", "this", "there"];
+const ENGLISH: &[&str] = &["the", "and", "it", "to", "not", "with", "cannot", "has", "this", "there"];
 
 /// The words of a text, but for what it quotes from a file ('abc', 'vertex_indices').
 fn words_of(text: &str) -> impl Iterator<Item = String> + '_ {
@@ -140,30 +139,36 @@ fn problem_sentences(t: &Texts) -> Vec<String> {
 }
 
 /// What the analyses of every bundled model say, their fixes (what each does and why) and their
-/// pieces, and the verdicts no bundled model reaches, made from them.
-fn analysis_sentences(t: &Texts) -> Vec<String> {
+/// pieces, and the verdicts no bundled model reaches, made from them: in each language of `texts`
+/// (the models analysed once for all).
+fn analysis_sentences(texts: &[Texts]) -> Vec<Vec<String>> {
     let profile = PrintProfile::default();
     let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models");
-    let mut said = Vec::new();
+    let mut said = vec![Vec::new(); texts.len()];
     let mut paths: Vec<_> = std::fs::read_dir(&folder).unwrap().map(|e| e.unwrap().path()).collect();
     paths.retain(|p| p.extension().is_some_and(|e| e == "obj"));
     paths.sort();
     for path in paths {
-        let model = load_path(&path, &ImportOptions::default()).unwrap().model;
-        let solid = Solid::build(&model, &profile);
-        let c = connectedness::analyse(&model, &solid, &profile);
-        let b = balance::analyse(&model, &solid, &profile);
-        let mut s = strength::analyse(&model, &solid, &profile);
+        let loaded = load_path(&path, &ImportOptions::default()).unwrap();
+        let report = ModelReport::new("model", &Ok(loaded.clone()), &profile);
+        let model = &loaded.model;
+        let (Some(c), Some(b), Some(s)) = (report.connectedness, report.balance, report.strength) else {
+            panic!("{} is analysed", path.display())
+        };
         let mm_per_unit = model.print_scale(profile.target_size_mm);
-        said.extend([words::connectedness(t, &c), words::balance(t, &b), words::strength(t, &s)]);
-        for fix in suggestions::suggest(&model, &c, &b, &s, &profile) {
-            said.push(words::suggestion(t, &fix, &model, &profile, &c.group_list));
-            said.push(words::suggestion_why(t, &fix, &model, &profile, &c.group_list));
+        let fixes = suggestions::suggest(model, &c, &b, &s, &profile);
+        let mut strong = s.clone();
+        strong.thin_regions.clear();
+        strong.min_safety_factor = None;
+        for (t, said) in texts.iter().zip(&mut said) {
+            said.extend([words::connectedness(t, &c), words::balance(t, &b), words::strength(t, &s)]);
+            for fix in &fixes {
+                said.push(words::suggestion(t, fix, model, &profile, &c.group_list));
+                said.push(words::suggestion_why(t, fix, model, &profile, &c.group_list));
+            }
+            said.extend((0..c.group_list.len()).map(|p| words::piece(t, model, mm_per_unit, &c.group_list, p)));
+            said.push(words::strength(t, &strong));
         }
-        said.extend((0..c.group_list.len()).map(|p| words::piece(t, &model, mm_per_unit, &c.group_list, p)));
-        s.thin_regions.clear();
-        s.min_safety_factor = None;
-        said.push(words::strength(t, &s));
     }
     said
 }
@@ -182,33 +187,28 @@ fn every_import_problem_has_an_example() {
 }
 
 #[test]
-fn no_dutch_message_or_sentence_has_an_english_word() {
-    let (english, dutch) = (Texts::of(Language::En), Texts::of(Language::Nl));
+fn no_dutch_message_or_sentence_has_an_english_word_and_every_one_is_filled() {
+    let texts = [Texts::of(Language::En), Texts::of(Language::Nl)];
+    let mut analysed = analysis_sentences(&texts).into_iter();
+    let mut sentences: Vec<Vec<String>> = texts.iter().map(problem_sentences).collect();
+    for said in &mut sentences {
+        said.extend(analysed.next().unwrap());
+    }
+    for (language, said) in [Language::En, Language::Nl].iter().zip(&sentences) {
+        for s in said {
+            assert!(!s.contains('{') && !s.contains('}') && !s.trim().is_empty(), "{language:?}: \"{s}\"");
+        }
+    }
     let english_only = english_only();
-    let mut sentences = every_message(&dutch, Language::Nl);
-    sentences.extend(problem_sentences(&dutch));
-    sentences.extend(analysis_sentences(&dutch));
-    let leaks: Vec<String> = sentences
-        .iter()
+    let dutch = every_message(&texts[1], Language::Nl).into_iter().chain(sentences[1].iter().cloned());
+    let leaks: Vec<String> = dutch
         .filter_map(|s| {
-            let found: Vec<String> = words_of(s).filter(|w| english_only.contains(w)).collect();
+            let found: Vec<String> = words_of(&s).filter(|w| english_only.contains(w)).collect();
             (!found.is_empty()).then(|| format!("{found:?} in \"{s}\""))
         })
         .collect();
     assert!(leaks.is_empty(), "English in the Dutch app:\n{}", leaks.join("\n"));
-    // The check can fail: the same sentences in English are full of such words.
-    let english_sentences = problem_sentences(&english);
-    assert!(english_sentences.iter().all(|s| words_of(s).any(|w| english_only.contains(&w))), "{english_sentences:?}");
-}
-
-#[test]
-fn every_sentence_is_filled_in_both_languages() {
-    for language in [Language::En, Language::Nl] {
-        let t = Texts::of(language);
-        let mut sentences = problem_sentences(&t);
-        sentences.extend(analysis_sentences(&t));
-        for s in sentences {
-            assert!(!s.contains('{') && !s.contains('}') && !s.trim().is_empty(), "{language:?}: \"{s}\"");
-        }
-    }
+    // The check can fail: the same problems said in English are full of such words.
+    let english_problems = problem_sentences(&texts[0]);
+    assert!(english_problems.iter().all(|s| words_of(s).any(|w| english_only.contains(&w))), "{english_problems:?}");
 }

@@ -6,7 +6,7 @@
 //! # use printready_core::finite::first_non_finite;
 //! assert_eq!(first_non_finite(&[1.0, 2.0]), None);
 //! let (path, value) = first_non_finite(&vec![(1.0, [0.5, f64::NAN])]).unwrap();
-//! assert_eq!(path, "[0].1[1]");
+//! assert_eq!(path, "[0][1][1]");
 //! assert!(value.is_nan());
 //! ```
 

@@ -3,6 +3,9 @@
 //! The corpus lives beside the project at `../shared/corpus` (or `PRINTREADY_CORPUS`); it is never
 //! copied into the repository. Absent, the test says so and passes, except under CI.
 
+mod common;
+
+use common::corpus_dir;
 use printready_core::PrintProfile;
 use printready_core::io::import::{ImportOptions, load_path, read_raw_path};
 use printready_core::mesh::axes::UpAxis;
@@ -11,18 +14,6 @@ use printready_core::report::ModelFacts;
 use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-
-fn corpus_dir() -> Option<PathBuf> {
-    let dir = std::env::var_os("PRINTREADY_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus"));
-    if dir.join("expected.json").is_file() {
-        return Some(dir);
-    }
-    assert!(std::env::var("CI").is_err(), "corpus missing at {} under CI", dir.display());
-    eprintln!("corpus absent at {}: corpus tests skipped", dir.display());
-    None
-}
 
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(f64::MIN_POSITIVE)

@@ -1,8 +1,12 @@
 //! Every suggested fix improves the verdict it was made for: a strut joins a piece (one group
 //! fewer), a pedestal makes the model stand, a strut through the weakest place raises the lowest
-//! safety factor, thickening leaves fewer walls too thin (or the thinnest thicker). On the bundled test models in every run; on the corpus with `--ignored`
-//! (`cargo make suggestions`), which prints the counts.
+//! safety factor, thickening leaves fewer walls too thin (or the thinnest thicker): on the bundled
+//! test models and on the corpus (a corpus test: skipped with a message where it is absent, but
+//! not under CI), each printing the counts.
 
+mod common;
+
+use common::corpus_dir;
 use printready_core::analysis::{balance, connectedness, strength};
 use printready_core::edit::corrections::{Correction, History};
 use printready_core::edit::suggestions::{Concern, suggest};
@@ -67,11 +71,10 @@ fn every_suggestion_for_the_test_models_improves_its_verdict() {
 }
 
 #[test]
-#[ignore = "minutes: every corpus model's analyses, suggestions and re-analyses (cargo make suggestions)"]
 fn suggestions_for_the_corpus_improve_their_verdicts() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
+    let Some(dir) = corpus_dir() else { return };
     let expected: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("expected.json")).expect("the corpus")).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(dir.join("expected.json")).unwrap()).unwrap();
     let profile = PrintProfile::default();
     let mut tally = Tally::default();
     for (name, facts) in expected["models"].as_object().unwrap() {

@@ -43,3 +43,17 @@ pub fn load(primitives: &[Vec<Vec<[f64; 3]>>]) -> (printready_core::Model, print
     let profile = printready_core::PrintProfile { target_size_mm: model.opened_extent, ..Default::default() };
     (model, profile)
 }
+
+/// The shared corpus beside the project (`../shared/corpus`, or `PRINTREADY_CORPUS`), never
+/// copied into it: absent, a test says so and passes, except under CI, where it fails.
+pub fn corpus_dir() -> Option<std::path::PathBuf> {
+    let dir = std::env::var_os("PRINTREADY_CORPUS")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus"));
+    if dir.join("expected.json").is_file() {
+        return Some(dir);
+    }
+    assert!(std::env::var("CI").is_err(), "corpus missing at {} under CI", dir.display());
+    eprintln!("corpus absent at {}: corpus tests skipped", dir.display());
+    None
+}
