@@ -771,8 +771,10 @@ fn each_loose_piece_is_marked_however_small_and_its_fix_says_which_piece_where_a
     assert_eq!(marks.iter().map(|m| m.piece).collect::<Vec<_>>(), [1, 2, 3]);
     for mark in &marks {
         let piece = &pieces.group_list[mark.piece];
-        assert!(mark.radius >= placement.marker(1.0 / 20.0), "{mark:?} is too small to find");
-        assert!(mark.radius >= placement.print_length(piece.extent_mm / 2.0), "{mark:?} is inside its piece");
+        let least = placement.marker(1.0 / 20.0);
+        assert!(mark.radius >= least && mark.radius <= 2.0 * least, "{mark:?}: too small to find, or too big");
+        let half = placement.print_length(piece.extent_mm / 2.0);
+        assert!(half > 2.0 * least || mark.radius >= half, "{mark:?} is inside its piece");
         assert!(mark.centre.distance(placement.report_point(piece.centroid_mm)) < 1e-6);
     }
     assert_eq!(marks.iter().filter(|m| m.pointed).map(|m| m.piece).collect::<Vec<_>>(), [2]);

@@ -26,6 +26,9 @@ use bevy::prelude::*;
 use bevy_egui::{EguiContexts, egui};
 use printready_core::edit::suggestions::{Aim, Concern};
 
+/// The most height the fixes' buttons take before they scroll, in egui points: five or six.
+const FIXES_HEIGHT: f32 = 230.0;
+
 /// What the analyses of the current model say.
 #[derive(SystemParam)]
 pub(super) struct Analyses<'w> {
@@ -252,17 +255,20 @@ fn fixes(ui: &mut egui::Ui, step: Step, current: &CurrentModel, analyses: &Analy
             if !offered.is_empty() {
                 ui.strong(t.get("fix_it"));
             }
-            for suggestion in offered {
-                let button = ui
-                    .button(words::suggestion(t, suggestion, model, profile, pieces))
-                    .on_hover_text(words::suggestion_why(t, suggestion, model, profile, pieces));
-                if let (true, Aim::JoinPiece { piece }) = (button.hovered(), suggestion.aim) {
-                    pointed = Some(piece);
+            // Many loose pieces make many buttons: they scroll, so the panel fits the window.
+            egui::ScrollArea::vertical().max_height(FIXES_HEIGHT).show(ui, |ui| {
+                for suggestion in offered {
+                    let button = ui
+                        .button(words::suggestion(t, suggestion, model, profile, pieces))
+                        .on_hover_text(words::suggestion_why(t, suggestion, model, profile, pieces));
+                    if let (true, Aim::JoinPiece { piece }) = (button.hovered(), suggestion.aim) {
+                        pointed = Some(piece);
+                    }
+                    if button.clicked() {
+                        editing.edits.write(Edit::Apply(suggestion.correction.clone()));
+                    }
                 }
-                if button.clicked() {
-                    editing.edits.write(Edit::Apply(suggestion.correction.clone()));
-                }
-            }
+            });
         }
         None if analyses.suggestions.busy() => {
             ui.horizontal(|ui| {
