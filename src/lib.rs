@@ -5,7 +5,7 @@
 //! `third_party` -> `text`, `palette`, `schedule` -> `model` -> `input` -> `steps` -> `editing` ->
 //! `view` -> `cli`
 //!
-//! The headless tests run the same [`FeaturePlugins`]; the core crate does the geometry, these
+//! The headless tests and the `frames` timedemo run the same [`FeaturePlugins`] ([`headless_app`]); the core crate does the geometry, these
 //! plugins turn its results into entities.
 
 pub mod cli;
@@ -68,6 +68,20 @@ impl PluginGroup for FeaturePlugins {
             .add(editing::plugin)
             .add(view::plugin)
     }
+}
+
+/// The app without a window or a renderer, on `source` when given: what the headless tests and
+/// the `frames` timedemo run, the same [`FeaturePlugins`] as the app.
+pub fn headless_app(source: Option<PathBuf>) -> App {
+    let mut app = App::new();
+    app.add_plugins((MinimalPlugins, AssetPlugin::default(), TransformPlugin))
+        .init_asset::<Mesh>()
+        .init_asset::<StandardMaterial>();
+    if let Some(source) = source {
+        app.insert_resource(model::load::ModelSource(source));
+    }
+    app.add_plugins(FeaturePlugins);
+    app
 }
 
 /// The window's size for `--picture`, in pixels.

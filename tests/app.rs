@@ -13,11 +13,12 @@ use printready::editing::tools::gesture::Tool;
 use printready::editing::tools::pedestal::PedestalHeight;
 use printready::editing::tools::strut::StrutPreview;
 use printready::input::controller::Controller;
-use printready::model::current::{CurrentModel, ModelChanged, Profile};
+use printready::model::current::{CurrentModel, ModelChanged, ModelOpened, Profile};
 use printready::model::library::Library;
-use printready::model::load::{LoadStatus, OpenModel, TriangleLimit};
+use printready::model::load::{LoadStatus, Loading, OpenModel, TriangleLimit};
 use printready::model::mesh::ModelView;
 use printready::model::placement::{ModelPlacement, Workspace};
+use printready::schedule::AppSystems;
 use printready::steps::balance::analysis::{BalanceAnalysis, BalanceFirstLook};
 use printready::steps::balance::simulation::{self, Fall, Simulate, Start};
 use printready::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook, PointedPiece, piece_marks};
@@ -35,7 +36,7 @@ use printready_core::edit::corrections::{Correction, History};
 use printready_core::edit::suggestions::Aim;
 mod common;
 
-use common::{asset, copy_model, create_app, run_until_idle};
+use common::{asset, copy_model, create_app, run_until_idle, run_until_loaded};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -47,7 +48,7 @@ fn sent_changes(app: &App) -> Vec<ModelChanged> {
 #[test]
 fn loading_the_sample_sends_model_changed_and_shows_it() {
     let mut app = create_app(printready::sample_model_path());
-    app.update();
+    run_until_loaded(&mut app);
     assert_eq!(sent_changes(&app), vec![ModelChanged { revision: 1 }]);
     let current = app.world().resource::<CurrentModel>();
     assert_eq!(current.model().triangles.len(), 24);
@@ -67,7 +68,7 @@ fn an_unreadable_file_is_reported_and_nothing_panics() {
     let path = dir.path().join("broken.obj");
     std::fs::write(&path, "v 0 0 0\nv 1 0\nf 1 2 3\n").unwrap();
     let mut app = create_app(path.clone());
-    app.update();
+    run_until_loaded(&mut app);
     assert!(app.world().get_resource::<CurrentModel>().is_none());
     assert!(sent_changes(&app).is_empty());
     match app.world().resource::<LoadStatus>() {
@@ -84,7 +85,7 @@ fn an_unreadable_file_is_reported_and_nothing_panics() {
 fn model_changed_gives_a_connectedness_result_and_colours_the_pieces() {
     let mut app = create_app(asset("edge-towers.obj"));
     app.insert_resource(Step::Connectedness);
-    app.update();
+    run_until_loaded(&mut app);
     assert!(app.world().resource::<ConnectednessAnalysis>().busy(), "the analysis runs in the background");
     run_until_idle(&mut app);
     let (revision, result) = app.world().resource::<ConnectednessAnalysis>().result.clone().expect("a result");
@@ -160,7 +161,7 @@ fn drive(app: &mut App, controller: Entity, at: Vec3, trigger: bool) {
 #[test]
 fn a_controller_draws_a_strut_and_undo_takes_it_back() {
     let mut app = create_app(printready::sample_model_path());
-    app.update();
+    run_until_loaded(&mut app);
     let original = app.world().resource::<CurrentModel>().model().clone();
     let controller = app.world_mut().spawn(Controller::default()).id();
     let (from, to) = (on_part(&app, "fulcrum"), on_part(&app, "board"));
@@ -188,7 +189,7 @@ fn a_controller_draws_a_strut_and_undo_takes_it_back() {
 #[test]
 fn a_click_with_the_delete_tool_removes_the_piece() {
     let mut app = create_app(asset("floating-roof.obj"));
-    app.update();
+    run_until_loaded(&mut app);
     let before = app.world().resource::<CurrentModel>().model().triangles.len();
     *app.world_mut().resource_mut::<Tool>() = Tool::Delete;
     let controller = app.world_mut().spawn(Controller::default()).id();
@@ -203,7 +204,7 @@ fn a_click_with_the_delete_tool_removes_the_piece() {
 #[test]
 fn a_press_away_from_the_model_does_nothing() {
     let mut app = create_app(printready::sample_model_path());
-    app.update();
+    run_until_loaded(&mut app);
     let controller = app.world_mut().spawn(Controller::default()).id();
     let board = on_part(&app, "board");
     drive(&mut app, controller, Vec3::new(1.0, 1.0, 1.0), true);
@@ -288,7 +289,7 @@ fn export_saves_the_print_beside_the_model() {
     std::fs::copy(printready::sample_model_path(), &model).unwrap();
     std::fs::copy(printready::sample_model_path().with_extension("mtl"), model.with_extension("mtl")).unwrap();
     let mut app = create_app(model);
-    app.update();
+    run_until_loaded(&mut app);
     app.world_mut().write_message(ExportPrint);
     app.update();
     for _ in 0..2000 {
@@ -320,6 +321,7 @@ fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
     std::fs::create_dir(dir.path().join(".printready")).unwrap();
     copy_model(&asset("seesaw.obj"), &dir.path().join(".printready/autosave.obj"));
     let mut app = create_app(open.clone());
+    run_until_loaded(&mut app);
     rescan(&mut app);
     let listed = |app: &App| -> Vec<PathBuf> {
         app.world().resource::<Library>().files.iter().map(|f| f.path.clone()).collect()
@@ -335,7 +337,13 @@ fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
     let revision = app.world().resource::<CurrentModel>().revision();
     std::thread::sleep(Duration::from_millis(20));
     std::fs::copy(asset("floating-roof.obj"), &open).unwrap();
-    rescan(&mut app);
+    // The rescan sees it, and the file is read again in the background.
+    for _ in 0..400 {
+        rescan(&mut app);
+        if app.world().resource::<CurrentModel>().revision() > revision {
+            break;
+        }
+    }
     let current = app.world().resource::<CurrentModel>();
     assert_eq!((current.path().to_path_buf(), current.model().triangles.len()), (open, 48));
     assert!(current.revision() > revision);
@@ -344,7 +352,7 @@ fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
 #[test]
 fn the_pedestal_slider_shows_the_model_with_it_and_adds_it() {
     let mut app = create_app(asset("leaning-tower.obj"));
-    app.update();
+    run_until_loaded(&mut app);
     let before = app.world().resource::<CurrentModel>().model().triangles.len();
     app.world_mut().resource_mut::<PedestalHeight>().0 = 8.0;
     app.update();
@@ -408,7 +416,7 @@ fn results_that_need_no_solid_come_no_later_than_the_whole_analysis() {
 #[test]
 fn two_hands_pulled_apart_scale_the_workspace_and_the_tools_follow() {
     let mut app = create_app(printready::sample_model_path());
-    app.update();
+    run_until_loaded(&mut app);
     let (left, right) = (Vec3::new(-0.1, 0.0, 0.3), Vec3::new(0.1, 0.0, 0.3));
     let hands = [left, right].map(|at| {
         app.world_mut().spawn((Controller { grip: true, ..default() }, Transform::from_translation(at))).id()
@@ -441,7 +449,7 @@ fn two_hands_pulled_apart_scale_the_workspace_and_the_tools_follow() {
 #[test]
 fn the_stick_pushed_left_undoes_and_right_redoes_once_per_push() {
     let mut app = create_app(printready::sample_model_path());
-    app.update();
+    run_until_loaded(&mut app);
     let original = app.world().resource::<CurrentModel>().model().clone();
     let pedestal = printready_core::edit::corrections::Correction::AddPedestal { height: 2.0 };
     app.world_mut().write_message(Edit::Apply(pedestal));
@@ -580,7 +588,7 @@ fn an_app_dropped_mid_session_offers_its_corrections_back_undoable_and_declining
     assert_eq!(std::fs::read(&model).unwrap(), original_file, "the original is never written over");
 
     let mut app = create_app(model.clone());
-    app.update();
+    run_until_loaded(&mut app);
     app.update();
     let offer = app.world().get_resource::<RestoreOffer>().expect("the saved corrections are offered");
     assert_eq!(offer.saved.history.corrections().count(), 1);
@@ -592,7 +600,7 @@ fn an_app_dropped_mid_session_offers_its_corrections_back_undoable_and_declining
 
     // Starting afresh forgets the autosave.
     let mut app = create_app(model.clone());
-    app.update();
+    run_until_loaded(&mut app);
     app.update();
     app.world_mut().write_message(Restore::Decline);
     app.update();
@@ -602,7 +610,7 @@ fn an_app_dropped_mid_session_offers_its_corrections_back_undoable_and_declining
 /// The model at `model` with `correction` made in an app that autosaves it: the corrected model.
 fn corrected_and_saved(model: &std::path::Path, correction: Correction) -> printready_core::Model {
     let mut app = create_app(model.to_path_buf());
-    app.update();
+    run_until_loaded(&mut app);
     app.world_mut().write_message(Edit::Apply(correction));
     app.update();
     let saved = autosave_path(model);
@@ -630,7 +638,7 @@ fn an_autosave_of_another_version_of_the_file_is_set_aside_and_never_offered() {
     // Blocks saves a changed model under the same name.
     std::fs::copy(asset("slide.obj"), &model).unwrap();
     let mut app = create_app(model.clone());
-    app.update();
+    run_until_loaded(&mut app);
     app.update();
     assert!(app.world().get_resource::<RestoreOffer>().is_none(), "not offered over the newer model");
     assert_eq!(app.world().resource::<CurrentModel>().model().triangles.len(), 72, "the slide, as Blocks saved it");
@@ -690,7 +698,7 @@ fn kill_a_session_and_restore(delay: Duration) {
     child.wait().unwrap();
 
     let mut app = create_app(model.clone());
-    app.update();
+    run_until_loaded(&mut app);
     app.update();
     let offer = app.world().get_resource::<RestoreOffer>().expect("the saved corrections are offered").clone();
     let revision = offer.saved.history.revision();
@@ -735,11 +743,11 @@ fn edit_until_killed(model: PathBuf) -> ! {
 #[test]
 fn a_model_over_the_triangle_limit_is_refused_with_the_reason_and_the_model_in_hand_kept() {
     let mut app = create_app(printready::sample_model_path());
-    app.update();
+    run_until_loaded(&mut app);
     let seesaw = app.world().resource::<CurrentModel>().model().clone();
     app.insert_resource(TriangleLimit(30));
     app.world_mut().write_message(OpenModel(asset("slide.obj")));
-    app.update();
+    run_until_loaded(&mut app);
     match app.world().resource::<LoadStatus>() {
         LoadStatus::Failed { error, .. } => {
             assert_eq!(error, &LoadError::TooManyTriangles { triangles: 72, limit: 30 });
@@ -806,4 +814,84 @@ fn each_loose_piece_is_marked_however_small_and_its_fix_says_which_piece_where_a
             assert!((mm - size * mm_per_unit).abs() <= 2.0 * cell, "{text}: {mm} mm, not {}", size * mm_per_unit);
         }
     }
+}
+
+/// The files opened, in order: what the app showed.
+#[derive(Resource, Default)]
+struct Shown(Vec<PathBuf>);
+
+fn record_shown(mut opened: MessageReader<ModelOpened>, mut shown: ResMut<Shown>) {
+    shown.0.extend(opened.read().map(|o| o.path.clone()));
+}
+
+/// A model of `boxes` cubes in a row, in `dir`: large enough that reading it takes many frames.
+fn many_boxes(dir: &std::path::Path, boxes: usize) -> PathBuf {
+    use std::fmt::Write as _;
+    let mut obj = String::new();
+    for b in 0..boxes {
+        let x = b as f64 * 2.0;
+        for i in 0..8 {
+            let _ = writeln!(obj, "v {} {} {}", x + (i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64);
+        }
+        let base = b * 8 + 1;
+        for [p, q, r, s] in [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]] {
+            let _ = writeln!(obj, "f {} {} {} {}", base + p, base + q, base + r, base + s);
+        }
+    }
+    let path = dir.join("boxes.obj");
+    std::fs::write(&path, obj).unwrap();
+    path
+}
+
+#[test]
+fn a_model_being_opened_leaves_the_one_in_hand_until_it_is_ready_and_a_newer_request_or_a_failure_never_shows() {
+    let mut app = create_app(asset("seesaw.obj"));
+    app.init_resource::<Shown>().add_systems(Update, record_shown.after(AppSystems::Change));
+    run_until_loaded(&mut app);
+    let seesaw = app.world().resource::<CurrentModel>().model().clone();
+    let dir = tempfile::tempdir().unwrap();
+    let big = many_boxes(dir.path(), 40_000);
+
+    // While the large file is read the seesaw stays, and the panel can say how far it is.
+    app.world_mut().write_message(OpenModel(big.clone()));
+    app.update();
+    let (reading, _) = app.world().resource::<Loading>().progress().expect("it is being opened");
+    assert_eq!(reading, big.as_path());
+    assert_eq!(app.world().resource::<CurrentModel>().model(), &seesaw, "the model in hand is shown meanwhile");
+
+    // A third file asked for before it is ready: the large one is never shown.
+    let slide = copy_model(&asset("slide.obj"), &dir.path().join("slide.obj"));
+    app.world_mut().write_message(OpenModel(slide.clone()));
+    run_until_loaded(&mut app);
+    assert_eq!(app.world().resource::<CurrentModel>().path(), slide.as_path());
+    let shown = &app.world().resource::<Shown>().0;
+    assert!(!shown.contains(&big), "the stopped load was shown: {shown:?}");
+
+    // A file that cannot be read leaves the slide as it was.
+    let slide_model = app.world().resource::<CurrentModel>().model().clone();
+    let broken = dir.path().join("broken.obj");
+    std::fs::write(&broken, "v 0 0 0\nv 1 0\nf 1 2 3\n").unwrap();
+    app.world_mut().write_message(OpenModel(broken));
+    run_until_loaded(&mut app);
+    assert!(matches!(app.world().resource::<LoadStatus>(), LoadStatus::Failed { .. }));
+    assert_eq!(app.world().resource::<CurrentModel>().model(), &slide_model);
+}
+
+#[test]
+fn the_cross_section_shows_the_plane_asked_for_last_and_never_an_older_one_after_a_newer() {
+    let mut app = create_app(asset("thin-post.obj"));
+    run_until_idle(&mut app);
+    let mut shown = Vec::new();
+    for along in [0.2, 0.4, 0.6, 0.8] {
+        *app.world_mut().resource_mut::<CrossSection>() = CrossSection { shown: true, axis: 1, along };
+        app.update();
+        shown.extend(app.world().resource::<CutView>().plane.map(|p| p.along));
+    }
+    for _ in 0..500 {
+        app.update();
+        shown.extend(app.world().resource::<CutView>().plane.map(|p| p.along));
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert!(shown.windows(2).all(|w| w[0] <= w[1]), "an older plane after a newer one: {shown:?}");
+    assert_eq!(shown.last(), Some(&0.8), "{shown:?}");
 }

@@ -397,3 +397,21 @@ fn report_has_a_row_per_model_the_unreadable_first_and_no_autosaves() {
     assert!(html.contains("the pictures are left out"));
     assert!(String::from_utf8_lossy(&out.stdout).contains("1 need attention, 1 could not be read, 1 ready to print"));
 }
+
+#[test]
+fn frames_times_each_scenario_asked_for_in_the_schema() {
+    let out = printready(&["frames", "--json", "--scenario", "open the seesaw", "--scenario", "pedestal slider"]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    let scenarios = json["frames"]["scenarios"].as_array().unwrap();
+    let names: Vec<&str> = scenarios.iter().map(|s| s["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["open the seesaw", "drag the pedestal slider"]);
+    for s in scenarios {
+        let ms = |key: &str| s[key].as_f64().unwrap();
+        // The pedestal's 61 positions at least; the opening until its analyses are all in.
+        assert!(s["frames"].as_u64().unwrap() >= 2, "{s}");
+        assert!(0.0 < ms("p50_ms") && ms("p50_ms") <= ms("p99_ms") && ms("p99_ms") <= ms("worst_ms"), "{s}");
+    }
+    assert!(scenarios[1]["frames"].as_u64().unwrap() >= 61);
+}

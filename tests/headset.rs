@@ -20,7 +20,7 @@ use printready::input::mouse::MouseController;
 use printready::model::current::CurrentModel;
 use printready::model::placement::{ModelPlacement, Workspace};
 use printready::steps::balance::simulation::{Fall, Simulate, Start};
-use printready::steps::gate::{AnalysesRunning, GoTo};
+use printready::steps::gate::{BackgroundWork, GoTo};
 use printready::steps::step::Step;
 use printready::view::grab::two_hand_grab;
 use printready::view::world_panel::{PANEL_M, PANEL_PIXELS, PanelPointer, WorldPanel};
@@ -115,7 +115,7 @@ struct Stage<'w, 's> {
     step: Res<'w, Step>,
     tool: ResMut<'w, Tool>,
     workspace: Res<'w, Workspace>,
-    running: AnalysesRunning<'w>,
+    running: BackgroundWork<'w>,
     steps: MessageWriter<'w, GoTo>,
     simulate: MessageWriter<'w, Simulate>,
     fall: Option<Res<'w, Fall>>,

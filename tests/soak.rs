@@ -4,7 +4,7 @@
 mod common;
 
 use bevy::prelude::*;
-use common::{create_app, run_until_idle, run_until_idle_within};
+use common::{create_app, run_until_idle, run_until_idle_within, run_until_loaded};
 use printready::editing::history::{Corrections, Edit};
 use printready::model::current::{CurrentModel, Profile};
 use printready::steps::balance::analysis::BalanceAnalysis;
@@ -168,7 +168,7 @@ fn soak_twice(ops: usize) {
         return;
     };
     let mut app = create_app(path);
-    app.update();
+    run_until_loaded(&mut app);
     run_until_idle(&mut app);
     let opened = live_mib();
     for (round, seed) in [(ops / 2, 0x9E37_79B9_7F4A_7C15), (ops - ops / 2, 0x2545_F491_4F6C_DD1D)] {

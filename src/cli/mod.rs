@@ -1,5 +1,5 @@
 //! The command line: with no command it opens the app; `check`, `export`, `fix`, `simulate`,
-//! `doctor` and `report` run the same core and physics as the app, one file each, so a teacher
+//! `doctor`, `report` and `frames` run the same core and physics as the app, one file each, so a teacher
 //! can check a whole class's folder at once. What several commands take is declared once here.
 
 mod app;
@@ -7,6 +7,7 @@ mod check;
 mod doctor;
 mod export;
 mod fix;
+mod frames;
 pub mod report;
 mod simulate;
 mod window_check;
@@ -81,6 +82,7 @@ impl Cli {
             Some(Command::Simulate(args)) => exit_status(simulate::run(&args)),
             Some(Command::Doctor(args)) => exit_status(doctor::run(&args)),
             Some(Command::Report(args)) => exit_status(report::run(&args)),
+            Some(Command::Frames(args)) => exit_status(frames::run(&args)),
             None => exit_status(app::open(self)),
         }
     }
@@ -103,6 +105,9 @@ pub enum Command {
     /// Check a class's folders and write one page for the teacher to open and print (exit 0 all
     /// ready, 1 some need attention, 2 a file could not be read).
     Report(report::ReportArgs),
+    /// Time every frame of the app through a child's session, headless (opening models of a few
+    /// sizes, corrections, the sliders, a strut, the fall): p50, p99 and the worst frame.
+    Frames(frames::FramesArgs),
 }
 
 /// `--profile`, for every command that needs one.

@@ -85,6 +85,7 @@ fn apply_edits(mut edits: MessageReader<Edit>, mut change: ChangeModel, mut corr
                 Edit::Apply(correction) => match history.apply(model, correction) {
                     Ok(()) => true,
                     Err(e) => {
+                        warn!("a correction refused: {e}");
                         *refused = Some(e);
                         false
                     }

@@ -137,15 +137,17 @@ fn draw_loose_pieces(
 ) {
     let (Some(current), Some(placement)) = (current, placement) else { return };
     let Some(result) = analysis.current(current.revision()) else { return };
-    // The numbers face the camera that shows the model (not the world panel's, which draws into a
-    // picture).
-    let Some((eye, _)) = cameras.iter().find(|(_, target)| !matches!(target, Some(RenderTarget::Image(_)))) else {
+    // The numbers face whoever looks: the headset's eyes where there are (they draw into texture
+    // views), the window's camera otherwise, never the world panel's (it draws into a picture).
+    let looking = |wanted: fn(Option<&RenderTarget>) -> bool| cameras.iter().find(|(_, target)| wanted(*target));
+    let eyes = looking(|target| matches!(target, Some(RenderTarget::TextureView(_))));
+    let Some((eye, _)) = eyes.or_else(|| looking(|target| !matches!(target, Some(RenderTarget::Image(_))))) else {
         return;
     };
     let (right, up) = (eye.right().as_vec3(), eye.up().as_vec3());
     let world_up = placement.transform.rotation * Vec3::Y;
     let marks = piece_marks(result, &placement, *pointed);
-    // One height for every number, a third again the smallest ring's size, so all read alike.
+    // One height for every number, half again the smallest ring's size, so all read alike.
     let height = 1.5 * placement.marker(1.0 / 20.0);
     let (lo, hi) = current.model().bounds();
     let corners = (0..8).map(|i| {

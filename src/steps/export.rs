@@ -37,7 +37,11 @@ fn start_export(
     requests.clear();
     let Some(current) = current else { return };
     let (model, profile, path) = (current.model().clone(), profile.0.clone(), print_path(current.path()));
-    export.start(current.revision(), *threads, move || export_solid(&model, &path, ExportFormat::StlBinary, &profile));
+    export.start(current.revision(), *threads, move || {
+        // The panel says why in the child's words; the log keeps the details, in English.
+        export_solid(&model, &path, ExportFormat::StlBinary, &profile)
+            .inspect_err(|e| warn!("{}: not saved: {e}", path.display()))
+    });
 }
 
 fn finish_export(current: Option<Res<CurrentModel>>, mut export: ResMut<PrintExport>) {

@@ -7,9 +7,10 @@ use super::balance::analysis::BalanceAnalysis;
 use super::connectedness::ConnectednessAnalysis;
 use super::step::Step;
 use super::strength::analysis::StrengthAnalysis;
+use super::strength::cross_section::Slicing;
 use super::suggestions::SuggestionsAnalysis;
 use crate::model::current::{CurrentModel, ModelOpened};
-use crate::model::load::LoadStatus;
+use crate::model::load::{LoadStatus, Loading};
 use crate::schedule::AppSystems;
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
@@ -63,18 +64,25 @@ impl Verdicts<'_> {
     }
 }
 
-/// Whether any analysis of the model is still running.
+/// Whether a model is still being opened, or any analysis or cut of it still running.
 #[derive(SystemParam)]
-pub struct AnalysesRunning<'w> {
+pub struct BackgroundWork<'w> {
+    loading: Res<'w, Loading>,
     connectedness: Res<'w, ConnectednessAnalysis>,
     balance: Res<'w, BalanceAnalysis>,
     strength: Res<'w, StrengthAnalysis>,
     suggestions: Res<'w, SuggestionsAnalysis>,
+    slicing: Res<'w, Slicing>,
 }
 
-impl AnalysesRunning<'_> {
+impl BackgroundWork<'_> {
     pub fn any(&self) -> bool {
-        self.connectedness.busy() || self.balance.busy() || self.strength.busy() || self.suggestions.busy()
+        self.loading.busy()
+            || self.connectedness.busy()
+            || self.balance.busy()
+            || self.strength.busy()
+            || self.suggestions.busy()
+            || self.slicing.busy()
     }
 }
 

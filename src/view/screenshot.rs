@@ -4,7 +4,7 @@
 
 use crate::schedule::AppSystems;
 use crate::steps::balance::simulation::{DropWhenWeighed, Fall};
-use crate::steps::gate::AnalysesRunning;
+use crate::steps::gate::BackgroundWork;
 use bevy::prelude::*;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
 use std::path::PathBuf;
@@ -24,7 +24,7 @@ pub(super) fn plugin(app: &mut App) {
 fn take_screenshot(
     mut commands: Commands,
     request: Res<ScreenshotRequest>,
-    running: AnalysesRunning,
+    running: BackgroundWork,
     fall: Option<Res<Fall>>,
     drop_asked: Option<Res<DropWhenWeighed>>,
     mut frames: Local<u32>,

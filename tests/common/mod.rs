@@ -5,10 +5,9 @@
 #![allow(dead_code)]
 
 use bevy::prelude::*;
-use printready::FeaturePlugins;
 use printready::model::library::Library;
-use printready::model::load::ModelSource;
-use printready::steps::gate::AnalysesRunning;
+use printready::model::load::Loading;
+use printready::steps::gate::BackgroundWork;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -20,22 +19,22 @@ pub struct WorkingCopy(pub tempfile::TempDir);
 /// The app without a window: what every plugin test starts from. A model outside the test's own
 /// temporary folders (a bundled one, the corpus's) is opened from a copy.
 pub fn create_app(source: PathBuf) -> App {
-    let mut app = App::new();
-    let source = if source.is_file() && !source.starts_with(std::env::temp_dir()) {
-        let copy = WorkingCopy(tempfile::tempdir().unwrap());
-        let to = copy_model(&source, &copy.0.path().join(source.file_name().unwrap()));
+    let copy = copy_of(&source);
+    let mut app = printready::headless_app(Some(copy.as_ref().map_or(source, |(_, to)| to.clone())));
+    if let Some((copy, _)) = copy {
         app.insert_resource(copy);
-        to
-    } else {
-        source
-    };
-    app.add_plugins((MinimalPlugins, AssetPlugin::default(), TransformPlugin))
-        .init_asset::<Mesh>()
-        .init_asset::<StandardMaterial>()
-        .insert_resource(ModelSource(source))
-        .add_plugins(FeaturePlugins)
-        .insert_resource(Library::every(Duration::from_millis(1)));
+    }
+    app.insert_resource(Library::every(Duration::from_millis(1)));
     app
+}
+
+/// A working copy of a model outside the test's own temporary folders, and the copy's path.
+fn copy_of(source: &Path) -> Option<(WorkingCopy, PathBuf)> {
+    (source.is_file() && !source.starts_with(std::env::temp_dir())).then(|| {
+        let copy = WorkingCopy(tempfile::tempdir().unwrap());
+        let to = copy_model(source, &copy.0.path().join(source.file_name().unwrap()));
+        (copy, to)
+    })
 }
 
 fn bundled() -> PathBuf {
@@ -56,7 +55,19 @@ pub fn copy_model(model: &Path, to: &Path) -> PathBuf {
     to.to_path_buf()
 }
 
-/// Updates until the analyses running in the background have finished, and one more frame has
+/// Updates until the model asked for is open, or refused: the app reads it in the background.
+pub fn run_until_loaded(app: &mut App) {
+    for _ in 0..2000 {
+        app.update();
+        if !app.world().resource::<Loading>().busy() {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    panic!("the model did not open in 10 s");
+}
+
+/// Updates until the model asked for is open and the analyses running in the background have finished, and one more frame has
 /// started none (suggestions start once the three analyses are in); at most 20 s.
 pub fn run_until_idle(app: &mut App) {
     run_until_idle_within(app, 20);
@@ -66,7 +77,7 @@ pub fn run_until_idle_within(app: &mut App, seconds: u64) {
     let mut idle_frames = 0;
     for _ in 0..seconds * 100 {
         app.update();
-        let busy = app.world_mut().run_system_cached(|running: AnalysesRunning| running.any()).unwrap();
+        let busy = app.world_mut().run_system_cached(|running: BackgroundWork| running.any()).unwrap();
         idle_frames = if busy { 0 } else { idle_frames + 1 };
         if idle_frames == 2 {
             return;

@@ -3,7 +3,7 @@
 use glam::DVec3;
 use printready_core::Model;
 use printready_core::io::export::{ExportFormat, export};
-use printready_core::io::import::{Format, ImportOptions, Problem, load_bytes, load_path};
+use printready_core::io::import::{Format, ImportOptions, Problem, load_bytes, load_path, read_file_in_chunks};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -231,4 +231,26 @@ fn missing_mtl_and_comma_decimals() {
     assert_eq!((lo.x, hi.x, hi.y, lo.z), (0.5, 1.5, 1.25, -0.5));
     assert!(loaded.warnings.iter().any(|w| w.contains("gone.mtl")), "{:?}", loaded.warnings);
     assert!(loaded.warnings.iter().any(|w| w.contains("comma")), "{:?}", loaded.warnings);
+}
+
+#[test]
+fn a_file_is_read_in_chunks_with_its_progress_and_stops_when_asked() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("big.stl");
+    std::fs::write(&path, vec![7u8; 3 << 20]).unwrap();
+    let mut seen = Vec::new();
+    let bytes = read_file_in_chunks(&path, |read, of| {
+        seen.push((read, of));
+        true
+    })
+    .unwrap()
+    .expect("read to the end");
+    assert_eq!(bytes.len(), 3 << 20);
+    assert_eq!(seen, [(1 << 20, 3 << 20), (2 << 20, 3 << 20), (3 << 20, 3 << 20)]);
+    let mut calls = 0;
+    let stopped = read_file_in_chunks(&path, |_, _| {
+        calls += 1;
+        false
+    });
+    assert_eq!((stopped.unwrap(), calls), (None, 1));
 }

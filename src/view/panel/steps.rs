@@ -9,7 +9,7 @@ use crate::editing::tools::flatten_ground::FlattenPercent;
 use crate::editing::tools::gesture::Tool;
 use crate::editing::tools::pedestal::PedestalHeight;
 use crate::model::current::{CurrentModel, Profile};
-use crate::model::load::LoadStatus;
+use crate::model::load::{LoadStage, LoadStatus, Loading};
 use crate::steps::balance::analysis::{BalanceAnalysis, BalanceFirstLook};
 use crate::steps::balance::simulation::{Fall, Simulate, Start};
 use crate::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook, PointedPiece};
@@ -93,7 +93,7 @@ pub(super) struct Editing<'w> {
 pub(super) fn show_panel(
     mut contexts: EguiContexts,
     current: Option<Res<CurrentModel>>,
-    status: Res<LoadStatus>,
+    (status, loading): (Res<LoadStatus>, Res<Loading>),
     step: Res<Step>,
     verdicts: Verdicts,
     analyses: Analyses,
@@ -107,6 +107,18 @@ pub(super) fn show_panel(
         .default_width(340.0)
         .show(ctx, |ui| {
             let t = &analyses.texts;
+            if let Some((path, stage)) = loading.progress() {
+                let file = ("file", file_name(path));
+                ui.horizontal(|ui| {
+                    ui.spinner();
+                    ui.label(match stage {
+                        LoadStage::Reading(share) => {
+                            t.fill("loading_reading", &[file, ("percent", format!("{:.0}", share * 100.0))])
+                        }
+                        LoadStage::Building => t.fill("loading_building", &[file]),
+                    });
+                });
+            }
             if let LoadStatus::Failed { path, error } = &*status {
                 let file = path.display().to_string();
                 ui.colored_label(

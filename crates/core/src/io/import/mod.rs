@@ -15,6 +15,7 @@ pub use problem::{Element, Problem};
 use crate::mesh::axes::UpAxis;
 use crate::mesh::model::{Model, RawMesh};
 use std::fmt;
+use std::io::Read;
 use std::path::Path;
 
 /// Files above this size are refused before they are read: a model this large is not a Blocks
@@ -110,6 +111,16 @@ pub fn read_raw_path(path: &Path) -> Result<(RawMesh, Format, Vec<String>), Impo
 /// The bytes of a model file, or why printready does not open it (a type it does not read, a
 /// folder, a file over the size it opens).
 pub fn read_file(path: &Path) -> Result<Vec<u8>, ImportError> {
+    Ok(read_file_in_chunks(path, |_, _| true)?.unwrap_or_default())
+}
+
+/// [`read_file`] a mebibyte at a time, telling `progress` the bytes read so far and the file's
+/// size after each; it stops, with `None`, as soon as `progress` says not to go on (a newer file
+/// was asked for).
+pub fn read_file_in_chunks(
+    path: &Path,
+    mut progress: impl FnMut(u64, u64) -> bool,
+) -> Result<Option<Vec<u8>>, ImportError> {
     format_of(path)?;
     let metadata = std::fs::metadata(path).map_err(|e| ImportError::new(Problem::CannotOpen((&e).into())))?;
     if metadata.is_dir() {
@@ -121,7 +132,25 @@ pub fn read_file(path: &Path) -> Result<Vec<u8>, ImportError> {
             limit_gb: MAX_FILE_BYTES >> 30,
         }));
     }
-    std::fs::read(path).map_err(|e| ImportError::new(Problem::CannotRead((&e).into())))
+    let cannot_read = |e: std::io::Error| ImportError::new(Problem::CannotRead((&e).into()));
+    let mut file = std::fs::File::open(path).map_err(cannot_read)?;
+    let mut bytes = Vec::with_capacity(metadata.len() as usize);
+    let mut chunk = vec![0; 1 << 20];
+    loop {
+        let n = file.read(&mut chunk).map_err(cannot_read)?;
+        if n == 0 {
+            return Ok(Some(bytes));
+        }
+        bytes.extend_from_slice(&chunk[..n]);
+        // A file that grows while it is read counts to what has been read.
+        if !progress(bytes.len() as u64, metadata.len().max(bytes.len() as u64)) {
+            return Ok(None);
+        }
+        if bytes.len() as u64 > MAX_FILE_BYTES {
+            let gigabytes = bytes.len() as f64 / 1e9;
+            return Err(ImportError::new(Problem::TooLarge { gigabytes, limit_gb: MAX_FILE_BYTES >> 30 }));
+        }
+    }
 }
 
 /// A model from the bytes [`read_file`] read of the file at `path`: sibling files (an OBJ's MTL)
