@@ -83,6 +83,9 @@ impl Default for PrintProfile {
 /// The most cells a profile may ask of the solid: 64 million took 2.5 GB in `check` (16 million,
 /// the default, 0.67 GB), as much as a school laptop can spare.
 const MAX_SOLID_CELLS: u64 = 64_000_000;
+/// The fewest: a solid ten cells across. Fewer than 27 cannot be had at all (the grid keeps an
+/// empty cell on each side), and the cell would grow without end.
+const MIN_SOLID_CELLS: u64 = 1_000;
 
 /// A profile that could not be read.
 #[derive(Debug, thiserror::Error)]
@@ -148,9 +151,9 @@ impl PrintProfile {
         if !(0.0..90.0).contains(&self.min_tip_angle_deg) {
             return Err(format!("min_tip_angle_deg must be from 0 to 90, not {}", self.min_tip_angle_deg));
         }
-        if !(1..=MAX_SOLID_CELLS).contains(&self.max_solid_cells) {
+        if !(MIN_SOLID_CELLS..=MAX_SOLID_CELLS).contains(&self.max_solid_cells) {
             return Err(format!(
-                "max_solid_cells must be from 1 to {MAX_SOLID_CELLS} (the analyses take about 40 bytes a cell), not {}",
+                "max_solid_cells must be from {MIN_SOLID_CELLS} (ten cells across) to {MAX_SOLID_CELLS} (the analyses take about 40 bytes a cell), not {}",
                 self.max_solid_cells
             ));
         }
@@ -195,6 +198,9 @@ mod tests {
         assert!(err.contains("perimeters") || err.contains("integer"), "{err}");
         // A cap the analyses could not allocate (an abort, not a panic, when memory runs out).
         let err = PrintProfile::from_toml("max_solid_cells = 1000000000000").unwrap_err();
-        assert!(err.contains("max_solid_cells must be from 1 to 64000000"), "{err}");
+        assert!(err.contains("max_solid_cells must be from 1000 (ten cells across) to 64000000"), "{err}");
+        // Too few for a grid at all: the cell grew to infinity (a fuzzer's find).
+        let err = PrintProfile::from_toml("max_solid_cells = 8").unwrap_err();
+        assert!(err.starts_with("max_solid_cells must be from 1000"), "{err}");
     }
 }
