@@ -895,3 +895,20 @@ fn the_cross_section_shows_the_plane_asked_for_last_and_never_an_older_one_after
     assert!(shown.windows(2).all(|w| w[0] <= w[1]), "an older plane after a newer one: {shown:?}");
     assert_eq!(shown.last(), Some(&0.8), "{shown:?}");
 }
+
+#[test]
+fn the_surface_is_indexed_in_the_background_and_pointed_at_once_it_is() {
+    let mut app = create_app(asset("seesaw.obj"));
+    while app.world().get_resource::<CurrentModel>().is_none() {
+        app.update();
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    // The frame the model arrives in builds no index: nothing can be pointed at yet.
+    let placement = app.world().get_resource::<ModelPlacement>();
+    assert!(placement.is_none_or(|p| p.surface.is_none()));
+    run_until_loaded(&mut app);
+    let placement = app.world().resource::<ModelPlacement>();
+    let down = Ray3d::new(Vec3::new(0.0, 1.0, 0.0), Dir3::NEG_Y);
+    let (at, _) = placement.pick(down).expect("the board is under the ray");
+    assert!(at.y > 0.0 && at.y < 0.1, "{at}");
+}

@@ -2,14 +2,55 @@
 //! print size. The workspace is moved, turned and scaled by the two-hand grab in the headset, and
 //! is the identity on a flat screen; whatever is shown in the model's place follows it.
 
+use super::background::{AnalysisThreads, Background};
+use super::current::{CurrentModel, ModelChanged};
+use crate::schedule::AppSystems;
 use bevy::math::DVec3;
 use bevy::prelude::*;
 use printready_core::mesh::axes::UpAxis;
 use printready_core::spatial::bvh::TriangleTree;
 use printready_core::{Model, PrintProfile};
+use std::sync::Arc;
 
 pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<Workspace>().add_systems(Update, follow_workspace.in_set(crate::schedule::AppSystems::Change));
+    app.init_resource::<Workspace>()
+        .init_resource::<SurfaceIndex>()
+        .add_systems(Update, follow_workspace.in_set(AppSystems::Change))
+        .add_systems(
+            Update,
+            (index_surface.run_if(on_message::<ModelChanged>), hand_the_surface_over)
+                .chain()
+                .in_set(AppSystems::Analyse),
+        );
+}
+
+/// The model's triangles indexed for picking, built on the async compute pool for each revision
+/// (for a million triangles it takes longer than many frames): until it is there the pointer
+/// meets nothing.
+pub type SurfaceIndex = Background<Arc<TriangleTree>>;
+
+fn index_surface(current: Res<CurrentModel>, threads: Res<AnalysisThreads>, mut index: ResMut<SurfaceIndex>) {
+    let model = current.model().clone();
+    index.start(current.revision(), *threads, move || {
+        let corners = model.triangles.iter().map(|t| t.vertices.map(|v| model.positions[v as usize])).collect();
+        Arc::new(TriangleTree::new(corners, 0.0))
+    });
+}
+
+/// The index of the current revision, once built, to the placement that shows it.
+fn hand_the_surface_over(
+    current: Option<Res<CurrentModel>>,
+    mut index: ResMut<SurfaceIndex>,
+    placement: Option<ResMut<ModelPlacement>>,
+) {
+    let revision = current.map(|c| c.revision());
+    index.finish(revision);
+    let (Some(revision), Some(mut placement)) = (revision, placement) else { return };
+    if placement.surface.is_none()
+        && let Some(surface) = index.current(revision)
+    {
+        placement.surface = Some(surface.clone());
+    }
 }
 
 /// The workspace the model stands in.
@@ -21,14 +62,15 @@ pub struct Workspace(pub Transform);
 pub struct InWorkspace;
 
 /// Where the shown model sits in the world (a millimetre of print is a millimetre of world at the
-/// workspace's scale 1), with its triangles to pick with a pointer.
+/// workspace's scale 1), with its triangles to pick with a pointer once they are indexed.
 #[derive(Resource)]
 pub struct ModelPlacement {
     /// Metres of print per model unit.
     pub scale: f32,
     /// From model units to the world: the workspace after the placement on its floor.
     pub transform: Transform,
-    pub surface: TriangleTree,
+    /// The triangles to pick, from [`SurfaceIndex`]: none until it is built for this revision.
+    pub surface: Option<Arc<TriangleTree>>,
     /// The file's up axis, for the report's points.
     up: UpAxis,
     /// The model's longest side at print size.
@@ -38,12 +80,10 @@ pub struct ModelPlacement {
 impl ModelPlacement {
     pub fn new(model: &Model, profile: &PrintProfile, workspace: &Workspace) -> Self {
         let scale = display_scale(model, profile);
-        let on_floor = on_the_floor(model, profile);
-        let corners = model.triangles.iter().map(|t| t.vertices.map(|v| model.positions[v as usize])).collect();
         ModelPlacement {
             scale,
-            transform: workspace.0 * on_floor,
-            surface: TriangleTree::new(corners, 0.0),
+            transform: workspace.0 * on_the_floor(model, profile),
+            surface: None,
             up: model.up,
             extent_mm: (model.opened_extent as f32 * scale * 1000.0).max(1.0),
         }
@@ -95,14 +135,14 @@ impl ModelPlacement {
     /// Where a ray in the world first meets the model, in world coordinates, and the triangle.
     pub fn pick(&self, ray: Ray3d) -> Option<(Vec3, usize)> {
         let direction = (self.transform.rotation.inverse() * *ray.direction).as_dvec3();
-        let hit = self.surface.ray_hits(self.to_model(ray.origin), direction).into_iter().next()?;
+        let hit = self.surface.as_ref()?.ray_hits(self.to_model(ray.origin), direction).into_iter().next()?;
         Some((ray.origin + *ray.direction * hit.distance as f32 * self.world_per_unit(), hit.triangle))
     }
 
     /// The triangle nearest to a point in the world, within `within` metres.
     pub fn nearest_triangle(&self, world: Vec3, within: f32) -> Option<usize> {
         let within = f64::from(within / self.world_per_unit());
-        self.surface.nearest_where(self.to_model(world), within, |_| true).map(|(t, _)| t)
+        self.surface.as_ref()?.nearest_where(self.to_model(world), within, |_| true).map(|(t, _)| t)
     }
 }
 

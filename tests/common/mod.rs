@@ -5,8 +5,10 @@
 #![allow(dead_code)]
 
 use bevy::prelude::*;
+use printready::model::current::CurrentModel;
 use printready::model::library::Library;
 use printready::model::load::Loading;
+use printready::model::placement::ModelPlacement;
 use printready::steps::gate::BackgroundWork;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -55,11 +57,14 @@ pub fn copy_model(model: &Path, to: &Path) -> PathBuf {
     to.to_path_buf()
 }
 
-/// Updates until the model asked for is open, or refused: the app reads it in the background.
+/// Updates until the model asked for is open, or refused, and its surface can be pointed at: the
+/// app reads and indexes it in the background.
 pub fn run_until_loaded(app: &mut App) {
     for _ in 0..2000 {
         app.update();
-        if !app.world().resource::<Loading>().busy() {
+        let world = app.world();
+        let pointable = world.get_resource::<ModelPlacement>().is_some_and(|p| p.surface.is_some());
+        if !world.resource::<Loading>().busy() && (pointable || world.get_resource::<CurrentModel>().is_none()) {
             return;
         }
         std::thread::sleep(Duration::from_millis(5));

@@ -4,7 +4,7 @@
 
 use crate::model::current::{CurrentModel, ModelChanged, Profile};
 use crate::model::mesh::{ModelView, build_mesh, model_material};
-use crate::model::placement::{InWorkspace, ModelPlacement, Workspace};
+use crate::model::placement::{InWorkspace, Workspace, on_the_floor};
 use crate::schedule::AppSystems;
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
@@ -56,12 +56,11 @@ fn show_draft(
         *visibility = if shown { Visibility::Hidden } else { Visibility::Inherited };
     }
     if shown {
-        let placement = ModelPlacement::new(&drafted, &profile.0, &workspace);
         commands.spawn((
             DraftView,
             Mesh3d(meshes.add(build_mesh(&drafted))),
             MeshMaterial3d(materials.add(model_material())),
-            placement.transform,
+            workspace.0 * on_the_floor(&drafted, &profile.0),
         ));
     }
 }
