@@ -45,11 +45,20 @@ fn sent_changes(app: &App) -> Vec<ModelChanged> {
     messages.get_cursor().read(messages).copied().collect()
 }
 
+/// Updates until the frame the model read in the background arrives in.
+fn until_the_model_arrives(app: &mut App) {
+    while app.world().get_resource::<CurrentModel>().is_none() {
+        app.update();
+        std::thread::sleep(Duration::from_millis(2));
+    }
+}
+
 #[test]
 fn loading_the_sample_sends_model_changed_and_shows_it() {
     let mut app = create_app(printready::sample_model_path());
-    run_until_loaded(&mut app);
+    until_the_model_arrives(&mut app);
     assert_eq!(sent_changes(&app), vec![ModelChanged { revision: 1 }]);
+    run_until_loaded(&mut app);
     let current = app.world().resource::<CurrentModel>();
     assert_eq!(current.model().triangles.len(), 24);
     assert_eq!(current.model().parts, vec!["fulcrum", "board"]);
@@ -85,7 +94,7 @@ fn an_unreadable_file_is_reported_and_nothing_panics() {
 fn model_changed_gives_a_connectedness_result_and_colours_the_pieces() {
     let mut app = create_app(asset("edge-towers.obj"));
     app.insert_resource(Step::Connectedness);
-    run_until_loaded(&mut app);
+    until_the_model_arrives(&mut app);
     assert!(app.world().resource::<ConnectednessAnalysis>().busy(), "the analysis runs in the background");
     run_until_idle(&mut app);
     let (revision, result) = app.world().resource::<ConnectednessAnalysis>().result.clone().expect("a result");
@@ -899,10 +908,7 @@ fn the_cross_section_shows_the_plane_asked_for_last_and_never_an_older_one_after
 #[test]
 fn the_surface_is_indexed_in_the_background_and_pointed_at_once_it_is() {
     let mut app = create_app(asset("seesaw.obj"));
-    while app.world().get_resource::<CurrentModel>().is_none() {
-        app.update();
-        std::thread::sleep(Duration::from_millis(2));
-    }
+    until_the_model_arrives(&mut app);
     // The frame the model arrives in builds no index: nothing can be pointed at yet.
     let placement = app.world().get_resource::<ModelPlacement>();
     assert!(placement.is_none_or(|p| p.surface.is_none()));

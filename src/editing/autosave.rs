@@ -177,13 +177,11 @@ fn save_changes(
     saving.pending = false;
     let file = autosave_path(current.path());
     let saved_unix_s = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
-    let autosave = Autosave {
-        model: current.model().clone(),
-        history: corrections.history.clone(),
-        saved_unix_s,
-        source: opened_source.0.clone(),
-    };
-    saving.running = Some(IoTaskPool::get().spawn(async move { save(&file, &autosave) }));
+    let (model, history, source) = (current.shared(), corrections.history.clone(), opened_source.0.clone());
+    saving.running = Some(IoTaskPool::get().spawn(async move {
+        // The copy the file is written from, made here rather than in the frame.
+        save(&file, &Autosave { model: (*model).clone(), history, saved_unix_s, source })
+    }));
 }
 
 fn save(file: &Path, autosave: &Autosave) -> Result<(), String> {

@@ -58,7 +58,7 @@ impl<T: Send + 'static> Background<T> {
         threads: AnalysisThreads,
         analyse: fn(&Model, &Solid, &PrintProfile) -> T,
     ) {
-        let (model, profile, solid) = (current.model().clone(), profile.clone(), current.solid().clone());
+        let (model, profile, solid) = (current.shared(), profile.clone(), current.solid().clone());
         self.start(current.revision(), threads, move || analyse(&model, solid.get(&model, &profile), &profile));
     }
 

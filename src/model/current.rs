@@ -22,7 +22,8 @@ pub struct Profile(pub PrintProfile);
 /// analyses can drop results of a model that is no longer current.
 #[derive(Resource, Clone, Debug)]
 pub struct CurrentModel {
-    model: Model,
+    /// Shared with the work in the background, so handing it over copies nothing.
+    model: Arc<Model>,
     revision: u64,
     path: PathBuf,
     solid: SharedSolid,
@@ -31,6 +32,11 @@ pub struct CurrentModel {
 impl CurrentModel {
     pub fn model(&self) -> &Model {
         &self.model
+    }
+
+    /// The model, for work in the background: shared, not copied.
+    pub fn shared(&self) -> Arc<Model> {
+        self.model.clone()
     }
 
     pub fn revision(&self) -> u64 {
@@ -97,7 +103,7 @@ impl ChangeModel<'_, '_> {
     /// A model read from `path` takes the current one's place.
     pub fn replace(&mut self, model: Model, path: PathBuf) {
         let revision = self.current.as_ref().map_or(0, |c| c.revision) + 1;
-        let replaced = CurrentModel { model, revision, path, solid: SharedSolid::default() };
+        let replaced = CurrentModel { model: Arc::new(model), revision, path, solid: SharedSolid::default() };
         match self.current.as_deref_mut() {
             Some(current) => *current = replaced,
             None => self.commands.insert_resource(replaced),
@@ -106,10 +112,11 @@ impl ChangeModel<'_, '_> {
     }
 
     /// Runs `edit` on the current model; when it says it changed the model, the change is made
-    /// known. False when there is no model or nothing changed.
+    /// known. False when there is no model or nothing changed. (Work in the background that still
+    /// holds the model keeps its own copy.)
     pub fn edit(&mut self, edit: impl FnOnce(&mut Model) -> bool) -> bool {
         let Some(current) = self.current.as_deref_mut() else { return false };
-        if !edit(&mut current.model) {
+        if !edit(Arc::make_mut(&mut current.model)) {
             return false;
         }
         current.revision += 1;

@@ -1,6 +1,8 @@
 //! The model drawn: a flat-shaded mesh in its material colours at print size, built anew for each
-//! revision. The steps repaint its colours (see `view::paint`).
+//! revision in the background (the one before stays shown until it is ready). The steps repaint
+//! its colours (see `view::paint`).
 
+use super::background::{AnalysisThreads, Background};
 use super::current::{CurrentModel, ModelChanged, Profile};
 use super::placement::{InWorkspace, ModelPlacement, Workspace};
 use crate::palette;
@@ -11,13 +13,23 @@ use bevy::prelude::*;
 use printready_core::Model;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(Update, show_model.run_if(on_message::<ModelChanged>).in_set(AppSystems::Show));
+    app.init_resource::<MeshBuilding>().add_systems(
+        Update,
+        (place_model.run_if(on_message::<ModelChanged>), show_model).chain().in_set(AppSystems::Show),
+    );
 }
 
-/// The entity that shows the model.
-#[derive(Component)]
+/// The entity that shows the model, and the revision it shows: the one before stays until the
+/// mesh of a new one is built.
+#[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
 #[require(InWorkspace)]
-pub struct ModelView;
+pub struct ModelView {
+    pub revision: u64,
+}
+
+/// The mesh of the current revision, built on the async compute pool: three corners a triangle
+/// for a million triangles is more than a frame's work.
+pub type MeshBuilding = Background<Mesh>;
 
 /// Each triangle's material colour (light grey without one), as the mesh's vertex colours take it.
 pub fn own_colours(model: &Model) -> Vec<[f32; 4]> {
@@ -63,27 +75,43 @@ pub fn model_material() -> StandardMaterial {
     }
 }
 
-fn show_model(
+/// Places the new revision at once (cheap) and starts building its mesh.
+fn place_model(
     mut commands: Commands,
     current: Res<CurrentModel>,
-    profile: Res<Profile>,
-    workspace: Res<Workspace>,
+    (profile, workspace, threads): (Res<Profile>, Res<Workspace>, Res<AnalysisThreads>),
+    mut building: ResMut<MeshBuilding>,
+) {
+    commands.insert_resource(ModelPlacement::new(current.model(), &profile.0, &workspace));
+    let model = current.shared();
+    building.start(current.revision(), *threads, move || build_mesh(&model));
+}
+
+/// The built mesh of the current revision in place of the one shown.
+fn show_model(
+    mut commands: Commands,
+    current: Option<Res<CurrentModel>>,
+    placement: Option<Res<ModelPlacement>>,
+    mut building: ResMut<MeshBuilding>,
     views: Query<Entity, With<ModelView>>,
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<StandardMaterial>>,
 ) {
+    let revision = current.map(|c| c.revision());
+    if !building.finish(revision) {
+        return;
+    }
+    let (Some(revision), Some(placement), Some((_, mesh))) = (revision, placement, building.result.take()) else {
+        return;
+    };
     for view in &views {
         commands.entity(view).despawn();
     }
-    let model = current.model();
-    let placement = ModelPlacement::new(model, &profile.0, &workspace);
-    let transform = placement.transform;
-    commands.insert_resource(placement);
     commands.spawn((
-        ModelView,
-        Mesh3d(meshes.add(build_mesh(model))),
+        ModelView { revision },
+        Mesh3d(meshes.add(mesh)),
         MeshMaterial3d(materials.add(model_material())),
-        transform,
+        placement.transform,
         Visibility::default(),
     ));
 }

@@ -30,7 +30,7 @@ pub(super) fn plugin(app: &mut App) {
 pub type SurfaceIndex = Background<Arc<TriangleTree>>;
 
 fn index_surface(current: Res<CurrentModel>, threads: Res<AnalysisThreads>, mut index: ResMut<SurfaceIndex>) {
-    let model = current.model().clone();
+    let model = current.shared();
     index.start(current.revision(), *threads, move || {
         let corners = model.triangles.iter().map(|t| t.vertices.map(|v| model.positions[v as usize])).collect();
         Arc::new(TriangleTree::new(corners, 0.0))

@@ -49,7 +49,7 @@ fn start_analysis(
     mut analysis: ResMut<ConnectednessAnalysis>,
     mut first_look: ResMut<ConnectednessFirstLook>,
 ) {
-    let model = current.model().clone();
+    let model = current.shared();
     first_look.start(current.revision(), *threads, move || connectedness::as_modelled(&model));
     analysis.start_on(&current, &profile.0, *threads, connectedness::analyse);
 }

@@ -36,7 +36,7 @@ fn start_export(
 ) {
     requests.clear();
     let Some(current) = current else { return };
-    let (model, profile, path) = (current.model().clone(), profile.0.clone(), print_path(current.path()));
+    let (model, profile, path) = (current.shared(), profile.0.clone(), print_path(current.path()));
     export.start(current.revision(), *threads, move || {
         // The panel says why in the child's words; the log keeps the details, in English.
         export_solid(&model, &path, ExportFormat::StlBinary, &profile)

@@ -11,6 +11,7 @@ use super::strength::cross_section::Slicing;
 use super::suggestions::SuggestionsAnalysis;
 use crate::model::current::{CurrentModel, ModelOpened};
 use crate::model::load::{LoadStatus, Loading};
+use crate::model::mesh::MeshBuilding;
 use crate::model::placement::SurfaceIndex;
 use crate::schedule::AppSystems;
 use bevy::ecs::system::SystemParam;
@@ -65,11 +66,13 @@ impl Verdicts<'_> {
     }
 }
 
-/// Whether a model is still being opened or indexed, or any analysis or cut of it still running.
+/// Whether a model is still being opened, drawn or indexed, or any analysis or cut of it still
+/// running.
 #[derive(SystemParam)]
 pub struct BackgroundWork<'w> {
     loading: Res<'w, Loading>,
     surface: Res<'w, SurfaceIndex>,
+    mesh: Res<'w, MeshBuilding>,
     connectedness: Res<'w, ConnectednessAnalysis>,
     balance: Res<'w, BalanceAnalysis>,
     strength: Res<'w, StrengthAnalysis>,
@@ -81,6 +84,7 @@ impl BackgroundWork<'_> {
     pub fn any(&self) -> bool {
         self.loading.busy()
             || self.surface.busy()
+            || self.mesh.busy()
             || self.connectedness.busy()
             || self.balance.busy()
             || self.strength.busy()

@@ -40,7 +40,7 @@ fn start_suggesting(
         suggestions.result = Some((revision, Vec::new()));
         return;
     }
-    let (model, profile, c, b, s) = (current.model().clone(), profile.0.clone(), c.clone(), b.clone(), s.clone());
+    let (model, profile, c, b, s) = (current.shared(), profile.0.clone(), c.clone(), b.clone(), s.clone());
     suggestions.start(revision, *threads, move || suggest(&model, &c, &b, &s, &profile));
 }
 

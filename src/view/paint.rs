@@ -15,13 +15,14 @@ fn paint_model(
     current: Option<Res<CurrentModel>>,
     step: Res<Step>,
     colours: Res<StepColours>,
-    views: Query<(Entity, &Mesh3d), With<ModelView>>,
+    views: Query<(Entity, &Mesh3d, &ModelView)>,
     mut meshes: ResMut<Assets<Mesh>>,
     mut shown: Local<Option<(Entity, Step, u64, bool)>>,
 ) {
     let Some(current) = current else { return };
     let painted = colours.0.get(&step).filter(|(revision, _)| *revision == current.revision());
-    for (view, mesh) in &views {
+    // A view of the revision before (its mesh not yet rebuilt) has other triangles.
+    for (view, mesh, _) in views.iter().filter(|(_, _, shows)| shows.revision == current.revision()) {
         let key = Some((view, *step, current.revision(), painted.is_some()));
         if *shown == key {
             continue;

@@ -8,6 +8,7 @@ use bevy::prelude::*;
 use printready::model::current::CurrentModel;
 use printready::model::library::Library;
 use printready::model::load::Loading;
+use printready::model::mesh::ModelView;
 use printready::model::placement::ModelPlacement;
 use printready::steps::gate::BackgroundWork;
 use std::path::{Path, PathBuf};
@@ -57,14 +58,16 @@ pub fn copy_model(model: &Path, to: &Path) -> PathBuf {
     to.to_path_buf()
 }
 
-/// Updates until the model asked for is open, or refused, and its surface can be pointed at: the
-/// app reads and indexes it in the background.
+/// Updates until the model asked for is open, or refused, shown and its surface can be pointed at:
+/// the app reads, draws and indexes it in the background.
 pub fn run_until_loaded(app: &mut App) {
     for _ in 0..2000 {
         app.update();
-        let world = app.world();
+        let world = app.world_mut();
+        let revision = world.get_resource::<CurrentModel>().map(CurrentModel::revision);
         let pointable = world.get_resource::<ModelPlacement>().is_some_and(|p| p.surface.is_some());
-        if !world.resource::<Loading>().busy() && (pointable || world.get_resource::<CurrentModel>().is_none()) {
+        let shown = world.query::<&ModelView>().iter(world).any(|view| Some(view.revision) == revision);
+        if !world.resource::<Loading>().busy() && (revision.is_none() || (pointable && shown)) {
             return;
         }
         std::thread::sleep(Duration::from_millis(5));

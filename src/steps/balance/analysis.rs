@@ -24,7 +24,7 @@ fn start_analysis(
     mut analysis: ResMut<BalanceAnalysis>,
     mut first_look: ResMut<BalanceFirstLook>,
 ) {
-    let (model, profile_now) = (current.model().clone(), profile.0.clone());
+    let (model, profile_now) = (current.shared(), profile.0.clone());
     first_look.start(current.revision(), *threads, move || balance::first_look(&model, &profile_now));
     analysis.start_on(&current, &profile.0, *threads, balance::analyse);
 }

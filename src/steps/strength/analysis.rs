@@ -53,7 +53,7 @@ fn finish_analysis(
     if analysis.finish(Some(current.revision()))
         && let Some((revision, result)) = &analysis.result
     {
-        let (model, result) = (current.model().clone(), result.clone());
+        let (model, result) = (current.shared(), result.clone());
         let scale = model.print_scale(profile.0.target_size_mm);
         colouring.start(*revision, *threads, move || {
             palette::strength_colours(&result.triangle_safety_factors(&model, scale))

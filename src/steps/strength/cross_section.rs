@@ -82,7 +82,7 @@ fn cut_model(
     }
     if plane.shown && *asked != Some((revision, *plane)) && !slicing.busy() {
         *asked = Some((revision, *plane));
-        let (model, profile, wanted) = (current.model().clone(), profile.0.clone(), *plane);
+        let (model, profile, wanted) = (current.shared(), profile.0.clone(), *plane);
         slicing.start(revision, *threads, move || (wanted, slice(&model, &profile, wanted)));
     }
     let Some(cut_plane) = view.plane else { return };
