@@ -364,8 +364,15 @@ fn the_pedestal_slider_shows_the_model_with_it_and_adds_it() {
     run_until_loaded(&mut app);
     let before = app.world().resource::<CurrentModel>().model().triangles.len();
     app.world_mut().resource_mut::<PedestalHeight>().0 = 8.0;
-    app.update();
-    app.update();
+    // The preview is made in the background.
+    for _ in 0..400 {
+        app.update();
+        let world = app.world_mut();
+        if world.query_filtered::<(), With<DraftView>>().iter(world).count() > 0 {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
     let world = app.world_mut();
     assert_eq!(world.query_filtered::<(), With<DraftView>>().iter(world).count(), 1, "the preview is shown");
     let hidden = world.query_filtered::<&Visibility, With<ModelView>>().single(world).unwrap();

@@ -128,12 +128,7 @@ impl Loading {
 
 /// The file read, and what it was, or why the app does not open it; `None` when a newer request
 /// stopped it.
-fn read(
-    path: &Path,
-    limit: TriangleLimit,
-    profile: &PrintProfile,
-    progress: &LoadProgress,
-) -> Option<Result<Opened, LoadError>> {
+fn read(path: &Path, limit: TriangleLimit, profile: &PrintProfile, progress: &LoadProgress) -> ReadOutcome {
     let went_on = read_file_in_chunks(path, |read, size| {
         progress.size.store(size, Ordering::Relaxed);
         progress.read.store(read, Ordering::Relaxed);
