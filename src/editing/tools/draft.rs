@@ -28,7 +28,7 @@ pub struct DraftView;
 /// The preview being made: the model with the draft applied, its mesh and where it stands, on the
 /// async compute pool (it grows with the model). One at a time; the latest draft is made next, and
 /// a preview of a revision no longer current is dropped. `None` when the draft cannot be applied.
-pub type Drafting = Background<(Correction, Option<(Mesh, Transform)>)>;
+pub type Drafting = Background<Option<(Mesh, Transform)>>;
 
 /// What the preview needs: the draft, the model it applies to, where it would stand.
 #[derive(SystemParam)]
@@ -71,7 +71,7 @@ fn show_draft(
         }
         shown = false;
         // The latest preview made, unless the draft has gone back to nothing since.
-        if let (Some(_), Some((_, (_, Some((mesh, at)))))) = (&wanted, drafting.result.take()) {
+        if let (Some(_), Some((_, Some((mesh, at))))) = (&wanted, drafting.result.take()) {
             commands.spawn((DraftView, Mesh3d(meshes.add(mesh)), MeshMaterial3d(materials.add(model_material())), at));
             shown = true;
         }
@@ -80,9 +80,7 @@ fn show_draft(
         *asked = wanted.clone();
         if let Some((_, correction)) = wanted {
             let (model, profile, workspace) = (current.shared(), profile.0.clone(), *workspace);
-            drafting.start(revision, *threads, move || {
-                (correction.clone(), preview(&model, correction, &profile, workspace))
-            });
+            drafting.start(revision, *threads, move || preview(&model, correction, &profile, workspace));
         }
     }
     // The preview stands in the model's place, whichever mesh of it is shown.
