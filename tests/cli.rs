@@ -415,3 +415,15 @@ fn frames_times_each_scenario_asked_for_in_the_schema() {
     }
     assert!(scenarios[1]["frames"].as_u64().unwrap() >= 61);
 }
+
+#[test]
+fn frames_opens_the_models_of_a_folder_it_is_given() {
+    let models = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models");
+    let out = printready(&["frames", "--json", "--models", models.to_str().unwrap(), "--scenario", "open cube.obj"]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    let names: Vec<&str> =
+        json["frames"]["scenarios"].as_array().unwrap().iter().map(|s| s["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["open cube.obj"]);
+}
