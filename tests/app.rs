@@ -812,7 +812,9 @@ fn each_loose_piece_is_marked_however_small_and_its_fix_says_which_piece_where_a
     assert_eq!(joins.len(), 3);
     let said = |language| -> Vec<String> {
         let t = Texts::of(language);
-        joins.iter().map(|s| words::suggestion(&t, s, current.model(), profile, &pieces.group_list)).collect()
+        let on =
+            words::OnModel { model: current.model(), bounds: current.bounds(), profile, pieces: &pieces.group_list };
+        joins.iter().map(|s| words::suggestion(&t, s, on)).collect()
     };
     let (english, dutch) = (said(Language::En), said(Language::Nl));
     let expected = [

@@ -363,11 +363,9 @@ fn what_to_do(checked: &Checked, profile: &PrintProfile, t: &Texts) -> String {
         escape(t.get("report_no_fix"))
     } else {
         let pieces = checked.report.connectedness.as_ref().map_or(&[][..], |c| &c.group_list);
-        let items: String = checked
-            .suggestions
-            .iter()
-            .map(|s| format!("<li>{}</li>", escape(&words::suggestion(t, s, &checked.model, profile, pieces))))
-            .collect();
+        let on = words::OnModel { model: &checked.model, bounds: checked.model.bounds(), profile, pieces };
+        let items: String =
+            checked.suggestions.iter().map(|s| format!("<li>{}</li>", escape(&words::suggestion(t, s, on)))).collect();
         format!("<ul>{items}</ul>")
     }
 }

@@ -4,6 +4,7 @@
 
 use super::source::SourceFile;
 use bevy::ecs::system::SystemParam;
+use bevy::math::DVec3;
 use bevy::prelude::*;
 use printready_core::volume::solid::Solid;
 use printready_core::{Model, PrintProfile};
@@ -24,6 +25,8 @@ pub struct Profile(pub PrintProfile);
 pub struct CurrentModel {
     /// Shared with the work in the background, so handing it over copies nothing.
     model: Arc<Model>,
+    /// Its bounds, model units: worked out once a revision, not by each frame that needs them.
+    bounds: (DVec3, DVec3),
     revision: u64,
     path: PathBuf,
     solid: SharedSolid,
@@ -37,6 +40,11 @@ impl CurrentModel {
     /// The model, for work in the background: shared, not copied.
     pub fn shared(&self) -> Arc<Model> {
         self.model.clone()
+    }
+
+    /// The model's axis-aligned bounds, model units, internal frame (as [`Model::bounds`]).
+    pub fn bounds(&self) -> (DVec3, DVec3) {
+        self.bounds
     }
 
     pub fn revision(&self) -> u64 {
@@ -103,7 +111,8 @@ impl ChangeModel<'_, '_> {
     /// A model read from `path` takes the current one's place.
     pub fn replace(&mut self, model: Model, path: PathBuf) {
         let revision = self.current.as_ref().map_or(0, |c| c.revision) + 1;
-        let replaced = CurrentModel { model: Arc::new(model), revision, path, solid: SharedSolid::default() };
+        let bounds = model.bounds();
+        let replaced = CurrentModel { model: Arc::new(model), bounds, revision, path, solid: SharedSolid::default() };
         match self.current.as_deref_mut() {
             Some(current) => *current = replaced,
             None => self.commands.insert_resource(replaced),
@@ -119,6 +128,7 @@ impl ChangeModel<'_, '_> {
         if !edit(Arc::make_mut(&mut current.model)) {
             return false;
         }
+        current.bounds = current.model.bounds();
         current.revision += 1;
         current.solid = SharedSolid::default();
         self.changed.write(ModelChanged { revision: current.revision });

@@ -149,7 +149,7 @@ fn draw_loose_pieces(
     let marks = piece_marks(result, &placement, *pointed);
     // One height for every number, half again the smallest ring's size, so all read alike.
     let height = 1.5 * placement.marker(1.0 / 20.0);
-    let (lo, hi) = current.model().bounds();
+    let (lo, hi) = current.bounds();
     let corners = (0..8).map(|i| {
         let pick = |bit: usize, a: f64, b: f64| if i & bit == 0 { a } else { b };
         placement.to_world(DVec3::new(pick(1, lo.x, hi.x), pick(2, lo.y, hi.y), pick(4, lo.z, hi.z)))

@@ -155,7 +155,7 @@ fn analysis_sentences(texts: &[Texts]) -> Vec<Vec<String>> {
         let (Some(c), Some(b), Some(s)) = (report.connectedness, report.balance, report.strength) else {
             panic!("{} is analysed", path.display())
         };
-        let mm_per_unit = model.print_scale(profile.target_size_mm);
+        let on = words::OnModel { model, bounds: model.bounds(), profile: &profile, pieces: &c.group_list };
         let fixes = suggestions::suggest(model, &c, &b, &s, &profile);
         let mut strong = s.clone();
         strong.thin_regions.clear();
@@ -163,10 +163,10 @@ fn analysis_sentences(texts: &[Texts]) -> Vec<Vec<String>> {
         for (t, said) in texts.iter().zip(&mut said) {
             said.extend([words::connectedness(t, &c), words::balance(t, &b), words::strength(t, &s)]);
             for fix in &fixes {
-                said.push(words::suggestion(t, fix, model, &profile, &c.group_list));
-                said.push(words::suggestion_why(t, fix, model, &profile, &c.group_list));
+                said.push(words::suggestion(t, fix, on));
+                said.push(words::suggestion_why(t, fix, on));
             }
-            said.extend((0..c.group_list.len()).map(|p| words::piece(t, model, mm_per_unit, &c.group_list, p)));
+            said.extend((0..c.group_list.len()).map(|p| words::piece(t, on, p)));
             said.push(words::strength(t, &strong));
         }
     }

@@ -63,22 +63,30 @@ pub fn strength(t: &Texts, s: &Strength) -> String {
     }
 }
 
+/// What a suggestion's words are about: the model, its bounds (model units), the profile that
+/// sizes the print, and the connectedness report's pieces.
+#[derive(Clone, Copy)]
+pub struct OnModel<'a> {
+    pub model: &'a Model,
+    pub bounds: (DVec3, DVec3),
+    pub profile: &'a PrintProfile,
+    pub pieces: &'a [Group],
+}
+
+impl OnModel<'_> {
+    fn mm_per_unit(&self) -> f64 {
+        self.model.print_scale(self.profile.target_size_mm)
+    }
+}
+
 /// A suggested fix: what it does and how big, at print size; a strut that joins a loose piece
 /// says which piece (by the number beside its marker), where it is and how big.
-pub fn suggestion(
-    t: &Texts,
-    suggestion: &Suggestion,
-    model: &Model,
-    profile: &PrintProfile,
-    pieces: &[Group],
-) -> String {
-    let mm_per_unit = model.print_scale(profile.target_size_mm);
-    let mm = |x: f64| ("mm", one_decimal(x * mm_per_unit));
+pub fn suggestion(t: &Texts, suggestion: &Suggestion, on: OnModel) -> String {
+    let mm = |x: f64| ("mm", one_decimal(x * on.mm_per_unit()));
     match (&suggestion.correction, suggestion.aim) {
-        (Correction::AddStrut { from, to, .. }, Aim::JoinPiece { piece: p }) => t.fill(
-            "fix_strut",
-            &[("number", piece_number(p)), mm(from.distance(*to)), ("piece", piece(t, model, mm_per_unit, pieces, p))],
-        ),
+        (Correction::AddStrut { from, to, .. }, Aim::JoinPiece { piece: p }) => {
+            t.fill("fix_strut", &[("number", piece_number(p)), mm(from.distance(*to)), ("piece", piece(t, on, p))])
+        }
         (Correction::AddStrut { radius, .. }, _) => t.fill("fix_reinforce", &[mm(2.0 * radius)]),
         (Correction::AddPedestal { height }, _) => t.fill("fix_pedestal", &[mm(*height)]),
         (Correction::FlattenGround { fraction }, _) => t.fill("fix_flatten", &[percent(*fraction)]),
@@ -88,18 +96,11 @@ pub fn suggestion(
 }
 
 /// Why a fix is suggested and what it does, at print size: the words shown when it is pointed at.
-pub fn suggestion_why(
-    t: &Texts,
-    suggestion: &Suggestion,
-    model: &Model,
-    profile: &PrintProfile,
-    pieces: &[Group],
-) -> String {
-    let mm_per_unit = model.print_scale(profile.target_size_mm);
-    let mm = |name: &'static str, x: f64| (name, one_decimal(x * mm_per_unit));
+pub fn suggestion_why(t: &Texts, suggestion: &Suggestion, on: OnModel) -> String {
+    let mm = |name: &'static str, x: f64| (name, one_decimal(x * on.mm_per_unit()));
     match (&suggestion.correction, suggestion.aim) {
         (Correction::AddStrut { .. }, Aim::JoinPiece { piece: p }) => {
-            let floats = pieces.get(p).is_some_and(|g| g.floating);
+            let floats = on.pieces.get(p).is_some_and(|g| g.floating);
             t.fill(if floats { "why_join_floating" } else { "why_join_apart" }, &[("number", piece_number(p))])
         }
         (Correction::AddStrut { from, to, radius }, Aim::Hold { holds }) => t.fill(
@@ -113,7 +114,7 @@ pub fn suggestion_why(
             &[("mm", one_decimal(from_mm)), mm("by", 2.0 * amount)],
         ),
         // An aim no such correction serves: said as what it does.
-        _ => self::suggestion(t, suggestion, model, profile, pieces),
+        _ => self::suggestion(t, suggestion, on),
     }
 }
 
@@ -128,12 +129,11 @@ pub fn piece_number(piece: usize) -> String {
 
 /// A piece in words a child can follow: whether it floats or stands apart, where it is on the
 /// model as the app first shows it (seen from the front) and how big it is.
-pub fn piece(t: &Texts, model: &Model, mm_per_unit: f64, pieces: &[Group], piece: usize) -> String {
-    let Some(group) = pieces.get(piece) else { return piece_number(piece) };
-    let (lo, hi) = model.bounds();
-    let at = model.up.to_internal(DVec3::from_array(group.centroid_mm)) / mm_per_unit;
+pub fn piece(t: &Texts, on: OnModel, piece: usize) -> String {
+    let Some(group) = on.pieces.get(piece) else { return piece_number(piece) };
+    let at = on.model.up.to_internal(DVec3::from_array(group.centroid_mm)) / on.mm_per_unit();
     let key = if group.floating { "piece_floating" } else { "piece_standing" };
-    t.fill(key, &[("place", place(t, at, lo, hi)), ("size", one_decimal(group.extent_mm))])
+    t.fill(key, &[("place", place(t, at, on.bounds.0, on.bounds.1)), ("size", one_decimal(group.extent_mm))])
 }
 
 /// Where `at` is in the box from `lo` to `hi` (the internal frame, Y up, the front towards +Z,

@@ -10,6 +10,7 @@ use crate::model::placement::ModelPlacement;
 use crate::palette;
 use crate::schedule::AppSystems;
 use bevy::gizmos::config::GizmoConfigStore;
+use bevy::math::DVec3;
 use bevy::prelude::*;
 use printready_core::volume::sections::{Cut, Section, Side, Slicer};
 use printready_core::{Model, PrintProfile};
@@ -50,17 +51,16 @@ pub struct CutView {
 /// runs at a time; the plane asked for last is cut next, and a cut of an older revision is dropped.
 pub type Slicing = Background<(CrossSection, Section)>;
 
-/// Where the plane cuts the model's axis, millimetres at print size.
-fn plane_offset(model: &Model, profile: &PrintProfile, plane: CrossSection) -> f64 {
-    let (lo, hi) = model.bounds();
+/// Where the plane cuts the model's axis, millimetres at print size, for a model of these bounds.
+fn plane_offset(model: &Model, (lo, hi): (DVec3, DVec3), profile: &PrintProfile, plane: CrossSection) -> f64 {
     (lo[plane.axis] + (hi[plane.axis] - lo[plane.axis]) * f64::from(plane.along))
         * model.print_scale(profile.target_size_mm)
 }
 
-fn slice(model: &Model, profile: &PrintProfile, plane: CrossSection) -> Section {
+fn slice(model: &Model, bounds: (DVec3, DVec3), profile: &PrintProfile, plane: CrossSection) -> Section {
     let scale = model.print_scale(profile.target_size_mm);
     let positions: Vec<_> = model.positions.iter().map(|p| *p * scale).collect();
-    let cut = Cut { axis: plane.axis, offset: plane_offset(model, profile, plane), side: Side::Above };
+    let cut = Cut { axis: plane.axis, offset: plane_offset(model, bounds, profile, plane), side: Side::Above };
     Slicer::new(&positions, &model.solid_triangles()).section(cut)
 }
 
@@ -82,11 +82,11 @@ fn cut_model(
     }
     if plane.shown && *asked != Some((revision, *plane)) && !slicing.busy() {
         *asked = Some((revision, *plane));
-        let (model, profile, wanted) = (current.shared(), profile.0.clone(), *plane);
-        slicing.start(revision, *threads, move || (wanted, slice(&model, &profile, wanted)));
+        let (model, bounds, profile, wanted) = (current.shared(), current.bounds(), profile.0.clone(), *plane);
+        slicing.start(revision, *threads, move || (wanted, slice(&model, bounds, &profile, wanted)));
     }
     let Some(cut_plane) = view.plane else { return };
-    let offset = plane_offset(current.model(), &profile.0, cut_plane);
+    let offset = plane_offset(current.model(), current.bounds(), &profile.0, cut_plane);
     view.safety_factor = strength.current(revision).and_then(|s| {
         s.loads
             .iter()

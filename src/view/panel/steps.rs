@@ -20,6 +20,7 @@ use crate::steps::strength::analysis::StrengthAnalysis;
 use crate::steps::strength::cross_section::{CrossSection, CutView};
 use crate::steps::suggestions::SuggestionsAnalysis;
 use crate::text::lang::Texts;
+use crate::text::words::OnModel;
 use crate::text::{problems, words};
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
@@ -262,7 +263,7 @@ fn fixes(ui: &mut egui::Ui, step: Step, current: &CurrentModel, analyses: &Analy
     match analyses.suggestions.current(revision) {
         Some(offered) => {
             let pieces = analyses.connectedness.current(revision).map_or(&[][..], |c| &c.group_list);
-            let (model, profile) = (current.model(), &analyses.profile.0);
+            let on = OnModel { model: current.model(), bounds: current.bounds(), profile: &analyses.profile.0, pieces };
             let offered: Vec<_> = offered.iter().filter(|s| s.concern == concern).collect();
             if !offered.is_empty() {
                 ui.strong(t.get("fix_it"));
@@ -271,8 +272,8 @@ fn fixes(ui: &mut egui::Ui, step: Step, current: &CurrentModel, analyses: &Analy
             egui::ScrollArea::vertical().max_height(FIXES_HEIGHT).show(ui, |ui| {
                 for suggestion in offered {
                     let button = ui
-                        .button(words::suggestion(t, suggestion, model, profile, pieces))
-                        .on_hover_text(words::suggestion_why(t, suggestion, model, profile, pieces));
+                        .button(words::suggestion(t, suggestion, on))
+                        .on_hover_text(words::suggestion_why(t, suggestion, on));
                     if let (true, Aim::JoinPiece { piece }) = (button.hovered(), suggestion.aim) {
                         pointed = Some(piece);
                     }
