@@ -842,22 +842,10 @@ fn record_shown(mut opened: MessageReader<ModelOpened>, mut shown: ResMut<Shown>
     shown.0.extend(opened.read().map(|o| o.path.clone()));
 }
 
-/// A model of `boxes` cubes in a row, in `dir`: large enough that reading it takes many frames.
+/// A model of `boxes` cubes, in `dir`: large enough that reading it takes many frames.
 fn many_boxes(dir: &std::path::Path, boxes: usize) -> PathBuf {
-    use std::fmt::Write as _;
-    let mut obj = String::new();
-    for b in 0..boxes {
-        let x = b as f64 * 2.0;
-        for i in 0..8 {
-            let _ = writeln!(obj, "v {} {} {}", x + (i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64);
-        }
-        let base = b * 8 + 1;
-        for [p, q, r, s] in [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]] {
-            let _ = writeln!(obj, "f {} {} {} {}", base + p, base + q, base + r, base + s);
-        }
-    }
     let path = dir.join("boxes.obj");
-    std::fs::write(&path, obj).unwrap();
+    std::fs::write(&path, printready::cli::frames::boxes_obj(boxes)).unwrap();
     path
 }
 

@@ -109,20 +109,7 @@ impl Timedemo {
         if path.exists() {
             return Ok(path);
         }
-        let side = (boxes as f64).sqrt().ceil() as usize;
-        let mut obj = String::new();
-        for b in 0..boxes {
-            let (x, z) = ((b % side) as f64 * 2.0, (b / side) as f64 * 2.0);
-            for i in 0..8 {
-                let _ =
-                    writeln!(obj, "v {} {} {}", x + (i & 1) as f64, ((i >> 1) & 1) as f64, z + ((i >> 2) & 1) as f64);
-            }
-            let base = b * 8 + 1;
-            for [p, q, r, s] in [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]] {
-                let _ = writeln!(obj, "f {} {} {} {}", base + p, base + q, base + r, base + s);
-            }
-        }
-        std::fs::write(&path, obj).map_err(|e| e.to_string())?;
+        std::fs::write(&path, boxes_obj(boxes)).map_err(|e| e.to_string())?;
         Ok(path)
     }
 
@@ -146,6 +133,24 @@ impl Timedemo {
         let triangle = &model.triangles[n % model.triangles.len()];
         self.app.world().resource::<ModelPlacement>().to_world(model.positions[triangle.vertices[0] as usize])
     }
+}
+
+/// An OBJ of `boxes` separate unit cubes on a square grid, a cube's width apart: twelve triangles
+/// each, as large a model as wanted.
+pub fn boxes_obj(boxes: usize) -> String {
+    let side = (boxes as f64).sqrt().ceil() as usize;
+    let mut obj = String::new();
+    for b in 0..boxes {
+        let (x, z) = ((b % side) as f64 * 2.0, (b / side) as f64 * 2.0);
+        for i in 0..8 {
+            let _ = writeln!(obj, "v {} {} {}", x + (i & 1) as f64, ((i >> 1) & 1) as f64, z + ((i >> 2) & 1) as f64);
+        }
+        let base = b * 8 + 1;
+        for [p, q, r, s] in [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]] {
+            let _ = writeln!(obj, "f {} {} {} {}", base + p, base + q, base + r, base + s);
+        }
+    }
+    obj
 }
 
 /// A scenario: it drives the app, pushing each frame's time.

@@ -7,7 +7,7 @@ mod check;
 mod doctor;
 mod export;
 mod fix;
-mod frames;
+pub mod frames;
 pub mod report;
 mod simulate;
 mod window_check;
