@@ -7,7 +7,7 @@ use bevy_egui::egui;
 use bevy_egui::input::EguiInputEvent;
 use bevy_rapier3d::plugin::TimestepMode;
 use printready::editing::autosave::{self, Restore, RestoreOffer, SetAside, autosave_path, set_aside_path};
-use printready::editing::history::{Corrections, Edit};
+use printready::editing::history::{Corrections, Edit, Editing};
 use printready::editing::tools::draft::{Draft, DraftView};
 use printready::editing::tools::gesture::Tool;
 use printready::editing::tools::pedestal::PedestalHeight;
@@ -36,7 +36,7 @@ use printready_core::edit::corrections::{Correction, History};
 use printready_core::edit::suggestions::Aim;
 mod common;
 
-use common::{asset, copy_model, create_app, run_until_idle, run_until_loaded};
+use common::{asset, copy_model, create_app, make_edit, run_until_edited, run_until_idle, run_until_loaded};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -111,6 +111,52 @@ fn model_changed_gives_a_connectedness_result_and_colours_the_pieces() {
     assert!(colours.iter().any(red) && colours.iter().any(green), "main piece green, the other red");
 }
 
+/// The colours of the shown model's mesh, one per corner.
+fn shown_colours(app: &mut App) -> Vec<[f32; 4]> {
+    let world = app.world_mut();
+    let handle = world.query_filtered::<&Mesh3d, With<ModelView>>().single(world).unwrap().0.clone();
+    match world.resource::<Assets<Mesh>>().get(&handle).unwrap().attribute(Mesh::ATTRIBUTE_COLOR) {
+        Some(bevy::mesh::VertexAttributeValues::Float32x4(colours)) => colours.clone(),
+        other => panic!("no colours: {other:?}"),
+    }
+}
+
+#[test]
+fn the_model_is_painted_in_the_colours_of_the_step_asked_for_last() {
+    let mut app = create_app(asset("edge-towers.obj"));
+    run_until_idle(&mut app);
+    let own = shown_colours(&mut app);
+    // To the pieces' colours and straight back, before the first painting is done.
+    app.insert_resource(Step::Connectedness);
+    app.update();
+    app.insert_resource(Step::Import);
+    run_until_idle(&mut app);
+    assert_eq!(shown_colours(&mut app), own, "the model's own colours, not the pieces' painted a moment before");
+    app.insert_resource(Step::Connectedness);
+    run_until_idle(&mut app);
+    assert_ne!(shown_colours(&mut app), own, "the pieces' colours");
+}
+
+#[test]
+fn edits_asked_for_one_after_another_are_made_in_the_background_in_order() {
+    let mut app = create_app(printready::sample_model_path());
+    run_until_idle(&mut app);
+    let original = app.world().resource::<CurrentModel>().model().clone();
+    let pedestal = Correction::AddPedestal { height: 2.0 };
+    let mut expected = original.clone();
+    History::default().apply(&mut expected, pedestal.clone()).unwrap();
+    for edit in [Edit::Apply(pedestal), Edit::Undo, Edit::Redo] {
+        app.world_mut().write_message(edit);
+        app.update();
+        assert!(app.world().resource::<Editing>().busy(), "made in the background");
+    }
+    run_until_edited(&mut app);
+    let current = app.world().resource::<CurrentModel>();
+    assert_eq!(current.model(), &expected, "the pedestal, undone, then made again");
+    let history = &app.world().resource::<Corrections>().history;
+    assert!(history.can_undo() && !history.can_redo());
+}
+
 #[test]
 fn balance_results_follow_the_model() {
     let mut app = create_app(printready::sample_model_path());
@@ -157,14 +203,14 @@ fn on_part(app: &App, part: &str) -> Vec3 {
     app.world().resource::<ModelPlacement>().to_world(centre)
 }
 
-/// Moves the controller's tip to `at` with its trigger as given, and updates twice (the tool
-/// writes the edit, the history applies it).
+/// Moves the controller's tip to `at` with its trigger as given, and updates until any edit the
+/// tool asked for is made.
 fn drive(app: &mut App, controller: Entity, at: Vec3, trigger: bool) {
     let mut entity = app.world_mut().entity_mut(controller);
     entity.get_mut::<Transform>().unwrap().translation = at;
     entity.get_mut::<Controller>().unwrap().trigger = trigger;
     app.update();
-    app.update();
+    run_until_edited(app);
 }
 
 #[test]
@@ -188,8 +234,7 @@ fn a_controller_draws_a_strut_and_undo_takes_it_back() {
     let world = app.world_mut();
     assert_eq!(world.query_filtered::<(), With<StrutPreview>>().iter(world).count(), 0);
 
-    app.world_mut().write_message(Edit::Undo);
-    app.update();
+    make_edit(&mut app, Edit::Undo);
     let current = app.world().resource::<CurrentModel>();
     assert_eq!((current.revision(), current.model()), (3, &original), "undo restores the model exactly");
     assert!(app.world().resource::<Corrections>().history.can_redo());
@@ -383,7 +428,7 @@ fn the_pedestal_slider_shows_the_model_with_it_and_adds_it() {
     app.world_mut().write_message(Edit::Apply(correction));
     app.world_mut().resource_mut::<PedestalHeight>().0 = 0.0;
     app.update();
-    app.update();
+    run_until_edited(&mut app);
     let current = app.world().resource::<CurrentModel>();
     assert!(current.model().triangles.len() > before && current.revision() == 2);
     let world = app.world_mut();
@@ -468,14 +513,13 @@ fn the_stick_pushed_left_undoes_and_right_redoes_once_per_push() {
     run_until_loaded(&mut app);
     let original = app.world().resource::<CurrentModel>().model().clone();
     let pedestal = printready_core::edit::corrections::Correction::AddPedestal { height: 2.0 };
-    app.world_mut().write_message(Edit::Apply(pedestal));
-    app.update();
+    make_edit(&mut app, Edit::Apply(pedestal));
     let corrected = app.world().resource::<CurrentModel>().model().clone();
     let hand = app.world_mut().spawn(Controller::default()).id();
     let push = |app: &mut App, x: f32| {
         app.world_mut().entity_mut(hand).get_mut::<Controller>().unwrap().stick = Vec2::new(x, 0.0);
         app.update();
-        app.update();
+        run_until_edited(app);
     };
     push(&mut app, -1.0);
     push(&mut app, -1.0);
@@ -550,6 +594,8 @@ fn drop_for_three_seconds(app: &mut App, start: Start) -> (bool, f32) {
     run_until_idle(app);
     app.world_mut().write_message(GoTo(Step::Balance));
     app.world_mut().write_message(Simulate::Start(start));
+    // Let go once its hull is worked out in the background.
+    run_until_idle(app);
     for _ in 0..(3.0 / simulation::FIXED_STEP_S) as usize {
         app.update();
     }
@@ -744,8 +790,7 @@ fn edit_until_killed(model: PathBuf) -> ! {
         Some(serde_json::from_str::<autosave::Autosave>(&text).ok()?.history.revision())
     };
     for i in 0.. {
-        app.world_mut().write_message(killed_session_edit(i));
-        app.update();
+        make_edit(&mut app, killed_session_edit(i));
         let revision = app.world().resource::<Corrections>().history.revision();
         while saved_revision() != Some(revision) {
             app.update();

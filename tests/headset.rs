@@ -5,8 +5,9 @@
 //! The session must reach FOCUSED, hand frames to the runtime, and put the simulated controllers'
 //! poses on their `Controller` entities. The simulated controllers press nothing, so the test then
 //! drives the right hand's `Controller` as the tools see it: it clicks a step on the panel in the
-//! world, draws a strut, takes it back with the stick, grabs the workspace with both hands and lets
-//! the model go in the balance test.
+//! world, draws a strut, takes it back with the stick, grabs the workspace with both hands, lets
+//! the model go in the balance test, and opens a 70,000-triangle model, saying how many frames
+//! were submitted while it opened and was analysed and the longest gap between two.
 
 use bevy::camera::RenderTarget;
 use bevy::prelude::*;
@@ -18,10 +19,12 @@ use printready::input::controller::{Controller, ControllerSystems, Hand};
 use printready::input::headset::{HeadsetSession, ReadHeadset};
 use printready::input::mouse::MouseController;
 use printready::model::current::CurrentModel;
+use printready::model::load::OpenModel;
 use printready::model::placement::{ModelPlacement, Workspace};
 use printready::steps::balance::simulation::{Fall, Simulate, Start};
-use printready::steps::gate::{BackgroundWork, GoTo};
+use printready::steps::gate::GoTo;
 use printready::steps::step::Step;
+use printready::view::background_work::BackgroundWork;
 use printready::view::grab::two_hand_grab;
 use printready::view::world_panel::{PANEL_M, PANEL_PIXELS, PanelPointer, WorldPanel};
 use std::process::ExitCode;
@@ -36,6 +39,8 @@ const ONE_PIECE_BUTTON: Vec2 = Vec2::new(80.0, 134.0);
 /// Frames each part of the rehearsal holds its pose: the tools and the panel see a change a frame
 /// or two after it is made.
 const HOLD: u32 = 4;
+/// Cubes in the large model opened last: 70,008 triangles, the timedemo's 70,000.
+const LARGE_BOXES: usize = 5_834;
 /// Frames to wait for the session before giving up.
 const MOST_FRAMES: u32 = 3000;
 
@@ -89,6 +94,7 @@ enum Part {
     UndoWithStick,
     GrabWithBothHands,
     TestTheBalance,
+    OpenLargeModel,
 }
 
 #[derive(Default)]
@@ -100,6 +106,8 @@ struct Rehearsal {
     /// The model and workspace when the part began.
     model_revision: u64,
     workspace: Transform,
+    /// Frames submitted when the part began.
+    frames_before: u64,
 }
 
 /// What the rehearsal reads and drives.
@@ -118,6 +126,7 @@ struct Stage<'w, 's> {
     running: BackgroundWork<'w>,
     steps: MessageWriter<'w, GoTo>,
     simulate: MessageWriter<'w, Simulate>,
+    open: MessageWriter<'w, OpenModel>,
     fall: Option<Res<'w, Fall>>,
 }
 
@@ -171,6 +180,7 @@ fn rehearse(
             frames: rehearsal.frames,
             model_revision: stage.revision(),
             workspace: stage.workspace.0,
+            frames_before: stage.session.frames_submitted(),
         };
     };
     match rehearsal.part {
@@ -282,6 +292,25 @@ fn rehearse(
                     return fail(&mut exit, format!("the seesaw fell over in the headset: {} degrees", fall.tilt_deg));
                 }
                 println!("the seesaw let go in the headset stands: tilted {:.2} degrees", fall.tilt_deg);
+                next(&mut rehearsal, &stage, Part::OpenLargeModel);
+            }
+        }
+        Part::OpenLargeModel => {
+            // The headset keeps its frames coming while a large model opens and is analysed.
+            if frame == 0 {
+                let path = stage.current.as_ref().expect("a model").path().with_file_name("boxes-70k.obj");
+                std::fs::write(&path, printready::cli::frames::boxes_obj(LARGE_BOXES))
+                    .expect("the large model written");
+                stage.open.write(OpenModel(path));
+                stage.session.restart_gaps();
+            } else if frame > 1 && stage.revision() > rehearsal.model_revision && !stage.running.any() {
+                let triangles = stage.current.as_ref().map_or(0, |c| c.model().triangles.len());
+                println!(
+                    "while a {triangles}-triangle model opened and was analysed: {} frames submitted, the longest \
+                     gap between two {:.1} ms",
+                    stage.session.frames_submitted() - rehearsal.frames_before,
+                    stage.session.longest_gap().as_secs_f64() * 1e3
+                );
                 REHEARSED.store(true, Ordering::Relaxed);
                 exit.write(AppExit::Success);
             }

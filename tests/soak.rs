@@ -145,8 +145,8 @@ fn soak(app: &mut App, ops: usize, mut seed: u64) -> usize {
 fn shows_only_the_current_model(world: &World, recompute: bool) {
     let current = world.resource::<CurrentModel>();
     let (revision, triangles) = (current.revision(), current.model().triangles.len());
-    for (step, (painted, colours)) in &world.resource::<StepColours>().0 {
-        assert!(*painted != revision || colours.len() == triangles, "{step:?}'s colours are of another model");
+    for (step, painted, colours) in world.resource::<StepColours>().all() {
+        assert!(painted != revision || colours.len() == triangles, "{step:?}'s colours are of another model");
     }
     if let Some(pieces) = world.resource::<ConnectednessAnalysis>().current(revision) {
         assert_eq!(pieces.triangle_group.len(), triangles, "the pieces shown are of another model");

@@ -60,7 +60,7 @@ fn simulate_one(path: &Path, args: &SimulateArgs, profile: &PrintProfile) -> Sim
     };
     let balance = printready_core::analysis::balance::analyse(&model, &Solid::build(&model, profile), profile);
     let start = if args.nudge { Start::Nudged } else { Start::Upright };
-    let outcome = DroppedModel::new(&model, &balance, profile).and_then(|drop| simulate(drop, start, args.seconds));
+    let outcome = DroppedModel::new(&model, &balance, profile).map(|drop| simulate(drop, start, args.seconds));
     match outcome {
         Some(o) => Simulated::Done {
             file: file.clone(),

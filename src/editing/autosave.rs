@@ -6,7 +6,7 @@
 //! it is, and the autosave is set aside beside it, never offered over the newer model.
 
 use super::history::Corrections;
-use crate::model::current::{ChangeModel, CurrentModel, ModelChanged, ModelOpened};
+use crate::model::current::{ChangeModel, CurrentModel, ModelChanged, ModelOpened, NextModel};
 use crate::model::source::SourceFile;
 use crate::schedule::AppSystems;
 use bevy::prelude::*;
@@ -22,10 +22,13 @@ use std::time::{SystemTime, UNIX_EPOCH};
 pub(super) fn plugin(app: &mut App) {
     app.add_message::<Restore>()
         .init_resource::<Saving>()
+        .init_resource::<Finding>()
         .init_resource::<OpenedSource>()
         .add_systems(
             Update,
-            (offer_restore.run_if(on_message::<ModelOpened>), answer_offer).chain().in_set(AppSystems::Change),
+            (find_autosave.run_if(on_message::<ModelOpened>), offer_what_was_found, answer_offer)
+                .chain()
+                .in_set(AppSystems::Change),
         )
         .add_systems(Update, save_changes.in_set(AppSystems::Show));
 }
@@ -45,7 +48,7 @@ pub fn set_aside_path(autosave: &Path, saved_unix_s: u64) -> PathBuf {
 
 /// What is saved: the corrected model, the corrections to undo and redo, when, and the file the
 /// model was read from (none in an autosave of an earlier printready).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Autosave {
     pub model: Model,
     pub history: History,
@@ -97,54 +100,91 @@ struct Saving {
     pending: bool,
 }
 
-/// Offers the autosave of the file just opened if it was made from this very file; sets it aside
-/// if it was made from another version (or one it cannot tell).
-fn offer_restore(
+/// The autosave of the file just opened being read, on the IO pool: a large model's is megabytes
+/// of JSON, more than a frame's work to parse. Another file opened drops it.
+#[derive(Resource, Default)]
+pub struct Finding(Option<Task<Found>>);
+
+impl Finding {
+    pub fn busy(&self) -> bool {
+        self.0.is_some()
+    }
+}
+
+/// What was found beside the file just opened.
+enum Found {
+    Nothing,
+    Offer(Box<RestoreOffer>),
+    SetAside(SetAside),
+}
+
+/// Starts looking for an autosave of the file just opened.
+fn find_autosave(
     mut commands: Commands,
     mut opened: MessageReader<ModelOpened>,
     mut opened_source: ResMut<OpenedSource>,
+    mut finding: ResMut<Finding>,
 ) {
     let Some(ModelOpened { path, source, .. }) = opened.read().last() else { return };
     commands.remove_resource::<RestoreOffer>();
     commands.remove_resource::<SetAside>();
     opened_source.0 = Some(source.clone());
-    let file = autosave_path(path);
-    let Ok(text) = std::fs::read_to_string(&file) else { return };
+    let (file, source) = (autosave_path(path), source.clone());
+    finding.0 = Some(IoTaskPool::get().spawn(async move { look_beside(file, &source) }));
+}
+
+/// Offers the autosave at `file` if it was made from this very file (`source`); sets it aside if
+/// it was made from another version (or one it cannot tell).
+fn look_beside(file: PathBuf, source: &SourceFile) -> Found {
+    let Ok(text) = std::fs::read_to_string(&file) else { return Found::Nothing };
     let saved = match serde_json::from_str::<Autosave>(&text) {
         Ok(saved) => saved,
-        Err(e) => return warn!("{}: not an autosave printready can read ({e}); left as it is", file.display()),
+        Err(e) => {
+            warn!("{}: not an autosave printready can read ({e}); left as it is", file.display());
+            return Found::Nothing;
+        }
     };
-    let same_file = saved.source.as_ref().is_some_and(|then| then.same_contents(source));
-    if same_file {
-        commands.insert_resource(RestoreOffer { file, saved });
-        return;
+    if saved.source.as_ref().is_some_and(|then| then.same_contents(source)) {
+        return Found::Offer(Box::new(RestoreOffer { file, saved }));
     }
     let aside = set_aside_path(&file, saved.saved_unix_s);
     match std::fs::rename(&file, &aside) {
-        Ok(()) => commands.insert_resource(SetAside { file: aside }),
-        Err(e) => warn!("{}: made from another version of the model, and cannot be set aside: {e}", file.display()),
+        Ok(()) => Found::SetAside(SetAside { file: aside }),
+        Err(e) => {
+            warn!("{}: made from another version of the model, and cannot be set aside: {e}", file.display());
+            Found::Nothing
+        }
+    }
+}
+
+fn offer_what_was_found(mut commands: Commands, mut finding: ResMut<Finding>) {
+    let Some(found) = finding.0.as_mut().and_then(check_ready) else { return };
+    finding.0 = None;
+    match found {
+        Found::Nothing => {}
+        Found::Offer(offer) => commands.insert_resource(*offer),
+        Found::SetAside(aside) => commands.insert_resource(aside),
     }
 }
 
 fn answer_offer(
     mut commands: Commands,
     mut answers: MessageReader<Restore>,
-    offer: Option<Res<RestoreOffer>>,
+    offer: Option<ResMut<RestoreOffer>>,
     mut change: ChangeModel,
     mut corrections: ResMut<Corrections>,
 ) {
-    let (Some(answer), Some(offer)) = (answers.read().last(), offer) else { return };
+    let (Some(answer), Some(mut offer)) = (answers.read().last(), offer) else { return };
     if change.current().is_none() {
         return;
     }
     commands.remove_resource::<RestoreOffer>();
     match answer {
         Restore::Accept => {
-            change.edit(|model| {
-                *model = offer.saved.model.clone();
-                true
-            });
-            *corrections = Corrections { history: offer.saved.history.clone(), refused: None };
+            // The offer is removed: its model and history are taken, not copied.
+            let saved = std::mem::take(&mut offer.saved);
+            change.change(NextModel::new(saved.model));
+            *corrections = Corrections { history: saved.history, refused: None };
         }
         Restore::Decline => {
             if let Err(e) = std::fs::remove_file(&offer.file) {

@@ -23,6 +23,7 @@ use bevy_mod_xr::session::{XrRenderSystems, XrSessionCreated, session_available}
 use bevy_mod_xr::spaces::XrSpaceLocationFlags;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
 
 /// Where the workspace starts in the headset: on a table in front of the user, four times print
 /// size so a 10 cm print is 40 cm across, smaller where the play area is small. Nothing moves the
@@ -70,6 +71,15 @@ pub struct HeadsetSession {
     focused: Arc<AtomicBool>,
     frames_submitted: Arc<AtomicU64>,
     states: Arc<Mutex<Vec<String>>>,
+    gaps: Arc<Mutex<FrameGaps>>,
+}
+
+/// When the last frame was submitted, and the longest wait between two since the gaps were last
+/// started afresh: how long the headset showed a stale picture.
+#[derive(Default)]
+struct FrameGaps {
+    last: Option<Instant>,
+    longest: Duration,
 }
 
 impl HeadsetSession {
@@ -81,6 +91,18 @@ impl HeadsetSession {
     /// Frames ended with a picture for the headset.
     pub fn frames_submitted(&self) -> u64 {
         self.frames_submitted.load(Ordering::Relaxed)
+    }
+
+    /// The longest wait between two submitted frames since [`Self::restart_gaps`] (or the start).
+    pub fn longest_gap(&self) -> Duration {
+        self.gaps.lock().map(|g| g.longest).unwrap_or_default()
+    }
+
+    /// Forgets the gaps so far: [`Self::longest_gap`] measures from the next frame on.
+    pub fn restart_gaps(&self) {
+        if let Ok(mut gaps) = self.gaps.lock() {
+            gaps.longest = Duration::ZERO;
+        }
     }
 
     /// The session states the runtime has reported, in order.
@@ -100,10 +122,17 @@ fn note_state(event: OxrEventIn, session: Res<HeadsetSession>) {
     }
 }
 
-/// Counts the frames just ended with the picture's layers (the runtime asked for them); says so
-/// for the first and every 300th.
+/// Counts the frames just ended with the picture's layers (the runtime asked for them), and the
+/// wait since the one before; says so for the first and every 300th.
 fn count_submitted_frame(session: Res<HeadsetSession>, frame: Res<OxrFrameState>) {
     if frame.should_render {
+        if let Ok(mut gaps) = session.gaps.lock() {
+            let now = Instant::now();
+            if let Some(last) = gaps.last {
+                gaps.longest = gaps.longest.max(now - last);
+            }
+            gaps.last = Some(now);
+        }
         let n = session.frames_submitted.fetch_add(1, Ordering::Relaxed) + 1;
         if n == 1 || n.is_multiple_of(300) {
             info!("XR frames submitted: {n}");

@@ -50,6 +50,11 @@ impl<T: Send + 'static> Background<T> {
         self.running = Some((revision, task));
     }
 
+    /// Stops the work running, if any: its result is no longer wanted.
+    pub fn stop(&mut self) {
+        self.running = None;
+    }
+
     /// Starts one of the core's analyses on the current model and the solid its revision shares.
     pub fn start_on(
         &mut self,
@@ -69,9 +74,12 @@ impl<T: Send + 'static> Background<T> {
         let revision = *revision;
         self.running = None;
         if current != Some(revision) {
+            drop_later(result);
             return false;
         }
-        self.result = Some((revision, result));
+        if let Some(replaced) = self.result.replace((revision, result)) {
+            drop_later(replaced);
+        }
         true
     }
 
@@ -79,6 +87,12 @@ impl<T: Send + 'static> Background<T> {
     pub fn current(&self, current: u64) -> Option<&T> {
         self.result.as_ref().filter(|(r, _)| *r == current).map(|(_, t)| t)
     }
+}
+
+/// Drops `value` on the async compute pool: freeing a million triangles' index, one allocation a
+/// node, is more than a frame's work.
+pub fn drop_later<T: Send + 'static>(value: T) {
+    AsyncComputeTaskPool::get().spawn(async move { drop(value) }).detach();
 }
 
 #[cfg(test)]

@@ -47,6 +47,11 @@ impl CurrentModel {
         self.bounds
     }
 
+    /// Its bounds in the file's axes (as [`Model::file_bounds`]).
+    pub fn file_bounds(&self) -> (DVec3, DVec3) {
+        self.model.up.to_file_box(self.bounds)
+    }
+
     pub fn revision(&self) -> u64 {
         self.revision
     }
@@ -95,6 +100,29 @@ pub struct ModelOpened {
     pub source: SourceFile,
 }
 
+/// A model about to become the current one, with its bounds worked out where it was made (in the
+/// background: a million triangles' bounds are a frame's work in a debug build), not in the frame.
+#[derive(Clone, Debug)]
+pub struct NextModel {
+    model: Arc<Model>,
+    bounds: (DVec3, DVec3),
+}
+
+impl NextModel {
+    pub fn new(model: Model) -> Self {
+        let bounds = model.bounds();
+        NextModel { model: Arc::new(model), bounds }
+    }
+
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    pub fn bounds(&self) -> (DVec3, DVec3) {
+        self.bounds
+    }
+}
+
 /// The one way the current model changes.
 #[derive(SystemParam)]
 pub struct ChangeModel<'w, 's> {
@@ -109,10 +137,10 @@ impl ChangeModel<'_, '_> {
     }
 
     /// A model read from `path` takes the current one's place.
-    pub fn replace(&mut self, model: Model, path: PathBuf) {
+    pub fn replace(&mut self, next: NextModel, path: PathBuf) {
         let revision = self.current.as_ref().map_or(0, |c| c.revision) + 1;
-        let bounds = model.bounds();
-        let replaced = CurrentModel { model: Arc::new(model), bounds, revision, path, solid: SharedSolid::default() };
+        let replaced =
+            CurrentModel { model: next.model, bounds: next.bounds, revision, path, solid: SharedSolid::default() };
         match self.current.as_deref_mut() {
             Some(current) => *current = replaced,
             None => self.commands.insert_resource(replaced),
@@ -120,18 +148,11 @@ impl ChangeModel<'_, '_> {
         self.changed.write(ModelChanged { revision });
     }
 
-    /// Runs `edit` on the current model; when it says it changed the model, the change is made
-    /// known. False when there is no model or nothing changed. (Work in the background that still
-    /// holds the model keeps its own copy.)
-    pub fn edit(&mut self, edit: impl FnOnce(&mut Model) -> bool) -> bool {
-        let Some(current) = self.current.as_deref_mut() else { return false };
-        if !edit(Arc::make_mut(&mut current.model)) {
-            return false;
-        }
-        current.bounds = current.model.bounds();
-        current.revision += 1;
-        current.solid = SharedSolid::default();
-        self.changed.write(ModelChanged { revision: current.revision });
+    /// A new version of the current model (corrected, undone, restored) takes its place; false
+    /// when there is no model.
+    pub fn change(&mut self, next: NextModel) -> bool {
+        let Some(path) = self.current.as_ref().map(|c| c.path.clone()) else { return false };
+        self.replace(next, path);
         true
     }
 }

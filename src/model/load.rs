@@ -3,7 +3,7 @@
 //! or is larger than the app works with, is reported and the model in hand kept; a newer request
 //! stops the one before, whose model is never shown.
 
-use super::current::{ChangeModel, ModelOpened, Profile};
+use super::current::{ChangeModel, ModelOpened, NextModel, Profile};
 use super::placement::display_scale;
 use super::source::SourceFile;
 use crate::schedule::AppSystems;
@@ -11,7 +11,7 @@ use crate::text::problems::LoadError;
 use bevy::prelude::*;
 use bevy::tasks::{AsyncComputeTaskPool, Task, futures::check_ready};
 use printready_core::PrintProfile;
-use printready_core::io::import::{ImportOptions, Loaded, load_file_bytes, read_file_in_chunks};
+use printready_core::io::import::{ImportOptions, load_file_bytes, read_file_in_chunks};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -96,7 +96,8 @@ impl LoadProgress {
 
 /// A model read in the background, its file and its size as shown.
 struct Opened {
-    loaded: Loaded,
+    model: NextModel,
+    warnings: Vec<String>,
     source: SourceFile,
     size: Vec3,
 }
@@ -145,9 +146,10 @@ fn read(path: &Path, limit: TriangleLimit, profile: &PrintProfile, progress: &Lo
         if triangles > limit.0 {
             return Err(LoadError::TooManyTriangles { triangles, limit: limit.0 });
         }
-        let (lo, hi) = loaded.model.bounds();
-        let size = (hi - lo).as_vec3() * display_scale(&loaded.model, profile);
-        Ok(Opened { source: SourceFile::of(path, &bytes), loaded, size })
+        let model = NextModel::new(loaded.model);
+        let (lo, hi) = model.bounds();
+        let size = (hi - lo).as_vec3() * display_scale(model.model(), profile);
+        Ok(Opened { model, warnings: loaded.warnings, source: SourceFile::of(path, &bytes), size })
     });
     Some(opened)
 }
@@ -178,13 +180,13 @@ fn finish_loading(
     let path = path.clone();
     loading.0 = None;
     match done {
-        Some(Ok(Opened { loaded, source, size })) => {
-            for w in &loaded.warnings {
+        Some(Ok(Opened { model, warnings, source, size })) => {
+            for w in &warnings {
                 warn!("{}: {w}", path.display());
             }
-            *status = LoadStatus::Loaded { warnings: loaded.warnings };
+            *status = LoadStatus::Loaded { warnings };
             opened.write(ModelOpened { path: path.clone(), size, source });
-            change.replace(loaded.model, path);
+            change.replace(model, path);
         }
         Some(Err(error)) => {
             error!("{}: cannot be read: {error}", path.display());

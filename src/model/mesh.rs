@@ -82,7 +82,7 @@ fn place_model(
     (profile, workspace, threads): (Res<Profile>, Res<Workspace>, Res<AnalysisThreads>),
     mut building: ResMut<MeshBuilding>,
 ) {
-    commands.insert_resource(ModelPlacement::new(current.model(), &profile.0, &workspace));
+    commands.insert_resource(ModelPlacement::new(current.model(), current.bounds(), &profile.0, &workspace));
     let model = current.shared();
     building.start(current.revision(), *threads, move || build_mesh(&model));
 }

@@ -78,11 +78,12 @@ pub struct ModelPlacement {
 }
 
 impl ModelPlacement {
-    pub fn new(model: &Model, profile: &PrintProfile, workspace: &Workspace) -> Self {
+    /// The placement of `model`, whose bounds are `bounds`, in `workspace`.
+    pub fn new(model: &Model, bounds: (DVec3, DVec3), profile: &PrintProfile, workspace: &Workspace) -> Self {
         let scale = display_scale(model, profile);
         ModelPlacement {
             scale,
-            transform: workspace.0 * on_the_floor(model, profile),
+            transform: workspace.0 * on_the_floor(model, bounds, profile),
             surface: None,
             up: model.up,
             extent_mm: (model.opened_extent as f32 * scale * 1000.0).max(1.0),
@@ -167,10 +168,9 @@ fn follow_workspace(
 }
 
 /// From model units to the world at the workspace's origin: at print size, on the floor (y = 0),
-/// centred over the origin.
-pub fn on_the_floor(model: &Model, profile: &PrintProfile) -> Transform {
+/// centred over the origin; `(lo, hi)` are its bounds.
+pub fn on_the_floor(model: &Model, (lo, hi): (DVec3, DVec3), profile: &PrintProfile) -> Transform {
     let scale = display_scale(model, profile);
-    let (lo, hi) = model.bounds();
     let centre = ((lo + hi) / 2.0).as_vec3();
     Transform::from_translation(Vec3::new(-centre.x, -lo.y as f32, -centre.z) * scale).with_scale(Vec3::splat(scale))
 }

@@ -17,8 +17,10 @@ use bevy::gizmos::config::GizmoConfigStore;
 use bevy::math::DVec3;
 use bevy::prelude::*;
 use printready_core::analysis::connectedness::{self, AsModelled, Connectedness};
+use std::sync::Arc;
 
-pub type ConnectednessAnalysis = Background<Connectedness>;
+/// Shared, so its colours are worked out in the background without a copy of it.
+pub type ConnectednessAnalysis = Background<Arc<Connectedness>>;
 /// The components as modelled, which need no solid: shown while the whole analysis runs.
 pub type ConnectednessFirstLook = Background<AsModelled>;
 
@@ -51,11 +53,14 @@ fn start_analysis(
 ) {
     let model = current.shared();
     first_look.start(current.revision(), *threads, move || connectedness::as_modelled(&model));
-    analysis.start_on(&current, &profile.0, *threads, connectedness::analyse);
+    analysis.start_on(&current, &profile.0, *threads, |model, solid, profile| {
+        Arc::new(connectedness::analyse(model, solid, profile))
+    });
 }
 
 fn finish_analysis(
     current: Option<Res<CurrentModel>>,
+    threads: Res<AnalysisThreads>,
     mut analysis: ResMut<ConnectednessAnalysis>,
     mut first_look: ResMut<ConnectednessFirstLook>,
     mut colours: ResMut<StepColours>,
@@ -65,7 +70,8 @@ fn finish_analysis(
     if analysis.finish(revision)
         && let Some((revision, result)) = &analysis.result
     {
-        colours.0.insert(Step::Connectedness, (*revision, palette::piece_colours(result)));
+        let result = result.clone();
+        colours.start(Step::Connectedness, *revision, *threads, move || palette::piece_colours(&result));
     }
 }
 

@@ -7,12 +7,8 @@ use super::balance::analysis::BalanceAnalysis;
 use super::connectedness::ConnectednessAnalysis;
 use super::step::Step;
 use super::strength::analysis::StrengthAnalysis;
-use super::strength::cross_section::Slicing;
-use super::suggestions::SuggestionsAnalysis;
 use crate::model::current::{CurrentModel, ModelOpened};
-use crate::model::load::{LoadStatus, Loading};
-use crate::model::mesh::MeshBuilding;
-use crate::model::placement::SurfaceIndex;
+use crate::model::load::LoadStatus;
 use crate::schedule::AppSystems;
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
@@ -63,33 +59,6 @@ impl Verdicts<'_> {
     /// Every step before `step` approves the model.
     pub fn open(&self, step: Step) -> bool {
         Step::ALL.iter().take_while(|s| **s < step).all(|s| self.of(*s) == Some(true))
-    }
-}
-
-/// Whether a model is still being opened, drawn or indexed, or any analysis or cut of it still
-/// running.
-#[derive(SystemParam)]
-pub struct BackgroundWork<'w> {
-    loading: Res<'w, Loading>,
-    surface: Res<'w, SurfaceIndex>,
-    mesh: Res<'w, MeshBuilding>,
-    connectedness: Res<'w, ConnectednessAnalysis>,
-    balance: Res<'w, BalanceAnalysis>,
-    strength: Res<'w, StrengthAnalysis>,
-    suggestions: Res<'w, SuggestionsAnalysis>,
-    slicing: Res<'w, Slicing>,
-}
-
-impl BackgroundWork<'_> {
-    pub fn any(&self) -> bool {
-        self.loading.busy()
-            || self.surface.busy()
-            || self.mesh.busy()
-            || self.connectedness.busy()
-            || self.balance.busy()
-            || self.strength.busy()
-            || self.suggestions.busy()
-            || self.slicing.busy()
     }
 }
 

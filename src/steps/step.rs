@@ -1,12 +1,18 @@
 //! The five steps a model goes through (import, connectedness, balance, strength, export), the one
 //! the child is at, and the colours each step's analysis gives the model's triangles.
 
+use crate::model::background::{AnalysisThreads, Background};
+use crate::model::current::CurrentModel;
 use crate::palette::Srgb;
+use crate::schedule::AppSystems;
 use bevy::prelude::*;
 use std::collections::HashMap;
+use std::sync::Arc;
 
 pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<Step>().init_resource::<StepColours>();
+    app.init_resource::<Step>()
+        .init_resource::<StepColours>()
+        .add_systems(Update, finish_colouring.in_set(AppSystems::Analyse));
 }
 
 /// The step the app is at.
@@ -63,7 +69,42 @@ impl std::str::FromStr for Step {
     }
 }
 
-/// The colours an analysis gives the model's triangles at its step, with the revision they are
-/// for; at a step without them the model shows its own colours.
+/// The colours each step's analysis gives the model's triangles, worked out in the background (one
+/// a triangle: for a million, more than a frame's work), with the revision they are for; at a step
+/// without them the model shows its own colours.
 #[derive(Resource, Default)]
-pub struct StepColours(pub HashMap<Step, (u64, Vec<Srgb>)>);
+pub struct StepColours(HashMap<Step, Background<Arc<Vec<Srgb>>>>);
+
+impl StepColours {
+    /// Starts working out `step`'s colours of `revision`, in place of any it was working out.
+    pub fn start(
+        &mut self,
+        step: Step,
+        revision: u64,
+        threads: AnalysisThreads,
+        work: impl FnOnce() -> Vec<Srgb> + Send + 'static,
+    ) {
+        self.0.entry(step).or_default().start(revision, threads, move || Arc::new(work()));
+    }
+
+    /// `step`'s colours, if they are for `revision`.
+    pub fn current(&self, step: Step, revision: u64) -> Option<&Arc<Vec<Srgb>>> {
+        self.0.get(&step)?.current(revision)
+    }
+
+    /// Every step's colours, with the revision each is for.
+    pub fn all(&self) -> impl Iterator<Item = (Step, u64, &Arc<Vec<Srgb>>)> {
+        self.0.iter().filter_map(|(step, colours)| colours.result.as_ref().map(|(revision, c)| (*step, *revision, c)))
+    }
+
+    pub fn busy(&self) -> bool {
+        self.0.values().any(Background::busy)
+    }
+}
+
+fn finish_colouring(current: Option<Res<CurrentModel>>, mut colours: ResMut<StepColours>) {
+    let revision = current.map(|c| c.revision());
+    for colouring in colours.0.values_mut() {
+        colouring.finish(revision);
+    }
+}

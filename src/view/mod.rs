@@ -2,6 +2,7 @@
 //! in the headless tests), then what needs a window: the camera and the plate, the panels, the
 //! world panel in the headset and the `--screenshot` mode.
 
+pub mod background_work;
 pub mod camera;
 pub mod grab;
 pub mod paint;

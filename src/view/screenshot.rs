@@ -2,9 +2,9 @@
 //! the analyses and the suggested fixes to finish, saves one frame and exits, so what a user sees can be checked without a
 //! person at the screen.
 
+use super::background_work::BackgroundWork;
 use crate::schedule::AppSystems;
 use crate::steps::balance::simulation::{DropWhenWeighed, Fall};
-use crate::steps::gate::BackgroundWork;
 use bevy::prelude::*;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
 use std::path::PathBuf;

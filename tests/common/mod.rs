@@ -5,12 +5,14 @@
 #![allow(dead_code)]
 
 use bevy::prelude::*;
+use printready::editing::autosave::Finding;
+use printready::editing::history::{Edit, Editing};
 use printready::model::current::CurrentModel;
 use printready::model::library::Library;
 use printready::model::load::Loading;
 use printready::model::mesh::ModelView;
 use printready::model::placement::ModelPlacement;
-use printready::steps::gate::BackgroundWork;
+use printready::view::background_work::BackgroundWork;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -58,8 +60,8 @@ pub fn copy_model(model: &Path, to: &Path) -> PathBuf {
     to.to_path_buf()
 }
 
-/// Updates until the model asked for is open, or refused, shown and its surface can be pointed at:
-/// the app reads, draws and indexes it in the background.
+/// Updates until the model asked for is open, or refused, shown, its surface can be pointed at and
+/// its autosave looked for: the app reads, draws, indexes and looks in the background.
 pub fn run_until_loaded(app: &mut App) {
     for _ in 0..2000 {
         app.update();
@@ -67,12 +69,31 @@ pub fn run_until_loaded(app: &mut App) {
         let revision = world.get_resource::<CurrentModel>().map(CurrentModel::revision);
         let pointable = world.get_resource::<ModelPlacement>().is_some_and(|p| p.surface.is_some());
         let shown = world.query::<&ModelView>().iter(world).any(|view| Some(view.revision) == revision);
-        if !world.resource::<Loading>().busy() && (revision.is_none() || (pointable && shown)) {
+        let looked = !world.resource::<Finding>().busy();
+        if !world.resource::<Loading>().busy() && looked && (revision.is_none() || (pointable && shown)) {
             return;
         }
         std::thread::sleep(Duration::from_millis(5));
     }
     panic!("the model did not open in 10 s");
+}
+
+/// Updates until the edits asked for are made: the app makes them in the background.
+pub fn run_until_edited(app: &mut App) {
+    for _ in 0..2000 {
+        app.update();
+        if !app.world().resource::<Editing>().busy() {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    panic!("the edits were not made in 10 s");
+}
+
+/// Asks for `edit` and updates until it is made.
+pub fn make_edit(app: &mut App, edit: Edit) {
+    app.world_mut().write_message(edit);
+    run_until_edited(app);
 }
 
 /// Updates until the model asked for is open and the analyses running in the background have finished, and one more frame has

@@ -48,7 +48,7 @@ fn preview(
 ) -> Option<(Mesh, Transform)> {
     let mut drafted = model.clone();
     History::default().apply(&mut drafted, correction).ok()?;
-    Some((build_mesh(&drafted), workspace.0 * on_the_floor(&drafted, profile)))
+    Some((build_mesh(&drafted), workspace.0 * on_the_floor(&drafted, drafted.bounds(), profile)))
 }
 
 fn show_draft(

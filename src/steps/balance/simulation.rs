@@ -8,6 +8,7 @@
 //! [`simulate`] runs the same physics without a window for `printready simulate`.
 
 use super::analysis::BalanceAnalysis;
+use crate::model::background::{AnalysisThreads, Background};
 use crate::model::current::{CurrentModel, Profile};
 use crate::model::mesh::ModelView;
 use crate::model::placement::{ModelPlacement, Workspace, display_scale, on_the_floor};
@@ -27,9 +28,10 @@ use printready_core::{Model, PrintProfile};
 pub(super) fn plugin(app: &mut App) {
     app.add_plugins(physics)
         .add_message::<Simulate>()
+        .init_resource::<Dropping>()
         .add_systems(
             Update,
-            (drop_when_weighed.run_if(resource_exists::<DropWhenWeighed>), close_when_stale, run_requests)
+            (drop_when_weighed.run_if(resource_exists::<DropWhenWeighed>), close_when_stale, run_requests, let_go)
                 .chain()
                 .in_set(AppSystems::Change),
         )
@@ -63,7 +65,8 @@ const FRICTION: f32 = 0.5;
 /// of mass and inertia, and the analysis's floor hull and tipping edge.
 #[derive(Clone, Debug)]
 pub struct DroppedModel {
-    points: Vec<Vec3>,
+    /// The convex hull of the model as printed.
+    hull: Collider,
     mass_kg: f32,
     centre_of_mass: Vec3,
     /// About the centre of mass, kg m², the world's axes.
@@ -78,8 +81,9 @@ pub struct DroppedModel {
 
 impl DroppedModel {
     /// The model as the balance analysis weighed it, or `None` when it has nothing to stand on.
+    /// Its hull grows with the model: the app works it out in the background.
     pub fn new(model: &Model, balance: &Balance, profile: &PrintProfile) -> Option<DroppedModel> {
-        let placed = on_the_floor(model, profile);
+        let placed = on_the_floor(model, model.bounds(), profile);
         let units_per_mm = 1.0 / (1000.0 * f64::from(display_scale(model, profile)));
         let world =
             |mm: [f64; 3]| placed.transform_point((model.up.to_internal(DVec3::from(mm)) * units_per_mm).as_vec3());
@@ -94,8 +98,11 @@ impl DroppedModel {
         let inertia_file =
             Mat3::from_cols_array_2d(&balance.inertia_print.map(|row| row.map(|x| x as f32))).transpose();
         let usable = balance.mass_g > 0.0 && points.len() >= 4 && balance.floor_hull_mm.len() >= 2;
-        usable.then(|| DroppedModel {
-            points,
+        if !usable {
+            return None;
+        }
+        Some(DroppedModel {
+            hull: Collider::convex_hull(&points)?,
             mass_kg: (balance.mass_g / 1000.0) as f32,
             centre_of_mass: world(balance.com_print_mm),
             inertia: axes * inertia_file * axes.transpose(),
@@ -204,11 +211,11 @@ pub struct Fall {
 
 impl Fall {
     /// Spawns the floor and the body and starts the clock.
-    pub fn spawn(commands: &mut Commands, drop: DroppedModel, start: Start, revision: u64) -> Option<Fall> {
+    pub fn spawn(commands: &mut Commands, drop: DroppedModel, start: Start, revision: u64) -> Fall {
         // Rapier keeps at most four corners of a face in a contact, so a round foot (36 corners)
         // would stand on a part of itself only: a small ball at each corner of the floor hull
         // gives the contact all of them. The hull does the rest (tipping over, lying down).
-        let hull = Collider::convex_hull(&drop.points)?;
+        let hull = drop.hull.clone();
         let corners =
             drop.floor_hull.iter().map(|c| (*c + Vec3::Y * FOOT_BALL_M, Quat::IDENTITY, Collider::ball(FOOT_BALL_M)));
         let collider = Collider::compound(std::iter::once((Vec3::ZERO, Quat::IDENTITY, hull)).chain(corners).collect());
@@ -238,7 +245,7 @@ impl Fall {
             ))
             .id();
         let start_tilt_deg = tilt_deg(pose);
-        Some(Fall {
+        Fall {
             drop,
             start,
             revision,
@@ -249,7 +256,7 @@ impl Fall {
             tilt_deg: start_tilt_deg,
             pose,
             still_since: None,
-        })
+        }
     }
 
     fn despawn(&self, commands: &mut Commands) {
@@ -309,7 +316,7 @@ pub struct Outcome {
 
 /// Drops the model for `seconds` of simulated time in fixed steps, with no window: the same
 /// physics as the app, the same result every time.
-pub fn simulate(drop: DroppedModel, start: Start, seconds: f32) -> Option<Outcome> {
+pub fn simulate(drop: DroppedModel, start: Start, seconds: f32) -> Outcome {
     let mut app = App::new();
     app.add_plugins((MinimalPlugins, TransformPlugin, physics))
         .insert_resource(TimestepMode::Fixed { dt: FIXED_STEP_S, substeps: SUBSTEPS });
@@ -317,20 +324,20 @@ pub fn simulate(drop: DroppedModel, start: Start, seconds: f32) -> Option<Outcom
     app.cleanup();
     app.update();
     let world = app.world_mut();
-    let fall = Fall::spawn(&mut world.commands(), drop, start, 0)?;
+    let fall = Fall::spawn(&mut world.commands(), drop, start, 0);
     world.flush();
     world.insert_resource(fall);
     for _ in 0..(seconds / FIXED_STEP_S).round() as u32 {
         app.update();
     }
     let fall = app.world().resource::<Fall>();
-    Some(Outcome {
+    Outcome {
         fell: fall.fell(),
         final_tilt_deg: fall.tilt_deg,
         tip_edge_mm: fall.tip_edge_mm(),
         rest_seconds: fall.rest_seconds(),
         pose: fall.pose,
-    })
+    }
 }
 
 /// Asks for the model to be dropped once the balance analysis has weighed it (`--simulate`).
@@ -379,11 +386,14 @@ fn close_when_stale(
     }
 }
 
+/// The model being made ready to drop (its hull worked out) in the background, and how it starts.
+pub type Dropping = Background<(Option<DroppedModel>, Start)>;
+
 fn run_requests(
     mut commands: Commands,
     mut requests: MessageReader<Simulate>,
-    fall: Option<Res<Fall>>,
-    weighed: Weighed,
+    (fall, mut dropping): (Option<Res<Fall>>, ResMut<Dropping>),
+    (weighed, threads): (Weighed, Res<AnalysisThreads>),
     placement: Option<Res<ModelPlacement>>,
     mut views: Query<&mut Transform, With<ModelView>>,
 ) {
@@ -392,6 +402,7 @@ fn run_requests(
         fall.despawn(&mut commands);
         commands.remove_resource::<Fall>();
     }
+    dropping.stop();
     match request {
         Simulate::Close => {
             if let Some(placement) = placement {
@@ -402,13 +413,25 @@ fn run_requests(
         }
         Simulate::Start(start) => {
             let Some((current, balance)) = weighed.balance() else { return };
-            let dropped = DroppedModel::new(current.model(), balance, &weighed.profile.0)
-                .and_then(|drop| Fall::spawn(&mut commands, drop, start, current.revision()));
-            match dropped {
-                Some(fall) => commands.insert_resource(fall),
-                None => warn!("the model has no hull to simulate"),
-            }
+            let (model, balance, profile) = (current.shared(), balance.clone(), weighed.profile.0.clone());
+            dropping
+                .start(current.revision(), *threads, move || (DroppedModel::new(&model, &balance, &profile), start));
         }
+    }
+}
+
+/// Drops the model once it is ready, if it is still the current one.
+fn let_go(mut commands: Commands, mut dropping: ResMut<Dropping>, current: Option<Res<CurrentModel>>) {
+    let revision = current.map(|c| c.revision());
+    if !dropping.finish(revision) {
+        return;
+    }
+    match dropping.result.take() {
+        Some((revision, (Some(drop), start))) => {
+            let fall = Fall::spawn(&mut commands, drop, start, revision);
+            commands.insert_resource(fall);
+        }
+        _ => warn!("the model has no hull to simulate"),
     }
 }
 
@@ -444,7 +467,7 @@ mod tests {
             [("leaning-tower.obj", 45.0..=91.0), ("overhang.obj", overhang_rests_deg - 0.5..=overhang_rests_deg + 0.5)]
         {
             let (drop, balance) = weighed(name);
-            let outcome = simulate(drop, Start::Upright, 3.0).unwrap();
+            let outcome = simulate(drop, Start::Upright, 3.0);
             assert!(balance.margin_mm < 0.0);
             assert!(outcome.fell && lies_at_deg.contains(&outcome.final_tilt_deg), "{name}: {outcome:?}");
             assert_eq!(outcome.tip_edge_mm.map(sorted), Some(sorted(balance.tip_edge_mm)), "{name}");
@@ -456,7 +479,7 @@ mod tests {
     fn what_stands_in_the_analysis_stays_within_a_degree() {
         for name in ["cube.obj", "slide.obj", "seesaw.obj"] {
             let (drop, balance) = weighed(name);
-            let outcome = simulate(drop, Start::Upright, 3.0).unwrap();
+            let outcome = simulate(drop, Start::Upright, 3.0);
             assert!(balance.margin_mm > 0.0);
             assert!(!outcome.fell && outcome.final_tilt_deg < 1.0, "{name}: {outcome:?}");
             assert_eq!(outcome.tip_edge_mm, None);
@@ -469,15 +492,15 @@ mod tests {
         let start = drop.start(Start::Nudged);
         let lean = tilt_deg(start);
         assert!((lean - (balance.tip_angle_deg as f32 - 2.0)).abs() < 0.01, "tilted {lean}");
-        let outcome = simulate(drop, Start::Nudged, 3.0).unwrap();
+        let outcome = simulate(drop, Start::Nudged, 3.0);
         assert!(outcome.final_tilt_deg < 1.0, "{outcome:?}");
     }
 
     #[test]
     fn the_same_drop_twice_ends_in_the_same_pose() {
         let (drop, _) = weighed("leaning-tower.obj");
-        let first = simulate(drop.clone(), Start::Upright, 1.5).unwrap();
-        assert_eq!(first, simulate(drop, Start::Upright, 1.5).unwrap());
+        let first = simulate(drop.clone(), Start::Upright, 1.5);
+        assert_eq!(first, simulate(drop, Start::Upright, 1.5));
     }
 
     /// Every corpus model the balance analysis finds a floor for falls in the simulation exactly
@@ -502,8 +525,7 @@ mod tests {
             let model = loaded.model;
             let balance =
                 printready_core::analysis::balance::analyse(&model, &Solid::build(&model, &profile), &profile);
-            let Some(outcome) =
-                DroppedModel::new(&model, &balance, &profile).and_then(|d| simulate(d, Start::Upright, 3.0))
+            let Some(outcome) = DroppedModel::new(&model, &balance, &profile).map(|d| simulate(d, Start::Upright, 3.0))
             else {
                 continue;
             };

@@ -6,7 +6,7 @@
 use crate::model::background::{AnalysisThreads, Background};
 use crate::model::current::{CurrentModel, ModelChanged, Profile};
 use crate::model::placement::ModelPlacement;
-use crate::palette::{self, Srgb};
+use crate::palette;
 use crate::schedule::AppSystems;
 use crate::steps::step::{Step, StepColours};
 use bevy::gizmos::config::GizmoConfigStore;
@@ -14,13 +14,9 @@ use bevy::prelude::*;
 use printready_core::analysis::strength::{self, Strength};
 
 pub type StrengthAnalysis = Background<Strength>;
-/// Each triangle's colour by its safety factor, worked out in the background from the result (a
-/// large model has many triangles and cuts).
-type StrengthColours = Background<Vec<Srgb>>;
 
 pub(super) fn plugin(app: &mut App) {
     app.init_resource::<StrengthAnalysis>()
-        .init_resource::<StrengthColours>()
         .add_systems(
             Update,
             (start_analysis.run_if(on_message::<ModelChanged>), finish_analysis).chain().in_set(AppSystems::Analyse),
@@ -46,23 +42,18 @@ fn finish_analysis(
     current: Option<Res<CurrentModel>>,
     (profile, threads): (Res<Profile>, Res<AnalysisThreads>),
     mut analysis: ResMut<StrengthAnalysis>,
-    mut colouring: ResMut<StrengthColours>,
     mut colours: ResMut<StepColours>,
 ) {
     let Some(current) = current else { return };
     if analysis.finish(Some(current.revision()))
         && let Some((revision, result)) = &analysis.result
     {
+        // Each triangle's colour by the cuts through it: a large model has many of both.
         let (model, result) = (current.shared(), result.clone());
         let scale = model.print_scale(profile.0.target_size_mm);
-        colouring.start(*revision, *threads, move || {
+        colours.start(Step::Strength, *revision, *threads, move || {
             palette::strength_colours(&result.triangle_safety_factors(&model, scale))
         });
-    }
-    if colouring.finish(Some(current.revision()))
-        && let Some((revision, painted)) = colouring.result.take()
-    {
-        colours.0.insert(Step::Strength, (revision, painted));
     }
 }
 

@@ -11,7 +11,7 @@ use crate::editing::tools::pedestal::PedestalHeight;
 use crate::model::current::{CurrentModel, Profile};
 use crate::model::load::{LoadStage, LoadStatus, Loading};
 use crate::steps::balance::analysis::{BalanceAnalysis, BalanceFirstLook};
-use crate::steps::balance::simulation::{Fall, Simulate, Start};
+use crate::steps::balance::simulation::{Dropping, Fall, Simulate, Start};
 use crate::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook, PointedPiece};
 use crate::steps::export::{ExportPrint, PrintExport, print_path};
 use crate::steps::gate::{GoTo, Verdicts};
@@ -87,6 +87,7 @@ pub(super) struct Editing<'w> {
     draft: Res<'w, Draft>,
     plane: ResMut<'w, CrossSection>,
     fall: Option<Res<'w, Fall>>,
+    dropping: Res<'w, Dropping>,
     simulate: MessageWriter<'w, Simulate>,
     pointed: ResMut<'w, PointedPiece>,
 }
@@ -152,7 +153,7 @@ pub(super) fn show_panel(
 fn model_heading(ui: &mut egui::Ui, current: &CurrentModel, analyses: &Analyses) {
     let t = &analyses.texts;
     let model = current.model();
-    let (lo, hi) = model.file_bounds();
+    let (lo, hi) = current.file_bounds();
     let size = (hi - lo) * model.print_scale(analyses.profile.0.target_size_mm);
     ui.heading(file_name(current.path()));
     let whole = |x: f64| format!("{x:.0}");
@@ -299,7 +300,10 @@ fn test_balance(ui: &mut egui::Ui, t: &Texts, revision: u64, analyses: &Analyses
     let Some(balance) = analyses.balance.current(revision) else { return };
     ui.separator();
     let Some(fall) = &editing.fall else {
-        if ui.button(t.get("test_balance")).clicked() {
+        // A large model's hull takes a moment to work out before it is let go.
+        if editing.dropping.busy() {
+            ui.label(t.get("sim_watch"));
+        } else if ui.button(t.get("test_balance")).clicked() {
             editing.simulate.write(Simulate::Start(Start::Upright));
         }
         return;

@@ -10,6 +10,7 @@ use crate::analysis::connectedness::vertex_components;
 use crate::mesh::model::{Model, Triangle};
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// Corrections kept for undo: far more than a session makes; past it the oldest are forgotten.
 const MAX_STEPS: usize = 10_000;
@@ -272,8 +273,10 @@ fn cylinder(a: DVec3, b: DVec3, radius: f64) -> (Vec<DVec3>, Vec<[u32; 3]>) {
 /// (the app drops analysis results of older revisions by it).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct History {
-    done: Vec<Step>,
-    undone: Vec<Step>,
+    /// Shared, so a copy of the history (for the autosave, for an edit made in the background)
+    /// copies no step's undo data, which can be as large as the model.
+    done: Vec<Arc<Step>>,
+    undone: Vec<Arc<Step>>,
     revision: u64,
 }
 
@@ -293,7 +296,7 @@ impl History {
     /// Applies a correction; a new one clears what was undone.
     pub fn apply(&mut self, model: &mut Model, correction: Correction) -> Result<(), CorrectionError> {
         let undo = correction.apply(model)?;
-        self.done.push(Step { correction, undo });
+        self.done.push(Arc::new(Step { correction, undo }));
         if self.done.len() > MAX_STEPS {
             self.done.remove(0);
         }
@@ -315,8 +318,9 @@ impl History {
     pub fn redo(&mut self, model: &mut Model) -> bool {
         let Some(step) = self.undone.pop() else { return false };
         // It applied once on this very model, so it applies again.
-        let Ok(undo) = step.correction.apply(model) else { return false };
-        self.done.push(Step { correction: step.correction, undo });
+        let correction = step.correction.clone();
+        let Ok(undo) = correction.apply(model) else { return false };
+        self.done.push(Arc::new(Step { correction, undo }));
         self.revision += 1;
         true
     }

@@ -5,10 +5,11 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-/// The axis that points up in a file.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// The axis that points up in a file: Y by default, as in OBJ and the internal frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum UpAxis {
+    #[default]
     Y,
     Z,
 }
@@ -34,6 +35,12 @@ impl UpAxis {
             UpAxis::Y => p,
             UpAxis::Z => DVec3::new(p.x, -p.z, p.y),
         }
+    }
+
+    /// An axis-aligned box of the internal frame, `(lo, hi)`, in the file's axes.
+    pub fn to_file_box(self, (lo, hi): (DVec3, DVec3)) -> (DVec3, DVec3) {
+        let (a, b) = (self.to_file(lo), self.to_file(hi));
+        (a.min(b), a.max(b))
     }
 }
 

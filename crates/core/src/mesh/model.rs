@@ -85,8 +85,8 @@ pub enum BuildError {
     IndexOutOfRange { triangle: usize, index: u32, count: usize },
 }
 
-/// An imported model, welded and cleaned, Y up.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// An imported model, welded and cleaned, Y up (by default, an empty one).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Model {
     /// Welded positions in model units, internal Y-up frame; every one is used by a triangle.
     pub positions: Vec<DVec3>,
@@ -217,9 +217,7 @@ impl Model {
 
     /// Axis-aligned bounds in the file's own axes, model units.
     pub fn file_bounds(&self) -> (DVec3, DVec3) {
-        let (lo, hi) = self.bounds();
-        let (a, b) = (self.up.to_file(lo), self.up.to_file(hi));
-        (a.min(b), a.max(b))
+        self.up.to_file_box(self.bounds())
     }
 
     /// Millimetres per model unit at print scale for a target size.
