@@ -74,7 +74,7 @@ impl PluginGroup for FeaturePlugins {
 /// the `frames` timedemo run, the same [`FeaturePlugins`] as the app.
 pub fn headless_app(source: Option<PathBuf>) -> App {
     let mut app = App::new();
-    app.add_plugins((MinimalPlugins, AssetPlugin::default(), TransformPlugin))
+    app.add_plugins((MinimalPlugins.set(model::background::task_pools()), AssetPlugin::default(), TransformPlugin))
         .init_asset::<Mesh>()
         .init_asset::<StandardMaterial>();
     if let Some(source) = source {
@@ -108,7 +108,7 @@ pub struct AppPlugin {
 
 impl Plugin for AppPlugin {
     fn build(&self, app: &mut App) {
-        let window = DefaultPlugins.set(WindowPlugin {
+        let window = DefaultPlugins.set(model::background::task_pools()).set(WindowPlugin {
             primary_window: Some(Window {
                 title: "printready".into(),
                 resolution: if self.picture { PICTURE_SIZE.into() } else { default() },

@@ -157,6 +157,28 @@ fn edits_asked_for_one_after_another_are_made_in_the_background_in_order() {
     assert!(history.can_undo() && !history.can_redo());
 }
 
+/// The calling thread's nice value, from `/proc`.
+#[cfg(target_os = "linux")]
+fn thread_nice() -> i64 {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").unwrap();
+    // After the name in parentheses, the fields from the third on; the nice value is the 19th.
+    let fields: Vec<&str> = stat[stat.rfind(')').unwrap() + 2..].split(' ').collect();
+    fields[19 - 3].parse().unwrap()
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn the_work_in_the_background_gives_way_to_the_frame() {
+    let _app = create_app(printready::sample_model_path());
+    let frame = thread_nice();
+    let analyses = bevy::tasks::block_on(bevy::tasks::AsyncComputeTaskPool::get().spawn(async { thread_nice() }));
+    let saves = bevy::tasks::block_on(bevy::tasks::IoTaskPool::get().spawn(async { thread_nice() }));
+    assert!(
+        analyses > frame && saves > frame,
+        "the background's threads at {analyses} and {saves}, the frame's {frame}"
+    );
+}
+
 #[test]
 fn balance_results_follow_the_model() {
     let mut app = create_app(printready::sample_model_path());

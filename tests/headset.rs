@@ -106,8 +106,9 @@ struct Rehearsal {
     /// The model and workspace when the part began.
     model_revision: u64,
     workspace: Transform,
-    /// Frames submitted when the part began.
+    /// Frames submitted when the part began, and when that was.
     frames_before: u64,
+    began: Option<std::time::Instant>,
 }
 
 /// What the rehearsal reads and drives.
@@ -181,6 +182,7 @@ fn rehearse(
             model_revision: stage.revision(),
             workspace: stage.workspace.0,
             frames_before: stage.session.frames_submitted(),
+            began: Some(std::time::Instant::now()),
         };
     };
     match rehearsal.part {
@@ -306,8 +308,9 @@ fn rehearse(
             } else if frame > 1 && stage.revision() > rehearsal.model_revision && !stage.running.any() {
                 let triangles = stage.current.as_ref().map_or(0, |c| c.model().triangles.len());
                 println!(
-                    "while a {triangles}-triangle model opened and was analysed: {} frames submitted, the longest \
-                     gap between two {:.1} ms",
+                    "while a {triangles}-triangle model opened and was analysed ({:.1} s): {} frames submitted, the \
+                     longest gap between two {:.1} ms",
+                    rehearsal.began.map_or(0.0, |began| began.elapsed().as_secs_f64()),
                     stage.session.frames_submitted() - rehearsal.frames_before,
                     stage.session.longest_gap().as_secs_f64() * 1e3
                 );

@@ -4,13 +4,35 @@
 //! is for the revision still current.
 
 use super::current::CurrentModel;
+use bevy::app::{TaskPoolOptions, TaskPoolPlugin};
 use bevy::prelude::*;
 use bevy::tasks::{AsyncComputeTaskPool, Task, futures::check_ready};
 use printready_core::volume::solid::Solid;
 use printready_core::{Model, PrintProfile, parallel};
+use std::sync::Arc;
 
 pub(super) fn plugin(app: &mut App) {
     app.init_resource::<AnalysisThreads>();
+}
+
+/// Bevy's task pools, the threads of the async compute and IO pools (where the work in the
+/// background runs: the analyses, the autosave's JSON) at a lower priority than the frame's: on
+/// two cores the frame would otherwise wait its turn behind them.
+pub fn task_pools() -> TaskPoolPlugin {
+    let mut options = TaskPoolOptions::default();
+    options.async_compute.on_thread_spawn = Some(Arc::new(give_way_to_the_frame));
+    options.io.on_thread_spawn = Some(Arc::new(give_way_to_the_frame));
+    TaskPoolPlugin { task_pool_options: options }
+}
+
+/// Lowers the calling thread's priority by 10 (the threads it starts inherit it). Linux only: there
+/// `nice` is a thread's own, elsewhere it would slow the whole app.
+fn give_way_to_the_frame() {
+    #[cfg(target_os = "linux")]
+    // SAFETY: `nice` takes a number and changes only the calling thread's scheduling priority.
+    unsafe {
+        libc::nice(10);
+    }
 }
 
 /// The threads the work in the background may spread over: all cores but the one that draws the
