@@ -104,6 +104,9 @@ pub struct AppPlugin {
     pub language: text::lang::Language,
     /// Start a headset session (an OpenXR runtime is there): bevy_mod_openxr's plugins.
     pub headset: bool,
+    /// The headset's scene on the desktop, seen from a simulated head, its hands driven by the
+    /// keyboard and the mouse (`--simulator`).
+    pub simulator: bool,
 }
 
 impl Plugin for AppPlugin {
@@ -130,7 +133,11 @@ impl Plugin for AppPlugin {
             .insert_resource(text::lang::Texts::of(self.language))
             .add_plugins((FeaturePlugins, view::window_plugin))
             .insert_resource(self.step);
-        if self.headset {
+        if self.simulator {
+            app.add_plugins((input::simulator::plugin, view::simulator::plugin))
+                .insert_resource(input::headset::start_workspace());
+        }
+        if self.headset || self.simulator {
             // After the panels' egui setup, which the world panel's overrides.
             app.add_plugins(view::world_panel::plugin);
         }

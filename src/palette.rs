@@ -35,6 +35,11 @@ pub const TOOL: Color = Color::srgb(1.0, 0.85, 0.2);
 pub const STRUT_PREVIEW: Color = Color::srgba(1.0, 0.85, 0.2, 0.7);
 /// A controller's ray at the world panel.
 pub const POINTER: Color = Color::srgb(0.55, 0.8, 1.0);
+/// The simulator's hands: picked, not picked, and with a button held.
+pub const HAND_PICKED: Color = Color::srgb(1.0, 0.85, 0.3);
+pub const HAND: Color = Color::srgb(0.7, 0.7, 0.75);
+pub const HAND_PRESSING: Color = Color::srgb(1.0, 0.45, 0.2);
+pub const LEGEND_BACKGROUND: Color = Color::srgba(0.0, 0.0, 0.0, 0.6);
 
 /// The room behind the model, the panel's picture in the headset, the plate and its grid.
 pub const BACKGROUND: Color = Color::srgb(0.16, 0.17, 0.20);

@@ -66,6 +66,7 @@ fn main() -> ExitCode {
         class_folders: Vec::new(),
         language: printready::text::lang::Language::En,
         headset: true,
+        simulator: false,
     })
     .add_systems(Update, rehearse.in_set(ControllerSystems::Read).after(ReadHeadset));
     match app.run() {

@@ -8,7 +8,7 @@ use std::fmt;
 
 /// Runs the app until its window closes; an error when it has nowhere to run.
 pub(super) fn open(cli: Cli) -> Result<u8, String> {
-    let choice = match (cli.flat, cli.xr) {
+    let choice = match (cli.flat || cli.simulator, cli.xr) {
         (true, _) => XrChoice::Flat,
         (_, true) => XrChoice::Required,
         _ => XrChoice::Auto,
@@ -28,6 +28,7 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
         class_folders,
         language: cli.session.language.language(),
         headset: matches!(display, Display::Headset { .. }),
+        simulator: cli.simulator,
     }))
 }
 

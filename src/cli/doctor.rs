@@ -192,6 +192,7 @@ fn run_session(profile: &PrintProfile, frames: u64) -> SessionSeen {
         class_folders: Vec::new(),
         language: Language::En,
         headset: true,
+        simulator: false,
     })
     .insert_resource(check.clone())
     .add_systems(Update, check_session);

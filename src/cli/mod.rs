@@ -64,6 +64,10 @@ pub struct Cli {
     /// Run in the headset: no OpenXR runtime is an error (exit 2).
     #[arg(long)]
     pub xr: bool,
+    /// Playtest the headset's scene on the desktop: a simulated head and two hands driven by the
+    /// keyboard and the mouse (the keys are shown in the window).
+    #[arg(long, conflicts_with_all = ["xr", "picture"])]
+    pub simulator: bool,
     /// Open a small window, draw a few frames and exit: how the doctor knows a window opens.
     #[arg(long, hide = true)]
     pub window_check: bool,

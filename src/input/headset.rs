@@ -41,6 +41,12 @@ pub fn start_scale(print_m: f32, play_area_m: Option<Vec2>) -> f32 {
     START_SCALE.min(fits)
 }
 
+/// Where the workspace starts in the headset's room (and the simulator's): on the table in front,
+/// at four times print size.
+pub fn start_workspace() -> Workspace {
+    Workspace(Transform::from_xyz(0.0, TABLE_HEIGHT_M, -IN_FRONT_M).with_scale(Vec3::splat(START_SCALE)))
+}
+
 pub fn plugin(app: &mut App) {
     let session = HeadsetSession::default();
     app.sub_app_mut(RenderApp).insert_resource(session.clone()).add_systems(
@@ -48,17 +54,15 @@ pub fn plugin(app: &mut App) {
         count_submitted_frame.after(end_frame).in_set(XrRenderSystems::PostRender).run_if(should_run_frame_loop),
     );
     app.insert_resource(session).add_oxr_event_handler(note_state);
-    app.insert_resource(Workspace(
-        Transform::from_xyz(0.0, TABLE_HEIGHT_M, -IN_FRONT_M).with_scale(Vec3::splat(START_SCALE)),
-    ))
-    .add_systems(Startup, create_actions.run_if(session_available))
-    .add_systems(OxrSendActionBindings, suggest_bindings)
-    .add_systems(XrSessionCreated, (attach_actions, spawn_hands, fit_to_play_area))
-    .add_systems(PreUpdate, sync_actions.before(OxrActionSetSyncSet).run_if(openxr_session_running))
-    .add_systems(
-        Update,
-        read_buttons.run_if(openxr_session_running).in_set(ControllerSystems::Read).in_set(ReadHeadset),
-    );
+    app.insert_resource(start_workspace())
+        .add_systems(Startup, create_actions.run_if(session_available))
+        .add_systems(OxrSendActionBindings, suggest_bindings)
+        .add_systems(XrSessionCreated, (attach_actions, spawn_hands, fit_to_play_area))
+        .add_systems(PreUpdate, sync_actions.before(OxrActionSetSyncSet).run_if(openxr_session_running))
+        .add_systems(
+            Update,
+            read_buttons.run_if(openxr_session_running).in_set(ControllerSystems::Read).in_set(ReadHeadset),
+        );
 }
 
 /// Where the headset's controllers are read, for what must come after (a test's stand-in hands).

@@ -1,10 +1,12 @@
 //! The input layer: every device the tools listen to writes a [`controller::Controller`]: the
-//! mouse on a flat screen, OpenXR's hands in a headset, and the tests directly. The tools read
+//! mouse on a flat screen, OpenXR's hands in a headset, the simulator's keyboard-and-mouse hands,
+//! and the tests directly. The tools read
 //! controllers without knowing their source.
 
 pub mod controller;
 pub mod headset;
 pub mod mouse;
+pub mod simulator;
 
 use bevy::prelude::*;
 

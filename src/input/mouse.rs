@@ -2,6 +2,7 @@
 //! the left button its trigger.
 
 use super::controller::{Controller, ControllerSystems};
+use super::simulator::Steered;
 use crate::model::placement::ModelPlacement;
 use bevy::prelude::*;
 use bevy::window::PrimaryWindow;
@@ -9,7 +10,8 @@ use bevy_egui::input::EguiWantsInput;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(Startup, spawn_mouse_controller)
-        .add_systems(Update, drive_from_mouse.in_set(ControllerSystems::Read));
+        // In the simulator the mouse drives the simulated hands instead.
+        .add_systems(Update, drive_from_mouse.run_if(not(resource_exists::<Steered>)).in_set(ControllerSystems::Read));
 }
 
 /// The controller the mouse drives (its pointer is the cursor itself).

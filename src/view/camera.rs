@@ -1,7 +1,9 @@
 //! The camera: a view of the model on the flat screen, framed to its size when it is
 //! opened, with light and the build plate under it, ruled in 10 mm squares at print size. The
-//! right mouse button orbits, the middle one pans and the wheel zooms.
+//! right mouse button orbits, the middle one pans and the wheel zooms. In the simulator it looks
+//! through the simulated head instead.
 
+use crate::input::simulator::{SimulatedHead, Steered};
 use crate::model::current::ModelOpened;
 use crate::model::placement::{InWorkspace, Workspace};
 use crate::palette;
@@ -12,7 +14,15 @@ use bevy_egui::input::EguiWantsInput;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(Startup, spawn_camera_and_light)
-        .add_systems(Update, (frame_model, orbit_with_mouse, place_camera).chain().in_set(AppSystems::Show))
+        .add_systems(
+            Update,
+            (frame_model, orbit_with_mouse, place_camera)
+                .chain()
+                .run_if(not(resource_exists::<Steered>))
+                .in_set(AppSystems::Show),
+        )
+        // In the simulator the camera is the simulated head's eyes.
+        .add_systems(Update, look_through_the_head.run_if(resource_exists::<Steered>).in_set(AppSystems::Show))
         .init_gizmo_group::<PlateGizmos>()
         .add_systems(Update, draw_grid.in_set(AppSystems::Show));
 }
@@ -66,6 +76,8 @@ fn spawn_camera_and_light(
     commands.spawn((
         ViewCamera { target: Vec3::new(0.0, 0.03, 0.0), distance: 0.25, yaw: 0.51, pitch: 0.36 },
         Camera3d::default(),
+        // The simulator's legend is drawn over this camera's picture.
+        IsDefaultUiCamera,
     ));
     commands.spawn((
         DirectionalLight { illuminance: 3000.0, shadow_maps_enabled: true, ..default() },
@@ -112,6 +124,16 @@ fn orbit_with_mouse(
             MouseScrollUnit::Pixel => scroll.delta.y / 40.0,
         };
         view.distance = (view.distance * 0.9f32.powf(notches)).clamp(0.02, 2.0);
+    }
+}
+
+fn look_through_the_head(
+    head: Query<&Transform, (With<SimulatedHead>, Without<ViewCamera>)>,
+    mut cameras: Query<&mut Transform, With<ViewCamera>>,
+) {
+    let Ok(head) = head.single() else { return };
+    for mut camera in &mut cameras {
+        *camera = *head;
     }
 }
 

@@ -1,6 +1,6 @@
 //! The views layer: the model painted in its step's colours and the grab that moves it (both run
 //! in the headless tests), then what needs a window: the camera and the plate, the panels, the
-//! world panel in the headset and the `--screenshot` mode.
+//! world panel in the headset, the simulator's window and the `--screenshot` mode.
 
 pub mod background_work;
 pub mod camera;
@@ -8,6 +8,7 @@ pub mod grab;
 pub mod paint;
 pub mod panel;
 pub mod screenshot;
+pub mod simulator;
 pub mod world_panel;
 
 use bevy::prelude::*;

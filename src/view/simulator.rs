@@ -1,0 +1,71 @@
+//! The simulator's window: each simulated hand drawn where it is, pointing where its ray goes, and
+//! the legend of the keys with the hands they drive now (the camera is the head's, see `camera`).
+
+use crate::input::controller::Controller;
+use crate::input::simulator::{LEGEND, SimulatedHand, Steered};
+use crate::palette;
+use crate::schedule::AppSystems;
+use bevy::gizmos::config::GizmoConfigStore;
+use bevy::prelude::*;
+
+pub fn plugin(app: &mut App) {
+    app.add_systems(Startup, show_legend).add_systems(
+        Update,
+        (draw_hands.run_if(resource_exists::<GizmoConfigStore>), name_the_picked_hands).in_set(AppSystems::Show),
+    );
+}
+
+/// How long a hand's pointing line is drawn.
+const POINTING_M: f32 = 0.08;
+/// The sphere at a hand's tip.
+const HAND_RADIUS_M: f32 = 0.012;
+
+/// The legend's text.
+#[derive(Component)]
+struct Legend;
+
+fn legend_text(steered: Steered) -> String {
+    let picked = match steered {
+        Steered::Right => "the right hand",
+        Steered::Left => "the left hand",
+        Steered::Both => "both hands",
+    };
+    let keys: Vec<String> = LEGEND.iter().map(|(keys, what)| format!("{keys}: {what}")).collect();
+    format!("Simulator: {picked} picked\n{}", keys.join("\n"))
+}
+
+fn show_legend(mut commands: Commands) {
+    commands.spawn((
+        Legend,
+        Node {
+            position_type: PositionType::Absolute,
+            right: Val::Px(8.0),
+            top: Val::Px(8.0),
+            padding: UiRect::all(Val::Px(6.0)),
+            ..default()
+        },
+        BackgroundColor(palette::LEGEND_BACKGROUND),
+        Text::new(legend_text(Steered::default())),
+        TextFont { font_size: FontSize::Px(13.0), ..default() },
+    ));
+}
+
+fn name_the_picked_hands(steered: Res<Steered>, mut legends: Query<&mut Text, With<Legend>>) {
+    if steered.is_changed() {
+        for mut text in &mut legends {
+            text.0 = legend_text(*steered);
+        }
+    }
+}
+
+fn draw_hands(steered: Res<Steered>, hands: Query<(&Controller, &Transform), With<SimulatedHand>>, mut gizmos: Gizmos) {
+    for (controller, at) in &hands {
+        let colour = match (controller.trigger || controller.grip, steered.includes(controller.hand)) {
+            (true, _) => palette::HAND_PRESSING,
+            (false, true) => palette::HAND_PICKED,
+            (false, false) => palette::HAND,
+        };
+        gizmos.sphere(Isometry3d::new(at.translation, at.rotation), HAND_RADIUS_M, colour);
+        gizmos.line(at.translation, at.translation + at.forward() * POINTING_M, colour);
+    }
+}

@@ -1,0 +1,140 @@
+//! The simulated headset driven as a person at a desktop drives it: key presses, mouse motion,
+//! the wheel and the mouse's buttons (never the `Controller` component itself), through the code
+//! the headset runs: the stick's undo, a strut drawn, the two-hand grab.
+
+mod common;
+
+use bevy::input::ButtonState;
+use bevy::input::keyboard::{Key, KeyboardInput, NativeKey};
+use bevy::input::mouse::{MouseButtonInput, MouseMotion, MouseScrollUnit, MouseWheel};
+use bevy::prelude::*;
+use common::{create_app, make_edit, run_until_edited, run_until_loaded};
+use printready::editing::history::{Corrections, Edit};
+use printready::editing::tools::gesture::Tool;
+use printready::input::controller::{Controller, Hand};
+use printready::input::simulator::{self, SimulatedHand, SimulatedHead, Steered};
+use printready::model::current::CurrentModel;
+use printready::model::placement::{ModelPlacement, Workspace};
+use printready::view::grab::two_hand_grab;
+use printready_core::edit::corrections::Correction;
+
+/// The headless app with the simulator and Bevy's input, on the sample.
+fn simulator_app() -> App {
+    let mut app = create_app(printready::sample_model_path());
+    app.add_plugins((bevy::input::InputPlugin, simulator::plugin));
+    run_until_loaded(&mut app);
+    app
+}
+
+fn key(app: &mut App, key_code: KeyCode, pressed: bool) {
+    let state = if pressed { ButtonState::Pressed } else { ButtonState::Released };
+    app.world_mut().write_message(KeyboardInput {
+        key_code,
+        logical_key: Key::Unidentified(NativeKey::Unidentified),
+        state,
+        text: None,
+        repeat: false,
+        window: Entity::PLACEHOLDER,
+    });
+    app.update();
+}
+
+fn tap(app: &mut App, key_code: KeyCode) {
+    key(app, key_code, true);
+    key(app, key_code, false);
+}
+
+fn mouse_button(app: &mut App, button: MouseButton, pressed: bool) {
+    let state = if pressed { ButtonState::Pressed } else { ButtonState::Released };
+    app.world_mut().write_message(MouseButtonInput { button, state, window: Entity::PLACEHOLDER });
+    app.update();
+}
+
+/// Moves the mouse by `pixels` and turns the wheel by `lines`, in one frame.
+fn mouse(app: &mut App, pixels: Vec2, lines: f32) {
+    app.world_mut().write_message(MouseMotion { delta: pixels });
+    app.world_mut().write_message(MouseWheel {
+        unit: MouseScrollUnit::Line,
+        x: 0.0,
+        y: lines,
+        window: Entity::PLACEHOLDER,
+        phase: bevy::input::touch::TouchPhase::Moved,
+    });
+    app.update();
+}
+
+fn hand_at(app: &mut App, hand: Hand) -> Vec3 {
+    let world = app.world_mut();
+    let mut hands = world.query_filtered::<(&Controller, &Transform), With<SimulatedHand>>();
+    hands.iter(world).find(|(c, _)| c.hand == hand).map(|(_, t)| t.translation).expect("a simulated hand")
+}
+
+/// Moves the right hand (the one picked at the start) to `to` with the mouse and the wheel: across
+/// the head's view by pixels, along it by wheel lines.
+fn move_right_hand_to(app: &mut App, to: Vec3) {
+    let world = app.world_mut();
+    let head = *world.query_filtered::<&Transform, With<SimulatedHead>>().single(world).unwrap();
+    let way = to - hand_at(app, Hand::Right);
+    // The simulator's rates: a millimetre a pixel, 20 mm a wheel line.
+    let pixels = Vec2::new(way.dot(*head.right()), -way.dot(*head.up())) / 0.001;
+    mouse(app, pixels, way.dot(*head.forward()) / 0.02);
+    assert!(hand_at(app, Hand::Right).distance(to) < 1e-4, "the hand went where the mouse took it");
+}
+
+fn on_part(app: &App, part: &str) -> Vec3 {
+    let model = app.world().resource::<CurrentModel>().model();
+    let t = model.triangles.iter().find(|t| model.parts[t.part as usize] == part).expect("the part");
+    let centre = t.vertices.iter().map(|&v| model.positions[v as usize]).sum::<bevy::math::DVec3>() / 3.0;
+    app.world().resource::<ModelPlacement>().to_world(centre)
+}
+
+#[test]
+fn z_pushes_the_picked_hands_stick_left_and_undoes() {
+    let mut app = simulator_app();
+    let original = app.world().resource::<CurrentModel>().model().clone();
+    make_edit(&mut app, Edit::Apply(Correction::AddPedestal { height: 2.0 }));
+    key(&mut app, KeyCode::KeyZ, true);
+    key(&mut app, KeyCode::KeyZ, false);
+    run_until_edited(&mut app);
+    assert_eq!(app.world().resource::<CurrentModel>().model(), &original, "the pedestal undone");
+    assert!(app.world().resource::<Corrections>().history.can_redo());
+}
+
+#[test]
+fn the_mouse_draws_a_strut_with_the_right_hand() {
+    let mut app = simulator_app();
+    *app.world_mut().resource_mut::<Tool>() = Tool::Strut;
+    let parts = app.world().resource::<CurrentModel>().model().parts.len();
+    let (board, fulcrum) = (on_part(&app, "board"), on_part(&app, "fulcrum"));
+    move_right_hand_to(&mut app, board);
+    mouse_button(&mut app, MouseButton::Left, true);
+    move_right_hand_to(&mut app, fulcrum);
+    mouse_button(&mut app, MouseButton::Left, false);
+    run_until_edited(&mut app);
+    assert_eq!(app.world().resource::<CurrentModel>().model().parts.len(), parts + 1, "a strut from board to fulcrum");
+}
+
+#[test]
+fn both_hands_gripped_and_spread_scale_the_workspace_as_the_grab_says() {
+    let mut app = simulator_app();
+    tap(&mut app, KeyCode::Tab);
+    tap(&mut app, KeyCode::Tab);
+    assert_eq!(*app.world().resource::<Steered>(), Steered::Both);
+    let start = app.world().resource::<Workspace>().0;
+    let from = [hand_at(&mut app, Hand::Left), hand_at(&mut app, Hand::Right)];
+    key(&mut app, KeyCode::KeyG, true);
+    mouse(&mut app, Vec2::new(100.0, 0.0), 0.0);
+    app.update();
+    let to = [hand_at(&mut app, Hand::Left), hand_at(&mut app, Hand::Right)];
+    key(&mut app, KeyCode::KeyG, false);
+    // A hundred pixels right: each hand 10 cm along the head's right, away from the other.
+    let world = app.world_mut();
+    let right = *world.query_filtered::<&Transform, With<SimulatedHead>>().single(world).unwrap().right();
+    let spread = [from[0] - right * 0.1, from[1] + right * 0.1];
+    assert!(to[0].distance(spread[0]) < 1e-4 && to[1].distance(spread[1]) < 1e-4, "spread apart: {to:?}");
+    let expected = two_hand_grab(start, from, to);
+    let got = app.world().resource::<Workspace>().0;
+    assert!(got.scale.distance(expected.scale) < 1e-4 && got.translation.distance(expected.translation) < 1e-4);
+    let ratio = to[1].distance(to[0]) / from[1].distance(from[0]);
+    assert!(ratio > 1.3 && (got.scale.x / start.scale.x - ratio).abs() < 1e-3, "scaled by {ratio}: {got:?}");
+}
