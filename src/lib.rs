@@ -107,6 +107,10 @@ pub struct AppPlugin {
     /// The headset's scene on the desktop, seen from a simulated head, its hands driven by the
     /// keyboard and the mouse (`--simulator`).
     pub simulator: bool,
+    /// Record the head and hands of every frame to this file (`--record`).
+    pub record: Option<PathBuf>,
+    /// Play these frames back into the head and hands (`--replay`).
+    pub replay: Option<Vec<input::recording::Frame>>,
 }
 
 impl Plugin for AppPlugin {
@@ -136,6 +140,17 @@ impl Plugin for AppPlugin {
         if self.simulator {
             app.add_plugins((input::simulator::plugin, view::simulator::plugin))
                 .insert_resource(input::headset::start_workspace());
+        }
+        if let Some(path) = &self.record {
+            match input::recording::Recorder::create(path) {
+                Ok(recorder) => {
+                    app.insert_resource(recorder);
+                }
+                Err(e) => error!("{}: the recording cannot be written: {e}", path.display()),
+            }
+        }
+        if let Some(frames) = &self.replay {
+            app.insert_resource(input::recording::Replay::new(frames.clone()));
         }
         if self.headset || self.simulator {
             // After the panels' egui setup, which the world panel's overrides.

@@ -67,6 +67,8 @@ fn main() -> ExitCode {
         language: printready::text::lang::Language::En,
         headset: true,
         simulator: false,
+        record: None,
+        replay: None,
     })
     .add_systems(Update, rehearse.in_set(ControllerSystems::Read).after(ReadHeadset));
     match app.run() {

@@ -8,10 +8,11 @@ use bevy::input::ButtonState;
 use bevy::input::keyboard::{Key, KeyboardInput, NativeKey};
 use bevy::input::mouse::{MouseButtonInput, MouseMotion, MouseScrollUnit, MouseWheel};
 use bevy::prelude::*;
-use common::{create_app, make_edit, run_until_edited, run_until_loaded};
+use common::{create_app, make_edit, run_until_edited, run_until_idle, run_until_loaded};
 use printready::editing::history::{Corrections, Edit};
 use printready::editing::tools::gesture::Tool;
 use printready::input::controller::{Controller, Hand};
+use printready::input::recording::{self, Recorder, Replay};
 use printready::input::simulator::{self, SimulatedHand, SimulatedHead, Steered};
 use printready::model::current::CurrentModel;
 use printready::model::placement::{ModelPlacement, Workspace};
@@ -20,8 +21,14 @@ use printready_core::edit::corrections::Correction;
 
 /// The headless app with the simulator and Bevy's input, on the sample.
 fn simulator_app() -> App {
+    simulator_app_with(|_| {})
+}
+
+/// The same, with `setup` done before the first frame.
+fn simulator_app_with(setup: impl FnOnce(&mut App)) -> App {
     let mut app = create_app(printready::sample_model_path());
     app.add_plugins((bevy::input::InputPlugin, simulator::plugin));
+    setup(&mut app);
     run_until_loaded(&mut app);
     app
 }
@@ -137,4 +144,64 @@ fn both_hands_gripped_and_spread_scale_the_workspace_as_the_grab_says() {
     assert!(got.scale.distance(expected.scale) < 1e-4 && got.translation.distance(expected.translation) < 1e-4);
     let ratio = to[1].distance(to[0]) / from[1].distance(from[0]);
     assert!(ratio > 1.3 && (got.scale.x / start.scale.x - ratio).abs() < 1e-3, "scaled by {ratio}: {got:?}");
+}
+
+/// What a session leaves: the model, its history and the workspace.
+fn outcome(app: &App) -> (printready_core::Model, printready_core::edit::corrections::History, Transform) {
+    let world = app.world();
+    let model = world.resource::<CurrentModel>().model().clone();
+    (model, world.resource::<Corrections>().history.clone(), world.resource::<Workspace>().0)
+}
+
+#[test]
+fn a_recording_made_in_the_simulator_replays_to_the_same_model_history_and_workspace() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("session.jsonl");
+    let mut app = simulator_app_with(|app| {
+        app.insert_resource(Recorder::create(&file).unwrap());
+    });
+    *app.world_mut().resource_mut::<Tool>() = Tool::Strut;
+    let (board, fulcrum) = (on_part(&app, "board"), on_part(&app, "fulcrum"));
+    move_right_hand_to(&mut app, board);
+    mouse_button(&mut app, MouseButton::Left, true);
+    move_right_hand_to(&mut app, fulcrum);
+    mouse_button(&mut app, MouseButton::Left, false);
+    run_until_edited(&mut app);
+    tap(&mut app, KeyCode::Tab);
+    tap(&mut app, KeyCode::Tab);
+    key(&mut app, KeyCode::KeyG, true);
+    mouse(&mut app, Vec2::new(60.0, -20.0), 0.0);
+    key(&mut app, KeyCode::KeyG, false);
+    run_until_idle(&mut app);
+    let recorded = outcome(&app);
+    assert!(recorded.1.can_undo(), "the strut was made");
+    drop(app);
+
+    let frames = recording::read(&std::fs::read_to_string(&file).unwrap()).expect("a recording it reads");
+    let mut app = simulator_app_with(|app| {
+        app.insert_resource(Replay::new(frames));
+        *app.world_mut().resource_mut::<Tool>() = Tool::Strut;
+    });
+    while !app.world().resource::<Replay>().done() {
+        app.update();
+    }
+    run_until_idle(&mut app);
+    let (model, history, workspace) = outcome(&app);
+    assert_eq!((&model, &history), (&recorded.0, &recorded.1), "the same model and history");
+    assert!(
+        workspace.translation.distance(recorded.2.translation) < 1e-5
+            && workspace.scale.distance(recorded.2.scale) < 1e-5
+    );
+}
+
+#[test]
+fn a_damaged_recording_is_refused_with_the_line_that_is_wrong() {
+    let good = r#"{"head":null,"hands":[]}"#;
+    assert_eq!(recording::read(&format!("{{\"printready_recording\":1}}\n{good}\n{good}\n")).unwrap().len(), 2);
+    let broken =
+        format!("{{\"printready_recording\":1}}\n{good}\n{{\"head\":null,\"hands\":[{{\"hand\":\"middle\"}}]}}\n");
+    assert_eq!(recording::read(&broken).unwrap_err().line, 3);
+    assert_eq!(recording::read("{\"printready_recording\":2}").unwrap_err().line, 1);
+    assert_eq!(recording::read("v 0 0 0").unwrap_err().line, 1);
+    assert_eq!(recording::read("").unwrap_err().line, 1);
 }

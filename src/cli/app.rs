@@ -13,6 +13,17 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
         (_, true) => XrChoice::Required,
         _ => XrChoice::Auto,
     };
+    let replay = match &cli.replay {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            Some(crate::input::recording::read(&text).map_err(|e| format!("{}: {e}", path.display()))?)
+        }
+        None => None,
+    };
+    if let Some(path) = &cli.record {
+        // Said now, not in a log line once the window is open.
+        crate::input::recording::Recorder::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
     let display = choose(choice, probe_runtime)?;
     window_display()?;
     eprintln!("{display}");
@@ -29,6 +40,8 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
         language: cli.session.language.language(),
         headset: matches!(display, Display::Headset { .. }),
         simulator: cli.simulator,
+        record: cli.record,
+        replay,
     }))
 }
 

@@ -193,6 +193,8 @@ fn run_session(profile: &PrintProfile, frames: u64) -> SessionSeen {
         language: Language::En,
         headset: true,
         simulator: false,
+        record: None,
+        replay: None,
     })
     .insert_resource(check.clone())
     .add_systems(Update, check_session);

@@ -68,6 +68,12 @@ pub struct Cli {
     /// keyboard and the mouse (the keys are shown in the window).
     #[arg(long, conflicts_with_all = ["xr", "picture"])]
     pub simulator: bool,
+    /// Write the head and hands of every frame to this file (a recording, JSON lines).
+    #[arg(long, value_name = "FILE")]
+    pub record: Option<PathBuf>,
+    /// Play a recording back into the hands, frame for frame, once the model is open.
+    #[arg(long, value_name = "FILE", conflicts_with = "record")]
+    pub replay: Option<PathBuf>,
     /// Open a small window, draw a few frames and exit: how the doctor knows a window opens.
     #[arg(long, hide = true)]
     pub window_check: bool,

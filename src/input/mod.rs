@@ -6,10 +6,11 @@
 pub mod controller;
 pub mod headset;
 pub mod mouse;
+pub mod recording;
 pub mod simulator;
 
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_plugins((controller::plugin, mouse::plugin));
+    app.add_plugins((controller::plugin, mouse::plugin, recording::plugin));
 }

@@ -9,9 +9,10 @@ use bevy::window::PrimaryWindow;
 use bevy_egui::input::EguiWantsInput;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(Startup, spawn_mouse_controller)
-        // In the simulator the mouse drives the simulated hands instead.
-        .add_systems(Update, drive_from_mouse.run_if(not(resource_exists::<Steered>)).in_set(ControllerSystems::Read));
+    // In the simulator the mouse drives the simulated hands instead.
+    let flat_screen = not(resource_exists::<Steered>);
+    app.add_systems(Startup, spawn_mouse_controller.run_if(flat_screen.clone()))
+        .add_systems(Update, drive_from_mouse.run_if(flat_screen).in_set(ControllerSystems::Read));
 }
 
 /// The controller the mouse drives (its pointer is the cursor itself).
