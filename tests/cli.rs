@@ -427,3 +427,14 @@ fn frames_opens_the_models_of_a_folder_it_is_given() {
         json["frames"]["scenarios"].as_array().unwrap().iter().map(|s| s["name"].as_str().unwrap()).collect();
     assert_eq!(names, ["open cube.obj"]);
 }
+
+#[test]
+fn a_damaged_recording_to_replay_is_refused_with_its_line_before_any_window() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("damaged.jsonl");
+    std::fs::write(&file, "{\"printready_recording\":1}\n{\"head\":null,\"hands\":[]}\nnot json\n").unwrap();
+    let out = printready(&["--flat", "--replay", file.to_str().unwrap(), &sample()]);
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{said}");
+    assert!(said.contains("damaged.jsonl: line 3:"), "{said}");
+}
