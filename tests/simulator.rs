@@ -95,6 +95,18 @@ fn on_part(app: &App, part: &str) -> Vec3 {
     app.world().resource::<ModelPlacement>().to_world(centre)
 }
 
+/// The strut tool picked, the right hand taken to the board, the mouse's button held while it goes
+/// to the fulcrum, and let go; until the strut is made.
+fn draw_a_strut_from_board_to_fulcrum(app: &mut App) {
+    *app.world_mut().resource_mut::<Tool>() = Tool::Strut;
+    let (board, fulcrum) = (on_part(app, "board"), on_part(app, "fulcrum"));
+    move_right_hand_to(app, board);
+    mouse_button(app, MouseButton::Left, true);
+    move_right_hand_to(app, fulcrum);
+    mouse_button(app, MouseButton::Left, false);
+    run_until_edited(app);
+}
+
 #[test]
 fn z_pushes_the_picked_hands_stick_left_and_undoes() {
     let mut app = simulator_app();
@@ -110,14 +122,8 @@ fn z_pushes_the_picked_hands_stick_left_and_undoes() {
 #[test]
 fn the_mouse_draws_a_strut_with_the_right_hand() {
     let mut app = simulator_app();
-    *app.world_mut().resource_mut::<Tool>() = Tool::Strut;
     let parts = app.world().resource::<CurrentModel>().model().parts.len();
-    let (board, fulcrum) = (on_part(&app, "board"), on_part(&app, "fulcrum"));
-    move_right_hand_to(&mut app, board);
-    mouse_button(&mut app, MouseButton::Left, true);
-    move_right_hand_to(&mut app, fulcrum);
-    mouse_button(&mut app, MouseButton::Left, false);
-    run_until_edited(&mut app);
+    draw_a_strut_from_board_to_fulcrum(&mut app);
     assert_eq!(app.world().resource::<CurrentModel>().model().parts.len(), parts + 1, "a strut from board to fulcrum");
 }
 
@@ -160,13 +166,7 @@ fn a_recording_made_in_the_simulator_replays_to_the_same_model_history_and_works
     let mut app = simulator_app_with(|app| {
         app.insert_resource(Recorder::create(&file).unwrap());
     });
-    *app.world_mut().resource_mut::<Tool>() = Tool::Strut;
-    let (board, fulcrum) = (on_part(&app, "board"), on_part(&app, "fulcrum"));
-    move_right_hand_to(&mut app, board);
-    mouse_button(&mut app, MouseButton::Left, true);
-    move_right_hand_to(&mut app, fulcrum);
-    mouse_button(&mut app, MouseButton::Left, false);
-    run_until_edited(&mut app);
+    draw_a_strut_from_board_to_fulcrum(&mut app);
     tap(&mut app, KeyCode::Tab);
     tap(&mut app, KeyCode::Tab);
     key(&mut app, KeyCode::KeyG, true);

@@ -2,7 +2,7 @@
 //! the left button its trigger.
 
 use super::controller::{Controller, ControllerSystems};
-use super::simulator::Steered;
+use super::simulator::simulating;
 use crate::model::placement::ModelPlacement;
 use bevy::prelude::*;
 use bevy::window::PrimaryWindow;
@@ -10,9 +10,8 @@ use bevy_egui::input::EguiWantsInput;
 
 pub(super) fn plugin(app: &mut App) {
     // In the simulator the mouse drives the simulated hands instead.
-    let flat_screen = not(resource_exists::<Steered>);
-    app.add_systems(Startup, spawn_mouse_controller.run_if(flat_screen.clone()))
-        .add_systems(Update, drive_from_mouse.run_if(flat_screen).in_set(ControllerSystems::Read));
+    app.add_systems(Startup, spawn_mouse_controller.run_if(not(simulating)))
+        .add_systems(Update, drive_from_mouse.run_if(not(simulating)).in_set(ControllerSystems::Read));
 }
 
 /// The controller the mouse drives (its pointer is the cursor itself).

@@ -65,6 +65,12 @@ pub enum Steered {
     Both,
 }
 
+/// Whether the simulator drives the hands (its plugin is added): the flat screen's mouse and
+/// camera give way to it.
+pub fn simulating(steered: Option<Res<Steered>>) -> bool {
+    steered.is_some()
+}
+
 impl Steered {
     /// Whether `hand` is one of those picked.
     pub fn includes(self, hand: Hand) -> bool {

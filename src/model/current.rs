@@ -100,8 +100,9 @@ pub struct ModelOpened {
     pub source: SourceFile,
 }
 
-/// A model about to become the current one, with its bounds worked out where it was made (in the
-/// background: a million triangles' bounds are a frame's work in a debug build), not in the frame.
+/// A model about to become the current one, with its bounds worked out where it is made: the
+/// load's and the edits' tasks make it in the background, so no frame goes over a million
+/// triangles for them (restoring an autosave makes it in the frame, once).
 #[derive(Clone, Debug)]
 pub struct NextModel {
     model: Arc<Model>,

@@ -3,7 +3,7 @@
 //! right mouse button orbits, the middle one pans and the wheel zooms. In the simulator it looks
 //! through the simulated head instead.
 
-use crate::input::simulator::{SimulatedHead, Steered};
+use crate::input::simulator::{SimulatedHead, simulating};
 use crate::model::current::ModelOpened;
 use crate::model::placement::{InWorkspace, Workspace};
 use crate::palette;
@@ -16,13 +16,10 @@ pub(super) fn plugin(app: &mut App) {
     app.add_systems(Startup, spawn_camera_and_light)
         .add_systems(
             Update,
-            (frame_model, orbit_with_mouse, place_camera)
-                .chain()
-                .run_if(not(resource_exists::<Steered>))
-                .in_set(AppSystems::Show),
+            (frame_model, orbit_with_mouse, place_camera).chain().run_if(not(simulating)).in_set(AppSystems::Show),
         )
         // In the simulator the camera is the simulated head's eyes.
-        .add_systems(Update, look_through_the_head.run_if(resource_exists::<Steered>).in_set(AppSystems::Show))
+        .add_systems(Update, look_through_the_head.run_if(simulating).in_set(AppSystems::Show))
         .init_gizmo_group::<PlateGizmos>()
         .add_systems(Update, draw_grid.in_set(AppSystems::Show));
 }
