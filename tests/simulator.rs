@@ -205,3 +205,17 @@ fn a_damaged_recording_is_refused_with_the_line_that_is_wrong() {
     assert_eq!(recording::read("v 0 0 0").unwrap_err().line, 1);
     assert_eq!(recording::read("").unwrap_err().line, 1);
 }
+
+#[test]
+fn a_flat_screen_session_records_the_mouse_controller_as_the_right_hand() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("flat.jsonl");
+    let mut app = create_app(printready::sample_model_path());
+    app.insert_resource(Recorder::create(&file).unwrap());
+    run_until_loaded(&mut app);
+    app.update();
+    let frames = recording::read(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    let hands: Vec<_> = frames.last().expect("frames once the model is open").hands.iter().map(|h| h.hand).collect();
+    assert_eq!(hands, vec![recording::HandName::Right], "the mouse's controller, and no head");
+    assert!(frames.iter().all(|f| f.head.is_none()));
+}
