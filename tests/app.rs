@@ -36,7 +36,7 @@ use printready_core::edit::corrections::{Correction, History};
 use printready_core::edit::suggestions::Aim;
 mod common;
 
-use common::{asset, copy_model, create_app, make_edit, run_until_edited, run_until_idle, run_until_loaded};
+use common::{asset, copy_model, create_app, make_edit, on_part, run_until_edited, run_until_idle, run_until_loaded};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -214,15 +214,6 @@ fn the_analyses_of_a_revision_share_one_solid() {
     let solid = current.solid().built().expect("the analyses built the solid");
     assert!(solid.filled_cells() > 0);
     assert!(app.world().resource::<StrengthAnalysis>().current(current.revision()).is_some());
-}
-
-/// A point on the model's surface in the world: the centre of the first triangle of `part`.
-fn on_part(app: &App, part: &str) -> Vec3 {
-    let current = app.world().resource::<CurrentModel>();
-    let model = &current.model();
-    let t = model.triangles.iter().find(|t| model.parts[t.part as usize] == part).expect("the part");
-    let centre = t.vertices.iter().map(|&v| model.positions[v as usize]).sum::<bevy::math::DVec3>() / 3.0;
-    app.world().resource::<ModelPlacement>().to_world(centre)
 }
 
 /// Moves the controller's tip to `at` with its trigger as given, and updates until any edit the

@@ -8,14 +8,14 @@ use bevy::input::ButtonState;
 use bevy::input::keyboard::{Key, KeyboardInput, NativeKey};
 use bevy::input::mouse::{MouseButtonInput, MouseMotion, MouseScrollUnit, MouseWheel};
 use bevy::prelude::*;
-use common::{create_app, make_edit, run_until_edited, run_until_idle, run_until_loaded};
+use common::{create_app, make_edit, on_part, run_until_edited, run_until_idle, run_until_loaded};
 use printready::editing::history::{Corrections, Edit};
 use printready::editing::tools::gesture::Tool;
 use printready::input::controller::{Controller, Hand};
 use printready::input::recording::{self, Recorder, Replay};
 use printready::input::simulator::{self, SimulatedHand, SimulatedHead, Steered};
 use printready::model::current::CurrentModel;
-use printready::model::placement::{ModelPlacement, Workspace};
+use printready::model::placement::Workspace;
 use printready::view::grab::two_hand_grab;
 use printready_core::edit::corrections::Correction;
 
@@ -86,13 +86,6 @@ fn move_right_hand_to(app: &mut App, to: Vec3) {
     let pixels = Vec2::new(way.dot(*head.right()), -way.dot(*head.up())) / 0.001;
     mouse(app, pixels, way.dot(*head.forward()) / 0.02);
     assert!(hand_at(app, Hand::Right).distance(to) < 1e-4, "the hand went where the mouse took it");
-}
-
-fn on_part(app: &App, part: &str) -> Vec3 {
-    let model = app.world().resource::<CurrentModel>().model();
-    let t = model.triangles.iter().find(|t| model.parts[t.part as usize] == part).expect("the part");
-    let centre = t.vertices.iter().map(|&v| model.positions[v as usize]).sum::<bevy::math::DVec3>() / 3.0;
-    app.world().resource::<ModelPlacement>().to_world(centre)
 }
 
 /// The strut tool picked, the right hand taken to the board, the mouse's button held while it goes

@@ -67,6 +67,15 @@ impl From<Hand> for HandName {
     }
 }
 
+impl From<HandName> for Hand {
+    fn from(hand: HandName) -> Hand {
+        match hand {
+            HandName::Left => Hand::Left,
+            HandName::Right => Hand::Right,
+        }
+    }
+}
+
 #[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq)]
 pub struct HandFrame {
     pub hand: HandName,
@@ -200,10 +209,7 @@ fn replay_frame(
         *head = pose.transform();
     }
     for played in frame.hands {
-        let hand = match played.hand {
-            HandName::Left => Hand::Left,
-            HandName::Right => Hand::Right,
-        };
+        let hand = played.hand.into();
         let controller =
             Controller { hand, trigger: played.trigger, grip: played.grip, stick: Vec2::from(played.stick) };
         match hands.iter_mut().find(|(c, _)| c.hand == hand) {

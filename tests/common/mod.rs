@@ -115,3 +115,11 @@ pub fn run_until_idle_within(app: &mut App, seconds: u64) {
     }
     panic!("the analysis did not finish");
 }
+
+/// A point on the model's surface in the world: the centre of the first triangle of `part`.
+pub fn on_part(app: &App, part: &str) -> Vec3 {
+    let model = app.world().resource::<CurrentModel>().model();
+    let t = model.triangles.iter().find(|t| model.parts[t.part as usize] == part).expect("the part");
+    let centre = t.vertices.iter().map(|&v| model.positions[v as usize]).sum::<bevy::math::DVec3>() / 3.0;
+    app.world().resource::<ModelPlacement>().to_world(centre)
+}
