@@ -29,17 +29,39 @@ use std::path::{Path, PathBuf};
 /// an installed one), else in the source folder it was built from, else the copy built into the
 /// binary, written out to the temporary folder.
 pub fn sample_model_path() -> PathBuf {
+    sample_in(&assets_folders(), &std::env::temp_dir().join("printready-sample"))
+}
+
+/// Where printready's assets are, first first: `assets/` beside the binary (an installed one),
+/// then in the source folder it was built from.
+fn assets_folders() -> Vec<PathBuf> {
     let beside = std::env::current_exe().ok().and_then(|exe| exe.parent().map(|dir| dir.join("assets")));
-    let source = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets"));
-    sample_in(beside.iter().chain([&source]), &std::env::temp_dir().join("printready-sample"))
+    beside.into_iter().chain([PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets"))]).collect()
+}
+
+/// The assets folder Bevy's asset server reads the headset's room from: the first of
+/// [`assets_folders`] that has it (else the first, and the room says it is missing).
+pub fn assets_folder() -> PathBuf {
+    let folders = assets_folders();
+    let found = folders.iter().find(|folder| folder.join(model::room::ROOM_SCENE).is_file());
+    found.unwrap_or(&folders[0]).clone()
+}
+
+/// Bevy's asset server on `folder`, watching it for changes when `watch` is set.
+pub fn assets_in(folder: &Path, watch: bool) -> AssetPlugin {
+    AssetPlugin {
+        file_path: folder.to_string_lossy().into_owned(),
+        watch_for_changes_override: Some(watch),
+        ..default()
+    }
 }
 
 /// The sample in the first of `assets` folders that has it, or the built-in copy written to
 /// `fallback` (a folder printready may write in).
-fn sample_in<'a>(assets: impl IntoIterator<Item = &'a PathBuf>, fallback: &Path) -> PathBuf {
+fn sample_in(assets: &[PathBuf], fallback: &Path) -> PathBuf {
     const MODEL: (&str, &[u8]) = ("seesaw.obj", include_bytes!("../assets/models/seesaw.obj"));
     const MATERIALS: (&str, &[u8]) = ("seesaw.mtl", include_bytes!("../assets/models/seesaw.mtl"));
-    if let Some(found) = assets.into_iter().map(|dir| dir.join("models").join(MODEL.0)).find(|p| p.is_file()) {
+    if let Some(found) = assets.iter().map(|dir| dir.join("models").join(MODEL.0)).find(|p| p.is_file()) {
         return found;
     }
     for (name, bytes) in [MODEL, MATERIALS] {
@@ -71,12 +93,23 @@ impl PluginGroup for FeaturePlugins {
 }
 
 /// The app without a window or a renderer, on `source` when given: what the headless tests and
-/// the `frames` timedemo run, the same [`FeaturePlugins`] as the app.
+/// the `frames` timedemo run, the same [`FeaturePlugins`] as the app. Its assets are the app's,
+/// not watched for changes.
 pub fn headless_app(source: Option<PathBuf>) -> App {
+    headless_app_with(source, assets_in(&assets_folder(), false))
+}
+
+/// The same, its assets read by `assets` (another folder, watched, say).
+pub fn headless_app_with(source: Option<PathBuf>, assets: AssetPlugin) -> App {
     let mut app = App::new();
-    app.add_plugins((MinimalPlugins.set(model::background::task_pools()), AssetPlugin::default(), TransformPlugin))
-        .init_asset::<Mesh>()
-        .init_asset::<StandardMaterial>();
+    app.add_plugins((
+        MinimalPlugins.set(model::background::task_pools()),
+        assets,
+        TransformPlugin,
+        bevy::world_serialization::WorldSerializationPlugin,
+    ))
+    .init_asset::<Mesh>()
+    .init_asset::<StandardMaterial>();
     if let Some(source) = source {
         app.insert_resource(model::load::ModelSource(source));
     }
@@ -107,6 +140,10 @@ pub struct AppPlugin {
     /// The headset's scene on the desktop, seen from a simulated head, its hands driven by the
     /// keyboard and the mouse (`--simulator`).
     pub simulator: bool,
+    /// Open the simulator's world inspector at the start (`--inspector`).
+    pub inspector: bool,
+    /// The open day's demo of these models (`--demo`); the first is `model`.
+    pub demo: Option<Vec<PathBuf>>,
     /// Record the head and hands of every frame to this file (`--record`).
     pub record: Option<PathBuf>,
     /// Play these frames back into the head and hands (`--replay`).
@@ -115,14 +152,17 @@ pub struct AppPlugin {
 
 impl Plugin for AppPlugin {
     fn build(&self, app: &mut App) {
-        let window = DefaultPlugins.set(model::background::task_pools()).set(WindowPlugin {
-            primary_window: Some(Window {
-                title: "printready".into(),
-                resolution: if self.picture { PICTURE_SIZE.into() } else { default() },
+        // The assets are watched: the room's scene file is read again when it is saved.
+        let window = DefaultPlugins.set(model::background::task_pools()).set(assets_in(&assets_folder(), true)).set(
+            WindowPlugin {
+                primary_window: Some(Window {
+                    title: "printready".into(),
+                    resolution: if self.picture { PICTURE_SIZE.into() } else { default() },
+                    ..default()
+                }),
                 ..default()
-            }),
-            ..default()
-        });
+            },
+        );
         if self.headset {
             app.add_plugins(third_party::openxr::with_headset(window));
             // After bevy_mod_openxr's plugins: they make the schedule the bindings are suggested in.
@@ -138,8 +178,13 @@ impl Plugin for AppPlugin {
             .add_plugins((FeaturePlugins, view::window_plugin))
             .insert_resource(self.step);
         if self.simulator {
-            app.add_plugins((input::simulator::plugin, view::simulator::plugin))
-                .insert_resource(input::headset::start_workspace());
+            app.add_plugins((input::simulator::plugin, view::simulator::plugin, view::inspector::plugin));
+        }
+        if self.inspector {
+            app.insert_resource(view::inspector::InspectorOpen);
+        }
+        if let Some(models) = &self.demo {
+            app.add_plugins(view::demo::plugin).insert_resource(view::demo::Demo::new(models.clone()));
         }
         if let Some(path) = &self.record {
             match input::recording::Recorder::create(path) {
@@ -153,8 +198,8 @@ impl Plugin for AppPlugin {
             app.insert_resource(input::recording::Replay::new(frames.clone()));
         }
         if self.headset || self.simulator {
-            // After the panels' egui setup, which the world panel's overrides.
-            app.add_plugins(view::world_panel::plugin);
+            // The world panel after the panels' egui setup, which it overrides.
+            app.add_plugins((model::room::plugin, view::room::plugin, view::world_panel::plugin));
         }
         if self.picture {
             app.insert_resource(view::panel::PictureOnly);
@@ -190,9 +235,9 @@ mod tests {
         let bundled = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets"));
         let nowhere = PathBuf::from("/no/such/folder");
         let temporary = tempfile::tempdir().unwrap();
-        assert_eq!(sample_in([&nowhere, &bundled], temporary.path()), bundled.join("models/seesaw.obj"));
+        assert_eq!(sample_in(&[nowhere.clone(), bundled.clone()], temporary.path()), bundled.join("models/seesaw.obj"));
         // Neither beside the binary nor in a source folder: the copy built in, materials too.
-        let written = sample_in([&nowhere], temporary.path());
+        let written = sample_in(&[nowhere], temporary.path());
         assert_eq!(written, temporary.path().join("seesaw.obj"));
         let loaded = printready_core::io::import::load_path(&written, &Default::default()).unwrap();
         assert_eq!(loaded.model.triangles.len(), 24);

@@ -46,6 +46,9 @@ pub const BACKGROUND: Color = Color::srgb(0.16, 0.17, 0.20);
 pub const WORLD_PANEL_BACKGROUND: Color = Color::srgb(0.10, 0.11, 0.13);
 pub const PLATE: Color = Color::srgb(0.32, 0.34, 0.38);
 pub const GRID: Color = Color::srgba(0.8, 0.82, 0.86, 0.25);
+/// The headset's room: a light wooden table on a darker floor, neither as bright as the model.
+pub const TABLE: Color = Color::srgb(0.55, 0.45, 0.34);
+pub const FLOOR: Color = Color::srgb(0.22, 0.23, 0.25);
 
 /// The panel's marks for approved and rejected, in egui's bytes.
 pub const APPROVED_RGB: [u8; 3] = [60, 190, 80];

@@ -545,7 +545,9 @@ fn the_stick_pushed_left_undoes_and_right_redoes_once_per_push() {
 #[test]
 fn a_controller_aimed_at_the_world_panel_clicks_it_and_the_tools_never_see_the_press() {
     let mut app = create_app(printready::sample_model_path());
-    app.init_asset::<Image>().add_message::<EguiInputEvent>().add_plugins(world_panel::plugin);
+    app.init_asset::<Image>()
+        .add_message::<EguiInputEvent>()
+        .add_plugins((printready::model::room::plugin, world_panel::plugin));
     app.update();
     let world = app.world_mut();
     let (panel, &at) = world.query::<(&WorldPanel, &Transform)>().single(world).unwrap();

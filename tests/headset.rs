@@ -26,7 +26,7 @@ use printready::steps::gate::GoTo;
 use printready::steps::step::Step;
 use printready::view::background_work::BackgroundWork;
 use printready::view::grab::two_hand_grab;
-use printready::view::world_panel::{PANEL_M, PANEL_PIXELS, PanelPointer, WorldPanel};
+use printready::view::world_panel::{PANEL_PIXELS, PanelPointer, WorldPanel};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -67,6 +67,8 @@ fn main() -> ExitCode {
         language: printready::text::lang::Language::En,
         headset: true,
         simulator: false,
+        inspector: false,
+        demo: None,
         record: None,
         replay: None,
     })
@@ -119,7 +121,7 @@ struct Rehearsal {
 struct Stage<'w, 's> {
     session: Res<'w, HeadsetSession>,
     hands: Query<'w, 's, (&'static mut Controller, &'static mut Transform, Has<Gesture>), Without<MouseController>>,
-    panel: Query<'w, 's, &'static Transform, (With<WorldPanel>, Without<Controller>)>,
+    panel: Query<'w, 's, (&'static WorldPanel, &'static Transform), Without<Controller>>,
     pointer: Res<'w, PanelPointer>,
     current: Option<Res<'w, CurrentModel>>,
     placement: Option<Res<'w, ModelPlacement>>,
@@ -206,9 +208,9 @@ fn rehearse(
             }
         }
         Part::ClickStep => {
-            let panel = *stage.panel.single().expect("the panel in the world");
+            let (&WorldPanel { size_m, .. }, &panel) = stage.panel.single().expect("the panel in the world");
             let share = ONE_PIECE_BUTTON / PANEL_PIXELS.as_vec2() - 0.5;
-            let button = panel.transform_point(Vec3::new(share.x * PANEL_M.x, -share.y * PANEL_M.y, 0.0));
+            let button = panel.transform_point(Vec3::new(share.x * size_m.x, -share.y * size_m.y, 0.0));
             let from = button + panel.back() * 0.3;
             let trigger = (HOLD..2 * HOLD).contains(&frame);
             stage.pose(Hand::Right, from, button - from, trigger, false, 0.0);

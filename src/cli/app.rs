@@ -8,11 +8,12 @@ use std::fmt;
 
 /// Runs the app until its window closes; an error when it has nowhere to run.
 pub(super) fn open(cli: Cli) -> Result<u8, String> {
-    let choice = match (cli.flat || cli.simulator, cli.xr) {
+    let choice = match (cli.flat || cli.simulator || cli.demo.is_some(), cli.xr) {
         (true, _) => XrChoice::Flat,
         (_, true) => XrChoice::Required,
         _ => XrChoice::Auto,
     };
+    let demo = cli.demo.as_deref().map(crate::view::demo::demo_models).transpose()?;
     let replay = match &cli.replay {
         Some(path) => {
             let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -30,7 +31,10 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
     let profile = cli.session.profile.load()?;
     let class_folders = cli.session.class_folders(&profile);
     Ok(crate::run_app(crate::AppPlugin {
-        model: cli.model.unwrap_or_else(crate::sample_model_path),
+        model: match &demo {
+            Some(models) => models[0].clone(),
+            None => cli.model.unwrap_or_else(crate::sample_model_path),
+        },
         screenshot: cli.screenshot,
         step: if cli.simulate { Step::Balance } else { cli.step.unwrap_or_default() },
         simulate: cli.simulate,
@@ -40,6 +44,8 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
         language: cli.session.language.language(),
         headset: matches!(display, Display::Headset { .. }),
         simulator: cli.simulator,
+        inspector: cli.inspector,
+        demo,
         record: cli.record,
         replay,
     }))

@@ -193,6 +193,8 @@ fn run_session(profile: &PrintProfile, frames: u64) -> SessionSeen {
         language: Language::En,
         headset: true,
         simulator: false,
+        inspector: false,
+        demo: None,
         record: None,
         replay: None,
     })

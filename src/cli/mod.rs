@@ -68,12 +68,20 @@ pub struct Cli {
     /// keyboard and the mouse (the keys are shown in the window).
     #[arg(long, conflicts_with_all = ["xr", "picture"])]
     pub simulator: bool,
+    /// With --simulator: start with the world inspector open (F1 opens and closes it).
+    #[arg(long, requires = "simulator")]
+    pub inspector: bool,
     /// Write the head and hands of every frame to this file (a recording, JSON lines).
     #[arg(long, value_name = "FILE")]
     pub record: Option<PathBuf>,
     /// Play a recording back into the hands, frame for frame, once the model is open.
     #[arg(long, value_name = "FILE", conflicts_with = "record")]
     pub replay: Option<PathBuf>,
+    /// The open day's demo on the flat screen: the models in FOLDER one after another, each step
+    /// shown and the balance test let go; a visitor's input takes over, a minute without any
+    /// starts it again.
+    #[arg(long, value_name = "FOLDER", conflicts_with_all = ["model", "simulator", "xr", "step", "simulate", "picture", "record", "replay"])]
+    pub demo: Option<PathBuf>,
     /// Open a small window, draw a few frames and exit: how the doctor knows a window opens.
     #[arg(long, hide = true)]
     pub window_check: bool,

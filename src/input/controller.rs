@@ -5,7 +5,7 @@ use crate::schedule::AppSystems;
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
-    app.configure_sets(
+    app.register_type::<Controller>().configure_sets(
         Update,
         (ControllerSystems::Read, ControllerSystems::Route, ControllerSystems::Use).chain().in_set(AppSystems::Input),
     );
@@ -20,7 +20,7 @@ pub enum ControllerSystems {
     Use,
 }
 
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Reflect, Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Hand {
     Left,
     #[default]
@@ -28,7 +28,8 @@ pub enum Hand {
 }
 
 /// A hand's buttons; its pose is the entity's [`Transform`].
-#[derive(Component, Clone, Debug, Default, PartialEq)]
+#[derive(Component, Reflect, Clone, Debug, Default, PartialEq)]
+#[reflect(Component)]
 #[require(Transform)]
 pub struct Controller {
     pub hand: Hand,

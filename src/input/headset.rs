@@ -1,11 +1,11 @@
 //! The headset: one [`Controller`] per hand fed from OpenXR actions (the grip pose, trigger, grip
 //! and thumbstick or touchpad; the bindings are in `third_party::openxr`), so the tools work in VR
-//! unchanged, the workspace started on a table in front of the user, and [`HeadsetSession`]:
-//! whether the session was focused and how many frames were handed to the runtime with a picture.
+//! unchanged, the play area the runtime reports (for the room's start size, `model::room`), and
+//! [`HeadsetSession`]: whether the session was focused and how many frames were handed to the
+//! runtime with a picture.
 
 use super::controller::{Controller, ControllerSystems, Hand};
-use crate::model::current::Profile;
-use crate::model::placement::Workspace;
+use crate::model::room::PlayArea;
 use crate::third_party::openxr::PROFILES;
 use bevy::prelude::*;
 use bevy::render::{Render, RenderApp};
@@ -25,28 +25,6 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-/// Where the workspace starts in the headset: on a table in front of the user, four times print
-/// size so a 10 cm print is 40 cm across, smaller where the play area is small. Nothing moves the
-/// user's view; the grab moves the model.
-const TABLE_HEIGHT_M: f32 = 0.75;
-const IN_FRONT_M: f32 = 0.5;
-const START_SCALE: f32 = 4.0;
-/// The most of the play area's shorter side the model takes at the start.
-const PLAY_AREA_SHARE: f32 = 0.3;
-
-/// The workspace's scale at the start: four times print size, or less so the model's longest side
-/// (`print_m` at print size) takes at most [`PLAY_AREA_SHARE`] of the play area's shorter side.
-pub fn start_scale(print_m: f32, play_area_m: Option<Vec2>) -> f32 {
-    let fits = play_area_m.map_or(f32::INFINITY, |area| PLAY_AREA_SHARE * area.min_element() / print_m.max(1e-3));
-    START_SCALE.min(fits)
-}
-
-/// Where the workspace starts in the headset's room (and the simulator's): on the table in front,
-/// at four times print size.
-pub fn start_workspace() -> Workspace {
-    Workspace(Transform::from_xyz(0.0, TABLE_HEIGHT_M, -IN_FRONT_M).with_scale(Vec3::splat(START_SCALE)))
-}
-
 pub fn plugin(app: &mut App) {
     let session = HeadsetSession::default();
     app.sub_app_mut(RenderApp).insert_resource(session.clone()).add_systems(
@@ -54,10 +32,9 @@ pub fn plugin(app: &mut App) {
         count_submitted_frame.after(end_frame).in_set(XrRenderSystems::PostRender).run_if(should_run_frame_loop),
     );
     app.insert_resource(session).add_oxr_event_handler(note_state);
-    app.insert_resource(start_workspace())
-        .add_systems(Startup, create_actions.run_if(session_available))
+    app.add_systems(Startup, create_actions.run_if(session_available))
         .add_systems(OxrSendActionBindings, suggest_bindings)
-        .add_systems(XrSessionCreated, (attach_actions, spawn_hands, fit_to_play_area))
+        .add_systems(XrSessionCreated, (attach_actions, spawn_hands, read_play_area))
         .add_systems(PreUpdate, sync_actions.before(OxrActionSetSyncSet).run_if(openxr_session_running))
         .add_systems(
             Update,
@@ -214,18 +191,14 @@ fn sync_actions(actions: Option<Res<XrActions>>, mut sync: MessageWriter<OxrSync
     }
 }
 
-/// Makes the model's start size fit the play area the runtime reports (the stage's bounds).
-fn fit_to_play_area(session: Res<OxrSession>, profile: Res<Profile>, mut workspace: ResMut<Workspace>) {
+/// The play area the runtime reports (the stage's bounds), which the model's start size fits.
+fn read_play_area(session: Res<OxrSession>, mut play_area: ResMut<PlayArea>) {
     let bounds = session.reference_space_bounds_rect(openxr::ReferenceSpaceType::STAGE).ok().flatten();
-    let play_area = bounds.map(|b| Vec2::new(b.width, b.height));
-    let scale = start_scale(profile.0.target_size_mm as f32 / 1000.0, play_area);
-    match play_area {
-        Some(area) => {
-            info!("the play area is {:.1} by {:.1} m: the model starts at {scale:.1} times print size", area.x, area.y)
-        }
-        None => info!("the runtime gives no play area: the model starts at {scale:.1} times print size"),
+    play_area.0 = bounds.map(|b| Vec2::new(b.width, b.height));
+    match play_area.0 {
+        Some(area) => info!("the play area is {:.1} by {:.1} m", area.x, area.y),
+        None => info!("the runtime gives no play area"),
     }
-    workspace.0.scale = Vec3::splat(scale);
 }
 
 /// A controller entity per hand, its transform following the hand's grip pose.
@@ -263,18 +236,5 @@ fn read_buttons(
             .stick
             .state(&session, openxr::Path::NULL)
             .map_or(Vec2::ZERO, |s| Vec2::new(s.current_state.x, s.current_state.y));
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_model_starts_at_four_times_print_size_unless_the_play_area_is_small() {
-        assert_eq!(start_scale(0.1, None), 4.0);
-        assert_eq!(start_scale(0.1, Some(Vec2::new(3.0, 2.0))), 4.0);
-        // A 1 m by 1.5 m corner of a classroom: a 10 cm print starts 30 cm across, three times.
-        assert!((start_scale(0.1, Some(Vec2::new(1.0, 1.5))) - 3.0).abs() < 1e-6);
     }
 }

@@ -15,10 +15,16 @@ use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll};
 use bevy::prelude::*;
 
 pub fn plugin(app: &mut App) {
-    app.init_resource::<Steered>().add_systems(Startup, spawn_head_and_hands).add_systems(
-        Update,
-        (pick_hands, move_head, move_hands, press_buttons).chain().in_set(ControllerSystems::Read),
-    );
+    app.register_type::<Steered>()
+        .register_type::<SimulatedHead>()
+        .register_type::<SimulatedHand>()
+        .init_resource::<Steered>()
+        .init_resource::<DeskTaken>()
+        .add_systems(Startup, spawn_head_and_hands)
+        .add_systems(
+            Update,
+            (pick_hands, move_head, move_hands, press_buttons).chain().in_set(ControllerSystems::Read),
+        );
 }
 
 /// What each key does, as the simulator's legend shows it.
@@ -33,6 +39,7 @@ pub const LEGEND: &[(&str, &str)] = &[
     ("left mouse button", "trigger"),
     ("G", "grip"),
     ("Z / X", "stick left / right (undo / redo)"),
+    ("F1", "world inspector"),
 ];
 
 /// Where the head starts: standing at the table, eyes 1.5 m up (where the world panel is turned
@@ -48,16 +55,19 @@ const HAND_M_PER_PIXEL: f32 = 0.001;
 const HAND_M_PER_WHEEL_LINE: f32 = 0.02;
 
 /// The simulated head: the eyes the simulator's window looks through.
-#[derive(Component, Clone, Copy, Debug, Default)]
+#[derive(Component, Reflect, Clone, Copy, Debug, Default)]
+#[reflect(Component)]
 #[require(Transform)]
 pub struct SimulatedHead;
 
 /// A simulated hand.
-#[derive(Component, Clone, Copy, Debug, Default)]
+#[derive(Component, Reflect, Clone, Copy, Debug, Default)]
+#[reflect(Component)]
 pub struct SimulatedHand;
 
 /// The hands the mouse and the buttons drive.
-#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Resource, Reflect, Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[reflect(Resource)]
 pub enum Steered {
     #[default]
     Right,
@@ -93,18 +103,31 @@ fn spawn_head_and_hands(mut commands: Commands) {
     }
 }
 
-/// The keyboard and the mouse, where there are any (a headless test adds them).
+/// Whether a window drawn on the desktop itself (the inspector) has the mouse or the keyboard
+/// this frame: the simulator leaves them to it.
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DeskTaken {
+    pub pointer: bool,
+    pub keyboard: bool,
+}
+
+/// The keyboard and the mouse, where there are any (a headless test adds them), unless taken.
 #[derive(SystemParam)]
 struct Desk<'w> {
     keys: Option<Res<'w, ButtonInput<KeyCode>>>,
     buttons: Option<Res<'w, ButtonInput<MouseButton>>>,
     motion: Option<Res<'w, AccumulatedMouseMotion>>,
     scroll: Option<Res<'w, AccumulatedMouseScroll>>,
+    taken: Res<'w, DeskTaken>,
 }
 
 impl Desk<'_> {
+    fn keys(&self) -> Option<&ButtonInput<KeyCode>> {
+        self.keys.as_deref().filter(|_| !self.taken.keyboard)
+    }
+
     fn held(&self, key: KeyCode) -> bool {
-        self.keys.as_ref().is_some_and(|k| k.pressed(key))
+        self.keys().is_some_and(|k| k.pressed(key))
     }
 
     /// -1, 0 or 1: `minus` or `plus` held.
@@ -113,22 +136,22 @@ impl Desk<'_> {
     }
 
     fn clicked(&self, button: MouseButton) -> bool {
-        self.buttons.as_ref().is_some_and(|b| b.pressed(button))
+        !self.taken.pointer && self.buttons.as_ref().is_some_and(|b| b.pressed(button))
     }
 
     /// The mouse's motion this frame, in pixels.
     fn motion(&self) -> Vec2 {
-        self.motion.as_ref().map_or(Vec2::ZERO, |m| m.delta)
+        self.motion.as_ref().filter(|_| !self.taken.pointer).map_or(Vec2::ZERO, |m| m.delta)
     }
 
     /// The wheel's turn this frame, in lines.
     fn wheel(&self) -> f32 {
-        self.scroll.as_ref().map_or(0.0, |s| s.delta.y)
+        self.scroll.as_ref().filter(|_| !self.taken.pointer).map_or(0.0, |s| s.delta.y)
     }
 }
 
 fn pick_hands(desk: Desk, mut steered: ResMut<Steered>) {
-    if desk.keys.as_ref().is_some_and(|k| k.just_pressed(KeyCode::Tab)) {
+    if desk.keys().is_some_and(|k| k.just_pressed(KeyCode::Tab)) {
         *steered = match *steered {
             Steered::Right => Steered::Left,
             Steered::Left => Steered::Both,

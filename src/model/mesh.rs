@@ -21,7 +21,8 @@ pub(super) fn plugin(app: &mut App) {
 
 /// The entity that shows the model, and the revision it shows: the one before stays until the
 /// mesh of a new one is built.
-#[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Component, Reflect, Clone, Copy, Debug, PartialEq, Eq)]
+#[reflect(Component)]
 #[require(InWorkspace)]
 pub struct ModelView {
     pub revision: u64,

@@ -8,6 +8,7 @@ pub mod library;
 pub mod load;
 pub mod mesh;
 pub mod placement;
+pub mod room;
 pub mod source;
 
 use bevy::prelude::*;

@@ -13,7 +13,9 @@ use printready_core::{Model, PrintProfile};
 use std::sync::Arc;
 
 pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<Workspace>()
+    app.register_type::<Workspace>()
+        .register_type::<InWorkspace>()
+        .init_resource::<Workspace>()
         .init_resource::<SurfaceIndex>()
         .add_systems(Update, follow_workspace.in_set(AppSystems::Change))
         .add_systems(
@@ -54,11 +56,13 @@ fn hand_the_surface_over(
 }
 
 /// The workspace the model stands in.
-#[derive(Resource, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Resource, Reflect, Clone, Copy, Debug, Default, PartialEq)]
+#[reflect(Resource)]
 pub struct Workspace(pub Transform);
 
 /// Shown in the model's place: moves with the workspace.
-#[derive(Component, Default)]
+#[derive(Component, Reflect, Default)]
+#[reflect(Component)]
 pub struct InWorkspace;
 
 /// Where the shown model sits in the world (a millimetre of print is a millimetre of world at the

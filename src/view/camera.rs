@@ -1,11 +1,13 @@
 //! The camera: a view of the model on the flat screen, framed to its size when it is
 //! opened, with light and the build plate under it, ruled in 10 mm squares at print size. The
 //! right mouse button orbits, the middle one pans and the wheel zooms. In the simulator it looks
-//! through the simulated head instead.
+//! through the simulated head instead. In the headset's room (and the simulator's) the room's
+//! lights light it and the room says how big the plate is.
 
 use crate::input::simulator::{SimulatedHead, simulating};
 use crate::model::current::ModelOpened;
 use crate::model::placement::{InWorkspace, Workspace};
+use crate::model::room::{BuildPlate, Room};
 use crate::palette;
 use crate::schedule::AppSystems;
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
@@ -13,7 +15,7 @@ use bevy::prelude::*;
 use bevy_egui::input::EguiWantsInput;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(Startup, spawn_camera_and_light)
+    app.add_systems(Startup, (spawn_camera_and_plate, spawn_light.run_if(not(resource_exists::<Room>))))
         .add_systems(
             Update,
             (frame_model, orbit_with_mouse, place_camera).chain().run_if(not(simulating)).in_set(AppSystems::Show),
@@ -21,21 +23,22 @@ pub(super) fn plugin(app: &mut App) {
         // In the simulator the camera is the simulated head's eyes.
         .add_systems(Update, look_through_the_head.run_if(simulating).in_set(AppSystems::Show))
         .init_gizmo_group::<PlateGizmos>()
-        .add_systems(Update, draw_grid.in_set(AppSystems::Show));
+        .add_systems(
+            Update,
+            (size_the_plate.run_if(resource_exists_and_changed::<Room>), draw_grid).in_set(AppSystems::Show),
+        );
 }
 
 /// The camera looks at `target` from `distance` away, turned `yaw` about the vertical and raised
 /// `pitch` above the horizon (radians).
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
-struct ViewCamera {
+pub struct ViewCamera {
     target: Vec3,
     distance: f32,
     yaw: f32,
     pitch: f32,
 }
 
-/// The build plate: a 25 cm square, larger than any print the target size allows by default.
-const PLATE_M: f32 = 0.25;
 /// The side of a grid square on the plate: 10 mm, so a child can measure the print.
 pub const GRID_M: f32 = 0.01;
 
@@ -43,9 +46,32 @@ pub const GRID_M: f32 = 0.01;
 #[derive(Default, Reflect, GizmoConfigGroup)]
 struct PlateGizmos;
 
+/// The plate's mesh.
+#[derive(Component)]
+struct Plate;
+
+/// The plate's side: the room's in the headset and the simulator, else the default's.
+fn plate_side(room: Option<&Room>) -> f32 {
+    room.map_or(BuildPlate::default(), |room| room.plate).side_m
+}
+
+fn plate_mesh(side: f32) -> Mesh {
+    Plane3d::default().mesh().size(side, side).into()
+}
+
+/// A plate of the room's side when the room changes.
+fn size_the_plate(room: Res<Room>, plates: Query<&Mesh3d, With<Plate>>, mut meshes: ResMut<Assets<Mesh>>) {
+    // The mesh, not the transform, which moves and scales with the workspace.
+    for plate in &plates {
+        if let Some(mut mesh) = meshes.get_mut(&plate.0) {
+            *mesh = plate_mesh(room.plate.side_m);
+        }
+    }
+}
+
 /// The grid on the plate, which stands in the workspace (on a table in the headset).
-fn draw_grid(workspace: Res<Workspace>, mut gizmos: Gizmos<PlateGizmos>) {
-    let cells = (PLATE_M / GRID_M).round() as u32;
+fn draw_grid(workspace: Res<Workspace>, room: Option<Res<Room>>, mut gizmos: Gizmos<PlateGizmos>) {
+    let cells = (plate_side(room.as_deref()) / GRID_M).round() as u32;
     let Workspace(place) = *workspace;
     let flat = Isometry3d::new(
         place.transform_point(Vec3::new(0.0, 0.0001, 0.0)),
@@ -55,13 +81,14 @@ fn draw_grid(workspace: Res<Workspace>, mut gizmos: Gizmos<PlateGizmos>) {
     gizmos.grid(flat, UVec2::splat(cells), square, palette::GRID);
 }
 
-fn spawn_camera_and_light(
+fn spawn_camera_and_plate(
     mut commands: Commands,
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<StandardMaterial>>,
 ) {
     commands.spawn((
-        Mesh3d(meshes.add(Plane3d::default().mesh().size(PLATE_M, PLATE_M))),
+        Plate,
+        Mesh3d(meshes.add(plate_mesh(BuildPlate::default().side_m))),
         MeshMaterial3d(materials.add(StandardMaterial {
             base_color: palette::PLATE,
             perceptual_roughness: 0.95,
@@ -76,6 +103,10 @@ fn spawn_camera_and_light(
         // The simulator's legend is drawn over this camera's picture.
         IsDefaultUiCamera,
     ));
+}
+
+/// The flat screen's light, from above and to the right of the camera's start.
+fn spawn_light(mut commands: Commands) {
     commands.spawn((
         DirectionalLight { illuminance: 3000.0, shadow_maps_enabled: true, ..default() },
         Transform::from_xyz(0.3, 1.0, 0.5).looking_at(Vec3::ZERO, Vec3::Y),

@@ -4,9 +4,12 @@
 
 pub mod background_work;
 pub mod camera;
+pub mod demo;
 pub mod grab;
+pub mod inspector;
 pub mod paint;
 pub mod panel;
+pub mod room;
 pub mod screenshot;
 pub mod simulator;
 pub mod world_panel;

@@ -1,8 +1,10 @@
 //! The simulator's window: each simulated hand drawn where it is, pointing where its ray goes, and
-//! the legend of the keys with the hands they drive now (the camera is the head's, see `camera`).
+//! the legend of the keys with the hands they drive now, and what is wrong with the room's scene
+//! file if anything is (the camera is the head's, see `camera`).
 
 use crate::input::controller::Controller;
 use crate::input::simulator::{LEGEND, SimulatedHand, Steered};
+use crate::model::room::RoomFile;
 use crate::palette;
 use crate::schedule::AppSystems;
 use bevy::gizmos::config::GizmoConfigStore;
@@ -11,7 +13,7 @@ use bevy::prelude::*;
 pub fn plugin(app: &mut App) {
     app.add_systems(Startup, show_legend).add_systems(
         Update,
-        (draw_hands.run_if(resource_exists::<GizmoConfigStore>), name_the_picked_hands).in_set(AppSystems::Show),
+        (draw_hands.run_if(resource_exists::<GizmoConfigStore>), update_legend).in_set(AppSystems::Show),
     );
 }
 
@@ -24,14 +26,15 @@ const HAND_RADIUS_M: f32 = 0.012;
 #[derive(Component)]
 struct Legend;
 
-fn legend_text(steered: Steered) -> String {
+fn legend_text(steered: Steered, room_problem: Option<&str>) -> String {
     let picked = match steered {
         Steered::Right => "the right hand",
         Steered::Left => "the left hand",
         Steered::Both => "both hands",
     };
     let keys: Vec<String> = LEGEND.iter().map(|(keys, what)| format!("{keys}: {what}")).collect();
-    format!("Simulator: {picked} picked\n{}", keys.join("\n"))
+    let problem = room_problem.map(|p| format!("\n\n{p}")).unwrap_or_default();
+    format!("Simulator: {picked} picked\n{}{problem}", keys.join("\n"))
 }
 
 fn show_legend(mut commands: Commands) {
@@ -45,15 +48,16 @@ fn show_legend(mut commands: Commands) {
             ..default()
         },
         BackgroundColor(palette::LEGEND_BACKGROUND),
-        Text::new(legend_text(Steered::default())),
+        Text::new(legend_text(Steered::default(), None)),
         TextFont { font_size: FontSize::Px(13.0), ..default() },
     ));
 }
 
-fn name_the_picked_hands(steered: Res<Steered>, mut legends: Query<&mut Text, With<Legend>>) {
-    if steered.is_changed() {
+/// The hands picked, and the room file's problem, when either changes.
+fn update_legend(steered: Res<Steered>, room: Option<Res<RoomFile>>, mut legends: Query<&mut Text, With<Legend>>) {
+    if steered.is_changed() || room.as_ref().is_some_and(|r| r.is_changed()) {
         for mut text in &mut legends {
-            text.0 = legend_text(*steered);
+            text.0 = legend_text(*steered, room.as_ref().and_then(|r| r.problem.as_deref()));
         }
     }
 }

@@ -5,6 +5,7 @@
 
 use crate::input::controller::{Controller, ControllerSystems};
 use crate::input::mouse::MouseController;
+use crate::model::room::Room;
 use crate::palette;
 use crate::schedule::AppSystems;
 use crate::third_party;
@@ -18,25 +19,30 @@ use bevy_egui::input::EguiInputEvent;
 use bevy_egui::{EguiContext, PrimaryEguiContext, egui};
 use std::collections::HashMap;
 
-/// The panel's picture in pixels (egui points) and its size in the world: 2,500 pixels a metre,
-/// so egui's 14-pixel text is 5.6 mm tall, easy to read at arm's length.
+/// The panel's picture in pixels (egui points). The room says how big the panel is in the world:
+/// its default, 36 by 28.8 cm, is 2,500 pixels a metre, so egui's 14-pixel text is 5.6 mm tall,
+/// easy to read at arm's length.
 pub const PANEL_PIXELS: UVec2 = UVec2::new(900, 720);
-pub const PANEL_M: Vec2 = Vec2::new(0.36, 0.288);
 /// How far a controller's ray reaches for the panel.
 const POINTER_REACH_M: f32 = 3.0;
 
 pub fn plugin(app: &mut App) {
     third_party::egui::context_on_a_panel_camera(app);
-    app.init_resource::<PanelPointer>()
+    app.register_type::<WorldPanel>()
+        .init_resource::<PanelPointer>()
         .add_systems(Startup, spawn_panel)
+        .add_systems(Update, hang_panel.run_if(resource_changed::<Room>).in_set(AppSystems::Show))
         .add_systems(Update, point_at_panel.in_set(ControllerSystems::Route))
         .add_systems(Update, draw_pointer.run_if(resource_exists::<GizmoConfigStore>).in_set(AppSystems::Show));
 }
 
-/// The quad the panel is shown on, and the egui context (the panel camera) drawn on it.
-#[derive(Component, Clone, Copy, Debug)]
+/// The quad the panel is shown on, its size in the world, and the egui context (the panel
+/// camera) drawn on it.
+#[derive(Component, Reflect, Clone, Copy, Debug)]
+#[reflect(Component)]
 pub struct WorldPanel {
     pub context: Entity,
+    pub size_m: Vec2,
 }
 
 /// Where a controller points at the panel, if one does: the controller, the point in the world and
@@ -44,15 +50,8 @@ pub struct WorldPanel {
 #[derive(Resource, Clone, Copy, Debug, Default, PartialEq)]
 pub struct PanelPointer(pub Option<(Entity, Vec3, Vec2)>);
 
-/// Where the panel starts: left of the table the workspace starts on, turned to face a user
-/// standing at the origin.
-fn panel_start() -> Transform {
-    let at = Vec3::new(-0.42, 1.0, -0.42);
-    let eyes = Vec3::new(0.0, 1.5, 0.0);
-    Transform::from_translation(at).looking_to(at - eyes, Vec3::Y)
-}
-
 fn spawn_panel(
+    room: Res<Room>,
     mut commands: Commands,
     mut images: ResMut<Assets<Image>>,
     mut meshes: ResMut<Assets<Mesh>>,
@@ -75,17 +74,38 @@ fn spawn_panel(
         ))
         .id();
     commands.spawn((
-        WorldPanel { context },
-        Mesh3d(meshes.add(Plane3d::new(Vec3::Z, PANEL_M / 2.0).mesh())),
+        WorldPanel { context, size_m: room.panel.size_m },
+        Mesh3d(meshes.add(panel_mesh(room.panel.size_m))),
         MeshMaterial3d(materials.add(StandardMaterial { base_color_texture: Some(image), unlit: true, ..default() })),
-        panel_start(),
+        room.panel.transform(),
         NotShadowCaster,
     ));
 }
 
-/// Where a ray from `origin` along `direction` meets the front of a panel placed at `panel`, in
-/// egui points from the panel's top left corner.
-pub fn panel_point(panel: &Transform, origin: Vec3, direction: Vec3) -> Option<(Vec3, Vec2)> {
+fn panel_mesh(size_m: Vec2) -> Mesh {
+    Plane3d::new(Vec3::Z, size_m / 2.0).mesh().into()
+}
+
+/// The panel where the room hangs it, as big as it says.
+fn hang_panel(
+    room: Res<Room>,
+    mut panels: Query<(&mut WorldPanel, &mut Transform, &Mesh3d)>,
+    mut meshes: ResMut<Assets<Mesh>>,
+) {
+    for (mut panel, mut transform, mesh) in &mut panels {
+        *transform = room.panel.transform();
+        if panel.size_m != room.panel.size_m
+            && let Some(mut mesh) = meshes.get_mut(&mesh.0)
+        {
+            *mesh = panel_mesh(room.panel.size_m);
+        }
+        panel.size_m = room.panel.size_m;
+    }
+}
+
+/// Where a ray from `origin` along `direction` meets the front of a panel `size_m` big placed at
+/// `panel`, in egui points from the panel's top left corner.
+pub fn panel_point(panel: &Transform, size_m: Vec2, origin: Vec3, direction: Vec3) -> Option<(Vec3, Vec2)> {
     let to_panel = panel.rotation.inverse();
     let (from, along) = (to_panel * (origin - panel.translation), to_panel * direction);
     // The front faces +Z: the ray must start in front and go towards it.
@@ -94,7 +114,7 @@ pub fn panel_point(panel: &Transform, origin: Vec3, direction: Vec3) -> Option<(
     }
     let distance = -from.z / along.z;
     let on = from + along * distance;
-    let uv = Vec2::new(on.x / PANEL_M.x + 0.5, 0.5 - on.y / PANEL_M.y);
+    let uv = Vec2::new(on.x / size_m.x + 0.5, 0.5 - on.y / size_m.y);
     let inside = (0.0..=1.0).contains(&uv.x) && (0.0..=1.0).contains(&uv.y);
     (inside && distance * direction.length() <= POINTER_REACH_M)
         .then(|| (origin + direction * distance, uv * PANEL_PIXELS.as_vec2()))
@@ -120,7 +140,7 @@ fn point_at_panel(
         let was_pressed = pressed_before.insert(entity, pressed).unwrap_or(false);
         // The controller holding a press keeps the pointer; otherwise the first one aimed at it.
         if *held_by == Some(entity) || (held_by.is_none() && pointed.is_none()) {
-            let hit = panel_point(at, transform.translation, *transform.forward());
+            let hit = panel_point(at, panel.size_m, transform.translation, *transform.forward());
             pointed = hit.map(|(world, point)| (entity, world, point)).or(pointed);
         }
         let on_panel = pointed.is_some_and(|(e, _, _)| e == entity);
@@ -173,26 +193,30 @@ fn draw_pointer(pointer: Res<PanelPointer>, controllers: Query<&Transform, With<
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::room::PanelPlace;
+
+    const SIZE: Vec2 = Vec2::new(0.36, 0.288);
 
     #[test]
     fn a_ray_at_the_panel_points_where_it_meets_it() {
         let panel = Transform::from_xyz(1.0, 1.0, -1.0);
-        let centre = panel_point(&panel, Vec3::new(1.0, 1.0, 0.0), Vec3::NEG_Z);
+        let centre = panel_point(&panel, SIZE, Vec3::new(1.0, 1.0, 0.0), Vec3::NEG_Z);
         assert_eq!(centre, Some((Vec3::new(1.0, 1.0, -1.0), Vec2::new(450.0, 360.0))));
         // A quarter of the panel's width right and height up: three quarters across, a quarter down.
-        let (_, point) = panel_point(&panel, Vec3::new(1.09, 1.072, 0.0), Vec3::NEG_Z).unwrap();
+        let (_, point) = panel_point(&panel, SIZE, Vec3::new(1.09, 1.072, 0.0), Vec3::NEG_Z).unwrap();
         assert!(point.abs_diff_eq(Vec2::new(675.0, 180.0), 1e-3), "{point}");
         // Beside it, from behind, pointing away, or too far: nothing.
-        assert_eq!(panel_point(&panel, Vec3::new(1.3, 1.0, 0.0), Vec3::NEG_Z), None);
-        assert_eq!(panel_point(&panel, Vec3::new(1.0, 1.0, -2.0), Vec3::Z), None);
-        assert_eq!(panel_point(&panel, Vec3::new(1.0, 1.0, 0.0), Vec3::Z), None);
-        assert_eq!(panel_point(&panel, Vec3::new(1.0, 1.0, 4.0), Vec3::NEG_Z), None);
+        assert_eq!(panel_point(&panel, SIZE, Vec3::new(1.3, 1.0, 0.0), Vec3::NEG_Z), None);
+        assert_eq!(panel_point(&panel, SIZE, Vec3::new(1.0, 1.0, -2.0), Vec3::Z), None);
+        assert_eq!(panel_point(&panel, SIZE, Vec3::new(1.0, 1.0, 0.0), Vec3::Z), None);
+        assert_eq!(panel_point(&panel, SIZE, Vec3::new(1.0, 1.0, 4.0), Vec3::NEG_Z), None);
     }
 
     #[test]
     fn the_panel_faces_the_user() {
-        let panel = panel_start();
-        let (_, point) = panel_point(&panel, Vec3::new(0.0, 1.5, 0.0), panel.translation - Vec3::new(0.0, 1.5, 0.0))
+        let place = PanelPlace::default();
+        let panel = place.transform();
+        let (_, point) = panel_point(&panel, place.size_m, place.facing_m, panel.translation - place.facing_m)
             .expect("seen from the eyes");
         assert!(point.abs_diff_eq(PANEL_PIXELS.as_vec2() / 2.0, 1e-2), "{point}");
     }

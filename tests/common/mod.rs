@@ -24,8 +24,13 @@ pub struct WorkingCopy(pub tempfile::TempDir);
 /// The app without a window: what every plugin test starts from. A model outside the test's own
 /// temporary folders (a bundled one, the corpus's) is opened from a copy.
 pub fn create_app(source: PathBuf) -> App {
+    create_app_with(source, printready::assets_in(&printready::assets_folder(), false))
+}
+
+/// The same, its assets read by `assets` (another folder, watched, say).
+pub fn create_app_with(source: PathBuf, assets: AssetPlugin) -> App {
     let copy = copy_of(&source);
-    let mut app = printready::headless_app(Some(copy.as_ref().map_or(source, |(_, to)| to.clone())));
+    let mut app = printready::headless_app_with(Some(copy.as_ref().map_or(source, |(_, to)| to.clone())), assets);
     if let Some((copy, _)) = copy {
         app.insert_resource(copy);
     }

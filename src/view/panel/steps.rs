@@ -13,7 +13,7 @@ use crate::model::load::{LoadStage, LoadStatus, Loading};
 use crate::steps::balance::analysis::{BalanceAnalysis, BalanceFirstLook};
 use crate::steps::balance::simulation::{Dropping, Fall, Simulate, Start};
 use crate::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook, PointedPiece};
-use crate::steps::export::{ExportPrint, PrintExport, print_path};
+use crate::steps::export::{ExportPrint, PrintExport, print_name};
 use crate::steps::gate::{GoTo, Verdicts};
 use crate::steps::step::Step;
 use crate::steps::strength::analysis::StrengthAnalysis;
@@ -412,7 +412,7 @@ fn export_step(ui: &mut egui::Ui, current: &CurrentModel, verdicts: &Verdicts, t
         return;
     }
     ui.label(t.get("ready"));
-    if ui.button(t.fill("save", &[("name", file_name(&print_path(current.path())))])).clicked() {
+    if ui.button(t.fill("save", &[("name", print_name(current.path()))])).clicked() {
         editing.exports.write(ExportPrint);
     }
     export_result(ui, current, t, editing);
