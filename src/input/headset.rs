@@ -207,7 +207,8 @@ fn spawn_hands(actions: Option<Res<XrActions>>, session: Res<OxrSession>, mut co
     for (index, hand) in actions.hands.iter().enumerate() {
         match session.create_action_space(&hand.pose, openxr::Path::NULL, Isometry3d::IDENTITY) {
             Ok(space) => {
-                commands.spawn((Controller { hand: hand.hand, ..default() }, XrHand(index), space));
+                let name = if hand.hand == Hand::Left { "left hand" } else { "right hand" };
+                commands.spawn((Name::new(name), Controller { hand: hand.hand, ..default() }, XrHand(index), space));
             }
             Err(e) => error!("the {:?} controller cannot be followed: {e}", hand.hand),
         }

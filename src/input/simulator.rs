@@ -27,19 +27,20 @@ pub fn plugin(app: &mut App) {
         );
 }
 
-/// What each key does, as the simulator's legend shows it.
-pub const LEGEND: &[(&str, &str)] = &[
-    ("W A S D", "move the head"),
-    ("Q / E", "head down / up"),
-    ("right mouse button", "turn the head"),
-    ("Tab", "right hand, left hand, both"),
-    ("mouse", "move the hands picked (both: left-right spreads them)"),
-    ("wheel", "hands nearer / farther"),
-    ("R + mouse", "turn the hands picked"),
-    ("left mouse button", "trigger"),
-    ("G", "grip"),
-    ("Z / X", "stick left / right (undo / redo)"),
-    ("F1", "world inspector"),
+/// What each key does, as the simulator's legend shows it: a line each, their keys in the
+/// language files.
+pub const LEGEND: &[&str] = &[
+    "sim_head_move",
+    "sim_head_height",
+    "sim_head_turn",
+    "sim_pick",
+    "sim_hands_move",
+    "sim_hands_depth",
+    "sim_hands_turn",
+    "sim_trigger",
+    "sim_grip",
+    "sim_stick",
+    "sim_inspector",
 ];
 
 /// Where the head starts: standing at the table, eyes 1.5 m up (where the world panel is turned
@@ -93,9 +94,14 @@ impl Steered {
 }
 
 fn spawn_head_and_hands(mut commands: Commands) {
-    commands.spawn((SimulatedHead, Transform::from_translation(HEAD_START).looking_at(LOOKING_AT, Vec3::Y)));
-    for (hand, at) in [(Hand::Left, LEFT_START), (Hand::Right, RIGHT_START)] {
+    commands.spawn((
+        Name::new("head"),
+        SimulatedHead,
+        Transform::from_translation(HEAD_START).looking_at(LOOKING_AT, Vec3::Y),
+    ));
+    for (hand, at, name) in [(Hand::Left, LEFT_START, "left hand"), (Hand::Right, RIGHT_START, "right hand")] {
         commands.spawn((
+            Name::new(name),
             SimulatedHand,
             Controller { hand, ..default() },
             Transform::from_translation(at).looking_to(Vec3::NEG_Z, Vec3::Y),

@@ -109,6 +109,7 @@ fn show_model(
         commands.entity(view).despawn();
     }
     commands.spawn((
+        Name::new("model"),
         ModelView { revision },
         Mesh3d(meshes.add(mesh)),
         MeshMaterial3d(materials.add(model_material())),

@@ -47,7 +47,7 @@ pub struct Table {
 
 impl Default for Table {
     fn default() -> Self {
-        Table { height_m: 0.75, top_m: Vec2::new(0.8, 0.6), centre_m: Vec2::new(0.0, -0.5) }
+        Table { height_m: 0.75, top_m: Vec2::new(1.4, 1.1), centre_m: Vec2::new(0.0, -0.6) }
     }
 }
 
@@ -136,7 +136,7 @@ impl Default for RoomLight {
     fn default() -> Self {
         RoomLight {
             from_m: Vec3::new(0.6, 2.5, 0.5),
-            towards_m: Vec3::new(0.0, 0.75, -0.5),
+            towards_m: Vec3::new(0.0, 0.75, -0.6),
             illuminance_lux: 3000.0,
             shadows: true,
         }
@@ -420,7 +420,7 @@ mod tests {
         room.table.height_m = 0.9;
         room.model_start.on_table_m = Vec2::new(0.1, 0.05);
         let Workspace(start) = room.start_workspace(0.1, PlayArea(None));
-        assert!(start.translation.abs_diff_eq(Vec3::new(0.1, 0.9 + PLATE_THICKNESS_M, -0.45), 1e-6));
+        assert!(start.translation.abs_diff_eq(Vec3::new(0.1, 0.9 + PLATE_THICKNESS_M, -0.55), 1e-6));
         assert_eq!(start.scale, Vec3::splat(4.0));
     }
 

@@ -87,6 +87,7 @@ fn spawn_camera_and_plate(
     mut materials: ResMut<Assets<StandardMaterial>>,
 ) {
     commands.spawn((
+        Name::new("build plate"),
         Plate,
         Mesh3d(meshes.add(plate_mesh(BuildPlate::default().side_m))),
         MeshMaterial3d(materials.add(StandardMaterial {

@@ -7,11 +7,13 @@
 
 use crate::model::current::CurrentModel;
 use crate::model::load::{LoadStatus, OpenModel};
+use crate::palette;
 use crate::schedule::AppSystems;
 use crate::steps::balance::simulation::{Fall, Simulate, Start};
 use crate::steps::export::PrintFolder;
 use crate::steps::gate::{GoTo, Verdicts};
 use crate::steps::step::Step;
+use crate::text::lang::Texts;
 use bevy::ecs::system::SystemParam;
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll};
 use bevy::prelude::*;
@@ -20,7 +22,9 @@ use std::path::{Path, PathBuf};
 pub fn plugin(app: &mut App) {
     app.init_resource::<DemoPace>()
         .insert_resource(PrintFolder(std::env::temp_dir().join("printready-demo")))
-        .add_systems(Update, (notice_visitor, play).chain().in_set(AppSystems::Input));
+        .add_systems(Startup, show_banner)
+        .add_systems(Update, (notice_visitor, play).chain().in_set(AppSystems::Input))
+        .add_systems(Update, hide_banner_for_visitors.in_set(AppSystems::Show));
 }
 
 /// The models in `folder` the demo shows, by name: its OBJ files.
@@ -90,6 +94,39 @@ impl Demo {
     fn to(&mut self, stage: Stage, now: f32) {
         self.stage = stage;
         self.since = now;
+    }
+}
+
+/// The line across the top that invites a visitor to take over.
+#[derive(Component)]
+struct Banner;
+
+fn show_banner(t: Res<Texts>, mut commands: Commands) {
+    commands
+        .spawn((
+            Banner,
+            // At the bottom: the panels are drawn over the top of the window.
+            Node {
+                position_type: PositionType::Absolute,
+                width: Val::Percent(100.0),
+                bottom: Val::Px(8.0),
+                ..default()
+            },
+        ))
+        .with_children(|line| {
+            line.spawn((
+                Node { margin: UiRect::horizontal(Val::Auto), padding: UiRect::all(Val::Px(8.0)), ..default() },
+                BackgroundColor(palette::LEGEND_BACKGROUND),
+                Text::new(t.get("demo_banner")),
+                TextFont { font_size: FontSize::Px(20.0), ..default() },
+            ));
+        });
+}
+
+fn hide_banner_for_visitors(demo: Res<Demo>, mut banners: Query<&mut Visibility, With<Banner>>) {
+    let shown = if matches!(demo.stage, Stage::Visitor { .. }) { Visibility::Hidden } else { Visibility::Inherited };
+    for mut banner in &mut banners {
+        banner.set_if_neq(shown);
     }
 }
 

@@ -22,8 +22,7 @@ use bevy::reflect::{PartialReflect, ReflectMut, TypeRegistry};
 use bevy_egui::{EguiContext, EguiSchedule, egui};
 
 pub fn plugin(app: &mut App) {
-    app.add_systems(Startup, give_the_window_an_egui_context)
-        .add_systems(Update, toggle_inspector)
+    app.add_systems(Update, (give_the_window_an_egui_context, toggle_inspector))
         .add_systems(InspectorPass, show_inspector);
 }
 
@@ -38,7 +37,10 @@ pub struct InspectorOpen;
 /// The app's types, the ones the inspector lists.
 const APP_TYPES: &str = "printready::";
 
-fn give_the_window_an_egui_context(cameras: Query<Entity, With<ViewCamera>>, mut commands: Commands) {
+fn give_the_window_an_egui_context(
+    cameras: Query<Entity, (With<ViewCamera>, Without<EguiContext>)>,
+    mut commands: Commands,
+) {
     for camera in &cameras {
         commands.entity(camera).insert((EguiContext::default(), EguiSchedule::new(InspectorPass)));
     }
@@ -71,11 +73,14 @@ fn show_inspector(world: &mut World) {
 fn draw_inspector(world: &mut World, context: &egui::Context) {
     let registry = world.resource::<AppTypeRegistry>().clone();
     let registry = registry.read();
-    egui::Window::new("Inspector").default_pos([8.0, 8.0]).default_width(340.0).show(context, |ui| {
+    // At the right, under the simulator's legend, clear of the world panel on the left.
+    let right = context.content_rect().right();
+    egui::Window::new("Inspector").default_pos([right - 360.0, 230.0]).default_width(340.0).show(context, |ui| {
         egui::ScrollArea::vertical().show(ui, |ui| {
-            ui.collapsing("Analyses", |ui| analyses(ui, world));
-            ui.collapsing("Resources", |ui| entities(ui, world, &registry, true));
-            ui.collapsing("Entities", |ui| entities(ui, world, &registry, false));
+            let section = |name: &str| egui::CollapsingHeader::new(name).default_open(true);
+            section("Analyses").show(ui, |ui| analyses(ui, world));
+            section("Resources").show(ui, |ui| entities(ui, world, &registry, true));
+            section("Entities").show(ui, |ui| entities(ui, world, &registry, false));
         });
     });
 }

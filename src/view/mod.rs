@@ -16,9 +16,10 @@ pub mod world_panel;
 
 use bevy::prelude::*;
 
-/// What the app shows and how the model is moved, with or without a window.
+/// What the app shows and how the model is moved, with or without a window; the words it shows
+/// them in are English unless the app was given another language's.
 pub(super) fn plugin(app: &mut App) {
-    app.add_plugins((paint::plugin, grab::plugin));
+    app.init_resource::<crate::text::lang::Texts>().add_plugins((paint::plugin, grab::plugin));
 }
 
 /// What needs a window to draw in.

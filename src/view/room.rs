@@ -42,7 +42,13 @@ fn furnish(
         Vec3::new(x * inset.x, -(height_m + TOP_THICKNESS_M) / 2.0, z * inset.y)
     };
     commands
-        .spawn((Furniture, room.table, Transform::from_xyz(centre_m.x, height_m, centre_m.y), Visibility::default()))
+        .spawn((
+            Name::new("table"),
+            Furniture,
+            room.table,
+            Transform::from_xyz(centre_m.x, height_m, centre_m.y),
+            Visibility::default(),
+        ))
         .with_children(|table| {
             table.spawn((
                 Mesh3d(top),
@@ -58,6 +64,7 @@ fn furnish(
             }
         });
     commands.spawn((
+        Name::new("floor"),
         Furniture,
         room.floor,
         Mesh3d(meshes.add(Plane3d::default().mesh().size(room.floor.size_m.x, room.floor.size_m.y))),
@@ -68,6 +75,7 @@ fn furnish(
     for light in &room.lights {
         let RoomLight { from_m, towards_m, illuminance_lux, shadows } = *light;
         commands.spawn((
+            Name::new("light"),
             Furniture,
             *light,
             DirectionalLight { illuminance: illuminance_lux, shadow_maps_enabled: shadows, ..default() },

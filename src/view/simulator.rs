@@ -7,6 +7,7 @@ use crate::input::simulator::{LEGEND, SimulatedHand, Steered};
 use crate::model::room::RoomFile;
 use crate::palette;
 use crate::schedule::AppSystems;
+use crate::text::lang::Texts;
 use bevy::gizmos::config::GizmoConfigStore;
 use bevy::prelude::*;
 
@@ -26,18 +27,20 @@ const HAND_RADIUS_M: f32 = 0.012;
 #[derive(Component)]
 struct Legend;
 
-fn legend_text(steered: Steered, room_problem: Option<&str>) -> String {
+/// The legend: the hands picked, the keys, and the room file's problem (in English, as the file's
+/// format and Bevy's messages are) if it has one.
+fn legend_text(t: &Texts, steered: Steered, room_problem: Option<&str>) -> String {
     let picked = match steered {
-        Steered::Right => "the right hand",
-        Steered::Left => "the left hand",
-        Steered::Both => "both hands",
+        Steered::Right => "sim_right",
+        Steered::Left => "sim_left",
+        Steered::Both => "sim_both",
     };
-    let keys: Vec<String> = LEGEND.iter().map(|(keys, what)| format!("{keys}: {what}")).collect();
+    let keys: Vec<&str> = LEGEND.iter().map(|key| t.get(key)).collect();
     let problem = room_problem.map(|p| format!("\n\n{p}")).unwrap_or_default();
-    format!("Simulator: {picked} picked\n{}{problem}", keys.join("\n"))
+    format!("{}\n{}{problem}", t.fill("sim_picked", &[("hands", t.get(picked).to_owned())]), keys.join("\n"))
 }
 
-fn show_legend(mut commands: Commands) {
+fn show_legend(t: Res<Texts>, mut commands: Commands) {
     commands.spawn((
         Legend,
         Node {
@@ -48,16 +51,21 @@ fn show_legend(mut commands: Commands) {
             ..default()
         },
         BackgroundColor(palette::LEGEND_BACKGROUND),
-        Text::new(legend_text(Steered::default(), None)),
+        Text::new(legend_text(&t, Steered::default(), None)),
         TextFont { font_size: FontSize::Px(13.0), ..default() },
     ));
 }
 
 /// The hands picked, and the room file's problem, when either changes.
-fn update_legend(steered: Res<Steered>, room: Option<Res<RoomFile>>, mut legends: Query<&mut Text, With<Legend>>) {
+fn update_legend(
+    t: Res<Texts>,
+    steered: Res<Steered>,
+    room: Option<Res<RoomFile>>,
+    mut legends: Query<&mut Text, With<Legend>>,
+) {
     if steered.is_changed() || room.as_ref().is_some_and(|r| r.is_changed()) {
         for mut text in &mut legends {
-            text.0 = legend_text(*steered, room.as_ref().and_then(|r| r.problem.as_deref()));
+            text.0 = legend_text(&t, *steered, room.as_ref().and_then(|r| r.problem.as_deref()));
         }
     }
 }

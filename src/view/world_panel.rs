@@ -74,6 +74,7 @@ fn spawn_panel(
         ))
         .id();
     commands.spawn((
+        Name::new("world panel"),
         WorldPanel { context, size_m: room.panel.size_m },
         Mesh3d(meshes.add(panel_mesh(room.panel.size_m))),
         MeshMaterial3d(materials.add(StandardMaterial { base_color_texture: Some(image), unlit: true, ..default() })),
