@@ -16,6 +16,10 @@ use printready::input::recording::{self, Recorder, Replay};
 use printready::input::simulator::{self, SimulatedHand, SimulatedHead, Steered};
 use printready::model::current::CurrentModel;
 use printready::model::placement::Workspace;
+use printready::model::room;
+use printready::steps::step::Step;
+use printready::view::panel;
+use printready::view::world_panel::{self, PANEL_PIXELS, PanelPointer, WorldPanel};
 use printready::view::grab::two_hand_grab;
 use printready_core::edit::corrections::Correction;
 
@@ -143,6 +147,39 @@ fn both_hands_gripped_and_spread_scale_the_workspace_as_the_grab_says() {
     assert!(got.scale.distance(expected.scale) < 1e-4 && got.translation.distance(expected.translation) < 1e-4);
     let ratio = to[1].distance(to[0]) / from[1].distance(from[0]);
     assert!(ratio > 1.3 && (got.scale.x / start.scale.x - ratio).abs() < 1e-3, "scaled by {ratio}: {got:?}");
+}
+
+#[test]
+fn the_right_hand_aimed_at_the_world_panel_clicks_its_step_button() {
+    let mut app = simulator_app_with(|app| {
+        // The panels' egui without a renderer: the window's messages, no window.
+        let no_window = bevy::window::WindowPlugin {
+            primary_window: None,
+            exit_condition: bevy::window::ExitCondition::DontExit,
+            ..default()
+        };
+        app.init_asset::<Image>()
+            .init_asset::<bevy::shader::Shader>()
+            .add_plugins((no_window, room::plugin, panel::plugin, world_panel::plugin));
+    });
+    run_until_idle(&mut app);
+    let world = app.world_mut();
+    let (&WorldPanel { size_m, .. }, &panel) = world.query::<(&WorldPanel, &Transform)>().single(world).unwrap();
+    // "2. One piece" on the panel, where the flat screen's panel has it; the hand 10 cm in front
+    // of it, still pointing along -z as it started, so its ray meets the button.
+    let share = Vec2::new(80.0, 134.0) / PANEL_PIXELS.as_vec2() - 0.5;
+    let button = panel.transform_point(Vec3::new(share.x * size_m.x, -share.y * size_m.y, 0.0));
+    move_right_hand_to(&mut app, button + Vec3::Z * 0.1);
+    app.update();
+    let pointed = app.world().resource::<PanelPointer>().0;
+    assert!(pointed.is_some_and(|(_, at, _)| at.distance(button) < 1e-3), "the ray is on the button: {pointed:?}");
+    assert_eq!(*app.world().resource::<Step>(), Step::Import);
+    mouse_button(&mut app, MouseButton::Left, true);
+    mouse_button(&mut app, MouseButton::Left, false);
+    for _ in 0..3 {
+        app.update();
+    }
+    assert_eq!(*app.world().resource::<Step>(), Step::Connectedness, "the click went to the panel's button");
 }
 
 /// What a session leaves: the model, its history and the workspace.

@@ -9,7 +9,7 @@ mod widgets;
 use bevy::prelude::*;
 use bevy_egui::EguiPrimaryContextPass;
 
-pub(super) fn plugin(app: &mut App) {
+pub fn plugin(app: &mut App) {
     crate::third_party::egui::plugin(app);
     app.add_systems(
         EguiPrimaryContextPass,
