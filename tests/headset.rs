@@ -8,6 +8,12 @@
 //! world, draws a strut, takes it back with the stick, grabs the workspace with both hands, lets
 //! the model go in the balance test, and opens a 70,000-triangle model, saying how many frames
 //! were submitted while it opened and was analysed and the longest gap between two.
+//!
+//! The session is recorded (`--record`); once it is over, the recording is replayed into the
+//! simulator, headless, on another copy of the sample, and must leave the same model, history and
+//! workspace as the session did before the balance test.
+
+mod common;
 
 use bevy::camera::RenderTarget;
 use bevy::prelude::*;
@@ -18,16 +24,23 @@ use printready::editing::tools::gesture::{Gesture, Tool};
 use printready::input::controller::{Controller, ControllerSystems, Hand};
 use printready::input::headset::{HeadsetSession, ReadHeadset};
 use printready::input::mouse::MouseController;
+use printready::input::recording::{self, Replay};
+use printready::input::simulator;
 use printready::model::current::CurrentModel;
 use printready::model::load::OpenModel;
 use printready::model::placement::{ModelPlacement, Workspace};
+use printready::model::room::PlayArea;
 use printready::steps::balance::simulation::{Fall, Simulate, Start};
 use printready::steps::gate::GoTo;
 use printready::steps::step::Step;
 use printready::view::background_work::BackgroundWork;
 use printready::view::grab::two_hand_grab;
 use printready::view::world_panel::{PANEL_PIXELS, PanelPointer, WorldPanel};
+use printready_core::Model;
+use printready_core::edit::corrections::History;
+use std::path::Path;
 use std::process::ExitCode;
+use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Where Monado's simulated controllers are held.
@@ -55,6 +68,7 @@ fn main() -> ExitCode {
         let bundled = printready::sample_model_path().with_file_name(name);
         std::fs::copy(bundled, folder.path().join(name)).expect("the sample copied");
     }
+    let recording = folder.path().join("headset.jsonl");
     let mut app = App::new();
     app.add_plugins(AppPlugin {
         model: folder.path().join("seesaw.obj"),
@@ -69,15 +83,24 @@ fn main() -> ExitCode {
         simulator: false,
         inspector: false,
         demo: None,
-        record: None,
+        record: Some(recording.clone()),
         replay: None,
     })
     .add_systems(Update, rehearse.in_set(ControllerSystems::Read).after(ReadHeadset));
-    match app.run() {
-        AppExit::Success if REHEARSED.load(Ordering::Relaxed) => {
-            println!("headset test passed");
-            ExitCode::SUCCESS
-        }
+    let exit = app.run();
+    // The app, and with it the recording's file, closed.
+    drop(app);
+    match exit {
+        AppExit::Success if REHEARSED.load(Ordering::Relaxed) => match replay_in_the_simulator(&recording) {
+            Ok(()) => {
+                println!("headset test passed");
+                ExitCode::SUCCESS
+            }
+            Err(why) => {
+                eprintln!("headset test failed: {why}");
+                ExitCode::FAILURE
+            }
+        },
         AppExit::Success => {
             eprintln!("headset test failed: the app closed before the rehearsal finished");
             ExitCode::FAILURE
@@ -88,6 +111,53 @@ fn main() -> ExitCode {
 
 /// Set when the rehearsal's last part is done: only then did the test pass.
 static REHEARSED: AtomicBool = AtomicBool::new(false);
+
+/// What the session left before the balance test: the model, its history, the workspace, and the
+/// play area the runtime gave (the workspace's start size fits it).
+struct Outcome {
+    model: Model,
+    history: History,
+    workspace: Transform,
+    play_area: PlayArea,
+}
+
+static RECORDED: Mutex<Option<Outcome>> = Mutex::new(None);
+
+/// Replays the session's recording into the simulator, headless, at about the headset's pace (the
+/// edits are made in the background, a few frames each), on a fresh copy of the sample with the
+/// strut tool the rehearsal picked; the same outcome or what differs.
+fn replay_in_the_simulator(recording: &Path) -> Result<(), String> {
+    let frames = recording::read(&std::fs::read_to_string(recording).map_err(|e| e.to_string())?)
+        .map_err(|e| format!("the recording: {e}"))?;
+    std::fs::copy(recording, "target/xr-headset-recording.jsonl").map_err(|e| e.to_string())?;
+    let recorded = RECORDED.lock().unwrap().take().ok_or("nothing recorded before the balance test")?;
+    let count = frames.len();
+    let mut app = common::create_app(printready::sample_model_path());
+    app.add_plugins((bevy::input::InputPlugin, simulator::plugin, printready::model::room::plugin))
+        .insert_resource(recorded.play_area)
+        .insert_resource(Replay::new(frames));
+    *app.world_mut().resource_mut::<Tool>() = Tool::Strut;
+    common::run_until_loaded(&mut app);
+    while !app.world().resource::<Replay>().done() {
+        app.update();
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    common::run_until_idle(&mut app);
+    let world = app.world();
+    let (model, history) = (world.resource::<CurrentModel>().model(), &world.resource::<Corrections>().history);
+    let workspace = world.resource::<Workspace>().0;
+    if (model, history) != (&recorded.model, &recorded.history) {
+        return Err(format!("the replay's model and history differ: {history:?}, recorded {:?}", recorded.history));
+    }
+    let near = workspace.translation.distance(recorded.workspace.translation) < 1e-4
+        && workspace.scale.distance(recorded.workspace.scale) < 1e-4
+        && workspace.rotation.angle_between(recorded.workspace.rotation) < 1e-3;
+    if !near {
+        return Err(format!("the replay left the workspace at {workspace:?}, the session at {:?}", recorded.workspace));
+    }
+    println!("the session's {count} recorded frames replayed in the simulator: the same model, history and workspace");
+    Ok(())
+}
 
 /// The rehearsal's parts, in order.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -129,6 +199,7 @@ struct Stage<'w, 's> {
     step: Res<'w, Step>,
     tool: ResMut<'w, Tool>,
     workspace: Res<'w, Workspace>,
+    play_area: Res<'w, PlayArea>,
     running: BackgroundWork<'w>,
     steps: MessageWriter<'w, GoTo>,
     simulate: MessageWriter<'w, Simulate>,
@@ -291,6 +362,12 @@ fn rehearse(
         Part::TestTheBalance => {
             // The balance test, as its buttons on the panel ask: the seesaw let go on the table.
             if frame == 0 {
+                *RECORDED.lock().unwrap() = Some(Outcome {
+                    model: stage.current.as_ref().expect("a model").model().clone(),
+                    history: stage.corrections.history.clone(),
+                    workspace: stage.workspace.0,
+                    play_area: *stage.play_area,
+                });
                 stage.steps.write(GoTo(Step::Balance));
             } else if frame == 1 {
                 stage.simulate.write(Simulate::Start(Start::Upright));

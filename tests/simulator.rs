@@ -18,9 +18,9 @@ use printready::model::current::CurrentModel;
 use printready::model::placement::Workspace;
 use printready::model::room;
 use printready::steps::step::Step;
+use printready::view::grab::two_hand_grab;
 use printready::view::panel;
 use printready::view::world_panel::{self, PANEL_PIXELS, PanelPointer, WorldPanel};
-use printready::view::grab::two_hand_grab;
 use printready_core::edit::corrections::Correction;
 
 /// The headless app with the simulator and Bevy's input, on the sample.
@@ -158,9 +158,12 @@ fn the_right_hand_aimed_at_the_world_panel_clicks_its_step_button() {
             exit_condition: bevy::window::ExitCondition::DontExit,
             ..default()
         };
-        app.init_asset::<Image>()
-            .init_asset::<bevy::shader::Shader>()
-            .add_plugins((no_window, room::plugin, panel::plugin, world_panel::plugin));
+        app.init_asset::<Image>().init_asset::<bevy::shader::Shader>().add_plugins((
+            no_window,
+            room::plugin,
+            panel::plugin,
+            world_panel::plugin,
+        ));
     });
     run_until_idle(&mut app);
     let world = app.world_mut();
