@@ -604,15 +604,20 @@ fn create_app_with_physics(source: PathBuf) -> App {
     app
 }
 
-/// Lets the model go from the balance step and runs three simulated seconds.
-fn drop_for_three_seconds(app: &mut App, start: Start) -> (bool, f32) {
+/// Lets the model go from the balance step and runs until it comes to rest, at least three and at
+/// most ten simulated seconds.
+fn drop_until_at_rest(app: &mut App, start: Start) -> (bool, f32) {
     run_until_idle(app);
     app.world_mut().write_message(GoTo(Step::Balance));
     app.world_mut().write_message(Simulate::Start(start));
     // Let go once its hull is worked out in the background.
     run_until_idle(app);
-    for _ in 0..(3.0 / simulation::FIXED_STEP_S) as usize {
+    for frame in 0..(10.0 / simulation::FIXED_STEP_S) as usize {
         app.update();
+        let at_rest = app.world().resource::<Fall>().rest_seconds().is_some();
+        if at_rest && frame as f32 * simulation::FIXED_STEP_S >= 3.0 {
+            break;
+        }
     }
     let fall = app.world().resource::<Fall>();
     (fall.fell(), fall.tilt_deg)
@@ -621,7 +626,7 @@ fn drop_for_three_seconds(app: &mut App, start: Start) -> (bool, f32) {
 #[test]
 fn rapier_tips_an_unbalanced_model_and_closing_puts_it_back_without_a_new_analysis() {
     let mut app = create_app_with_physics(asset("leaning-tower.obj"));
-    let (fell, tilt) = drop_for_three_seconds(&mut app, Start::Upright);
+    let (fell, tilt) = drop_until_at_rest(&mut app, Start::Upright);
     assert!(fell && tilt > 45.0, "the tower lies down: {tilt} degrees");
     let world = app.world_mut();
     let shown = *world.query_filtered::<&Transform, With<ModelView>>().single(world).unwrap();
@@ -643,7 +648,7 @@ fn rapier_tips_an_unbalanced_model_and_closing_puts_it_back_without_a_new_analys
 fn rapier_leaves_a_balanced_model_standing_even_after_a_nudge() {
     for start in [Start::Upright, Start::Nudged] {
         let mut app = create_app_with_physics(printready::sample_model_path());
-        let (fell, tilt) = drop_for_three_seconds(&mut app, start);
+        let (fell, tilt) = drop_until_at_rest(&mut app, start);
         assert!(!fell && tilt < 1.0, "{start:?}: {tilt} degrees");
     }
 }

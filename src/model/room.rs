@@ -429,6 +429,8 @@ mod tests {
         let mut room = Room::default();
         room.table.height_m = -1.0;
         assert_eq!(room.check().unwrap_err(), "Table.height_m must be between 0.3 and 1.5, not -1");
+        room.table.height_m = 3.0;
+        assert_eq!(room.check().unwrap_err(), "Table.height_m must be between 0.3 and 1.5, not 3");
         let mut room = Room::default();
         room.panel.facing_m = room.panel.centre_m;
         assert!(room.check().unwrap_err().starts_with("PanelPlace.facing_m"));

@@ -18,7 +18,7 @@ use bevy::ecs::component::ComponentId;
 use bevy::ecs::resource::IsResource;
 use bevy::ecs::schedule::ScheduleLabel;
 use bevy::prelude::*;
-use bevy::reflect::{PartialReflect, ReflectMut, TypeRegistry};
+use bevy::reflect::{PartialReflect, ReflectMut, TypeRegistration, TypeRegistry};
 use bevy_egui::{EguiContext, EguiSchedule, egui};
 
 pub fn plugin(app: &mut App) {
@@ -111,28 +111,10 @@ fn analyses(ui: &mut egui::Ui, world: &mut World) {
 /// Every entity with a component of the app's (`resources`: those holding a resource, which Bevy
 /// keeps on entities of their own), with all its reflected components, changeable.
 fn entities(ui: &mut egui::Ui, world: &mut World, registry: &TypeRegistry, resources: bool) {
-    let reflected = |world: &World, id: ComponentId| {
-        let type_id = world.components().get_info(id)?.type_id()?;
-        let registration = registry.get(type_id)?;
-        registration.data::<ReflectComponent>().map(|reflect| (registration, reflect))
-    };
-    let mut shown: Vec<(Entity, String, Vec<ComponentId>)> = Vec::new();
-    for entity in world.iter_entities().filter(|e| e.contains::<IsResource>() == resources) {
-        let ids: Vec<ComponentId> = entity.archetype().components().to_vec();
-        let ours = ids.iter().filter_map(|&id| reflected(world, id)).find_map(|(registration, _)| {
-            let path = registration.type_info().type_path_table();
-            path.path().starts_with(APP_TYPES).then(|| path.short_path().to_owned())
-        });
-        if let Some(ours) = ours {
-            let name = entity.get::<Name>().map_or(ours, |name| name.to_string());
-            shown.push((entity.id(), name, ids));
-        }
-    }
-    shown.sort_by(|a, b| a.1.cmp(&b.1));
-    for (entity, name, ids) in shown {
+    for (entity, name, ids) in listed(world, registry, resources) {
         ui.collapsing(format!("{name} ({entity})"), |ui| {
             for id in ids {
-                let Some((registration, reflect)) = reflected(world, id) else { continue };
+                let Some((registration, reflect)) = reflected(world, registry, id) else { continue };
                 let path = registration.type_info().type_path_table();
                 if resources && !path.path().starts_with(APP_TYPES) {
                     continue;
@@ -146,6 +128,35 @@ fn entities(ui: &mut egui::Ui, world: &mut World, registry: &TypeRegistry, resou
             }
         });
     }
+}
+
+/// The entities the inspector lists, by name (its `Name`, else its first component of the app's),
+/// each with its components.
+fn listed(world: &World, registry: &TypeRegistry, resources: bool) -> Vec<(Entity, String, Vec<ComponentId>)> {
+    let mut shown = Vec::new();
+    for entity in world.iter_entities().filter(|e| e.contains::<IsResource>() == resources) {
+        let ids: Vec<ComponentId> = entity.archetype().components().to_vec();
+        let ours = ids.iter().filter_map(|&id| reflected(world, registry, id)).find_map(|(registration, _)| {
+            let path = registration.type_info().type_path_table();
+            path.path().starts_with(APP_TYPES).then(|| path.short_path().to_owned())
+        });
+        if let Some(ours) = ours {
+            let name = entity.get::<Name>().map_or(ours, |name| name.to_string());
+            shown.push((entity.id(), name, ids));
+        }
+    }
+    shown.sort_by(|a, b| a.1.cmp(&b.1));
+    shown
+}
+
+/// A component's type and its reflection, if it is reflected.
+fn reflected<'r>(
+    world: &World,
+    registry: &'r TypeRegistry,
+    id: ComponentId,
+) -> Option<(&'r TypeRegistration, &'r ReflectComponent)> {
+    let registration = registry.get(world.components().get_info(id)?.type_id()?)?;
+    registration.data::<ReflectComponent>().map(|reflect| (registration, reflect))
 }
 
 /// A widget for `value` and, within, one for each of its fields; whether it was changed.
@@ -245,4 +256,76 @@ fn edit_rotation(ui: &mut egui::Ui, rotation: &mut Quat) -> bool {
         *rotation = Quat::from_euler(EulerRot::YXZ, y, x, z);
     }
     changed
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One frame of egui with `events`, `edit` on `value` at the top left; whether it changed it,
+    /// and where its widget starts.
+    fn frame(context: &egui::Context, events: Vec<egui::Event>, value: &mut dyn PartialReflect) -> (bool, egui::Pos2) {
+        let input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(400.0, 300.0))),
+            events,
+            ..default()
+        };
+        let (mut changed, mut at) = (false, egui::Pos2::ZERO);
+        let mut output = context.run_ui(input, |ui| {
+            at = ui.cursor().min;
+            changed = edit(ui, value);
+        });
+        // No renderer takes the font textures.
+        output.textures_delta.clear();
+        (changed, at)
+    }
+
+    fn button(pos: egui::Pos2, pressed: bool) -> egui::Event {
+        egui::Event::PointerButton { pos, button: egui::PointerButton::Primary, pressed, modifiers: default() }
+    }
+
+    #[test]
+    fn the_inspector_lists_the_hands_the_head_the_room_and_the_apps_resources() {
+        let mut app = crate::headless_app(None);
+        app.add_plugins((crate::input::simulator::plugin, crate::model::room::plugin, crate::view::room::plugin));
+        app.update();
+        app.update();
+        let registry = app.world().resource::<AppTypeRegistry>().clone();
+        let names = |resources| -> Vec<String> {
+            listed(app.world(), &registry.read(), resources).into_iter().map(|(_, name, _)| name).collect()
+        };
+        let entities = names(false);
+        for name in ["head", "left hand", "right hand", "table", "floor", "light"] {
+            assert!(entities.iter().any(|n| n == name), "{name} in {entities:?}");
+        }
+        let resources = names(true);
+        for name in ["Workspace", "Room", "Steered", "PlayArea"] {
+            assert!(resources.iter().any(|n| n == name), "{name} in {resources:?}");
+        }
+    }
+
+    #[test]
+    fn a_switch_clicked_in_the_inspector_is_changed() {
+        let context = egui::Context::default();
+        let mut switch = false;
+        let (_, at) = frame(&context, vec![], &mut switch);
+        let on = at + egui::vec2(8.0, 8.0);
+        frame(&context, vec![egui::Event::PointerMoved(on), button(on, true)], &mut switch);
+        let (changed, _) = frame(&context, vec![button(on, false)], &mut switch);
+        assert!(changed && switch);
+    }
+
+    #[test]
+    fn a_number_dragged_in_the_inspector_is_changed() {
+        let context = egui::Context::default();
+        let mut number = 1.0_f32;
+        let (_, at) = frame(&context, vec![], &mut number);
+        let on = at + egui::vec2(10.0, 8.0);
+        frame(&context, vec![egui::Event::PointerMoved(on), button(on, true)], &mut number);
+        let dragged = on + egui::vec2(50.0, 0.0);
+        let (changed, _) = frame(&context, vec![egui::Event::PointerMoved(dragged)], &mut number);
+        frame(&context, vec![button(dragged, false)], &mut number);
+        // Fifty points right at the inspector's 0.01 a point.
+        assert!(changed && (number - 1.5).abs() < 1e-4, "{number}");
+    }
 }

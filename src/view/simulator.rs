@@ -81,3 +81,19 @@ fn draw_hands(steered: Res<Steered>, hands: Query<(&Controller, &Transform), Wit
         gizmos.line(at.translation, at.translation + at.forward() * POINTING_M, colour);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::text::lang::Language;
+
+    #[test]
+    fn the_legend_names_the_hands_picked_every_key_and_the_room_files_problem() {
+        let t = Texts::of(Language::Nl);
+        let legend = legend_text(&t, Steered::Both, Some("scenes/headset.scn.ron: 3:1: expected ','"));
+        assert!(legend.starts_with("Simulator: beide handen gekozen\n"), "{legend}");
+        assert!(LEGEND.iter().all(|key| legend.contains(t.get(key))), "{legend}");
+        assert!(legend.ends_with("\n\nscenes/headset.scn.ron: 3:1: expected ','"), "{legend}");
+        assert!(!legend_text(&t, Steered::Right, None).contains("scn.ron"));
+    }
+}
