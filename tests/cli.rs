@@ -97,6 +97,31 @@ fn check_suggest_lists_fixes_in_the_schema() {
 }
 
 #[test]
+fn check_timings_gives_each_stage_and_the_peak_memory_on_stderr_and_leaves_the_report_alone() {
+    let plain = printready(&["check", "--json", "--suggest", &sample()]);
+    let timed = printready(&["check", "--json", "--suggest", "--timings", &sample()]);
+    assert_eq!(timed.status.code(), Some(0));
+    assert_eq!(stdout_json(&timed), stdout_json(&plain), "the same report");
+    let stderr = String::from_utf8_lossy(&timed.stderr);
+    assert!(stderr.contains("seesaw.obj: ") && stderr.contains(" s in all, peak memory "), "{stderr}");
+    for stage in [
+        "read",
+        "weld and clean",
+        "solid",
+        "connectedness",
+        "balance",
+        "thickness",
+        "sections",
+        "section loads",
+        "thesis baseline",
+        "suggestions",
+    ] {
+        assert!(stderr.lines().any(|l| l.trim_start().starts_with(stage) && l.ends_with(" s")), "{stage}: {stderr}");
+    }
+    assert!(plain.stderr.is_empty(), "no timings unless asked: {}", String::from_utf8_lossy(&plain.stderr));
+}
+
+#[test]
 fn fix_auto_makes_the_test_models_printable() {
     let dir = tempfile::tempdir().unwrap();
     // The roof's shortest strut joins it at one corner, where it would snap in a drop: a thicker

@@ -1,12 +1,15 @@
 //! `printready check MODEL...`: every analysis of each model, as a few lines for a person or one
-//! JSON document (`--json`), with the suggested fixes (`--suggest`).
+//! JSON document (`--json`), with the suggested fixes (`--suggest`), and where the time went
+//! (`--timings`, on stderr).
 
 use super::{ERROR, ModelOptions, OK, REJECTED, display};
 use crate::text::summary;
 use clap::Args;
 use printready_core::io::import::load_path;
 use printready_core::report::{CheckReport, ModelReport};
+use printready_core::timing;
 use std::path::PathBuf;
+use std::time::{Duration, Instant};
 
 #[derive(Args, Debug)]
 pub struct CheckArgs {
@@ -18,6 +21,9 @@ pub struct CheckArgs {
     /// List the suggested fixes for what is rejected.
     #[arg(long)]
     pub suggest: bool,
+    /// Print to stderr, per model, the time of each stage of the check and the peak memory.
+    #[arg(long)]
+    pub timings: bool,
     #[command(flatten)]
     pub options: ModelOptions,
 }
@@ -28,11 +34,21 @@ pub(super) fn run(args: &CheckArgs) -> Result<u8, String> {
         .models
         .iter()
         .map(|path| {
-            let loaded = load_path(path, &args.options.import());
-            let mut report = ModelReport::new(&display(path), &loaded, &profile);
-            if let (true, Ok(loaded)) = (args.suggest, &loaded) {
-                report.add_suggestions(loaded, &profile);
+            let check = || {
+                let loaded = load_path(path, &args.options.import());
+                let mut report = ModelReport::new(&display(path), &loaded, &profile);
+                if let (true, Ok(loaded)) = (args.suggest, &loaded) {
+                    report.add_suggestions(loaded, &profile);
+                }
+                report
+            };
+            if !args.timings {
+                return check();
             }
+            reset_peak_memory();
+            let start = Instant::now();
+            let (report, stages) = timing::recording(check);
+            eprint!("{}", timings_table(&report.file, start.elapsed(), &stages, peak_memory_mb()));
             report
         })
         .collect();
@@ -55,4 +71,65 @@ pub(super) fn run(args: &CheckArgs) -> Result<u8, String> {
         }
     }
     Ok(status)
+}
+
+/// The stages of a check, in the order they run; the strength analysis's thickness, sections with
+/// their loads and the thesis's baseline run at once.
+const STAGES: [&str; 10] = [
+    "read",
+    "weld and clean",
+    "solid",
+    "connectedness",
+    "balance",
+    "thickness",
+    "sections",
+    "section loads",
+    "thesis baseline",
+    "suggestions",
+];
+
+/// A model's timings: the whole check, each stage (summed where it ran in several pieces), the
+/// peak memory.
+fn timings_table(file: &str, total: Duration, stages: &[(&str, Duration)], peak_mb: Option<f64>) -> String {
+    let peak = peak_mb.map_or_else(|| "peak memory not known here".to_owned(), |mb| format!("peak memory {mb:.0} MB"));
+    let mut table = format!("{file}: {:.3} s in all, {peak}\n", total.as_secs_f64());
+    for name in STAGES {
+        let times: Vec<Duration> = stages.iter().filter(|(stage, _)| *stage == name).map(|(_, t)| *t).collect();
+        if !times.is_empty() {
+            table += &format!("  {name:<16} {:>8.3} s\n", times.iter().sum::<Duration>().as_secs_f64());
+        }
+    }
+    table + "  (thickness, sections with their loads and the thesis baseline run at the same time)\n"
+}
+
+/// Starts the process's peak memory afresh, so the next reading is one model's (Linux).
+fn reset_peak_memory() {
+    // Writing 5 to clear_refs resets the peak resident size (Linux 4.0 on); elsewhere nothing.
+    let _ = std::fs::write("/proc/self/clear_refs", "5");
+}
+
+/// The process's peak resident memory since the last reset, in megabytes (Linux).
+fn peak_memory_mb() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|line| line.starts_with("VmHWM:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_timings_table_sums_each_stage_in_the_order_they_run() {
+        let ms = Duration::from_millis;
+        let stages = [("solid", ms(20)), ("read", ms(5)), ("sections", ms(10)), ("sections", ms(15))];
+        let table = timings_table("seesaw.obj", ms(60), &stages, Some(42.4));
+        let lines: Vec<&str> = table.lines().collect();
+        assert_eq!(lines[0], "seesaw.obj: 0.060 s in all, peak memory 42 MB");
+        assert_eq!(lines[1], "  read                0.005 s");
+        assert_eq!(lines[2], "  solid               0.020 s");
+        assert_eq!(lines[3], "  sections            0.025 s");
+        assert_eq!(lines.len(), 5);
+    }
 }

@@ -4,6 +4,7 @@
 //! controllers without knowing their source.
 
 pub mod controller;
+pub mod desk;
 pub mod headset;
 pub mod mouse;
 pub mod recording;

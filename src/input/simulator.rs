@@ -10,8 +10,7 @@
 //! the left mouse button is their trigger, G their grip, Z and X push their stick left and right.
 
 use super::controller::{Controller, ControllerSystems, Hand};
-use bevy::ecs::system::SystemParam;
-use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll};
+use super::desk::{Desk, DeskTaken};
 use bevy::prelude::*;
 
 pub fn plugin(app: &mut App) {
@@ -106,53 +105,6 @@ fn spawn_head_and_hands(mut commands: Commands) {
             Controller { hand, ..default() },
             Transform::from_translation(at).looking_to(Vec3::NEG_Z, Vec3::Y),
         ));
-    }
-}
-
-/// Whether a window drawn on the desktop itself (the inspector) has the mouse or the keyboard
-/// this frame: the simulator leaves them to it.
-#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct DeskTaken {
-    pub pointer: bool,
-    pub keyboard: bool,
-}
-
-/// The keyboard and the mouse, where there are any (a headless test adds them), unless taken.
-#[derive(SystemParam)]
-struct Desk<'w> {
-    keys: Option<Res<'w, ButtonInput<KeyCode>>>,
-    buttons: Option<Res<'w, ButtonInput<MouseButton>>>,
-    motion: Option<Res<'w, AccumulatedMouseMotion>>,
-    scroll: Option<Res<'w, AccumulatedMouseScroll>>,
-    taken: Res<'w, DeskTaken>,
-}
-
-impl Desk<'_> {
-    fn keys(&self) -> Option<&ButtonInput<KeyCode>> {
-        self.keys.as_deref().filter(|_| !self.taken.keyboard)
-    }
-
-    fn held(&self, key: KeyCode) -> bool {
-        self.keys().is_some_and(|k| k.pressed(key))
-    }
-
-    /// -1, 0 or 1: `minus` or `plus` held.
-    fn axis(&self, minus: KeyCode, plus: KeyCode) -> f32 {
-        f32::from(u8::from(self.held(plus))) - f32::from(u8::from(self.held(minus)))
-    }
-
-    fn clicked(&self, button: MouseButton) -> bool {
-        !self.taken.pointer && self.buttons.as_ref().is_some_and(|b| b.pressed(button))
-    }
-
-    /// The mouse's motion this frame, in pixels.
-    fn motion(&self) -> Vec2 {
-        self.motion.as_ref().filter(|_| !self.taken.pointer).map_or(Vec2::ZERO, |m| m.delta)
-    }
-
-    /// The wheel's turn this frame, in lines.
-    fn wheel(&self) -> f32 {
-        self.scroll.as_ref().filter(|_| !self.taken.pointer).map_or(0.0, |s| s.delta.y)
     }
 }
 

@@ -5,6 +5,7 @@
 //! without any starts the demo again from the first model. A print saved in the demo goes to the
 //! temporary folder, so nothing but the autosave is written beside the visitors' files.
 
+use crate::input::desk::Desk;
 use crate::model::current::CurrentModel;
 use crate::model::load::{LoadStatus, OpenModel};
 use crate::palette;
@@ -14,8 +15,6 @@ use crate::steps::export::PrintFolder;
 use crate::steps::gate::{GoTo, Verdicts};
 use crate::steps::step::Step;
 use crate::text::lang::Texts;
-use bevy::ecs::system::SystemParam;
-use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll};
 use bevy::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -130,28 +129,9 @@ fn hide_banner_for_visitors(demo: Res<Demo>, mut banners: Query<&mut Visibility,
     }
 }
 
-/// The keyboard and the mouse, where there are any.
-#[derive(SystemParam)]
-struct Visitor<'w> {
-    keys: Option<Res<'w, ButtonInput<KeyCode>>>,
-    buttons: Option<Res<'w, ButtonInput<MouseButton>>>,
-    motion: Option<Res<'w, AccumulatedMouseMotion>>,
-    scroll: Option<Res<'w, AccumulatedMouseScroll>>,
-}
-
-impl Visitor<'_> {
-    /// Whether a key or a button was pressed, the mouse moved or the wheel turned this frame.
-    fn gave_input(&self) -> bool {
-        self.keys.as_ref().is_some_and(|k| k.get_pressed().next().is_some())
-            || self.buttons.as_ref().is_some_and(|b| b.get_pressed().next().is_some())
-            || self.motion.as_ref().is_some_and(|m| m.delta != Vec2::ZERO)
-            || self.scroll.as_ref().is_some_and(|s| s.delta != Vec2::ZERO)
-    }
-}
-
-fn notice_visitor(visitor: Visitor, time: Res<Time>, demo: Option<ResMut<Demo>>) {
+fn notice_visitor(desk: Desk, time: Res<Time>, demo: Option<ResMut<Demo>>) {
     if let Some(mut demo) = demo
-        && visitor.gave_input()
+        && desk.gave_input()
     {
         let now = time.elapsed_secs();
         if !matches!(demo.stage, Stage::Visitor { .. }) {

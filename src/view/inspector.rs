@@ -6,7 +6,7 @@
 //! with bevy_egui 0.42 (0.37 is built on bevy_egui 0.40, 0.38 on Bevy 0.20), so this is a small one
 //! on Bevy's reflection, drawn in the window's own egui context.
 
-use crate::input::simulator::DeskTaken;
+use crate::input::desk::DeskTaken;
 use crate::model::current::{CurrentModel, Profile};
 use crate::model::placement::ModelPlacement;
 use crate::steps::balance::analysis::BalanceAnalysis;

@@ -28,6 +28,7 @@ pub mod parallel;
 pub mod profile;
 pub mod report;
 pub mod spatial;
+pub mod timing;
 pub mod volume;
 
 pub use mesh::model::Model;

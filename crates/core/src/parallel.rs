@@ -30,6 +30,17 @@ pub fn with_threads<R>(threads: usize, work: impl FnOnce() -> R) -> R {
     result
 }
 
+/// `work`, to run on a thread this one starts as it would here: with the threads
+/// [`with_threads`] allows (a spread inside a spread shares this one's), in this thread's timing
+/// recording.
+pub fn carried<R>(work: impl FnOnce() -> R + Send) -> impl FnOnce() -> R + Send {
+    let (threads, recording) = (THREADS.get(), crate::timing::current());
+    move || {
+        THREADS.set(threads);
+        crate::timing::with(recording, work)
+    }
+}
+
 /// `f` of every item, in order, computed on as many threads as there are cores (or as
 /// [`with_threads`] allows); each thread takes the next item when it is done with one, so
 /// uneven items still keep every core busy.
@@ -44,9 +55,7 @@ pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> 
     std::thread::scope(|scope| {
         let workers: Vec<_> = (0..threads)
             .map(|_| {
-                scope.spawn(|| {
-                    // A spread inside a spread shares this one's threads.
-                    THREADS.set(cap);
+                scope.spawn(carried(|| {
                     let mut done = Vec::new();
                     loop {
                         let i = next.fetch_add(1, Ordering::Relaxed);
@@ -54,7 +63,7 @@ pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> 
                         done.push((i, f(item)));
                     }
                     done
-                })
+                }))
             })
             .collect();
         for worker in workers {

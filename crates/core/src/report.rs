@@ -8,6 +8,7 @@ use crate::edit::suggestions::{self, Suggestion};
 use crate::io::import::{ImportError, Loaded};
 use crate::mesh::model::{Cleanup, Model};
 use crate::profile::PrintProfile;
+use crate::timing::stage;
 use crate::volume::solid::Solid;
 use serde::Serialize;
 
@@ -87,10 +88,12 @@ impl ModelReport {
     pub fn new(file: &str, loaded: &Result<Loaded, ImportError>, profile: &PrintProfile) -> Self {
         match loaded {
             Ok(loaded) => {
-                let solid = Solid::build(&loaded.model, profile);
-                let connectedness = connectedness::analyse(&loaded.model, &solid, profile);
-                let balance = balance::analyse(&loaded.model, &solid, profile);
-                let strength = strength::analyse(&loaded.model, &solid, profile);
+                let model = &loaded.model;
+                let solid = stage("solid", || Solid::build(model, profile));
+                let connectedness = stage("connectedness", || connectedness::analyse(model, &solid, profile));
+                let balance = stage("balance", || balance::analyse(model, &solid, profile));
+                // Its parts time themselves: they run at once.
+                let strength = strength::analyse(model, &solid, profile);
                 ModelReport {
                     file: file.to_owned(),
                     model: Some(ModelFacts::new(&loaded.model, profile)),
@@ -129,7 +132,7 @@ impl ModelReport {
         let (Some(c), Some(b), Some(s)) = (&self.connectedness, &self.balance, &self.strength) else { return };
         let model = &loaded.model;
         let scale = model.print_scale(profile.target_size_mm);
-        let list = suggestions::suggest(model, c, b, s, profile)
+        let list = stage("suggestions", || suggestions::suggest(model, c, b, s, profile))
             .iter()
             .filter_map(|s| SuggestionReport::new(s, model, scale))
             .collect();

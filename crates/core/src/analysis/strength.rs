@@ -18,8 +18,10 @@
 use crate::analysis::thesis_weakness::{self, ThesisWeakness};
 use crate::mesh::model::Model;
 use crate::numbers::{round_point, round_significant, round_to};
+use crate::parallel;
 use crate::profile::PrintProfile;
 use crate::spatial::union_find::UnionFind;
+use crate::timing;
 use crate::volume::sections::{Cut, Region, Section, Side, Slicer, in_plane_axes};
 use crate::volume::solid::Solid;
 use crate::volume::thickness;
@@ -126,8 +128,11 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength
     // The three parts at once: each spreads over the cores, and together they leave none idle
     // while one of them finishes its last task.
     let (thesis, field, mut loads) = std::thread::scope(|scope| {
-        let thesis = scope.spawn(|| thesis_weakness::analyse(model));
-        let field = scope.spawn(|| thickness::measure(model, profile));
+        // Started as this thread's work would be: on the threads it may use, its stages timed.
+        let thesis =
+            scope.spawn(parallel::carried(|| timing::stage("thesis baseline", || thesis_weakness::analyse(model))));
+        let field =
+            scope.spawn(parallel::carried(|| timing::stage("thickness", || thickness::measure(model, profile))));
         let loads = section_loads(model, solid, profile);
         let thesis = thesis.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
         let field = field.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
@@ -188,15 +193,30 @@ fn weak_section(load: &SectionLoad, model: &Model) -> WeakSection {
 pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> Vec<SectionLoad> {
     let positions: Vec<DVec3> = model.positions.iter().map(|p| *p * solid.scale).collect();
     let triangles = model.solid_triangles();
-    let slicer = Slicer::new(&positions, &triangles);
-    let grid = MassGrid::new(solid, profile, positions.iter().map(|p| p.y).fold(f64::INFINITY, f64::min));
     let step = ((profile.section_spacing_mm / solid.cell_mm).round() as usize).max(1);
-    let offset = |axis: usize, k: usize| solid.origin[axis] + k as f64 * solid.cell_mm;
+    let slicer = timing::stage("sections", || Slicer::new(&positions, &triangles));
     // The first pass's cuts, once per axis: looking the other way differs only where a vertex
     // lies on the plane.
-    let first_pass = crate::parallel::map(&[0, 1, 2], |&axis| {
+    let first_pass = timing::stage("sections", || first_pass_cuts(&slicer, solid, step));
+    timing::stage("section loads", || {
+        let grid = MassGrid::new(solid, profile, positions.iter().map(|p| p.y).fold(f64::INFINITY, f64::min));
+        loads_of_cuts(&slicer, &first_pass, &grid, solid, profile, step)
+    })
+}
+
+/// One axis's first pass: the cell boundaries cut, and their sections looking up and down.
+type FirstPass = (Vec<usize>, Vec<Section>, Vec<Section>);
+
+/// Where cell boundary `k` along `axis` lies, in millimetres.
+fn boundary(solid: &Solid, axis: usize, k: usize) -> f64 {
+    solid.origin[axis] + k as f64 * solid.cell_mm
+}
+
+/// The first pass's cuts along each axis, every `step` cells, looking up (above) and down (below).
+fn first_pass_cuts(slicer: &Slicer, solid: &Solid, step: usize) -> Vec<FirstPass> {
+    parallel::map(&[0, 1, 2], |&axis| {
         let ks: Vec<usize> = (step / 2..solid.dims[axis]).step_by(step).filter(|&k| k > 0).collect();
-        let offsets: Vec<f64> = ks.iter().map(|&k| offset(axis, k)).collect();
+        let offsets: Vec<f64> = ks.iter().map(|&k| boundary(solid, axis, k)).collect();
         let above = slicer.sections(axis, &offsets, Side::Above);
         let mut below: Vec<Section> = above
             .iter()
@@ -208,15 +228,27 @@ pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> Ve
             below[i] = section;
         }
         (ks, above, below)
-    });
-    let runs = Runs::of(&grid);
+    })
+}
+
+/// The loads on the first pass's cuts, and on every cell boundary around the weakest of each axis
+/// and side.
+fn loads_of_cuts(
+    slicer: &Slicer,
+    first_pass: &[FirstPass],
+    grid: &MassGrid,
+    solid: &Solid,
+    profile: &PrintProfile,
+    step: usize,
+) -> Vec<SectionLoad> {
+    let runs = Runs::of(grid);
     let tasks: Vec<(usize, Side)> = (0..3).flat_map(|axis| [(axis, Side::Above), (axis, Side::Below)]).collect();
-    crate::parallel::map(&tasks, |&(axis, side)| {
+    parallel::map(&tasks, |&(axis, side)| {
         let pieces = PiecesBeyond::sweep(&runs[axis], side);
         let (ks, above, below) = &first_pass[axis];
         let sections = if side == Side::Above { above } else { below };
         let loads = |ks: &[usize], sections: &[Section]| -> Vec<(usize, SectionLoad)> {
-            ks.iter().zip(sections).flat_map(|(&k, section)| loads_on(section, k, &pieces, &grid, profile)).collect()
+            ks.iter().zip(sections).flat_map(|(&k, section)| loads_on(section, k, &pieces, grid, profile)).collect()
         };
         let mut found = loads(ks, sections);
         // Then every cell boundary around the weakest cut of the first pass.
@@ -224,7 +256,7 @@ pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> Ve
             let around: Vec<usize> = (k.saturating_sub(step - 1).max(1)..(k + step).min(solid.dims[axis]))
                 .filter(|j| !ks.contains(j))
                 .collect();
-            let offsets: Vec<f64> = around.iter().map(|&k| offset(axis, k)).collect();
+            let offsets: Vec<f64> = around.iter().map(|&k| boundary(solid, axis, k)).collect();
             found.extend(loads(&around, &slicer.sections(axis, &offsets, side)));
         }
         found.into_iter().map(|(_, l)| l).collect::<Vec<_>>()
@@ -415,7 +447,7 @@ impl Runs {
     /// The runs for each of the three axes. Runs go along x where the layers allow it (along y
     /// for layers across x), rows along the remaining axis.
     fn of(grid: &MassGrid) -> [Runs; 3] {
-        let [across_x, along_z] = crate::parallel::map(&[0, 2], |&axis| Runs::new(grid, axis))
+        let [across_x, along_z] = parallel::map(&[0, 2], |&axis| Runs::new(grid, axis))
             .try_into()
             .unwrap_or_else(|_| unreachable!("two axes, two results"));
         let across_y = along_z.regrouped(grid.solid.dims[1]);

@@ -99,7 +99,7 @@ impl std::error::Error for ImportError {}
 
 /// Reads a model file; sibling files (an OBJ's MTL) are looked up beside it.
 pub fn load_path(path: &Path, options: &ImportOptions) -> Result<Loaded, ImportError> {
-    load_file_bytes(&read_file(path)?, path, options)
+    load_file_bytes(&crate::timing::stage("read", || read_file(path))?, path, options)
 }
 
 /// Reads a model file as the triangle soup it holds, before welding and clean-up, in the file's
@@ -156,7 +156,8 @@ pub fn read_file_in_chunks(
 /// A model from the bytes [`read_file`] read of the file at `path`: sibling files (an OBJ's MTL)
 /// are looked up beside it. For a caller that needs the bytes too, without reading them twice.
 pub fn load_file_bytes(bytes: &[u8], path: &Path, options: &ImportOptions) -> Result<Loaded, ImportError> {
-    let (raw, format, warnings) = read_raw(bytes, format_of(path)?, path.parent())?;
+    let format = format_of(path)?;
+    let (raw, format, warnings) = crate::timing::stage("read", || read_raw(bytes, format, path.parent()))?;
     build(raw, format, warnings, options)
 }
 
@@ -191,7 +192,8 @@ fn read_raw(bytes: &[u8], format: Format, dir: Option<&Path>) -> Result<(RawMesh
 
 fn build(raw: RawMesh, format: Format, warnings: Vec<String>, options: &ImportOptions) -> Result<Loaded, ImportError> {
     let up = options.up.unwrap_or(format.default_up());
-    let model = Model::from_raw(raw, up).map_err(|e| ImportError::new(e.into()))?;
+    let model =
+        crate::timing::stage("weld and clean", || Model::from_raw(raw, up)).map_err(|e| ImportError::new(e.into()))?;
     if model.triangles.is_empty() {
         return Err(ImportError::new(Problem::AllZeroArea));
     }
