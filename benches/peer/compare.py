@@ -34,7 +34,7 @@ def seconds(command, runs):
 
 def triangles(printready, path):
     report = subprocess.run([printready, "check", "--json", path], capture_output=True, text=True, check=False)
-    return json.loads(report.stdout)["models"][0]["model"]["triangles_read"]
+    return json.loads(report.stdout)["models"][0]["model"]["triangles"]
 
 
 def main():

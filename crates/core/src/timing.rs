@@ -44,11 +44,12 @@ pub fn with<R>(recording: Option<Recording>, work: impl FnOnce() -> R) -> R {
     result
 }
 
-/// `work`, timed as `name` when this thread is recording.
+/// `work`, timed as `name` when this thread is recording. The stages inside it (the analyses the
+/// suggestions run again, say) are its time, not timed again.
 pub fn stage<R>(name: &'static str, work: impl FnOnce() -> R) -> R {
     let Some(recording) = current() else { return work() };
     let start = Instant::now();
-    let result = work();
+    let result = with(None, work);
     recording.0.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).push((name, start.elapsed()));
     result
 }
@@ -58,14 +59,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn stages_on_the_threads_a_recording_starts_are_recorded_and_none_outside_it() {
+    fn stages_on_the_threads_a_recording_starts_are_recorded_and_none_outside_it_or_within_another() {
         let outside = stage("outside", || 0);
         let (_, stages) = recording(|| {
             crate::parallel::map(&[1, 2, 3], |x| stage("on a thread", || x * 2));
-            stage("after", || outside)
+            stage("after", || stage("inside", || outside))
         });
         let names: Vec<&str> = stages.iter().map(|(name, _)| *name).collect();
-        assert_eq!(names, ["on a thread", "on a thread", "on a thread", "after"]);
+        assert_eq!(names, ["on a thread", "on a thread", "on a thread", "after"], "a stage within one is its time");
         assert!(current().is_none(), "the recording ends with its work");
     }
 }
