@@ -9,6 +9,7 @@
 //! "pose": {...}, "trigger": false, "grip": false, "stick": [x, y]}]}`, metres and the world's axes.
 
 use super::controller::{Controller, ControllerSystems, Hand};
+use super::mouse::MouseController;
 use super::simulator::SimulatedHead;
 use crate::model::load::Loading;
 use crate::model::placement::ModelPlacement;
@@ -166,16 +167,20 @@ fn record_frame(
     mut recorder: ResMut<Recorder>,
     (loading, placement): (Res<Loading>, Option<Res<ModelPlacement>>),
     head: Query<&Transform, With<SimulatedHead>>,
-    hands: Query<(&Controller, &Transform), Without<SimulatedHead>>,
+    hands: Query<(&Controller, &Transform, Has<MouseController>), Without<SimulatedHead>>,
     mut started: Local<bool>,
 ) {
     *started |= model_ready(&loading, placement.as_deref());
     if !*started {
         return;
     }
+    // The headset's or the simulator's hands where there are any; the mouse's controller (the
+    // window's, beside the headset) only on a flat screen, so a frame has one hand of each name.
+    let devices = hands.iter().any(|(_, _, mouse)| !mouse);
     let mut hands: Vec<HandFrame> = hands
         .iter()
-        .map(|(c, at)| HandFrame {
+        .filter(|(_, _, mouse)| !(devices && *mouse))
+        .map(|(c, at, _)| HandFrame {
             hand: c.hand.into(),
             pose: Pose::of(at),
             trigger: c.trigger,
@@ -196,7 +201,7 @@ fn replay_frame(
     mut replay: ResMut<Replay>,
     (loading, placement): (Res<Loading>, Option<Res<ModelPlacement>>),
     mut head: Query<&mut Transform, With<SimulatedHead>>,
-    mut hands: Query<(&mut Controller, &mut Transform), Without<SimulatedHead>>,
+    mut hands: Query<(&mut Controller, &mut Transform, Has<MouseController>), Without<SimulatedHead>>,
     mut started: Local<bool>,
 ) {
     *started |= model_ready(&loading, placement.as_deref());
@@ -208,12 +213,14 @@ fn replay_frame(
     if let (Some(pose), Ok(mut head)) = (frame.head, head.single_mut()) {
         *head = pose.transform();
     }
+    // Into the headset's or the simulator's hands where there are any, as they were recorded.
+    let devices = hands.iter().any(|(_, _, mouse)| !mouse);
     for played in frame.hands {
         let hand = played.hand.into();
         let controller =
             Controller { hand, trigger: played.trigger, grip: played.grip, stick: Vec2::from(played.stick) };
-        match hands.iter_mut().find(|(c, _)| c.hand == hand) {
-            Some((mut c, mut at)) => {
+        match hands.iter_mut().find(|(c, _, mouse)| c.hand == hand && !(devices && *mouse)) {
+            Some((mut c, mut at, _)) => {
                 *c = controller;
                 *at = played.pose.transform();
             }

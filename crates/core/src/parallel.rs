@@ -105,4 +105,12 @@ mod tests {
         with_threads(1, || assert_eq!(THREADS.get(), 1));
         assert_eq!(THREADS.get(), 0);
     }
+
+    #[test]
+    fn a_thread_started_with_carried_work_keeps_the_cap() {
+        let started = |work: Box<dyn FnOnce() -> usize + Send>| std::thread::scope(|s| s.spawn(work).join().unwrap());
+        assert_eq!(with_threads(1, || started(Box::new(carried(|| THREADS.get())))), 1);
+        // Without it the new thread knows nothing of the cap: all the cores.
+        assert_eq!(with_threads(1, || started(Box::new(|| THREADS.get()))), 0);
+    }
 }
