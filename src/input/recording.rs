@@ -1,6 +1,6 @@
-//! Record and replay: `--record FILE` writes, each frame, the simulated head and every hand (its
-//! pose, trigger, grip and stick) from whatever drives them (the headset, the simulator, the
-//! mouse); `--replay FILE` plays a recording back into the same components, frame for frame,
+//! Record and replay: `--record FILE` writes, each frame, the simulated head and each hand (its
+//! pose, trigger, grip and stick) from whatever drives them (the headset, the simulator, or on a
+//! flat screen the mouse); `--replay FILE` plays a recording back into the same components, frame for frame,
 //! after the devices (so it wins over them). Both start at the first frame the model is open and
 //! can be pointed at, so a replay meets the model where the recording did.
 //!
