@@ -3,13 +3,16 @@
 use super::{Element, Format, ImportError, Problem};
 use crate::mesh::model::RawMesh;
 use glam::DVec3;
-use ply_rs_bw::parser::Parser;
-use ply_rs_bw::ply::{DefaultElement, Property};
+use ply_rs_bw::parser::{Parser, Reader};
+use ply_rs_bw::ply::{DefaultElement, Encoding, Header, Property, PropertyType, ScalarType};
 
 pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
     let parser = Parser::<DefaultElement>::new();
-    let ply = parser.read_ply(&mut std::io::Cursor::new(bytes)).map_err(|e| unreadable(e.to_string()))?;
-    let vertices = ply.payload.get("vertex").ok_or_else(|| unreadable("it has no vertex element".to_owned()))?;
+    let mut reader = Reader::new(std::io::Cursor::new(bytes));
+    let header = parser.read_header(&mut reader).map_err(|e| unreadable(e.to_string()))?;
+    check_counts(&header, bytes.len())?;
+    let payload = parser.read_payload(&mut reader, &header).map_err(|e| unreadable(e.to_string()))?;
+    let vertices = payload.get("vertex").ok_or_else(|| unreadable("it has no vertex element".to_owned()))?;
     let mut raw = RawMesh::default();
     for (i, v) in vertices.iter().enumerate() {
         let coordinate = |name: &'static str| {
@@ -20,7 +23,7 @@ pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
         raw.positions.push(DVec3::new(coordinate("x")?, coordinate("y")?, coordinate("z")?));
     }
     let count = raw.positions.len();
-    for (f, face) in ply.payload.get("face").into_iter().flatten().enumerate() {
+    for (f, face) in payload.get("face").into_iter().flatten().enumerate() {
         let list =
             face.get("vertex_indices").or_else(|| face.get("vertex_index")).and_then(indices).ok_or_else(|| {
                 ImportError::new(Problem::Missing { element: Element::Face, number: f, what: "vertex_indices" })
@@ -35,6 +38,41 @@ pub(super) fn read(bytes: &[u8]) -> Result<RawMesh, ImportError> {
         }
     }
     Ok(raw)
+}
+
+/// Refuses a header promising more elements than the file can hold: the parser reads elements
+/// until their count, and a binary element without properties takes no bytes, so a count in the
+/// billions would fill the memory before the file ran out.
+fn check_counts(header: &Header, file_bytes: usize) -> Result<(), ImportError> {
+    for element in header.elements.values() {
+        let least_bytes: usize = element
+            .properties
+            .values()
+            .map(|property| match (&header.encoding, &property.data_type) {
+                // A number and the space or line end after it.
+                (Encoding::Ascii, _) => 2,
+                (_, PropertyType::Scalar(scalar)) => scalar_bytes(scalar),
+                // An empty list is its length alone.
+                (_, PropertyType::List(length, _)) => scalar_bytes(length),
+            })
+            .sum();
+        if element.count.saturating_mul(least_bytes.max(1)) > file_bytes {
+            return Err(unreadable(format!(
+                "its header promises {} '{}' elements, more than its {file_bytes} bytes can hold",
+                element.count, element.name
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn scalar_bytes(scalar: &ScalarType) -> usize {
+    match scalar {
+        ScalarType::Char | ScalarType::UChar => 1,
+        ScalarType::Short | ScalarType::UShort => 2,
+        ScalarType::Int | ScalarType::UInt | ScalarType::Float => 4,
+        ScalarType::Double => 8,
+    }
 }
 
 fn unreadable(detail: String) -> ImportError {
@@ -84,5 +122,15 @@ mod tests {
     fn bad_ply_is_an_error() {
         assert!(read(b"ply\nformat ascii 1.0\nelement vertex 1\nend_header\n").is_err());
         assert!(read(b"\x01\x02garbage").is_err());
+    }
+
+    #[test]
+    fn a_count_beyond_the_file_is_refused_before_reading() {
+        let empty_elements = b"ply\nformat binary_little_endian 1.0\nelement nothing 6666666666\nend_header\n";
+        let error = read(empty_elements).unwrap_err().to_string();
+        assert!(error.contains("promises 6666666666 'nothing' elements"), "{error}");
+        let faces = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n\
+                     element face 1000\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+        assert!(read(faces.as_bytes()).unwrap_err().to_string().contains("1000 'face' elements"));
     }
 }
