@@ -14,7 +14,8 @@ use crate::profile::PrintProfile;
 use crate::spatial::bvh::TriangleTree;
 use crate::spatial::contact::{ContactKind, triangle_contact};
 use crate::spatial::union_find::UnionFind;
-use crate::volume::solid::{Solid, winding_number};
+use crate::volume::runs::RowRuns;
+use crate::volume::solid::{Cell, Solid, winding_number};
 use glam::DVec3;
 use rstar::{AABB, RTree, primitives::GeomWithData, primitives::Rectangle};
 use serde::Serialize;
@@ -241,8 +242,10 @@ fn contacts(model: &Model, component_of: &[usize], components: usize) -> Vec<Con
 /// The face-connected pieces of the solid, those on the plate first, with the weak joints between them.
 struct Pieces {
     count: usize,
-    /// The piece of each cell, `u32::MAX` where empty.
-    label: Vec<u32>,
+    /// The solid's cells as runs, and the piece of each run (`u32::MAX` for a fragment too small
+    /// to count).
+    runs: RowRuns,
+    run_piece: Vec<u32>,
     /// No cell within the floor tolerance of the lowest piece's lowest cell.
     floating: Vec<bool>,
     centroid: Vec<DVec3>,
@@ -259,18 +262,13 @@ fn face_offsets(solid: &Solid) -> [isize; 6] {
     [1, -1, x, -x, x * y, -x * y]
 }
 
-/// Index offsets to half of the 20 neighbours that share only an edge or a corner (each pair of
-/// cells is then seen once), with the kind of joint they make.
-fn diagonal_offsets(solid: &Solid) -> Vec<(isize, WeakJointKind)> {
-    let [x, y, _] = solid.dims.map(|d| d as isize);
+/// Half of the 20 neighbours that share only an edge or a corner (each pair of cells is then seen
+/// once), as steps along x, y and z, with the kind of joint they make.
+fn diagonal_steps() -> impl Iterator<Item = ([isize; 3], WeakJointKind)> {
     (0..27)
         .map(|k| [k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1])
         .filter(|d: &[isize; 3]| d.iter().filter(|&&v| v != 0).count() >= 2 && d.iter().find(|&&v| v != 0) == Some(&1))
-        .map(|d| {
-            let kind = if d.iter().all(|&v| v != 0) { WeakJointKind::Point } else { WeakJointKind::Edge };
-            (d[0] + d[1] * x + d[2] * x * y, kind)
-        })
-        .collect()
+        .map(|d| (d, if d.iter().all(|&v| v != 0) { WeakJointKind::Point } else { WeakJointKind::Edge }))
 }
 
 fn step(n: usize, offset: isize) -> usize {
@@ -279,85 +277,90 @@ fn step(n: usize, offset: isize) -> usize {
 
 impl Pieces {
     fn of(solid: &Solid, min_cells: usize, floor_tolerance_mm: f64) -> Pieces {
-        let faces = face_offsets(solid);
-        let filled = solid.filled_indices();
-        let mut label = vec![u32::MAX; solid.cell_count()];
-        let mut is_filled = vec![false; solid.cell_count()];
-        filled.iter().for_each(|&n| is_filled[n] = true);
-        let (mut sizes, mut lowest_cell) = (Vec::new(), Vec::new());
-        let mut stack = Vec::new();
-        for &start in &filled {
-            if label[start] != u32::MAX {
-                continue;
+        let runs = RowRuns::of(solid);
+        let (component, components) = runs.components();
+        let dy = solid.dims[1];
+        let (mut sizes, mut lowest_cell) = (vec![0; components], vec![usize::MAX; components]);
+        for (r, first, row) in runs.each_row() {
+            for (n, [s, e]) in row.iter().enumerate() {
+                sizes[component[first + n]] += (e - s) as usize;
+                lowest_cell[component[first + n]] = lowest_cell[component[first + n]].min(r % dy);
             }
-            let piece = sizes.len() as u32;
-            label[start] = piece;
-            stack.push(start);
-            let (mut size, mut lowest) = (0, usize::MAX);
-            while let Some(n) = stack.pop() {
-                size += 1;
-                lowest = lowest.min(solid.cell_at(n)[1]);
-                for &o in &faces {
-                    let m = step(n, o);
-                    if is_filled[m] && label[m] == u32::MAX {
-                        label[m] = piece;
-                        stack.push(m);
-                    }
-                }
-            }
-            sizes.push(size);
-            lowest_cell.push(lowest);
         }
         // Those on the plate first (the main piece is one that stands there), largest first; of
         // equal ones the lowest, then the first found, so the order is the same on every run.
-        let mut order: Vec<usize> = (0..sizes.len()).filter(|&p| sizes[p] >= min_cells).collect();
+        let mut order: Vec<usize> = (0..components).filter(|&p| sizes[p] >= min_cells).collect();
         let floor = order.iter().map(|&p| lowest_cell[p]).min().unwrap_or(0);
         let floats = |p: usize| (lowest_cell[p] - floor) as f64 * solid.cell_mm > floor_tolerance_mm;
         order.sort_by_key(|&p| (floats(p), std::cmp::Reverse(sizes[p]), lowest_cell[p]));
-        let mut rank = vec![u32::MAX; sizes.len()];
+        let mut rank = vec![u32::MAX; components];
         for (r, &p) in order.iter().enumerate() {
             rank[p] = r as u32;
         }
-        filled.iter().for_each(|&n| label[n] = rank[label[n] as usize]);
+        let run_piece: Vec<u32> = component.iter().map(|&c| rank[c]).collect();
 
         let count = order.len();
         let floating = order.iter().map(|&p| floats(p)).collect();
         let mut sum = vec![DVec3::ZERO; count];
         let mut cells = vec![0usize; count];
         let mut boxes = vec![(DVec3::INFINITY, DVec3::NEG_INFINITY); count];
-        let mut joints = BTreeMap::new();
-        let diagonals = diagonal_offsets(solid);
-        for &n in &filled {
-            let p = label[n];
-            if p == u32::MAX {
-                continue;
-            }
-            let centre = solid.centre(solid.cell_at(n));
-            sum[p as usize] += centre;
-            cells[p as usize] += 1;
-            let (lo, hi) = &mut boxes[p as usize];
-            (*lo, *hi) = (lo.min(centre), hi.max(centre));
-            for &(o, kind) in &diagonals {
-                let m = step(n, o);
-                let q = label[m];
-                if q == u32::MAX || q == p {
+        // Per pair of pieces, the sum and number of the points where they meet along an edge,
+        // and the same where they meet at a corner: a pair that meets along an edge is an edge
+        // joint, one meeting at corners only a point joint.
+        let mut meetings: BTreeMap<(u32, u32), [(DVec3, usize); 2]> = BTreeMap::new();
+        let diagonals: Vec<_> = diagonal_steps().collect();
+        let c = solid.cell_mm;
+        for (r, first, row) in runs.each_row() {
+            let (j, k) = (r % dy, r / dy);
+            for (n, &[s, e]) in row.iter().enumerate() {
+                let p = run_piece[first + n];
+                if p == u32::MAX {
                     continue;
                 }
-                let at = (centre + solid.centre(solid.cell_at(m))) / 2.0;
-                let entry = joints.entry((p.min(q), p.max(q))).or_insert((kind, DVec3::ZERO, 0));
-                if kind == WeakJointKind::Edge && entry.0 == WeakJointKind::Point {
-                    *entry = (kind, DVec3::ZERO, 0);
-                }
-                if entry.0 == kind {
-                    entry.1 += at;
-                    entry.2 += 1;
+                let length = (e - s) as usize;
+                let (start, end) = (solid.centre([s as usize, j, k]), solid.centre([e as usize - 1, j, k]));
+                sum[p as usize] += (start + end) / 2.0 * length as f64;
+                cells[p as usize] += length;
+                let (lo, hi) = &mut boxes[p as usize];
+                (*lo, *hi) = (lo.min(start), hi.max(end));
+                for &([dx, dj, dk], kind) in &diagonals {
+                    let Some(other_row) = runs.row_index(j as isize + dj, k as isize + dk) else { continue };
+                    let (other_first, others) = runs.row(other_row);
+                    for (m, &[os, oe]) in others.iter().enumerate() {
+                        let q = run_piece[other_first + m];
+                        // The cells i of this run whose neighbour i + dx is in the other run.
+                        let (from, to) = (i64::from(s).max(i64::from(os) - dx as i64), i64::from(e).min(i64::from(oe) - dx as i64));
+                        if q == u32::MAX || q == p || from >= to {
+                            continue;
+                        }
+                        let pairs = (to - from) as usize;
+                        // The points halfway between each cell and its neighbour, summed.
+                        let half_step = DVec3::new(dx as f64, dj as f64, dk as f64) * c / 2.0;
+                        let middle = (solid.centre([from as usize, j, k]) + solid.centre([to as usize - 1, j, k])) / 2.0;
+                        let entry = meetings.entry((p.min(q), p.max(q))).or_default();
+                        let at = &mut entry[usize::from(kind == WeakJointKind::Point)];
+                        at.0 += (middle + half_step) * pairs as f64;
+                        at.1 += pairs;
+                    }
                 }
             }
         }
+        let joints = meetings
+            .into_iter()
+            .map(|(pair, [edge, point])| {
+                let (kind, (at, n)) = if edge.1 > 0 { (WeakJointKind::Edge, edge) } else { (WeakJointKind::Point, point) };
+                (pair, (kind, at, n))
+            })
+            .collect();
         let centroid = (0..count).map(|p| sum[p] / cells[p] as f64).collect();
         // Cell centres span one cell less than the cells do.
         let extent_mm = boxes.iter().map(|(lo, hi)| (*hi - *lo).max_element() + solid.cell_mm).collect();
-        Pieces { count, label, floating, centroid, extent_mm, joints }
+        Pieces { count, runs, run_piece, floating, centroid, extent_mm, joints }
+    }
+
+    /// The piece of `cell`, if it is in one.
+    fn at(&self, cell: Cell) -> Option<u32> {
+        self.runs.find(cell).map(|r| self.run_piece[r]).filter(|&p| p != u32::MAX)
     }
 }
 
@@ -365,52 +368,57 @@ impl Pieces {
 /// apart into several pieces of printable size, the places their regrowth fronts meet again are
 /// the necks that held them.
 fn necks(solid: &Solid, pieces: &Pieces, nozzle_mm: f64, min_cells: usize) -> Vec<DVec3> {
-    let faces = face_offsets(solid);
     let steps = ((nozzle_mm / solid.cell_mm).round() as usize).max(1);
-    let in_piece: Vec<usize> = (0..solid.cell_count()).filter(|&n| pieces.label[n] != u32::MAX).collect();
-    let mut kept = vec![false; solid.cell_count()];
-    in_piece.iter().for_each(|&n| kept[n] = true);
+    let in_pieces = pieces.runs.only(|r| pieces.run_piece[r] != u32::MAX);
+    let mut eroded = in_pieces.clone();
     for _ in 0..steps {
-        let before = kept.clone();
-        for &n in &in_piece {
-            if before[n] && faces.iter().any(|&o| !before[step(n, o)]) {
-                kept[n] = false;
-            }
+        eroded = eroded.eroded();
+    }
+    // The eroded cores; those too small to print are dropped.
+    let (core_of_run, cores) = eroded.components();
+    let mut size = vec![0; cores];
+    let mut piece = vec![u32::MAX; cores];
+    let dy = solid.dims[1];
+    for (r, first, row) in eroded.each_row() {
+        for (n, &[s, e]) in row.iter().enumerate() {
+            size[core_of_run[first + n]] += (e - s) as usize;
+            piece[core_of_run[first + n]] = pieces.at([s as usize, r % dy, r / dy]).unwrap_or(u32::MAX);
         }
     }
-    // Label the eroded cores; cores too small to print are dropped.
+    let printable = |core: usize| size[core] >= min_cells;
+    let mut cores_in_piece = vec![0; pieces.count];
+    (0..cores).filter(|&core| printable(core)).for_each(|core| cores_in_piece[piece[core] as usize] += 1);
+    // Regrowth within a piece meets another front only where the piece has two cores or more.
+    if cores_in_piece.iter().all(|&n| n < 2) {
+        return Vec::new();
+    }
+
+    // Regrow every core through its piece breadth-first, cell by cell; fronts of different cores
+    // meet at necks.
+    let faces = face_offsets(solid);
+    let mut in_piece = vec![false; solid.cell_count()];
     let mut core = vec![u32::MAX; solid.cell_count()];
-    let mut next_id = 0;
-    for &start in &in_piece {
-        if !kept[start] || core[start] != u32::MAX {
-            continue;
+    let mut queue = std::collections::VecDeque::new();
+    for (r, _, row) in in_pieces.each_row() {
+        for &[s, e] in row {
+            let n = solid.index([s as usize, r % dy, r / dy]);
+            in_piece[n..n + (e - s) as usize].fill(true);
         }
-        let mut members = vec![start];
-        core[start] = next_id;
-        let mut k = 0;
-        while k < members.len() {
-            for &o in &faces {
-                let m = step(members[k], o);
-                if kept[m] && core[m] == u32::MAX {
-                    core[m] = next_id;
-                    members.push(m);
-                }
-            }
-            k += 1;
-        }
-        if members.len() < min_cells {
-            members.iter().for_each(|&m| kept[m] = false);
-        }
-        next_id += 1;
     }
-    in_piece.iter().filter(|&&n| !kept[n]).for_each(|&n| core[n] = u32::MAX);
-    // Regrow every core through its piece breadth-first; fronts of different cores meet at necks.
-    let mut queue: std::collections::VecDeque<usize> = in_piece.iter().copied().filter(|&n| kept[n]).collect();
+    for (r, first, row) in eroded.each_row() {
+        for (m, &[s, e]) in row.iter().enumerate() {
+            if printable(core_of_run[first + m]) {
+                let n = solid.index([s as usize, r % dy, r / dy]);
+                core[n..n + (e - s) as usize].fill(core_of_run[first + m] as u32);
+                queue.extend(n..n + (e - s) as usize);
+            }
+        }
+    }
     let mut meetings: BTreeMap<(u32, u32), (DVec3, usize)> = BTreeMap::new();
     while let Some(n) = queue.pop_front() {
         for &o in &faces {
             let m = step(n, o);
-            if pieces.label[m] == u32::MAX {
+            if !in_piece[m] {
                 continue;
             }
             if core[m] == u32::MAX {
@@ -442,8 +450,7 @@ fn triangle_pieces(model: &Model, solid: &Solid, pieces: &Pieces) -> Vec<Option<
                 .iter()
                 .chain(&near)
                 .filter_map(|&p| solid.cell_of(p))
-                .map(|c| pieces.label[solid.index(c)])
-                .find(|&l| l != u32::MAX)
+                .find_map(|c| pieces.at(c))
         })
         .collect()
 }

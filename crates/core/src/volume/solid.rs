@@ -101,6 +101,11 @@ impl Solid {
         (0..3).all(|a| cell[a] >= 0.0 && (cell[a] as usize) < self.dims[a]).then(|| cell.map(|x| x as usize))
     }
 
+    /// The filled cells as bits, 64 a word, in index order.
+    pub fn filled_words(&self) -> &[u64] {
+        &self.filled
+    }
+
     pub fn filled_cells(&self) -> usize {
         self.filled.iter().map(|w| w.count_ones() as usize).sum()
     }
@@ -192,32 +197,42 @@ impl Solid {
     }
 
     /// Fills the stretches of each column between open shells' crossings whose middle the open
-    /// surface winds around (generalised winding number at least a half).
+    /// surface winds around (generalised winding number at least a half). The columns are shared
+    /// among the cores.
     fn fill_open(&mut self, open_triangles: Vec<[DVec3; 3]>, open_crossings: &mut [Vec<f64>], nudge: f64) {
-        let open_surface = WindingClusters::new(open_triangles, 4.0 * self.cell_mm.max(1.0));
-        for (column, list) in open_crossings.iter_mut().enumerate() {
-            if list.len() < 2 {
-                continue;
-            }
-            list.sort_by(f64::total_cmp);
-            let (i, k) = (column % self.dims[0], column / self.dims[0]);
-            let base = self.centre([i, 0, k]);
-            for pair in list.windows(2) {
-                let cells: Vec<usize> = (0..self.dims[1])
-                    .filter(|&j| {
-                        let y = self.centre([i, j, k]).y + nudge;
-                        y > pair[0] && y < pair[1]
-                    })
-                    .collect();
-                if cells.iter().all(|&j| self.is_filled([i, j, k])) {
+        let open_surface = WindingClusters::new(open_triangles);
+        open_crossings.iter_mut().for_each(|list| list.sort_by(f64::total_cmp));
+        let columns: Vec<usize> = (0..open_crossings.len()).filter(|&c| open_crossings[c].len() >= 2).collect();
+        let solid = &*self;
+        let stretches_inside = |&column: &usize| {
+            let (i, k) = (column % solid.dims[0], column / solid.dims[0]);
+            let base = solid.centre([i, 0, k]);
+            let mut inside = Vec::new();
+            for pair in open_crossings[column].windows(2) {
+                let rows = solid.rows_between(pair[0] - nudge, pair[1] - nudge);
+                if rows.clone().all(|j| solid.is_filled([i, j, k])) {
                     continue;
                 }
                 let probe = DVec3::new(base.x, (pair[0] + pair[1]) / 2.0, base.z);
                 if open_surface.winding_number(probe).abs() >= 0.5 {
-                    cells.into_iter().for_each(|j| self.set([i, j, k]));
+                    inside.push((i, k, rows));
                 }
             }
+            inside
+        };
+        let chunks: Vec<&[usize]> = columns.chunks(256).collect();
+        let inside = crate::parallel::map(&chunks, |chunk| chunk.iter().flat_map(stretches_inside).collect::<Vec<_>>());
+        for (i, k, rows) in inside.into_iter().flatten() {
+            rows.for_each(|j| self.set([i, j, k]));
         }
+    }
+
+    /// The rows whose cell centres lie strictly between heights `lo` and `hi`.
+    fn rows_between(&self, lo: f64, hi: f64) -> std::ops::Range<usize> {
+        let row = |y: f64| (y - self.origin.y) / self.cell_mm - 0.5;
+        let first = (row(lo).floor() + 1.0).clamp(0.0, self.dims[1] as f64) as usize;
+        let end = row(hi).ceil().clamp(0.0, self.dims[1] as f64) as usize;
+        first..end.max(first)
     }
 
     /// Calls `cross(column, y, sign)` for each column whose vertical ray crosses the triangle:
@@ -272,56 +287,91 @@ fn cell_size(extent: DVec3, cell_mm: f64, max_cells: u64) -> f64 {
     c
 }
 
-/// Triangles grouped in clusters by a grid, for a fast generalised winding number (after Barill
-/// et al. 2018): a cluster far from the query point counts as the dipole of its area-weighted
-/// normals, a near one triangle by triangle.
+/// Triangles in a tree of clusters for a fast generalised winding number (Barill et al. 2018): a
+/// cluster far from the query point counts as the dipole of its area-weighted normals, a near one
+/// by its two halves, down to a few triangles counted one by one. A query visits about the
+/// logarithm of the triangles' count of clusters rather than all of them.
 struct WindingClusters {
+    /// The root first; a cluster's halves come after it.
     clusters: Vec<Cluster>,
-}
-
-struct Cluster {
-    centre: DVec3,
-    radius: f64,
-    /// Sum of area times unit normal, i.e. half the sum of the cross products.
-    area_normal: DVec3,
+    /// The triangles, each cluster's a contiguous range.
     triangles: Vec<[DVec3; 3]>,
 }
 
+struct Cluster {
+    /// The area-weighted centre of its triangles.
+    centre: DVec3,
+    /// The farthest of its corners from the centre.
+    radius: f64,
+    /// Sum of area times unit normal, i.e. half the sum of the cross products.
+    area_normal: DVec3,
+    range: std::ops::Range<usize>,
+    /// The index of its second half (the first follows it), or `None` for a leaf.
+    second_half: Option<usize>,
+}
+
 impl WindingClusters {
-    fn new(triangles: Vec<[DVec3; 3]>, cell: f64) -> Self {
-        let mut by_cell: std::collections::BTreeMap<[i64; 3], Vec<[DVec3; 3]>> = std::collections::BTreeMap::new();
-        for t in triangles {
-            let key = ((t[0] + t[1] + t[2]) / (3.0 * cell)).floor().as_i64vec3().to_array();
-            by_cell.entry(key).or_default().push(t);
+    /// Clusters of at most this many triangles are counted one by one.
+    const LEAF: usize = 8;
+
+    fn new(mut triangles: Vec<[DVec3; 3]>) -> Self {
+        let mut clusters = Vec::with_capacity(2 * triangles.len() / Self::LEAF + 1);
+        if !triangles.is_empty() {
+            Self::split(&mut triangles, 0, &mut clusters);
         }
-        let clusters = by_cell
-            .into_values()
-            .map(|triangles| {
-                let centre =
-                    triangles.iter().map(|[a, b, c]| (*a + *b + *c) / 3.0).sum::<DVec3>() / triangles.len() as f64;
-                let radius = triangles.iter().flat_map(|t| t.iter()).map(|p| p.distance(centre)).fold(0.0, f64::max);
-                let area_normal = triangles.iter().map(|[a, b, c]| (*b - *a).cross(*c - *a) / 2.0).sum();
-                Cluster { centre, radius, area_normal, triangles }
-            })
-            .collect();
-        WindingClusters { clusters }
+        WindingClusters { clusters, triangles }
+    }
+
+    /// Adds the cluster of `triangles` (which start at `first` in the whole list) and, below a
+    /// leaf's size, its halves split at the median along the longest side of their centres' box.
+    fn split(triangles: &mut [[DVec3; 3]], first: usize, clusters: &mut Vec<Cluster>) {
+        let centroid = |[a, b, c]: &[DVec3; 3]| (*a + *b + *c) / 3.0;
+        let area_normal: DVec3 = triangles.iter().map(|[a, b, c]| (*b - *a).cross(*c - *a) / 2.0).sum();
+        let area: f64 = triangles.iter().map(|[a, b, c]| (*b - *a).cross(*c - *a).length() / 2.0).sum();
+        let centre = if area > 0.0 {
+            triangles.iter().map(|t| centroid(t) * ((t[1] - t[0]).cross(t[2] - t[0]).length() / 2.0)).sum::<DVec3>()
+                / area
+        } else {
+            triangles.iter().map(centroid).sum::<DVec3>() / triangles.len() as f64
+        };
+        let radius = triangles.iter().flatten().map(|p| p.distance(centre)).fold(0.0, f64::max);
+        let at = clusters.len();
+        let range = first..first + triangles.len();
+        clusters.push(Cluster { centre, radius, area_normal, range, second_half: None });
+        if triangles.len() <= Self::LEAF {
+            return;
+        }
+        let (lo, hi) = triangles
+            .iter()
+            .map(centroid)
+            .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), c| (lo.min(c), hi.max(c)));
+        let axis = (hi - lo).max_position();
+        let half = triangles.len() / 2;
+        triangles.select_nth_unstable_by(half, |a, b| centroid(a)[axis].total_cmp(&centroid(b)[axis]));
+        let (first_half, second_half) = triangles.split_at_mut(half);
+        Self::split(first_half, first, clusters);
+        clusters[at].second_half = Some(clusters.len());
+        Self::split(second_half, first + half, clusters);
     }
 
     fn winding_number(&self, p: DVec3) -> f64 {
         // Far enough that the dipole term is within a few percent of the exact sum.
         const FAR: f64 = 3.0;
-        self.clusters
-            .iter()
-            .map(|c| {
-                let d = c.centre - p;
-                let distance = d.length();
-                if distance > FAR * c.radius {
-                    c.area_normal.dot(d) / (4.0 * std::f64::consts::PI * distance.powi(3))
-                } else {
-                    winding_number(&c.triangles, p)
-                }
-            })
-            .sum()
+        let mut total = 0.0;
+        let mut pending = if self.clusters.is_empty() { vec![] } else { vec![0] };
+        while let Some(at) = pending.pop() {
+            let cluster = &self.clusters[at];
+            let d = cluster.centre - p;
+            let distance = d.length();
+            if distance > FAR * cluster.radius {
+                total += cluster.area_normal.dot(d) / (4.0 * std::f64::consts::PI * distance.powi(3));
+            } else if let Some(second) = cluster.second_half {
+                pending.extend([at + 1, second]);
+            } else {
+                total += winding_number(&self.triangles[cluster.range.clone()], p);
+            }
+        }
+        total
     }
 }
 
@@ -460,18 +510,47 @@ mod tests {
         assert!((solid.volume_mm3() / 1e6 - 1.0).abs() < 0.35);
     }
 
+    /// The five faces of a 10 mm box without its top, facing out, each cut into `n` by `n` squares.
+    fn open_box(n: usize) -> Vec<[DVec3; 3]> {
+        let mut triangles = Vec::new();
+        let faces = [
+            (DVec3::ZERO, DVec3::X, DVec3::Z),
+            (DVec3::ZERO, DVec3::Z, DVec3::Y),
+            (DVec3::X, DVec3::Y, DVec3::Z),
+            (DVec3::ZERO, DVec3::Y, DVec3::X),
+            (DVec3::Z, DVec3::X, DVec3::Y),
+        ];
+        for (corner, u, v) in faces {
+            let at = |i: usize, j: usize| (corner + (i as f64 * u + j as f64 * v) / n as f64) * 10.0;
+            for i in 0..n {
+                for j in 0..n {
+                    triangles.push([at(i, j), at(i + 1, j), at(i + 1, j + 1)]);
+                    triangles.push([at(i, j), at(i + 1, j + 1), at(i, j + 1)]);
+                }
+            }
+        }
+        triangles
+    }
+
     #[test]
     fn clustered_winding_number_matches_the_exact_sum() {
-        let mut raw = raw_cube(DVec3::ZERO, 10.0);
-        raw.triangles.truncate(10);
-        let model = Model::from_raw(raw, UpAxis::Y).unwrap();
-        let tris: Vec<[DVec3; 3]> =
-            model.solid_triangles().iter().map(|t| t.map(|v| model.positions[v as usize])).collect();
-        let clusters = WindingClusters::new(tris.clone(), 2.0);
-        for p in [DVec3::splat(5.0), DVec3::new(2.0, 9.0, 3.0), DVec3::splat(40.0), DVec3::new(-30.0, 5.0, 5.0)] {
-            let (fast, exact) = (clusters.winding_number(p), winding_number(&tris, p));
+        let triangles = open_box(24);
+        let clusters = WindingClusters::new(triangles.clone());
+        assert!(clusters.clusters.len() > 500, "a tree, not one leaf");
+        let points = [
+            DVec3::splat(5.0),
+            DVec3::new(2.0, 9.0, 3.0),
+            DVec3::new(5.0, 0.1, 5.0),
+            DVec3::new(5.0, 12.0, 5.0),
+            DVec3::new(0.2, 5.0, 9.9),
+            DVec3::splat(40.0),
+            DVec3::new(-30.0, 5.0, 5.0),
+        ];
+        for p in points {
+            let (fast, exact) = (clusters.winding_number(p), winding_number(&triangles, p));
             assert!((fast - exact).abs() < 0.03, "{p}: {fast} vs {exact}");
         }
+        assert!((winding_number(&triangles, DVec3::splat(5.0)) - 5.0 / 6.0).abs() < 1e-9, "five of six faces");
     }
 
     #[test]
