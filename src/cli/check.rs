@@ -99,7 +99,7 @@ fn timings_table(file: &str, total: Duration, stages: &[(&str, Duration)], peak_
             table += &format!("  {name:<16} {:>8.3} s\n", times.iter().sum::<Duration>().as_secs_f64());
         }
     }
-    table + "  (thickness, sections with their loads and the thesis baseline run at the same time)\n"
+    table + "  (the thesis baseline and thickness run while the solid is built and analysed)\n"
 }
 
 /// Starts the process's peak memory afresh, so the next reading is one model's (Linux).

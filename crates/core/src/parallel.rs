@@ -41,6 +41,16 @@ pub fn carried<R>(work: impl FnOnce() -> R + Send) -> impl FnOnce() -> R + Send 
     }
 }
 
+/// `a()` and `b()` at once, `b` on this thread, `a` on one it starts (carried, as [`carried`]
+/// says).
+pub fn join<A: Send, B>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B) -> (A, B) {
+    std::thread::scope(|scope| {
+        let a = scope.spawn(carried(a));
+        let b = b();
+        (a.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)), b)
+    })
+}
+
 /// `f` of every item, in order, computed on as many threads as there are cores (or as
 /// [`with_threads`] allows); each thread takes the next item when it is done with one, so
 /// uneven items still keep every core busy.
@@ -98,6 +108,12 @@ mod tests {
     fn the_threads_handed_over_are_the_most_used() {
         assert_eq!(most_at_once(1, 8), 1);
         assert!(most_at_once(2, 8) <= 2);
+    }
+
+    #[test]
+    fn join_gives_both_results_and_carries_the_cap() {
+        let (a, b) = with_threads(1, || join(|| THREADS.get(), || 2));
+        assert_eq!((a, b), (1, 2));
     }
 
     #[test]

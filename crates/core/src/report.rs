@@ -7,6 +7,7 @@ use crate::edit::corrections::Correction;
 use crate::edit::suggestions::{self, Suggestion};
 use crate::io::import::{ImportError, Loaded};
 use crate::mesh::model::{Cleanup, Model};
+use crate::parallel;
 use crate::profile::PrintProfile;
 use crate::timing::stage;
 use crate::volume::solid::Solid;
@@ -89,11 +90,18 @@ impl ModelReport {
         match loaded {
             Ok(loaded) => {
                 let model = &loaded.model;
-                let solid = stage("solid", || Solid::build(model, profile));
-                let connectedness = stage("connectedness", || connectedness::analyse(model, &solid, profile));
-                let balance = stage("balance", || balance::analyse(model, &solid, profile));
-                // Its parts time themselves: they run at once.
-                let strength = strength::analyse(model, &solid, profile);
+                // What needs no solid is measured while the solid is built and analysed; the
+                // strength analysis's parts time themselves.
+                let (surface, (connectedness, balance, loads)) = parallel::join(
+                    || strength::SurfaceMeasures::measure(model, profile),
+                    || {
+                        let solid = stage("solid", || Solid::build(model, profile));
+                        let connectedness = stage("connectedness", || connectedness::analyse(model, &solid, profile));
+                        let balance = stage("balance", || balance::analyse(model, &solid, profile));
+                        (connectedness, balance, strength::section_loads(model, &solid, profile))
+                    },
+                );
+                let strength = strength::from_parts(model, profile, surface, loads);
                 ModelReport {
                     file: file.to_owned(),
                     model: Some(ModelFacts::new(&loaded.model, profile)),

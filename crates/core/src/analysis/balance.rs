@@ -59,10 +59,13 @@ pub fn surface_com(model: &Model, scale: f64) -> DVec3 {
 /// solid's cells alone where a shell is open.
 pub fn solid_volume_and_com(model: &Model, solid: &Solid) -> (f64, DVec3) {
     if !solid.all_shells_closed {
-        let (count, sum) = solid
-            .filled_indices()
-            .iter()
-            .fold((0usize, DVec3::ZERO), |(n, s), &i| (n + 1, s + solid.centre(solid.cell_at(i))));
+        let dy = solid.dims[1];
+        let (count, sum) = solid.runs().each_row().fold((0usize, DVec3::ZERO), |(n, sum), (r, _, runs)| {
+            runs.iter().fold((n, sum), |(n, sum), &[s, e]| {
+                let middle = (solid.centre([s as usize, r % dy, r / dy]) + solid.centre([e as usize - 1, r % dy, r / dy])) / 2.0;
+                (n + (e - s) as usize, sum + middle * f64::from(e - s))
+            })
+        });
         return (count as f64 * solid.cell_mm.powi(3), if count > 0 { sum / count as f64 } else { DVec3::ZERO });
     }
     let (mut volume, mut moment) = (0.0, DVec3::ZERO);
@@ -128,18 +131,8 @@ pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Balance 
 
     let com_surface = surface_com(model, scale);
     let (_, com_solid) = solid_volume_and_com(model, solid);
-    let density = solid.print_density();
-    let cell_volume = solid.cell_mm.powi(3);
     let kg_per_mm3 = profile.density_g_cm3 * 1e-6;
-    let mass_kg: f64 = density.iter().map(|(_, f)| f * cell_volume * kg_per_mm3).sum();
-    let com_print = if mass_kg > 0.0 {
-        density.iter().map(|&(n, f)| f * cell_volume * kg_per_mm3 * solid.centre(solid.cell_at(n))).sum::<DVec3>()
-            / mass_kg
-    } else {
-        com_solid
-    };
-    let inertia = inertia_about(solid, density, com_print, kg_per_mm3);
-
+    let (mass_kg, com_print, inertia) = mass_properties(solid, kg_per_mm3, com_solid);
     let tip = |com: DVec3| tipping(hull, DVec2::new(com.x, com.z), com.y - floor_y);
     let (margin, angle, edge) = tip(com_print);
     let (_, surface_angle, _) = tip(com_surface);
@@ -281,18 +274,30 @@ fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     p.distance(a + ab * t)
 }
 
-/// Inertia tensor about `com` of the weighted cells, kg m^2, internal frame: each cell a point
-/// mass plus its own small cube's inertia.
-fn inertia_about(solid: &Solid, density: &[(usize, f64)], com: DVec3, kg_per_mm3: f64) -> DMat3 {
-    let cell_volume = solid.cell_mm.powi(3);
-    let side_m = solid.cell_mm / 1000.0;
-    let mut tensor = DMat3::ZERO;
-    for &(n, f) in density {
-        let m = f * cell_volume * kg_per_mm3;
-        let r = (solid.centre(solid.cell_at(n)) - com) / 1000.0;
-        let own = m * side_m * side_m / 6.0;
-        tensor += DMat3::from_diagonal(DVec3::splat(m * r.length_squared() + own))
-            - m * DMat3::from_cols(r * r.x, r * r.y, r * r.z);
+/// The mass (kg) of the solid's cells as printed, their centre of mass (mm; `reference` when they
+/// weigh nothing) and the inertia tensor about it (kg m^2), internal frame: each cell a point mass
+/// plus its own small cube's inertia. One pass over the cells, shared among the cores, summing
+/// about `reference` (a point near the centre, so the sums lose no precision).
+fn mass_properties(solid: &Solid, kg_per_mm3: f64, reference: DVec3) -> (f64, DVec3, DMat3) {
+    let kg_per_cell = solid.cell_mm.powi(3) * kg_per_mm3;
+    let chunks: Vec<&[(usize, f64)]> = solid.print_density().chunks(1 << 16).collect();
+    let sums = crate::parallel::map(&chunks, |chunk| {
+        chunk.iter().fold((0.0, DVec3::ZERO, DMat3::ZERO), |(mass, first, second), &(n, fill)| {
+            let m = fill * kg_per_cell;
+            let r = (solid.centre(solid.cell_at(n)) - reference) / 1000.0;
+            (mass + m, first + m * r, second + m * DMat3::from_cols(r * r.x, r * r.y, r * r.z))
+        })
+    });
+    let (mass, first, second) =
+        sums.into_iter().fold((0.0, DVec3::ZERO, DMat3::ZERO), |(m, f, s), (dm, df, ds)| (m + dm, f + df, s + ds));
+    if mass <= 0.0 {
+        return (0.0, reference, DMat3::ZERO);
     }
-    tensor
+    let offset = first / mass;
+    // The second moments about the centre of mass (the parallel-axis theorem).
+    let about_com = second - mass * DMat3::from_cols(offset * offset.x, offset * offset.y, offset * offset.z);
+    let side_m = solid.cell_mm / 1000.0;
+    let trace = about_com.x_axis.x + about_com.y_axis.y + about_com.z_axis.z;
+    let inertia = DMat3::from_diagonal(DVec3::splat(trace + mass * side_m * side_m / 6.0)) - about_com;
+    (mass, reference + offset * 1000.0, inertia)
 }

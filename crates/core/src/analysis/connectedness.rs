@@ -240,11 +240,11 @@ fn contacts(model: &Model, component_of: &[usize], components: usize) -> Vec<Con
 }
 
 /// The face-connected pieces of the solid, those on the plate first, with the weak joints between them.
-struct Pieces {
+struct Pieces<'a> {
     count: usize,
     /// The solid's cells as runs, and the piece of each run (`u32::MAX` for a fragment too small
     /// to count).
-    runs: RowRuns,
+    runs: &'a RowRuns,
     run_piece: Vec<u32>,
     /// No cell within the floor tolerance of the lowest piece's lowest cell.
     floating: Vec<bool>,
@@ -275,9 +275,9 @@ fn step(n: usize, offset: isize) -> usize {
     n.wrapping_add_signed(offset)
 }
 
-impl Pieces {
-    fn of(solid: &Solid, min_cells: usize, floor_tolerance_mm: f64) -> Pieces {
-        let runs = RowRuns::of(solid);
+impl Pieces<'_> {
+    fn of(solid: &Solid, min_cells: usize, floor_tolerance_mm: f64) -> Pieces<'_> {
+        let runs = solid.runs();
         let (component, components) = runs.components();
         let dy = solid.dims[1];
         let (mut sizes, mut lowest_cell) = (vec![0; components], vec![usize::MAX; components]);

@@ -123,21 +123,39 @@ impl Strength {
     }
 }
 
-/// Runs the strength analysis.
+/// What the strength analysis measures on the surface alone, with no solid: the thesis's baseline
+/// and the thickness field, so a check can measure them while the solid is built.
+pub struct SurfaceMeasures {
+    thesis: ThesisWeakness,
+    field: thickness::ThicknessField,
+}
+
+impl SurfaceMeasures {
+    /// Both at once: each spreads over the cores, and together they leave none idle while one of
+    /// them finishes its last task.
+    pub fn measure(model: &Model, profile: &PrintProfile) -> SurfaceMeasures {
+        let (thesis, field) = parallel::join(
+            || timing::stage("thesis baseline", || thesis_weakness::analyse(model)),
+            || timing::stage("thickness", || thickness::measure(model, profile)),
+        );
+        SurfaceMeasures { thesis, field }
+    }
+}
+
+/// Runs the strength analysis: the surface's measures and the sections' loads at once.
 pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
-    // The three parts at once: each spreads over the cores, and together they leave none idle
-    // while one of them finishes its last task.
-    let (thesis, field, mut loads) = std::thread::scope(|scope| {
-        // Started as this thread's work would be: on the threads it may use, its stages timed.
-        let thesis =
-            scope.spawn(parallel::carried(|| timing::stage("thesis baseline", || thesis_weakness::analyse(model))));
-        let field =
-            scope.spawn(parallel::carried(|| timing::stage("thickness", || thickness::measure(model, profile))));
-        let loads = section_loads(model, solid, profile);
-        let thesis = thesis.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-        let field = field.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-        (thesis, field, loads)
-    });
+    let (surface, loads) =
+        parallel::join(|| SurfaceMeasures::measure(model, profile), || section_loads(model, solid, profile));
+    from_parts(model, profile, surface, loads)
+}
+
+/// The strength report from the surface's measures and the loads of `section_loads`.
+pub fn from_parts(
+    model: &Model,
+    profile: &PrintProfile,
+    SurfaceMeasures { thesis, field }: SurfaceMeasures,
+    mut loads: Vec<SectionLoad>,
+) -> Strength {
     loads.sort_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor));
 
     let to_file = |p: DVec3| round_point(model.up.to_file(p).to_array());

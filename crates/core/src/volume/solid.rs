@@ -9,6 +9,7 @@
 use crate::mesh::model::Model;
 use crate::mesh::topology::{EdgeTable, closed_shells, shells};
 use crate::profile::PrintProfile;
+use crate::volume::runs::RowRuns;
 use glam::{DVec2, DVec3};
 use std::sync::OnceLock;
 
@@ -34,6 +35,8 @@ pub struct Solid {
     profile: PrintProfile,
     /// Computed by the first analysis that needs it (balance and strength both do).
     print_density: OnceLock<Vec<(usize, f64)>>,
+    /// Computed by the first analysis that needs it (connectedness and balance both do).
+    runs: OnceLock<RowRuns>,
 }
 
 /// A cell's integer position in the grid.
@@ -60,6 +63,7 @@ impl Solid {
             filled: vec![0; (dims[0] * dims[1] * dims[2]).div_ceil(64)],
             profile: profile.clone(),
             print_density: OnceLock::new(),
+            runs: OnceLock::new(),
         };
         solid.fill(model);
         solid
@@ -118,6 +122,11 @@ impl Solid {
     /// and skins solid, infill inside) for the profile the solid was built for.
     pub fn print_density(&self) -> &[(usize, f64)] {
         self.print_density.get_or_init(|| print_density(self, &self.profile))
+    }
+
+    /// The filled cells as runs along x.
+    pub fn runs(&self) -> &RowRuns {
+        self.runs.get_or_init(|| RowRuns::of(self))
     }
 
     /// The index of every filled cell, in index order. Filled cells never lie on the grid's edge:
