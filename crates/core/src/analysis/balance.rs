@@ -62,7 +62,8 @@ pub fn solid_volume_and_com(model: &Model, solid: &Solid) -> (f64, DVec3) {
         let dy = solid.dims[1];
         let (count, sum) = solid.runs().each_row().fold((0usize, DVec3::ZERO), |(n, sum), (r, _, runs)| {
             runs.iter().fold((n, sum), |(n, sum), &[s, e]| {
-                let middle = (solid.centre([s as usize, r % dy, r / dy]) + solid.centre([e as usize - 1, r % dy, r / dy])) / 2.0;
+                let middle =
+                    (solid.centre([s as usize, r % dy, r / dy]) + solid.centre([e as usize - 1, r % dy, r / dy])) / 2.0;
                 (n + (e - s) as usize, sum + middle * f64::from(e - s))
             })
         });

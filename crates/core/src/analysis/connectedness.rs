@@ -329,14 +329,16 @@ impl Pieces<'_> {
                     for (m, &[os, oe]) in others.iter().enumerate() {
                         let q = run_piece[other_first + m];
                         // The cells i of this run whose neighbour i + dx is in the other run.
-                        let (from, to) = (i64::from(s).max(i64::from(os) - dx as i64), i64::from(e).min(i64::from(oe) - dx as i64));
+                        let (from, to) =
+                            (i64::from(s).max(i64::from(os) - dx as i64), i64::from(e).min(i64::from(oe) - dx as i64));
                         if q == u32::MAX || q == p || from >= to {
                             continue;
                         }
                         let pairs = (to - from) as usize;
                         // The points halfway between each cell and its neighbour, summed.
                         let half_step = DVec3::new(dx as f64, dj as f64, dk as f64) * c / 2.0;
-                        let middle = (solid.centre([from as usize, j, k]) + solid.centre([to as usize - 1, j, k])) / 2.0;
+                        let middle =
+                            (solid.centre([from as usize, j, k]) + solid.centre([to as usize - 1, j, k])) / 2.0;
                         let entry = meetings.entry((p.min(q), p.max(q))).or_default();
                         let at = &mut entry[usize::from(kind == WeakJointKind::Point)];
                         at.0 += (middle + half_step) * pairs as f64;
@@ -348,7 +350,8 @@ impl Pieces<'_> {
         let joints = meetings
             .into_iter()
             .map(|(pair, [edge, point])| {
-                let (kind, (at, n)) = if edge.1 > 0 { (WeakJointKind::Edge, edge) } else { (WeakJointKind::Point, point) };
+                let (kind, (at, n)) =
+                    if edge.1 > 0 { (WeakJointKind::Edge, edge) } else { (WeakJointKind::Point, point) };
                 (pair, (kind, at, n))
             })
             .collect();
@@ -446,11 +449,7 @@ fn triangle_pieces(model: &Model, solid: &Solid, pieces: &Pieces) -> Vec<Option<
             let candidates = [centre + inward, centre, centre - inward];
             let near = [DVec3::X, DVec3::NEG_X, DVec3::Y, DVec3::NEG_Y, DVec3::Z, DVec3::NEG_Z]
                 .map(|d| centre + d * solid.cell_mm);
-            candidates
-                .iter()
-                .chain(&near)
-                .filter_map(|&p| solid.cell_of(p))
-                .find_map(|c| pieces.at(c))
+            candidates.iter().chain(&near).filter_map(|&p| solid.cell_of(p)).find_map(|c| pieces.at(c))
         })
         .collect()
 }

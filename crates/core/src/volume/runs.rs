@@ -36,7 +36,9 @@ impl RowRuns {
         let mut extend = |n: usize, length: usize| {
             let (row, i) = (n / dims[0], (n % dims[0]) as u32);
             match runs.last_mut() {
-                Some([_, end]) if *row_of_run.last().unwrap_or(&usize::MAX) == row && *end == i => *end += length as u32,
+                Some([_, end]) if *row_of_run.last().unwrap_or(&usize::MAX) == row && *end == i => {
+                    *end += length as u32
+                }
                 _ => {
                     runs.push([i, i + length as u32]);
                     row_of_run.push(row);
