@@ -125,6 +125,9 @@ pub struct AppPlugin {
     pub model: PathBuf,
     /// Save one frame to this file and exit (`--screenshot`).
     pub screenshot: Option<PathBuf>,
+    /// With a screenshot: the shots to take after it in the same launch, each of another model
+    /// at its step (`--pictures`, the class report's).
+    pub next_shots: Vec<view::screenshot::Shot>,
     /// The step to open at (`--step`), so a screenshot can show any step's view.
     pub step: steps::step::Step,
     /// Drop the model in the balance test as soon as it is weighed (`--simulate`).
@@ -202,13 +205,14 @@ impl Plugin for AppPlugin {
             app.add_plugins((model::room::plugin, view::room::plugin, view::world_panel::plugin));
         }
         if self.picture {
-            app.insert_resource(view::panel::PictureOnly);
+            app.insert_resource(view::panel::PictureOnly).insert_resource(steps::suggestions::NoSuggestions);
         }
         if self.simulate {
             app.insert_resource(steps::balance::simulation::DropWhenWeighed);
         }
         if let Some(path) = &self.screenshot {
-            app.insert_resource(view::screenshot::ScreenshotRequest(path.clone()));
+            app.insert_resource(view::screenshot::ScreenshotRequest(path.clone()))
+                .insert_resource(view::screenshot::NextShots(self.next_shots.iter().cloned().collect()));
         }
     }
 }

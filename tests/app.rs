@@ -23,11 +23,11 @@ use printready::steps::balance::analysis::{BalanceAnalysis, BalanceFirstLook};
 use printready::steps::balance::simulation::{self, Fall, Simulate, Start};
 use printready::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook, PointedPiece, piece_marks};
 use printready::steps::export::{ExportPrint, PrintExport};
-use printready::steps::gate::GoTo;
+use printready::steps::gate::{GoTo, StartStep};
 use printready::steps::step::Step;
 use printready::steps::strength::analysis::StrengthAnalysis;
 use printready::steps::strength::cross_section::{CrossSection, CutView};
-use printready::steps::suggestions::SuggestionsAnalysis;
+use printready::steps::suggestions::{NoSuggestions, SuggestionsAnalysis};
 use printready::text::lang::{Language, Texts};
 use printready::text::problems::LoadError;
 use printready::text::words;
@@ -294,6 +294,15 @@ fn suggestions_follow_the_analyses_and_one_click_applies_one() {
 }
 
 #[test]
+fn where_nothing_shows_them_no_suggestions_are_worked_out() {
+    let mut app = create_app(asset("floating-roof.obj"));
+    app.insert_resource(NoSuggestions);
+    run_until_idle(&mut app);
+    assert!(app.world().resource::<ConnectednessAnalysis>().current(1).is_some_and(|c| !c.approved));
+    assert!(app.world().resource::<SuggestionsAnalysis>().result.is_none());
+}
+
+#[test]
 fn the_stepper_refuses_a_rejected_step_and_advances_on_an_approved_one() {
     let mut app = create_app(asset("floating-roof.obj"));
     run_until_idle(&mut app);
@@ -339,6 +348,21 @@ fn a_step_that_stops_approving_takes_the_child_back_to_it() {
     app.update();
     assert_eq!(*app.world().resource::<Step>(), Step::Export);
     assert_eq!(step_after(&mut app, Edit::Redo), Step::Connectedness, "a redo that breaks it, too");
+}
+
+#[test]
+fn another_model_starts_at_the_import_or_at_the_start_step_asked_for() {
+    let mut app = create_app(asset("seesaw.obj"));
+    run_until_loaded(&mut app);
+    app.insert_resource(Step::Connectedness);
+    app.world_mut().write_message(OpenModel(asset("cube.obj")));
+    run_until_loaded(&mut app);
+    assert_eq!(*app.world().resource::<Step>(), Step::Import);
+    // The class report's pictures ask each next model to start at the step its picture shows.
+    app.insert_resource(StartStep(Step::Connectedness));
+    app.world_mut().write_message(OpenModel(asset("seesaw.obj")));
+    run_until_loaded(&mut app);
+    assert_eq!(*app.world().resource::<Step>(), Step::Connectedness);
 }
 
 #[test]

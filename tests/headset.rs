@@ -73,6 +73,7 @@ fn main() -> ExitCode {
     app.add_plugins(AppPlugin {
         model: folder.path().join("seesaw.obj"),
         screenshot: None,
+        next_shots: Vec::new(),
         step: Step::Import,
         simulate: false,
         picture: false,

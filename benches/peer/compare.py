@@ -6,7 +6,7 @@ trimesh's time ours is.
     python3 benches/peer/compare.py [--printready PATH] [--corpus ../shared/corpus] [--runs 3]
 """
 
-import argparse
+import arguments
 import json
 import os
 import statistics
@@ -38,14 +38,9 @@ def triangles(printready, path):
 
 
 def main():
-    target = os.environ.get("CARGO_TARGET_DIR", os.path.join(HERE, "..", "..", "target"))
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--printready", default=os.path.join(target, "release", "printready"))
+    parser = arguments.parser(__doc__)
     parser.add_argument("--corpus", default=os.path.join(HERE, "..", "..", "..", "shared", "corpus"))
-    parser.add_argument("--runs", type=int, default=3)
-    args = parser.parse_args()
-    if not os.path.isfile(args.printready):
-        sys.exit(f"{args.printready}: no printready binary (cargo build --release)")
+    args = arguments.parse(parser)
     print("| file | triangles | printready | trimesh | trimesh time / ours |")
     print("|---|---|---|---|---|")
     for name, relative in FILES:

@@ -7,7 +7,7 @@ overlap, the same generator and seed as crates/core/benches/analyses.rs) at 10,0
     python3 benches/peer/scaling.py [--printready PATH] [--runs 3]
 """
 
-import argparse
+import arguments
 import math
 import os
 import re
@@ -16,7 +16,6 @@ import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
 SIZES = [10_000, 100_000, 1_000_000]
 MASK = (1 << 64) - 1
 
@@ -65,13 +64,8 @@ def check(printready, path):
 
 
 def main():
-    target = os.environ.get("CARGO_TARGET_DIR", os.path.join(HERE, "..", "..", "target"))
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--printready", default=os.path.join(target, "release", "printready"))
-    parser.add_argument("--runs", type=int, default=3)
-    args = parser.parse_args()
-    if not os.path.isfile(args.printready):
-        sys.exit(f"{args.printready}: no printready binary (cargo build --release)")
+    parser = arguments.parser(__doc__)
+    args = arguments.parse(parser)
     print("| triangles | check | peak memory | time grows | memory grows |")
     print("|---|---|---|---|---|")
     previous = None

@@ -4,11 +4,12 @@
 use super::Cli;
 use crate::steps::step::Step;
 use crate::third_party::openxr::probe_runtime;
+use crate::view::screenshot::Shot;
 use std::fmt;
 
 /// Runs the app until its window closes; an error when it has nowhere to run.
 pub(super) fn open(cli: Cli) -> Result<u8, String> {
-    let choice = match (cli.flat || cli.simulator || cli.demo.is_some(), cli.xr) {
+    let choice = match (cli.flat || cli.simulator || cli.demo.is_some() || cli.pictures.is_some(), cli.xr) {
         (true, _) => XrChoice::Flat,
         (_, true) => XrChoice::Required,
         _ => XrChoice::Auto,
@@ -25,20 +26,34 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
         // Said now, not in a log line once the window is open.
         crate::input::recording::Recorder::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     }
+    let mut shots = match &cli.pictures {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            Shot::list(&text).map_err(|e| format!("{}: {e}", path.display()))?
+        }
+        None => Vec::new(),
+    };
+    let first_shot = (!shots.is_empty()).then(|| shots.remove(0));
     let display = choose(choice, probe_runtime)?;
     window_display()?;
     eprintln!("{display}");
     let profile = cli.session.profile.load()?;
     let class_folders = cli.session.class_folders(&profile);
     Ok(crate::run_app(crate::AppPlugin {
-        model: match &demo {
-            Some(models) => models[0].clone(),
-            None => cli.model.unwrap_or_else(crate::sample_model_path),
+        model: match (&demo, &first_shot) {
+            (Some(models), _) => models[0].clone(),
+            (_, Some(shot)) => shot.model.clone(),
+            _ => cli.model.unwrap_or_else(crate::sample_model_path),
         },
-        screenshot: cli.screenshot,
-        step: if cli.simulate { Step::Balance } else { cli.step.unwrap_or_default() },
+        screenshot: first_shot.as_ref().map(|shot| shot.file.clone()).or(cli.screenshot),
+        next_shots: shots,
+        step: match (&first_shot, cli.simulate) {
+            (Some(shot), _) => shot.step,
+            (_, true) => Step::Balance,
+            _ => cli.step.unwrap_or_default(),
+        },
         simulate: cli.simulate,
-        picture: cli.picture,
+        picture: cli.picture || first_shot.is_some(),
         profile,
         class_folders,
         language: cli.session.language.language(),

@@ -185,6 +185,7 @@ fn run_session(profile: &PrintProfile, frames: u64) -> SessionSeen {
     app.add_plugins(crate::AppPlugin {
         model: crate::sample_model_path(),
         screenshot: None,
+        next_shots: Vec::new(),
         step: Default::default(),
         simulate: false,
         picture: false,

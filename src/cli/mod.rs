@@ -56,6 +56,10 @@ pub struct Cli {
     /// With --screenshot: the model alone in a small window, without the panels.
     #[arg(long, requires = "screenshot")]
     pub picture: bool,
+    /// The class report's pictures in one launch, as --picture takes one: each line of LIST a
+    /// step, the picture's PNG file and a model, tab-separated.
+    #[arg(long, value_name = "LIST", conflicts_with_all = ["model", "screenshot", "step", "simulate", "simulator", "xr", "record", "replay"])]
+    pub pictures: Option<PathBuf>,
     #[command(flatten)]
     pub session: SessionArgs,
     /// Keep to the flat screen even when a headset is there.
@@ -80,7 +84,7 @@ pub struct Cli {
     /// The open day's demo on the flat screen: the models in FOLDER one after another, each step
     /// shown and the balance test let go; a visitor's input takes over, a minute without any
     /// starts it again.
-    #[arg(long, value_name = "FOLDER", conflicts_with_all = ["model", "simulator", "xr", "step", "simulate", "picture", "record", "replay"])]
+    #[arg(long, value_name = "FOLDER", conflicts_with_all = ["model", "simulator", "xr", "step", "simulate", "picture", "pictures", "record", "replay"])]
     pub demo: Option<PathBuf>,
     /// Open a small window, draw a few frames and exit: how the doctor knows a window opens.
     #[arg(long, hide = true)]

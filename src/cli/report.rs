@@ -9,6 +9,7 @@ use super::{ERROR, LanguageArg, OK, ProfileArg, REJECTED, display};
 use crate::steps::step::Step;
 use crate::text::lang::{Language, Texts};
 use crate::text::words;
+use crate::view::screenshot::Shot;
 use base64::Engine;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -67,7 +68,7 @@ pub(super) fn run(args: &ReportArgs) -> Result<u8, String> {
     })
 }
 
-/// The longest a picture may take before the report goes on without it.
+/// The longest the app may take over one picture before the report goes on without the rest.
 const PICTURE_TIMEOUT: Duration = Duration::from_secs(120);
 
 /// One model, checked.
@@ -152,15 +153,25 @@ pub fn write_report(
     });
     progress.set_message("pictures");
     let display = super::window_display().ok();
-    let models: Vec<(&PathBuf, &Result<Checked, String>)> = files.iter().zip(&checked).collect();
-    let pictures = parallel::map(&models, |(path, checked)| {
-        let picture = match (checked, &display) {
-            (Ok(c), Some(_)) => picture(path, c.failing_step().unwrap_or(Step::Import), language, profile_file),
-            _ => None,
-        };
-        progress.inc(1);
-        picture
-    });
+    let folder = tempfile::tempdir().map_err(|e| format!("a folder for the pictures: {e}"))?;
+    // The readable models, each at the step that fails (its first view where none does).
+    let shots: Vec<Option<Shot>> = files
+        .iter()
+        .zip(&checked)
+        .enumerate()
+        .map(|(n, (path, checked))| {
+            let step = checked.as_ref().ok()?.failing_step().unwrap_or(Step::Import);
+            Some(Shot { model: path.clone(), step, file: folder.path().join(format!("{n}.png")) })
+        })
+        .collect();
+    let taken: Vec<Shot> = shots.iter().flatten().cloned().collect();
+    if display.is_some() {
+        take_pictures(&taken, language, profile_file, &progress);
+    }
+    let pictures: Vec<Option<Vec<u8>>> = shots
+        .iter()
+        .map(|shot| shot.as_ref().and_then(|shot| std::fs::read(&shot.file).ok()).filter(|png| !png.is_empty()))
+        .collect();
     progress.finish_and_clear();
     let mut rows: Vec<Row> = files
         .into_iter()
@@ -201,34 +212,44 @@ fn check(path: &Path, profile: &PrintProfile) -> Result<Checked, String> {
     Ok(Checked { model: loaded.model, report, suggestions })
 }
 
-/// The app's own screenshot of the model at `step` (`--picture`), as PNG bytes.
-fn picture(path: &Path, step: Step, language: Language, profile_file: Option<&Path>) -> Option<Vec<u8>> {
-    let out = tempfile::Builder::new().suffix(".png").tempfile().ok()?;
-    let exe = std::env::current_exe().ok()?;
+/// The app's own pictures (`--pictures`) of the models at their steps, all in one launch: each
+/// saved to its shot's file; the app is stopped once it takes longer than [`PICTURE_TIMEOUT`]
+/// over one of them.
+fn take_pictures(shots: &[Shot], language: Language, profile_file: Option<&Path>, progress: &ProgressBar) {
+    let Ok(mut list) = tempfile::NamedTempFile::new() else { return };
+    let lines: String = shots.iter().map(Shot::line).collect();
+    if shots.is_empty() || list.write_all(lines.as_bytes()).is_err() {
+        return;
+    }
+    let Ok(exe) = std::env::current_exe() else { return };
     let mut command = Command::new(exe);
     command
-        .args(["--flat", "--picture", "--step", step.key(), "--lang", language.key(), "--screenshot"])
-        .arg(out.path())
-        .arg(path)
+        .args(["--flat", "--lang", language.key(), "--pictures"])
+        .arg(list.path())
         .stdout(Stdio::null())
         .stderr(Stdio::null());
     if let Some(file) = profile_file {
         command.arg("--profile").arg(file);
     }
-    let mut child = command.spawn().ok()?;
-    let started = Instant::now();
+    let Ok(mut child) = command.spawn() else { return };
+    let started = progress.position();
+    let (mut saved, mut last_saved) = (0, Instant::now());
     loop {
         match child.try_wait() {
-            Ok(Some(status)) if status.success() => break,
-            Ok(None) if started.elapsed() < PICTURE_TIMEOUT => std::thread::sleep(Duration::from_millis(100)),
-            _ => {
+            Ok(None) if last_saved.elapsed() < PICTURE_TIMEOUT => std::thread::sleep(Duration::from_millis(100)),
+            Ok(None) | Err(_) => {
                 let _ = child.kill();
                 let _ = child.wait();
-                return None;
+                return;
             }
+            Ok(Some(_)) => return,
+        }
+        let now = shots.iter().filter(|shot| shot.file.exists()).count();
+        if now > saved {
+            (saved, last_saved) = (now, Instant::now());
+            progress.set_position(started + saved as u64);
         }
     }
-    std::fs::read(out.path()).ok().filter(|png| !png.is_empty())
 }
 
 fn which_slicer() -> Option<PathBuf> {

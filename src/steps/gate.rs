@@ -16,12 +16,18 @@ use std::path::PathBuf;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_message::<GoTo>()
+        .init_resource::<StartStep>()
         .add_systems(Update, (start_over, go_to_step, follow_verdicts).chain().in_set(AppSystems::Change));
 }
 
 /// Asks to go to a step: granted when every step before it approves the current model.
 #[derive(Message, Clone, Copy, Debug, PartialEq, Eq)]
 pub struct GoTo(pub Step);
+
+/// The step another model starts at: the import, or, for the class report's pictures taken in one
+/// launch, the step each is shown at.
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StartStep(pub Step);
 
 /// Whether each step approves the current model: `None` while it is still being analysed.
 #[derive(SystemParam)]
@@ -62,11 +68,17 @@ impl Verdicts<'_> {
     }
 }
 
-/// Another model starts at the import; the same file opened again (saved anew) keeps its step.
-fn start_over(mut opened: MessageReader<ModelOpened>, mut step: ResMut<Step>, mut last: Local<Option<PathBuf>>) {
+/// Another model starts at the import (or the step asked for); the same file opened again (saved
+/// anew) keeps its step.
+fn start_over(
+    mut opened: MessageReader<ModelOpened>,
+    mut step: ResMut<Step>,
+    start: Res<StartStep>,
+    mut last: Local<Option<PathBuf>>,
+) {
     for ModelOpened { path, .. } in opened.read() {
         if last.as_ref().is_some_and(|l| l != path) {
-            *step = Step::Import;
+            *step = start.0;
         }
         *last = Some(path.clone());
     }

@@ -13,9 +13,18 @@ use printready_core::edit::suggestions::{Suggestion, suggest};
 
 pub type SuggestionsAnalysis = Background<Vec<Suggestion>>;
 
+/// Nothing shows the suggested fixes (the model alone, as in the class report's pictures), so
+/// none are worked out.
+#[derive(Resource)]
+pub struct NoSuggestions;
+
 pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<SuggestionsAnalysis>()
-        .add_systems(Update, (start_suggesting, finish_suggesting).chain().in_set(AppSystems::Analyse));
+    app.init_resource::<SuggestionsAnalysis>().add_systems(
+        Update,
+        (start_suggesting.run_if(not(resource_exists::<NoSuggestions>)), finish_suggesting)
+            .chain()
+            .in_set(AppSystems::Analyse),
+    );
 }
 
 fn start_suggesting(
