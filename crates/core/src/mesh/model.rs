@@ -5,7 +5,9 @@ use crate::mesh::topology::{EdgeTable, Topology, closed_shells, shells};
 use crate::mesh::weld::weld;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
-use std::collections::HashMap;
+// foldhash: a key a vertex or triangle, by the million; SipHash's guard against crafted keys
+// buys nothing here.
+use foldhash::{HashMap, HashMapExt};
 
 /// A material from the MTL file (or the format's own colours).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

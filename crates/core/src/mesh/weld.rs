@@ -1,7 +1,9 @@
 //! Welding: positions within a tolerance of each other become one vertex.
 
 use glam::DVec3;
-use std::collections::HashMap;
+// foldhash: a key a vertex or triangle, by the million; SipHash's guard against crafted keys
+// buys nothing here.
+use foldhash::{HashMap, HashMapExt};
 
 /// The relative tolerance of DESIGN.md: positions closer than this times the bounding-box diagonal
 /// are one vertex.
