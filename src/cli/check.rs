@@ -73,8 +73,8 @@ pub(super) fn run(args: &CheckArgs) -> Result<u8, String> {
     Ok(status)
 }
 
-/// The stages of a check, in the order they run; the strength analysis's thickness, sections with
-/// their loads and the thesis's baseline run at once.
+/// The stages of a check, in the order they run; the thesis's baseline and the thickness run
+/// beside the solid and the analyses of it.
 const STAGES: [&str; 10] = [
     "read",
     "weld and clean",

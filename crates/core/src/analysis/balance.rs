@@ -59,11 +59,9 @@ pub fn surface_com(model: &Model, scale: f64) -> DVec3 {
 /// solid's cells alone where a shell is open.
 pub fn solid_volume_and_com(model: &Model, solid: &Solid) -> (f64, DVec3) {
     if !solid.all_shells_closed {
-        let dy = solid.dims[1];
-        let (count, sum) = solid.runs().each_row().fold((0usize, DVec3::ZERO), |(n, sum), (r, _, runs)| {
+        let (count, sum) = solid.runs().each_row().fold((0usize, DVec3::ZERO), |(n, sum), (j, k, _, runs)| {
             runs.iter().fold((n, sum), |(n, sum), &[s, e]| {
-                let middle =
-                    (solid.centre([s as usize, r % dy, r / dy]) + solid.centre([e as usize - 1, r % dy, r / dy])) / 2.0;
+                let middle = (solid.centre([s as usize, j, k]) + solid.centre([e as usize - 1, j, k])) / 2.0;
                 (n + (e - s) as usize, sum + middle * f64::from(e - s))
             })
         });

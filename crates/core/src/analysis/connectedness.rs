@@ -279,12 +279,11 @@ impl Pieces<'_> {
     fn of(solid: &Solid, min_cells: usize, floor_tolerance_mm: f64) -> Pieces<'_> {
         let runs = solid.runs();
         let (component, components) = runs.components();
-        let dy = solid.dims[1];
         let (mut sizes, mut lowest_cell) = (vec![0; components], vec![usize::MAX; components]);
-        for (r, first, row) in runs.each_row() {
+        for (j, _, first, row) in runs.each_row() {
             for (n, [s, e]) in row.iter().enumerate() {
                 sizes[component[first + n]] += (e - s) as usize;
-                lowest_cell[component[first + n]] = lowest_cell[component[first + n]].min(r % dy);
+                lowest_cell[component[first + n]] = lowest_cell[component[first + n]].min(j);
             }
         }
         // Those on the plate first (the main piece is one that stands there), largest first; of
@@ -310,8 +309,7 @@ impl Pieces<'_> {
         let mut meetings: BTreeMap<(u32, u32), [(DVec3, usize); 2]> = BTreeMap::new();
         let diagonals: Vec<_> = diagonal_steps().collect();
         let c = solid.cell_mm;
-        for (r, first, row) in runs.each_row() {
-            let (j, k) = (r % dy, r / dy);
+        for (j, k, first, row) in runs.each_row() {
             for (n, &[s, e]) in row.iter().enumerate() {
                 let p = run_piece[first + n];
                 if p == u32::MAX {
@@ -381,11 +379,10 @@ fn necks(solid: &Solid, pieces: &Pieces, nozzle_mm: f64, min_cells: usize) -> Ve
     let (core_of_run, cores) = eroded.components();
     let mut size = vec![0; cores];
     let mut piece = vec![u32::MAX; cores];
-    let dy = solid.dims[1];
-    for (r, first, row) in eroded.each_row() {
+    for (j, k, first, row) in eroded.each_row() {
         for (n, &[s, e]) in row.iter().enumerate() {
             size[core_of_run[first + n]] += (e - s) as usize;
-            piece[core_of_run[first + n]] = pieces.at([s as usize, r % dy, r / dy]).unwrap_or(u32::MAX);
+            piece[core_of_run[first + n]] = pieces.at([s as usize, j, k]).unwrap_or(u32::MAX);
         }
     }
     let printable = |core: usize| size[core] >= min_cells;
@@ -402,16 +399,16 @@ fn necks(solid: &Solid, pieces: &Pieces, nozzle_mm: f64, min_cells: usize) -> Ve
     let mut in_piece = vec![false; solid.cell_count()];
     let mut core = vec![u32::MAX; solid.cell_count()];
     let mut queue = std::collections::VecDeque::new();
-    for (r, _, row) in in_pieces.each_row() {
+    for (j, k, _, row) in in_pieces.each_row() {
         for &[s, e] in row {
-            let n = solid.index([s as usize, r % dy, r / dy]);
+            let n = solid.index([s as usize, j, k]);
             in_piece[n..n + (e - s) as usize].fill(true);
         }
     }
-    for (r, first, row) in eroded.each_row() {
+    for (j, k, first, row) in eroded.each_row() {
         for (m, &[s, e]) in row.iter().enumerate() {
             if printable(core_of_run[first + m]) {
-                let n = solid.index([s as usize, r % dy, r / dy]);
+                let n = solid.index([s as usize, j, k]);
                 core[n..n + (e - s) as usize].fill(core_of_run[first + m] as u32);
                 queue.extend(n..n + (e - s) as usize);
             }

@@ -93,11 +93,11 @@ impl RowRuns {
         &self.runs
     }
 
-    /// Every row with its index, its first run's index and its runs.
-    pub fn each_row(&self) -> impl Iterator<Item = (usize, usize, &[[u32; 2]])> {
+    /// Every row as its place `(j, k)` in the grid, its first run's index and its runs.
+    pub fn each_row(&self) -> impl Iterator<Item = (usize, usize, usize, &[[u32; 2]])> {
         (0..self.rows()).map(|r| {
             let (first, runs) = self.row(r);
-            (r, first, runs)
+            (r % self.dims[1], r / self.dims[1], first, runs)
         })
     }
 
@@ -142,9 +142,8 @@ impl RowRuns {
     /// the grid's index order, and how many there are.
     pub fn components(&self) -> (Vec<usize>, usize) {
         let mut sets = UnionFind::new(self.runs.len());
-        let dy = self.dims[1];
-        for (r, first, runs) in self.each_row() {
-            let (j, k) = ((r % dy) as isize, (r / dy) as isize);
+        for (j, k, first, runs) in self.each_row() {
+            let (j, k) = (j as isize, k as isize);
             for (nj, nk) in [(j - 1, k), (j, k - 1)] {
                 let Some(n) = self.row_index(nj, nk) else { continue };
                 let (other_first, others) = self.row(n);
