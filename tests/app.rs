@@ -30,7 +30,7 @@ use printready::steps::strength::cross_section::{CrossSection, CutView};
 use printready::steps::suggestions::{NoSuggestions, SuggestionsAnalysis};
 use printready::text::lang::{Language, Texts};
 use printready::text::problems::LoadError;
-use printready::text::words;
+use printready::text::words::{self, Medium};
 use printready::view::world_panel::{self, PanelPointer, WorldPanel};
 use printready_core::edit::corrections::{Correction, History};
 use printready_core::edit::suggestions::Aim;
@@ -197,12 +197,16 @@ fn strength_results_follow_the_model() {
     let mut app = create_app(printready::sample_model_path());
     run_until_idle(&mut app);
     let seesaw = app.world().resource::<StrengthAnalysis>().current(1).cloned().expect("a result");
-    assert!(seesaw.approved, "{}", printready::text::summary::strength(&seesaw));
+    assert!(seesaw.approved, "{}", words::strength(&Texts::default(), &seesaw, Medium::Plain));
 
     let mut app = create_app(asset("thin-post.obj"));
     run_until_idle(&mut app);
     let post = app.world().resource::<StrengthAnalysis>().current(1).cloned().expect("a result");
-    assert!(!post.approved && !post.thin_regions.is_empty(), "{}", printready::text::summary::strength(&post));
+    assert!(
+        !post.approved && !post.thin_regions.is_empty(),
+        "{}",
+        words::strength(&Texts::default(), &post, Medium::Plain)
+    );
 }
 
 #[test]

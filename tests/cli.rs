@@ -62,7 +62,36 @@ fn a_model_in_two_pieces_is_rejected_and_says_where() {
     assert_eq!(json["models"][1]["connectedness"]["floating_groups"], 1);
 
     let text = String::from_utf8_lossy(&printready(&["check", &asset("edge-towers.obj")]).stdout).into_owned();
-    assert!(text.contains("prints as 2 pieces") && text.contains("only at an edge"), "{text}");
+    assert!(
+        text.contains("connectedness: It prints as 2 pieces: one comes loose from the main one")
+            && text.contains("They meet only at an edge, at (30.0, 30.0, 30.0) mm."),
+        "{text}"
+    );
+}
+
+#[test]
+fn check_lang_nl_says_the_summaries_in_dutch_with_the_singular_for_one_and_decimal_commas() {
+    let out = printready(&["check", "--lang", "nl", "--size-mm", "60", &asset("floating-roof.obj")]);
+    assert_eq!(out.status.code(), Some(1));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("floating-roof.obj: afgekeurd, "), "{text}");
+    assert!(
+        text.contains("  samenhang: Het wordt geprint als 2 stukken: één zit los van het hoofddeel, op ("),
+        "{text}"
+    );
+    assert!(text.contains(" mm. Daarvan zweeft er één in de lucht.\n"), "{text}");
+    let balance = text.lines().find(|l| l.starts_with("  evenwicht: Het blijft staan: je moet het ")).expect(&text);
+    let degrees = balance.split(" graden kantelen voordat het omvalt.").next().unwrap().rsplit(' ').next().unwrap();
+    assert!(degrees.contains(',') && degrees.replace(',', ".").parse::<f64>().is_ok(), "{balance}");
+    assert!(balance.contains(" Het kantelt over de rand van ("), "{balance}");
+    // The same check in English, and the JSON document the same in either language.
+    let english = String::from_utf8_lossy(
+        &printready(&["check", "--lang", "en", "--size-mm", "60", &asset("floating-roof.obj")]).stdout,
+    )
+    .into_owned();
+    assert!(english.contains(" mm. One of them floats in the air.\n"), "{english}");
+    let json = |lang| printready(&["check", "--json", "--lang", lang, &asset("floating-roof.obj")]).stdout;
+    assert_eq!(json("nl"), json("en"));
 }
 
 #[test]
@@ -79,7 +108,7 @@ fn a_model_that_falls_is_rejected_with_the_edge_it_tips_over() {
     assert_eq!(balance["tip_edge_mm"][0][0], 30.0);
     let text = String::from_utf8_lossy(&printready(&["check", "--size-mm", "150", &asset("leaning-tower.obj")]).stdout)
         .into_owned();
-    assert!(text.contains("balance: falls over the edge"), "{text}");
+    assert!(text.contains("balance: It falls over: its weight is 9.0 mm past the edge it stands on. It tips over the edge from (30.0, "), "{text}");
 }
 
 #[test]
@@ -93,7 +122,7 @@ fn check_suggest_lists_fixes_in_the_schema() {
     assert_eq!(json["models"][2]["suggestions"][0]["kind"], "thicken");
     let text =
         String::from_utf8_lossy(&printready(&["check", "--suggest", &asset("floating-roof.obj")]).stdout).into_owned();
-    assert!(text.contains("suggestion: a piece floats"), "{text}");
+    assert!(text.contains("suggestion: Join piece 2 to the rest with a "), "{text}");
 }
 
 #[test]
@@ -234,7 +263,10 @@ fn unreadable_inputs_are_reported_and_the_rest_still_checked() {
 
     let out = printready(&["check", &broken]);
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(text.contains("broken.obj: cannot be read: line 4:"), "{text}");
+    assert!(
+        text.contains("broken.obj: cannot be read: line 4: a face refers to vertex 9, but the file has 3"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -420,7 +452,34 @@ fn report_has_a_row_per_model_the_unreadable_first_and_no_autosaves() {
     assert!(rows[1].contains("leaning-tower.obj") && rows[1].contains("falls over"), "then what needs attention");
     assert!(rows[2].contains("seesaw.obj") && rows[2].contains("Ready to print"));
     assert!(html.contains("the pictures are left out"));
-    assert!(String::from_utf8_lossy(&out.stdout).contains("1 need attention, 1 could not be read, 1 ready to print"));
+    assert!(
+        String::from_utf8_lossy(&out.stdout).contains(": 1 needs attention, 1 could not be read, 1 ready to print")
+    );
+
+    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
+        .args(["report", class.path().to_str().unwrap(), "-o", page.to_str().unwrap(), "--estimates", "0"])
+        .args(["--lang", "nl"])
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    let html = std::fs::read_to_string(&page).unwrap();
+    let rows: Vec<&str> = html.split("<tr class=\"model").skip(1).collect();
+    assert!(html.contains("<html lang=\"nl\">") && html.contains("3 modellen uit "), "{html}");
+    assert!(html.contains("1 heeft aandacht van het kind nodig, 1 kon niet gelezen worden, 1 is klaar om te printen."));
+    assert!(rows[0].contains("Dit bestand kan niet gelezen worden: regel 2: een hoekpunt heeft de coördinaat 'nan'"));
+    assert!(
+        rows[1].contains("Het valt om: het gewicht zit ") && rows[1].contains(" mm voorbij de rand"),
+        "{}",
+        rows[1]
+    );
+    assert!(rows[2].contains("Klaar om te printen.") && rows[2].contains(" driehoeken"), "{}", rows[2]);
+    assert!(html.contains("Geen scherm om op te tekenen"));
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        said.contains(" geschreven: 1 heeft aandacht nodig, 1 kon niet gelezen worden, 1 klaar om te printen"),
+        "{said}"
+    );
 }
 
 #[test]

@@ -2,7 +2,8 @@
 //! JSON document (`--json`), with the suggested fixes (`--suggest`), and where the time went
 //! (`--timings`, on stderr).
 
-use super::{ERROR, ModelOptions, OK, REJECTED, display};
+use super::{ERROR, LanguageArg, ModelOptions, OK, REJECTED, display};
+use crate::text::lang::Texts;
 use crate::text::summary;
 use clap::Args;
 use printready_core::io::import::load_path;
@@ -26,34 +27,46 @@ pub struct CheckArgs {
     pub timings: bool,
     #[command(flatten)]
     pub options: ModelOptions,
+    /// The summaries' language (the JSON document has none).
+    #[command(flatten)]
+    pub language: LanguageArg,
 }
 
 pub(super) fn run(args: &CheckArgs) -> Result<u8, String> {
     let profile = args.options.profile()?;
-    let reports: Vec<ModelReport> = args
+    let texts = Texts::of(args.language.language());
+    // Each model's report, and its summary, said while the model is still at hand.
+    let checked: Vec<(ModelReport, String)> = args
         .models
         .iter()
         .map(|path| {
             let check = || {
                 let loaded = load_path(path, &args.options.import());
                 let mut report = ModelReport::new(&display(path), &loaded, &profile);
-                if let (true, Ok(loaded)) = (args.suggest, &loaded) {
-                    report.add_suggestions(loaded, &profile);
-                }
-                report
+                let fixes = match (args.suggest, &loaded) {
+                    (true, Ok(loaded)) => report.add_suggestions(loaded, &profile),
+                    _ => Vec::new(),
+                };
+                let said = if args.json {
+                    String::new()
+                } else {
+                    summary::model_report(&texts, &report, &loaded, &fixes, &profile)
+                };
+                (report, said)
             };
             if !args.timings {
                 return check();
             }
             reset_peak_memory();
             let start = Instant::now();
-            let (report, stages) = timing::recording(check);
-            eprint!("{}", timings_table(&report.file, start.elapsed(), &stages, peak_memory_mb()));
-            report
+            let (checked, stages) = timing::recording(check);
+            eprint!("{}", timings_table(&checked.0.file, start.elapsed(), &stages, peak_memory_mb()));
+            checked
         })
         .collect();
-    let status = reports
+    let status = checked
         .iter()
+        .map(|(report, _)| report)
         .map(|r| match (&r.error, r.approved) {
             (Some(_), _) => ERROR,
             (None, false) => REJECTED,
@@ -62,12 +75,12 @@ pub(super) fn run(args: &CheckArgs) -> Result<u8, String> {
         .max()
         .unwrap_or(OK);
     if args.json {
-        let report = CheckReport { models: reports };
+        let report = CheckReport { models: checked.into_iter().map(|(report, _)| report).collect() };
         let json = serde_json::to_string_pretty(&report).map_err(|e| format!("cannot write the report: {e}"))?;
         println!("{json}");
     } else {
-        for report in &reports {
-            print!("{}", summary::model_report(report, &profile));
+        for (_, said) in &checked {
+            print!("{said}");
         }
     }
     Ok(status)

@@ -2,6 +2,7 @@
 //! or nothing more helps, then exported.
 
 use super::{ModelOptions, OK, REJECTED, display};
+use crate::text::lang::{Language, Texts};
 use clap::Args;
 use printready_core::io::export::ExportFormat;
 use printready_core::io::import::load_path;
@@ -42,7 +43,9 @@ pub(super) fn run(args: &FixArgs) -> Result<u8, String> {
     if fixed.done.is_empty() {
         println!("nothing to correct");
     }
-    let done = super::export::write(&fixed.model, &args.output, format, &profile, !args.shells)?;
+    // Fix says its steps in the core's words, English, and so what the export repaired too.
+    let done =
+        super::export::write(&Texts::of(Language::En), &fixed.model, &args.output, format, &profile, !args.shells)?;
     let verdict = if fixed.approved { "approved" } else { "still rejected: nothing more helps" };
     println!("{file}: {verdict}; wrote {} ({} triangles)", display(&done.files[0]), done.triangles);
     Ok(if fixed.approved { OK } else { REJECTED })

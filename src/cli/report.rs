@@ -7,15 +7,16 @@
 
 use super::{ERROR, LanguageArg, OK, ProfileArg, REJECTED, display};
 use crate::steps::step::Step;
-use crate::text::lang::{Language, Texts};
-use crate::text::words;
+use crate::text::lang::{Language, Texts, figure};
+use crate::text::problems;
+use crate::text::words::{self, Medium};
 use crate::view::screenshot::Shot;
 use base64::Engine;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use printready_core::edit::suggestions::{Suggestion, suggest};
 use printready_core::io::export::{ExportFormat, export_solid, write_atomically};
-use printready_core::io::import::{ImportOptions, load_path};
+use printready_core::io::import::{ImportError, ImportOptions, load_path};
 use printready_core::io::library::find_models;
 use printready_core::report::ModelReport;
 use printready_core::{Model, PrintProfile, parallel};
@@ -44,21 +45,19 @@ pub struct ReportArgs {
 
 pub(super) fn run(args: &ReportArgs) -> Result<u8, String> {
     let profile = args.profile.load()?;
-    let written = write_report(
-        &args.folders,
-        &args.output,
-        &profile,
-        args.profile.profile.as_deref(),
-        args.language.language(),
-        args.estimates,
-    )?;
-    println!(
-        "wrote {}: {} need attention, {} could not be read, {} ready to print",
-        display(&args.output),
-        written.rejected,
-        written.unreadable,
-        written.ready
+    let language = args.language.language();
+    let written =
+        write_report(&args.folders, &args.output, &profile, args.profile.profile.as_deref(), language, args.estimates)?;
+    let said = Texts::of(language).fill(
+        "report_written",
+        &[
+            ("page", display(&args.output).into()),
+            ("attention", written.rejected.into()),
+            ("unreadable", written.unreadable.into()),
+            ("ready", written.ready.into()),
+        ],
     );
+    println!("{said}");
     Ok(if written.unreadable > 0 {
         ERROR
     } else if written.rejected > 0 {
@@ -74,7 +73,7 @@ const PICTURE_TIMEOUT: Duration = Duration::from_secs(120);
 /// One model, checked.
 struct Row {
     path: PathBuf,
-    checked: Result<Checked, String>,
+    checked: Result<Checked, ImportError>,
     picture: Option<Vec<u8>>,
     /// PrusaSlicer's estimate, or why there is none; `None` when it was not asked.
     estimate: Option<Result<Estimate, String>>,
@@ -188,8 +187,8 @@ pub fn write_report(
         }
     }
     let notes = [
-        display.is_none().then(|| texts.get("report_no_pictures").to_owned()),
-        slicer.is_none().then(|| texts.get("report_no_slicer").to_owned()),
+        display.is_none().then(|| texts.get("report_no_pictures")),
+        slicer.is_none().then(|| texts.get("report_no_slicer")),
     ];
     let html = page(&rows, folders, profile, &texts, &notes.into_iter().flatten().collect::<Vec<_>>());
     write_atomically(output, |w| w.write_all(html.as_bytes())).map_err(|e| e.to_string())?;
@@ -201,10 +200,10 @@ fn list(folders: &[PathBuf]) -> String {
     folders.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", ")
 }
 
-fn check(path: &Path, profile: &PrintProfile) -> Result<Checked, String> {
+fn check(path: &Path, profile: &PrintProfile) -> Result<Checked, ImportError> {
     let loaded = load_path(path, &ImportOptions::default());
     let report = ModelReport::new(&path.display().to_string(), &loaded, profile);
-    let loaded = loaded.map_err(|e| e.to_string())?;
+    let loaded = loaded?;
     let suggestions = match (&report.connectedness, &report.balance, &report.strength) {
         (Some(c), Some(b), Some(s)) if !report.approved => suggest(&loaded.model, c, b, s, profile),
         _ => Vec::new(),
@@ -337,17 +336,17 @@ fn page(rows: &[Row], folders: &[PathBuf], profile: &PrintProfile, t: &Texts, no
         html,
         "<!doctype html>\n<html lang=\"{}\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{}</h1>\n<p class=\"summary\">{}</p>\n",
         t.get("language_code"),
-        escape(t.get("report_title")),
-        escape(t.get("report_title")),
+        escape(&t.get("report_title")),
+        escape(&t.get("report_title")),
         escape(&t.fill(
             "report_summary",
             &[
-                ("n", rows.len().to_string()),
-                ("folders", list(folders)),
-                ("attention", count(1).to_string()),
-                ("unreadable", count(0).to_string()),
-                ("ready", count(2).to_string()),
-                ("size", format!("{:.0}", profile.target_size_mm)),
+                ("models", rows.len().into()),
+                ("folders", list(folders).into()),
+                ("attention", count(1).into()),
+                ("unreadable", count(0).into()),
+                ("ready", count(2).into()),
+                ("size_mm", figure(profile.target_size_mm, 0)),
             ]
         ))
     );
@@ -366,7 +365,7 @@ fn page(rows: &[Row], folders: &[PathBuf], profile: &PrintProfile, t: &Texts, no
     ];
     html += "<table>\n<thead><tr>";
     for key in headings {
-        let _ = write!(html, "<th>{}</th>", escape(t.get(key)));
+        let _ = write!(html, "<th>{}</th>", escape(&t.get(key)));
     }
     html += "</tr></thead>\n<tbody>\n";
     for row in rows {
@@ -379,9 +378,9 @@ fn page(rows: &[Row], folders: &[PathBuf], profile: &PrintProfile, t: &Texts, no
 /// What the child is to do: nothing, or the suggested fixes, or that no fix was found.
 fn what_to_do(checked: &Checked, profile: &PrintProfile, t: &Texts) -> String {
     if checked.report.approved {
-        escape(t.get("report_ready"))
+        escape(&t.get("report_ready"))
     } else if checked.suggestions.is_empty() {
-        escape(t.get("report_no_fix"))
+        escape(&t.get("report_no_fix"))
     } else {
         let pieces = checked.report.connectedness.as_ref().map_or(&[][..], |c| &c.group_list);
         let on = words::OnModel { model: &checked.model, bounds: checked.model.bounds(), profile, pieces };
@@ -404,7 +403,7 @@ fn table_row(row: &Row, profile: &PrintProfile, t: &Texts) -> String {
         Err(why) => {
             return format!(
                 "<tr class=\"model unreadable\">{name_cell}<td colspan=\"7\">{}</td></tr>\n",
-                escape(&t.fill("report_unreadable", &[("why", why.clone())]))
+                escape(&t.fill("report_unreadable", &[("why", problems::import_error(t, why).into())]))
             );
         }
     };
@@ -423,27 +422,27 @@ fn table_row(row: &Row, profile: &PrintProfile, t: &Texts) -> String {
     let [one_piece, stands, strong] = verdicts(r);
     let todo = what_to_do(checked, profile, t);
     let size = r.model.as_ref().map_or_else(String::new, |m| {
+        let [x, y, z] = m.size_mm.map(|mm| figure(mm, 0));
         format!(
-            "{:.0} × {:.0} × {:.0} mm<br><span class=\"small\">{} {}</span>",
-            m.size_mm[0],
-            m.size_mm[1],
-            m.size_mm[2],
-            checked.model.triangles.len(),
-            escape(t.get("report_triangles"))
+            "{}<br><span class=\"small\">{}</span>",
+            escape(&t.fill("report_size_mm", &[("x_mm", x), ("y_mm", y), ("z_mm", z)])),
+            escape(&t.fill("report_triangles", &[("triangles", checked.model.triangles.len().into())]))
         )
     });
     let estimate = match &row.estimate {
         Some(Ok(e)) => {
-            format!("{}<br><span class=\"small\">{:.1} m, {:.0} g</span>", escape(&e.time), e.filament_m, e.filament_g)
+            let filament =
+                t.fill("report_filament", &[("metres", figure(e.filament_m, 1)), ("grams", figure(e.filament_g, 0))]);
+            format!("{}<br><span class=\"small\">{}</span>", escape(&e.time), escape(&filament))
         }
         Some(Err(why)) => format!("<span class=\"small\">{}</span>", escape(why)),
         None => String::new(),
     };
     format!(
         "<tr class=\"model\">{name_cell}<td class=\"picture\">{picture}</td>{}{}{}<td>{todo}</td><td>{size}</td><td>{estimate}</td></tr>\n",
-        verdict(one_piece, r.connectedness.as_ref().map(|c| words::connectedness(t, c))),
-        verdict(stands, r.balance.as_ref().map(|b| words::balance(t, b))),
-        verdict(strong, r.strength.as_ref().map(|s| words::strength(t, s))),
+        verdict(one_piece, r.connectedness.as_ref().map(|c| words::connectedness(t, c, Medium::Coloured))),
+        verdict(stands, r.balance.as_ref().map(|b| words::balance(t, b, Medium::Coloured))),
+        verdict(strong, r.strength.as_ref().map(|s| words::strength(t, s, Medium::Coloured))),
     )
 }
 

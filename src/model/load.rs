@@ -11,7 +11,7 @@ use crate::text::problems::LoadError;
 use bevy::prelude::*;
 use bevy::tasks::{AsyncComputeTaskPool, Task, futures::check_ready};
 use printready_core::PrintProfile;
-use printready_core::io::import::{ImportOptions, load_file_bytes, read_file_in_chunks};
+use printready_core::io::import::{ImportOptions, Warning, load_file_bytes, read_file_in_chunks};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -52,7 +52,7 @@ pub enum LoadStatus {
     #[default]
     Nothing,
     Loaded {
-        warnings: Vec<String>,
+        warnings: Vec<Warning>,
     },
     Failed {
         path: PathBuf,
@@ -97,7 +97,7 @@ impl LoadProgress {
 /// A model read in the background, its file and its size as shown.
 struct Opened {
     model: NextModel,
-    warnings: Vec<String>,
+    warnings: Vec<Warning>,
     source: SourceFile,
     size: Vec3,
 }

@@ -3,15 +3,16 @@
 //! English's commonest words), so no English from the core or a hard-coded string reaches a Dutch
 //! child.
 
-use super::lang::{Language, Texts};
+use super::lang::{Language, Texts, catalogue};
 use super::problems::{self, LoadError};
-use super::words;
+use super::summary;
+use super::words::{self, Medium};
 use printready_core::PrintProfile;
 use printready_core::edit::corrections::CorrectionError;
 use printready_core::edit::suggestions;
 use printready_core::io::FileTrouble;
 use printready_core::io::export::ExportError;
-use printready_core::io::import::{Element, Format, ImportError, ImportOptions, Problem, load_path};
+use printready_core::io::import::{Element, Format, ImportError, ImportOptions, Problem, Warning, load_path};
 use printready_core::report::ModelReport;
 use printready_core::volume::union::UnionError;
 use std::collections::BTreeSet;
@@ -33,8 +34,7 @@ fn words_of(text: &str) -> impl Iterator<Item = String> + '_ {
 /// Words only English says: those of the English catalogue that no Dutch message has.
 fn english_only() -> BTreeSet<String> {
     let of = |language| -> BTreeSet<String> {
-        let texts = Texts::of(language);
-        Texts::placeholders(language).iter().flat_map(|(key, _)| words_of(texts.get(key)).collect::<Vec<_>>()).collect()
+        every_message(&Texts::of(language), language).iter().flat_map(|m| words_of(m).collect::<Vec<_>>()).collect()
     };
     let dutch = of(Language::Nl);
     let mut only: BTreeSet<String> = of(Language::En).difference(&dutch).cloned().collect();
@@ -135,7 +135,39 @@ fn problem_sentences(t: &Texts) -> Vec<String> {
         ExportError::Union(UnionError::Engine("the boolean failed".to_owned())),
     ]);
     said.extend(exports.iter().map(|e| problems::export_error(t, e)));
+    said.extend(every_warning().iter().map(|w| problems::warning(t, w)));
     said
+}
+
+/// One example of every warning a reader gives: `warning_number` fails to compile when a kind is
+/// added, and the test then fails until it has an example here.
+fn every_warning() -> Vec<Warning> {
+    let file = || "robot.mtl".to_owned();
+    let colour = ImportError {
+        problem: Problem::WrongNumberCount { element: Element::Colour, needed: 3, found: 1 },
+        line: Some(2),
+    };
+    vec![
+        Warning::CommaDecimals,
+        Warning::MaterialsNotLookedFor { file: file() },
+        Warning::MaterialsUnread { file: file(), trouble: FileTrouble::NotFound },
+        Warning::MaterialsNotAFile { file: file() },
+        Warning::MaterialsTooLarge { file: file(), bytes: 20_000_000 },
+        Warning::MaterialsBroken { file: file(), line: Some(Box::new(colour)), detail: String::new() },
+        Warning::MaterialsBroken { file: file(), line: None, detail: "unexpected end".to_owned() },
+    ]
+}
+
+fn warning_number(warning: &Warning) -> usize {
+    match warning {
+        Warning::CommaDecimals => 0,
+        Warning::MaterialsNotLookedFor { .. } => 1,
+        Warning::MaterialsUnread { .. } => 2,
+        Warning::MaterialsNotAFile { .. } => 3,
+        Warning::MaterialsTooLarge { .. } => 4,
+        Warning::MaterialsBroken { line: Some(_), .. } => 5,
+        Warning::MaterialsBroken { line: None, .. } => 6,
+    }
 }
 
 /// What the analyses of every bundled model say, their fixes (what each does and why) and their
@@ -149,10 +181,10 @@ fn analysis_sentences(texts: &[Texts]) -> Vec<Vec<String>> {
     paths.retain(|p| p.extension().is_some_and(|e| e == "obj"));
     paths.sort();
     for path in paths {
-        let loaded = load_path(&path, &ImportOptions::default()).unwrap();
-        let report = ModelReport::new("model", &Ok(loaded.clone()), &profile);
-        let model = &loaded.model;
-        let (Some(c), Some(b), Some(s)) = (report.connectedness, report.balance, report.strength) else {
+        let loaded = load_path(&path, &ImportOptions::default());
+        let report = ModelReport::new("model", &loaded, &profile);
+        let model = &loaded.as_ref().unwrap().model;
+        let (Some(c), Some(b), Some(s)) = (&report.connectedness, &report.balance, &report.strength) else {
             panic!("{} is analysed", path.display())
         };
         let on = words::OnModel { model, bounds: model.bounds(), profile: &profile, pieces: &c.group_list };
@@ -161,29 +193,40 @@ fn analysis_sentences(texts: &[Texts]) -> Vec<Vec<String>> {
         strong.thin_regions.clear();
         strong.min_safety_factor = None;
         for (t, said) in texts.iter().zip(&mut said) {
-            said.extend([words::connectedness(t, &c), words::balance(t, &b), words::strength(t, &s)]);
+            for medium in [Medium::Coloured, Medium::Plain] {
+                said.extend([
+                    words::connectedness(t, &c, medium),
+                    words::balance(t, &b, medium),
+                    words::strength(t, &s, medium),
+                ]);
+            }
+            said.push(words::tilt_wanted(t, &profile));
+            said.push(summary::model_report(t, &report, &loaded, &fixes, &profile));
             for fix in &fixes {
                 said.push(words::suggestion(t, fix, on));
                 said.push(words::suggestion_why(t, fix, on));
             }
             said.extend((0..c.group_list.len()).map(|p| words::piece(t, on, p)));
-            said.push(words::strength(t, &strong));
+            said.push(words::strength(t, &strong, Medium::Coloured));
         }
     }
     said
 }
 
+/// Every message of `language`, each variable filled with 3.
 fn every_message(t: &Texts, language: Language) -> Vec<String> {
-    Texts::placeholders(language)
+    catalogue::messages(language)
         .into_iter()
-        .map(|(key, names)| t.fill(&key, &names.iter().map(|n| (n.as_str(), "3".to_owned())).collect::<Vec<_>>()))
+        .map(|(key, names)| t.fill(&key, &names.iter().map(|n| (n.as_str(), 3usize.into())).collect::<Vec<_>>()))
         .collect()
 }
 
 #[test]
-fn every_import_problem_has_an_example() {
+fn every_import_problem_and_warning_has_an_example() {
     let numbers: BTreeSet<usize> = every_import_problem().iter().map(problem_number).collect();
     assert_eq!(numbers, (0..22).collect());
+    let numbers: BTreeSet<usize> = every_warning().iter().map(warning_number).collect();
+    assert_eq!(numbers, (0..7).collect());
 }
 
 #[test]

@@ -7,4 +7,6 @@ pub mod summary;
 pub mod words;
 
 #[cfg(test)]
+mod every_message;
+#[cfg(test)]
 mod every_sentence;

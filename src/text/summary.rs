@@ -1,186 +1,122 @@
 //! The command line's summaries: what `printready check` prints for a person, a few lines per
-//! model from the report's figures, and what an export repaired. English, as the CLI's output
-//! is today; the app's and the report's sentences are in [`super::words`].
+//! model from the report's figures, and what an export repaired. In the language `--lang` names,
+//! with the sentences of [`super::words`] in their plain form (places in millimetres, where the app
+//! points at colours).
 
+use super::lang::{Texts, figure};
+use super::problems;
+use super::words::{self, Medium, OnModel};
 use printready_core::PrintProfile;
-use printready_core::analysis::balance::Balance;
-use printready_core::analysis::connectedness::{Connectedness, WeakJointKind};
-use printready_core::analysis::strength::Strength;
+use printready_core::edit::suggestions::Suggestion;
+use printready_core::io::import::{ImportError, Loaded};
 use printready_core::report::{ModelFacts, ModelReport};
 use printready_core::volume::union::Repairs;
 
-/// A few lines for a person: what the model is and what is wrong with it, against the profile
-/// the report was made with.
-pub fn model_report(report: &ModelReport, profile: &PrintProfile) -> String {
-    let Some(m) = &report.model else {
-        let e = report.error.as_ref().map_or_else(String::new, |e| match e.line {
-            Some(l) => format!("line {l}: {}", e.message),
-            None => e.message.clone(),
-        });
-        return format!("{}: cannot be read: {e}\n", report.file);
+/// A few lines for a person: what the model is, what is wrong with it and the fixes suggested,
+/// against the profile the report was made with.
+pub fn model_report(
+    t: &Texts,
+    report: &ModelReport,
+    loaded: &Result<Loaded, ImportError>,
+    fixes: &[Suggestion],
+    profile: &PrintProfile,
+) -> String {
+    let (Some(m), Ok(loaded)) = (&report.model, loaded) else {
+        let why = loaded.as_ref().err().map(|e| problems::import_error(t, e)).unwrap_or_default();
+        return t.fill("summary_unreadable", &[("file", report.file.as_str().into()), ("why", why.into())]) + "\n";
     };
-    let verdict = if report.approved { "ok" } else { "rejected" };
-    let [x, y, z] = m.size_mm;
-    let mut out = format!(
-        "{}: {verdict}, {} triangles, {} vertices, {} parts, {x:.1} x {y:.1} x {z:.1} mm\n",
-        report.file, m.cleanup.triangles_read, m.vertices, m.parts
-    );
-    out += &surface(m);
+    let verdict = t.get(if report.approved { "summary_ok" } else { "summary_rejected" });
+    let [x, y, z] = m.size_mm.map(|mm| figure(mm, 1));
+    let mut out = t.fill(
+        "summary_model",
+        &[
+            ("file", report.file.as_str().into()),
+            ("verdict", verdict.into()),
+            ("triangles", m.cleanup.triangles_read.into()),
+            ("vertices", m.vertices.into()),
+            ("parts", m.parts.into()),
+            ("x_mm", x),
+            ("y_mm", y),
+            ("z_mm", z),
+        ],
+    ) + "\n";
+    let mut line = |label: &str, text: String| out += &format!("  {}: {text}\n", t.get(label));
+    line("summary_surface", surface(t, m));
+    for cleaned in clean_up(t, m) {
+        line("summary_clean_up", cleaned);
+    }
     if let Some(c) = &report.connectedness {
-        out += &format!("  connectedness: {}\n", connectedness(c));
+        line("summary_connectedness", words::connectedness(t, c, Medium::Plain));
     }
     if let Some(b) = &report.balance {
-        out += &format!("  balance: {}\n", balance(b, profile.min_tip_angle_deg));
+        let mut said = words::balance(t, b, Medium::Plain);
+        if !b.approved && b.margin_mm > 0.0 {
+            said += &format!(" {}", words::tilt_wanted(t, profile));
+        }
+        line("summary_balance", said);
     }
     if let Some(s) = &report.strength {
-        out += &format!("  strength: {}\n", strength(s));
+        line("summary_strength", words::strength(t, s, Medium::Plain));
     }
-    for s in report.suggestions.iter().flatten() {
-        out += &format!("  suggestion: {}\n", s.reason());
+    let pieces = report.connectedness.as_ref().map_or(&[][..], |c| &c.group_list);
+    let on = OnModel { model: &loaded.model, bounds: loaded.model.bounds(), profile, pieces };
+    for fix in fixes {
+        line("summary_suggestion", words::suggestion(t, fix, on));
     }
-    for w in &report.warnings {
-        out += &format!("  warning: {w}\n");
+    for w in &loaded.warnings {
+        line("summary_warning", problems::warning(t, w));
     }
     out
 }
 
-/// Whether the surface is closed, and what the clean-up on import did.
-fn surface(m: &ModelFacts) -> String {
-    let mut out = if m.closed {
-        "  surface: closed\n".to_owned()
+/// Whether the surface is closed.
+fn surface(t: &Texts, m: &ModelFacts) -> String {
+    if m.closed {
+        t.get("surface_closed")
     } else {
-        format!(
-            "  surface: not closed ({} boundary edges, {} non-manifold edges)\n",
-            m.boundary_edges, m.nonmanifold_edges
+        t.fill(
+            "surface_open",
+            &[("boundary_edges", m.boundary_edges.into()), ("nonmanifold_edges", m.nonmanifold_edges.into())],
         )
-    };
+    }
+}
+
+/// What the clean-up on import did, a sentence per kind of triangle it took care of.
+fn clean_up(t: &Texts, m: &ModelFacts) -> Vec<String> {
     let c = &m.cleanup;
-    let cleaned = [
-        (c.duplicate_triangles, "duplicate triangles ignored"),
-        (c.degenerate_triangles, "triangles whose corners weld together ignored"),
-        (c.sheet_triangles, "triangles in zero-thickness sheets left out of the solid"),
-        (c.touching_face_triangles, "triangles where parts touch face to face, inside the solid"),
-        (c.reoriented_triangles, "triangles turned to match their neighbours"),
-        (c.flipped_shells, "inside-out shells turned outward"),
-    ];
-    for (count, what) in cleaned.iter().filter(|(c, _)| *c > 0) {
-        out += &format!("  clean-up: {count} {what}\n");
-    }
-    out
-}
-
-fn point(p: [f64; 3]) -> String {
-    format!("({:.1}, {:.1}, {:.1})", p[0], p[1], p[2])
-}
-
-fn at(p: [f64; 3]) -> String {
-    format!("{} mm", point(p))
-}
-
-/// One line: what is wrong and where, or that it is one piece.
-pub fn connectedness(c: &Connectedness) -> String {
-    if c.approved {
-        return "one piece, standing on the build plate".to_owned();
-    }
-    if c.groups == 0 {
-        return "nothing to print: every part is thinner than the printer can form".to_owned();
-    }
-    if c.groups > 1 {
-        let loose = c.groups - 1;
-        let floating = if c.floating_groups > 0 {
-            format!(", {} floating above the build plate", c.floating_groups)
-        } else {
-            String::new()
-        };
-        let first = c.group_list.get(1).map(|g| format!(", the first at {}", at(g.centroid_mm))).unwrap_or_default();
-        let joint = c
-            .weak_joints
-            .first()
-            .map(|j| format!("; they meet only at {} {}", kind_word(j.kind), at(j.position_mm)))
-            .unwrap_or_default();
-        return format!("prints as {} pieces: {loose} apart from the main one{floating}{first}{joint}", c.groups);
-    }
-    let j = &c.weak_joints[0];
-    format!("one piece, but held together only by {} at {}", kind_word(j.kind), at(j.position_mm))
-}
-
-fn kind_word(kind: WeakJointKind) -> &'static str {
-    match kind {
-        WeakJointKind::Edge => "an edge",
-        WeakJointKind::Point => "a point",
-        WeakJointKind::Neck => "a thin neck",
-    }
-}
-
-/// One line: does it stand, and by how much.
-pub fn balance(b: &Balance, min_tip_angle_deg: f64) -> String {
-    let [p, q] = b.tip_edge_mm;
-    let edge = format!("the edge from {} to {}", point(p), at(q));
-    if b.approved {
-        format!("stands: it must tilt {:.1} degrees over {edge} to fall", b.tip_angle_deg)
-    } else if b.margin_mm <= 0.0 {
-        format!("falls over {edge}: its centre of mass is {:.1} mm outside what it stands on", -b.margin_mm)
-    } else {
-        format!(
-            "falls at a touch: a tilt of {:.1} degrees over {edge} tips it (at least {min_tip_angle_deg} wanted)",
-            b.tip_angle_deg
-        )
-    }
-}
-
-/// One line: its thin walls and the cut that breaks first in a drop, or how strong it is.
-pub fn strength(s: &Strength) -> String {
-    let mut problems = Vec::new();
-    if let Some(thin) = s.thin_regions.first() {
-        let places = match s.thin_regions.len() {
-            1 => "1 place is".to_owned(),
-            n => format!("{n} places are"),
-        };
-        problems.push(format!(
-            "{places} too thin to print, the thinnest {:.2} mm near {}",
-            s.thin_regions.iter().map(|t| t.thickness_mm).fold(f64::INFINITY, f64::min),
-            at(thin.position_mm)
-        ));
-    }
-    if let Some(weak) = s.weakest_sections.first().filter(|w| w.safety_factor < 1.0) {
-        problems.push(format!(
-            "would break in a drop at {} = {:.1} mm near {}, where it holds only {:.0}% of the load",
-            weak.axis,
-            weak.offset_mm,
-            at(weak.position_mm),
-            weak.safety_factor * 100.0
-        ));
-    }
-    if !problems.is_empty() {
-        return problems.join("; ");
-    }
-    match s.min_safety_factor {
-        Some(f) => format!("strong: it survives a drop with a safety factor of {f:.1}"),
-        None => "strong: no part of it hangs on another".to_owned(),
-    }
-}
-
-/// One plain sentence per kind of repair an export made.
-pub fn repairs(r: &Repairs) -> Vec<String> {
-    let said = |n: usize, one: &str, many: &str| match n {
-        0 => None,
-        1 => Some(one.to_owned()),
-        n => Some(many.replace("{n}", &n.to_string())),
-    };
     [
-        said(r.holes_filled, "closed 1 hole in the surface", "closed {n} holes in the surface"),
-        said(r.gaps_closed, "joined 1 pair of pieces a hairline apart", "joined {n} pairs of pieces a hairline apart"),
-        said(r.specks_left_out, "left out 1 speck too small to print", "left out {n} specks too small to print"),
-        said(r.hollows_filled, "filled 1 hollow sealed inside", "filled {n} hollows sealed inside"),
+        ("cleaned_duplicates", "triangles", c.duplicate_triangles),
+        ("cleaned_degenerate", "triangles", c.degenerate_triangles),
+        ("cleaned_sheets", "triangles", c.sheet_triangles),
+        ("cleaned_touching", "triangles", c.touching_face_triangles),
+        ("cleaned_reoriented", "triangles", c.reoriented_triangles),
+        ("cleaned_flipped", "shells", c.flipped_shells),
     ]
     .into_iter()
-    .flatten()
+    .filter(|(_, _, count)| *count > 0)
+    .map(|(key, name, count)| t.fill(key, &[(name, count.into())]))
+    .collect()
+}
+
+/// One plain sentence per kind of repair an export made (the panel says them too).
+pub fn repairs(t: &Texts, r: &Repairs) -> Vec<String> {
+    [
+        ("repaired_holes", "holes", r.holes_filled),
+        ("repaired_gaps", "pairs", r.gaps_closed),
+        ("repaired_specks", "specks", r.specks_left_out),
+        ("repaired_hollows", "hollows", r.hollows_filled),
+    ]
+    .into_iter()
+    .filter(|(_, _, count)| *count > 0)
+    .map(|(key, name, count)| t.fill(key, &[(name, count.into())]))
     .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::text::lang::Language;
+    use printready_core::analysis::connectedness::Connectedness;
     use printready_core::io::import::{ImportOptions, load_bytes};
     use printready_core::volume::solid::Solid;
 
@@ -204,43 +140,77 @@ mod tests {
         printready_core::analysis::connectedness::analyse(&model, &Solid::build(&model, &profile), &profile)
     }
 
+    fn said(c: &Connectedness) -> String {
+        words::connectedness(&Texts::of(Language::En), c, Medium::Plain)
+    }
+
     #[test]
-    fn a_floating_piece_is_said_to_float() {
+    fn a_floating_piece_is_said_to_float_and_where_it_is() {
         let c = connectedness_of(&[([0.; 3], [20.; 3]), ([0., 25., 0.], [20.; 3])]);
-        assert!(connectedness(&c).contains("1 floating above the build plate"), "{}", connectedness(&c));
+        assert_eq!(
+            said(&c),
+            "It prints as 2 pieces: one comes loose from the main one, at (10.0, 34.8, 10.0) mm. \
+             One of them floats in the air."
+        );
+        let dutch = words::connectedness(&Texts::of(Language::Nl), &c, Medium::Plain);
+        assert_eq!(
+            dutch,
+            "Het wordt geprint als 2 stukken: één zit los van het hoofddeel, op (10,0; 34,8; 10,0) mm. \
+             Daarvan zweeft er één in de lucht."
+        );
     }
 
     #[test]
     fn towers_sharing_an_edge_meet_only_at_an_edge() {
         let c = connectedness_of(&[([0.; 3], [30., 60., 30.]), ([30., 0., 30.], [30., 60., 30.])]);
-        assert!(connectedness(&c).contains("an edge"), "{}", connectedness(&c));
+        assert!(said(&c).ends_with("They meet only at an edge, at (30.0, 30.0, 30.0) mm."), "{}", said(&c));
     }
 
     #[test]
     fn a_sheet_too_thin_to_print_is_nothing_to_print() {
         let c = connectedness_of(&[([0.; 3], [60., 0.2, 60.])]);
-        assert!(connectedness(&c).starts_with("nothing to print"), "{}", connectedness(&c));
+        assert!(said(&c).starts_with("There is nothing to print"), "{}", said(&c));
     }
 
     #[test]
     fn two_towers_print_as_two_pieces() {
         let c = connectedness_of(&[([0.; 3], [20., 50., 20.]), ([40., 0., 0.], [20., 50., 20.])]);
-        assert!(connectedness(&c).starts_with("prints as 2 pieces"), "{}", connectedness(&c));
+        assert!(said(&c).starts_with("It prints as 2 pieces: one comes loose"), "{}", said(&c));
     }
 
     #[test]
-    fn the_clean_up_says_which_triangles_it_ignored() {
+    fn the_clean_up_says_which_triangles_it_ignored_in_the_singular_for_one() {
         let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 1 1 2\n";
         let loaded = load_bytes(obj.as_bytes(), "tetra.obj", &ImportOptions::default());
         let profile = PrintProfile::default();
         let report = ModelReport::new("tetra.obj", &loaded, &profile);
-        let said = model_report(&report, &profile);
-        assert!(said.contains("clean-up: 1 triangles whose corners weld together ignored"), "{said}");
+        let said = |language| model_report(&Texts::of(language), &report, &loaded, &[], &profile);
+        let english = said(Language::En);
+        assert!(english.starts_with("tetra.obj: rejected, 5 triangles, 4 vertices, 1 part, "), "{english}");
+        assert!(english.contains("\n  clean-up: 1 triangle whose corners weld together ignored\n"), "{english}");
+        let dutch = said(Language::Nl);
+        assert!(dutch.starts_with("tetra.obj: afgekeurd, 5 driehoeken, 4 hoekpunten, 1 deel, "), "{dutch}");
+        assert!(dutch.contains("\n  opgeruimd: 1 driehoek waarvan de hoeken samenvallen genegeerd\n"), "{dutch}");
+    }
+
+    #[test]
+    fn a_file_that_cannot_be_read_says_why_in_the_language() {
+        let loaded = load_bytes(b"", "empty.obj", &ImportOptions::default());
+        let profile = PrintProfile::default();
+        let report = ModelReport::new("empty.obj", &loaded, &profile);
+        let said = model_report(&Texts::of(Language::Nl), &report, &loaded, &[], &profile);
+        assert_eq!(said, "empty.obj: kan niet gelezen worden: het bestand is leeg\n");
     }
 
     #[test]
     fn each_repair_is_said_once_with_its_count() {
         let r = Repairs { holes_filled: 1, gaps_closed: 0, specks_left_out: 3, hollows_filled: 0 };
-        assert_eq!(repairs(&r), vec!["closed 1 hole in the surface", "left out 3 specks too small to print"]);
+        let en = Texts::of(Language::En);
+        assert_eq!(repairs(&en, &r), vec!["closed 1 hole in the surface", "left out 3 specks too small to print"]);
+        let nl = Texts::of(Language::Nl);
+        assert_eq!(
+            repairs(&nl, &r),
+            vec!["1 gat in het oppervlak gedicht", "3 kruimels te klein om te printen weggelaten"]
+        );
     }
 }

@@ -1,65 +1,129 @@
-//! What the analyses found, in a child's words (the app's language): the panel says it, and the
-//! class report writes it, from the same figures.
+//! What the analyses found, in a child's words (the app's language): the panel says it, the class
+//! report writes it and the terminal's summaries print it, from the same figures.
 
-use super::lang::Texts;
+use super::lang::{Texts, Value, figure};
 use bevy::math::DVec3;
 use printready_core::analysis::balance::Balance;
-use printready_core::analysis::connectedness::{Connectedness, Group};
+use printready_core::analysis::connectedness::{Connectedness, Group, WeakJointKind};
 use printready_core::analysis::strength::Strength;
 use printready_core::edit::corrections::Correction;
 use printready_core::edit::suggestions::{Aim, Suggestion};
 use printready_core::{Model, PrintProfile};
 
-fn one_decimal(x: f64) -> String {
-    format!("{x:.1}")
+/// Where the words are read: beside the model drawn in the analyses' colours (the app, the class
+/// report), which the words point at; or as plain text (the terminal, the inspector), where they
+/// say the places in millimetres instead.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Medium {
+    Coloured,
+    Plain,
+}
+
+fn one_decimal(x: f64) -> Value {
+    figure(x, 1)
+}
+
+/// A point at print size, in millimetres.
+fn point(t: &Texts, p: [f64; 3]) -> Value {
+    t.fill("point", &[("x_mm", one_decimal(p[0])), ("y_mm", one_decimal(p[1])), ("z_mm", one_decimal(p[2]))]).into()
 }
 
 /// Does it print in one piece, and if not, why.
-pub fn connectedness(t: &Texts, c: &Connectedness) -> String {
+pub fn connectedness(t: &Texts, c: &Connectedness, medium: Medium) -> String {
+    let joint = |kind: WeakJointKind| -> Value {
+        t.get(match kind {
+            WeakJointKind::Edge => "joint_edge",
+            WeakJointKind::Point => "joint_point",
+            WeakJointKind::Neck => "joint_neck",
+        })
+        .into()
+    };
     if c.approved {
-        t.get("one_piece").to_owned()
+        t.get("one_piece")
     } else if c.groups == 0 {
-        t.get("nothing_to_print").to_owned()
+        t.get("nothing_to_print")
     } else if c.groups > 1 {
-        let mut text = t.fill("pieces", &[("n", c.groups.to_string())]);
+        let pieces = ("pieces", c.groups.into());
+        let mut text = match (medium, c.group_list.get(1)) {
+            (Medium::Plain, Some(first_loose)) => t.fill(
+                "pieces_apart",
+                &[pieces, ("loose", (c.groups - 1).into()), ("place", point(t, first_loose.centroid_mm))],
+            ),
+            _ => t.fill("pieces", &[pieces]),
+        };
         if c.floating_groups > 0 {
-            text += &format!(" {}", t.fill("pieces_floating", &[("n", c.floating_groups.to_string())]));
+            text += " ";
+            text += &t.fill("pieces_floating", &[("floating", c.floating_groups.into())]);
+        }
+        if let (Medium::Plain, Some(j)) = (medium, c.weak_joints.first()) {
+            text += " ";
+            text += &t.fill("pieces_meet", &[("joint", joint(j.kind)), ("place", point(t, j.position_mm))]);
         }
         text
     } else {
-        t.get("weak_joint").to_owned()
+        match (medium, c.weak_joints.first()) {
+            (Medium::Plain, Some(j)) => {
+                t.fill("weak_joint_at", &[("joint", joint(j.kind)), ("place", point(t, j.position_mm))])
+            }
+            _ => t.get("weak_joint"),
+        }
     }
 }
 
-/// Does it stand, and by how much.
-pub fn balance(t: &Texts, b: &Balance) -> String {
-    if b.approved {
-        t.fill("stands", &[("angle", one_decimal(b.tip_angle_deg))])
+/// Does it stand, and by how much; in plain text, over which edge it tips.
+pub fn balance(t: &Texts, b: &Balance, medium: Medium) -> String {
+    let degrees = ("degrees", one_decimal(b.tip_angle_deg));
+    let mut text = if b.approved {
+        t.fill("stands", &[degrees])
     } else if b.margin_mm <= 0.0 {
-        t.fill("falls", &[("mm", one_decimal(-b.margin_mm))])
+        t.fill("falls", &[("past_mm", one_decimal(-b.margin_mm))])
     } else {
-        t.fill("wobbly", &[("angle", one_decimal(b.tip_angle_deg))])
+        t.fill("wobbly", &[degrees])
+    };
+    if medium == Medium::Plain {
+        let [from, to] = b.tip_edge_mm;
+        text += " ";
+        text += &t.fill("tips_over", &[("from", point(t, from)), ("to", point(t, to))]);
     }
+    text
+}
+
+/// The tilt the profile wants a model to take before it falls.
+pub fn tilt_wanted(t: &Texts, profile: &PrintProfile) -> String {
+    t.fill("tilt_wanted", &[("degrees", one_decimal(profile.min_tip_angle_deg))])
 }
 
 /// Is it strong enough: its thin walls and the cut that breaks first in a drop.
-pub fn strength(t: &Texts, s: &Strength) -> String {
+pub fn strength(t: &Texts, s: &Strength, medium: Medium) -> String {
     let mut problems = Vec::new();
     if let Some(thinnest) = s.thin_regions.iter().map(|r| r.thickness_mm).reduce(f64::min) {
-        let (n, mm) = (s.thin_regions.len(), ("mm", format!("{thinnest:.2}")));
-        problems.push(if n == 1 {
-            t.fill("too_thin_one", &[mm])
-        } else {
-            t.fill("too_thin", &[("n", n.to_string()), mm])
+        let said = [("places", s.thin_regions.len().into()), ("thinnest_mm", figure(thinnest, 2))];
+        problems.push(match (medium, s.thin_regions.first()) {
+            (Medium::Plain, Some(first)) => {
+                t.fill("too_thin_near", &[said[0].clone(), said[1].clone(), ("place", point(t, first.position_mm))])
+            }
+            _ => t.fill("too_thin", &said),
         });
     }
     if let Some(f) = s.min_safety_factor.filter(|f| *f < 1.0) {
-        problems.push(t.fill("breaks", &[("percent", format!("{:.0}", f * 100.0))]));
+        let percent = ("percent", figure(f * 100.0, 0));
+        problems.push(match (medium, s.weakest_sections.first()) {
+            (Medium::Plain, Some(weak)) => t.fill(
+                "breaks_at",
+                &[
+                    ("axis", weak.axis.into()),
+                    ("offset_mm", one_decimal(weak.offset_mm)),
+                    ("place", point(t, weak.position_mm)),
+                    percent,
+                ],
+            ),
+            _ => t.fill("breaks", &[percent]),
+        });
     }
     match (problems.is_empty(), s.min_safety_factor) {
         (false, _) => problems.join(" "),
         (true, Some(f)) => t.fill("strong", &[("factor", one_decimal(f))]),
-        (true, None) => t.get("strong_nothing_hangs").to_owned(),
+        (true, None) => t.get("strong_nothing_hangs"),
     }
 }
 
@@ -82,16 +146,21 @@ impl OnModel<'_> {
 /// A suggested fix: what it does and how big, at print size; a strut that joins a loose piece
 /// says which piece (by the number beside its marker), where it is and how big.
 pub fn suggestion(t: &Texts, suggestion: &Suggestion, on: OnModel) -> String {
-    let mm = |x: f64| ("mm", one_decimal(x * on.mm_per_unit()));
+    let mm = |name: &'static str, x: f64| (name, one_decimal(x * on.mm_per_unit()));
     match (&suggestion.correction, suggestion.aim) {
-        (Correction::AddStrut { from, to, .. }, Aim::JoinPiece { piece: p }) => {
-            t.fill("fix_strut", &[("number", piece_number(p)), mm(from.distance(*to)), ("piece", piece(t, on, p))])
-        }
-        (Correction::AddStrut { radius, .. }, _) => t.fill("fix_reinforce", &[mm(2.0 * radius)]),
-        (Correction::AddPedestal { height }, _) => t.fill("fix_pedestal", &[mm(*height)]),
+        (Correction::AddStrut { from, to, .. }, Aim::JoinPiece { piece: p }) => t.fill(
+            "fix_strut",
+            &[
+                ("number", piece_number(p).into()),
+                mm("length_mm", from.distance(*to)),
+                ("piece", piece(t, on, p).into()),
+            ],
+        ),
+        (Correction::AddStrut { radius, .. }, _) => t.fill("fix_reinforce", &[mm("thickness_mm", 2.0 * radius)]),
+        (Correction::AddPedestal { height }, _) => t.fill("fix_pedestal", &[mm("height_mm", *height)]),
         (Correction::FlattenGround { fraction }, _) => t.fill("fix_flatten", &[percent(*fraction)]),
-        (Correction::Thicken { amount, .. }, _) => t.fill("fix_thicken", &[mm(2.0 * amount)]),
-        (Correction::DeleteComponent { .. }, _) => t.get("tool_delete").to_owned(),
+        (Correction::Thicken { amount, .. }, _) => t.fill("fix_thicken", &[mm("by_mm", 2.0 * amount)]),
+        (Correction::DeleteComponent { .. }, _) => t.get("tool_delete"),
     }
 }
 
@@ -101,25 +170,25 @@ pub fn suggestion_why(t: &Texts, suggestion: &Suggestion, on: OnModel) -> String
     match (&suggestion.correction, suggestion.aim) {
         (Correction::AddStrut { .. }, Aim::JoinPiece { piece: p }) => {
             let floats = on.pieces.get(p).is_some_and(|g| g.floating);
-            t.fill(if floats { "why_join_floating" } else { "why_join_apart" }, &[("number", piece_number(p))])
+            t.fill(if floats { "why_join_floating" } else { "why_join_apart" }, &[("number", piece_number(p).into())])
         }
         (Correction::AddStrut { from, to, radius }, Aim::Hold { holds }) => t.fill(
             if holds { "why_hold" } else { "why_hold_more" },
-            &[mm("mm", 2.0 * radius), mm("length", from.distance(*to))],
+            &[mm("thickness_mm", 2.0 * radius), mm("length_mm", from.distance(*to))],
         ),
-        (Correction::AddPedestal { height }, _) => t.fill("why_pedestal", &[mm("mm", *height)]),
+        (Correction::AddPedestal { height }, _) => t.fill("why_pedestal", &[mm("height_mm", *height)]),
         (Correction::FlattenGround { fraction }, _) => t.fill("why_flatten", &[percent(*fraction)]),
         (Correction::Thicken { amount, .. }, Aim::Thicken { from_mm, prints }) => t.fill(
             if prints { "why_thicken" } else { "why_thicken_more" },
-            &[("mm", one_decimal(from_mm)), mm("by", 2.0 * amount)],
+            &[("wall_mm", one_decimal(from_mm)), mm("by_mm", 2.0 * amount)],
         ),
         // An aim no such correction serves: said as what it does.
         _ => self::suggestion(t, suggestion, on),
     }
 }
 
-fn percent(fraction: f64) -> (&'static str, String) {
-    ("percent", format!("{:.0}", fraction * 100.0))
+fn percent(fraction: f64) -> (&'static str, Value) {
+    ("percent", figure(fraction * 100.0, 0))
 }
 
 /// The number a piece is shown with: the main piece is 1, the loose ones 2, 3 and so on.
@@ -133,7 +202,7 @@ pub fn piece(t: &Texts, on: OnModel, piece: usize) -> String {
     let Some(group) = on.pieces.get(piece) else { return piece_number(piece) };
     let at = on.model.up.to_internal(DVec3::from_array(group.centroid_mm)) / on.mm_per_unit();
     let key = if group.floating { "piece_floating" } else { "piece_standing" };
-    t.fill(key, &[("place", place(t, at, on.bounds.0, on.bounds.1)), ("size", one_decimal(group.extent_mm))])
+    t.fill(key, &[("place", place(t, at, on.bounds.0, on.bounds.1).into()), ("size_mm", one_decimal(group.extent_mm))])
 }
 
 /// Where `at` is in the box from `lo` to `hi` (the internal frame, Y up, the front towards +Z,
@@ -162,7 +231,7 @@ fn place(t: &Texts, at: DVec3, lo: DVec3, hi: DVec3) -> String {
             }
         }
     };
-    t.fill("place", &[("height", t.get(height).to_owned()), ("side", t.get(side).to_owned())])
+    t.fill("place", &[("height", t.get(height).into()), ("side", t.get(side).into())])
 }
 
 #[cfg(test)]
@@ -182,7 +251,8 @@ mod tests {
             printready_core::analysis::strength::analyse(&model, &Solid::build(&model, &profile), &profile);
         strong.thin_regions.clear();
         strong.min_safety_factor = None;
-        assert_eq!(strength(&Texts::of(Language::Nl), &strong), "Het is stevig: geen deel hangt aan een ander.");
-        assert_eq!(strength(&Texts::of(Language::En), &strong), "It is strong: no part of it hangs on another.");
+        let said = |language| strength(&Texts::of(language), &strong, Medium::Coloured);
+        assert_eq!(said(Language::Nl), "Het is stevig: geen deel hangt aan een ander.");
+        assert_eq!(said(Language::En), "It is strong: no part of it hangs on another.");
     }
 }

@@ -7,12 +7,13 @@
 //! on Bevy's reflection, drawn in the window's own egui context.
 
 use crate::input::desk::DeskTaken;
-use crate::model::current::{CurrentModel, Profile};
+use crate::model::current::CurrentModel;
 use crate::model::placement::ModelPlacement;
 use crate::steps::balance::analysis::BalanceAnalysis;
 use crate::steps::connectedness::ConnectednessAnalysis;
 use crate::steps::strength::analysis::StrengthAnalysis;
-use crate::text::summary;
+use crate::text::lang::Texts;
+use crate::text::words::{self, Medium};
 use crate::view::camera::ViewCamera;
 use bevy::ecs::component::ComponentId;
 use bevy::ecs::resource::IsResource;
@@ -91,11 +92,12 @@ fn analyses(ui: &mut egui::Ui, world: &mut World) {
         ui.label("no model open");
         return;
     };
-    let min_tip = world.resource::<Profile>().0.min_tip_angle_deg;
+    let t = world.resource::<Texts>();
     let said = |done: Option<String>| done.unwrap_or_else(|| "working…".to_owned());
-    let connectedness = world.resource::<ConnectednessAnalysis>().current(revision).map(|c| summary::connectedness(c));
-    let balance = world.resource::<BalanceAnalysis>().current(revision).map(|b| summary::balance(b, min_tip));
-    let strength = world.resource::<StrengthAnalysis>().current(revision).map(summary::strength);
+    let connectedness =
+        world.resource::<ConnectednessAnalysis>().current(revision).map(|c| words::connectedness(t, c, Medium::Plain));
+    let balance = world.resource::<BalanceAnalysis>().current(revision).map(|b| words::balance(t, b, Medium::Plain));
+    let strength = world.resource::<StrengthAnalysis>().current(revision).map(|s| words::strength(t, s, Medium::Plain));
     ui.label(format!("revision {revision}"));
     ui.label(format!("Connectedness: {}", said(connectedness)));
     ui.label(format!("Balance: {}", said(balance)));

@@ -35,9 +35,9 @@ fn legend_text(t: &Texts, steered: Steered, room_problem: Option<&str>) -> Strin
         Steered::Left => "sim_left",
         Steered::Both => "sim_both",
     };
-    let keys: Vec<&str> = LEGEND.iter().map(|key| t.get(key)).collect();
+    let keys: Vec<String> = LEGEND.iter().map(|key| t.get(key)).collect();
     let problem = room_problem.map(|p| format!("\n\n{p}")).unwrap_or_default();
-    format!("{}\n{}{problem}", t.fill("sim_picked", &[("hands", t.get(picked).to_owned())]), keys.join("\n"))
+    format!("{}\n{}{problem}", t.fill("sim_picked", &[("hands", t.get(picked).into())]), keys.join("\n"))
 }
 
 fn show_legend(t: Res<Texts>, mut commands: Commands) {
@@ -92,7 +92,7 @@ mod tests {
         let t = Texts::of(Language::Nl);
         let legend = legend_text(&t, Steered::Both, Some("scenes/headset.scn.ron: 3:1: expected ','"));
         assert!(legend.starts_with("Simulator: beide handen gekozen\n"), "{legend}");
-        assert!(LEGEND.iter().all(|key| legend.contains(t.get(key))), "{legend}");
+        assert!(LEGEND.iter().all(|key| legend.contains(&t.get(key))), "{legend}");
         assert!(legend.ends_with("\n\nscenes/headset.scn.ron: 3:1: expected ','"), "{legend}");
         assert!(!legend_text(&t, Steered::Right, None).contains("scn.ron"));
     }

@@ -111,7 +111,7 @@ impl ModelReport {
                     balance: Some(balance),
                     strength: Some(strength),
                     error: None,
-                    warnings: loaded.warnings.clone(),
+                    warnings: loaded.warnings.iter().map(ToString::to_string).collect(),
                 }
             }
             Err(e) => ModelReport {
@@ -135,16 +135,17 @@ impl ModelReport {
         crate::finite::first_non_finite(self)
     }
 
-    /// Adds the suggested fixes for what the analyses rejected.
-    pub fn add_suggestions(&mut self, loaded: &Loaded, profile: &PrintProfile) {
-        let (Some(c), Some(b), Some(s)) = (&self.connectedness, &self.balance, &self.strength) else { return };
+    /// Adds the suggested fixes for what the analyses rejected, and gives them (to be said in
+    /// words).
+    pub fn add_suggestions(&mut self, loaded: &Loaded, profile: &PrintProfile) -> Vec<Suggestion> {
+        let (Some(c), Some(b), Some(s)) = (&self.connectedness, &self.balance, &self.strength) else {
+            return Vec::new();
+        };
         let model = &loaded.model;
         let scale = model.print_scale(profile.target_size_mm);
-        let list = stage("suggestions", || suggestions::suggest(model, c, b, s, profile))
-            .iter()
-            .filter_map(|s| SuggestionReport::new(s, model, scale))
-            .collect();
-        self.suggestions = Some(list);
+        let fixes = stage("suggestions", || suggestions::suggest(model, c, b, s, profile));
+        self.suggestions = Some(fixes.iter().filter_map(|s| SuggestionReport::new(s, model, scale)).collect());
+        fixes
     }
 }
 

@@ -229,8 +229,8 @@ fn missing_mtl_and_comma_decimals() {
     assert!(loaded.model.topology().closed);
     let (lo, hi) = loaded.model.file_bounds();
     assert_eq!((lo.x, hi.x, hi.y, lo.z), (0.5, 1.5, 1.25, -0.5));
-    assert!(loaded.warnings.iter().any(|w| w.contains("gone.mtl")), "{:?}", loaded.warnings);
-    assert!(loaded.warnings.iter().any(|w| w.contains("comma")), "{:?}", loaded.warnings);
+    assert!(loaded.warnings.iter().any(|w| w.to_string().contains("gone.mtl")), "{:?}", loaded.warnings);
+    assert!(loaded.warnings.iter().any(|w| w.to_string().contains("comma")), "{:?}", loaded.warnings);
 }
 
 #[test]

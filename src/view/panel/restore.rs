@@ -8,7 +8,7 @@ use bevy::prelude::*;
 use bevy_egui::{EguiContexts, egui};
 
 /// A window at the top in the middle, for what the child is told on opening a model.
-fn notice(title: &str) -> egui::Window<'_> {
+fn notice(title: String) -> egui::Window<'static> {
     egui::Window::new(title).anchor(egui::Align2::CENTER_TOP, [0.0, 40.0]).collapsible(false).resizable(false)
 }
 
@@ -22,9 +22,10 @@ pub(super) fn show_restore_offer(
     let ctx = contexts.ctx_mut()?;
     notice(texts.get("restore_title")).show(ctx, |ui| {
         let n = offer.saved.history.corrections().count();
-        ui.label(
-            texts.fill("restore_text", &[("n", n.to_string()), ("when", how_long_ago(&texts, offer.minutes_ago()))]),
-        );
+        ui.label(texts.fill(
+            "restore_text",
+            &[("corrections", n.into()), ("when", how_long_ago(&texts, offer.minutes_ago()).into())],
+        ));
         ui.horizontal(|ui| {
             if ui.button(texts.get("restore_accept")).clicked() {
                 answers.write(Restore::Accept);
@@ -46,7 +47,7 @@ pub(super) fn show_set_aside(
     let Some(set_aside) = set_aside else { return Ok(()) };
     let ctx = contexts.ctx_mut()?;
     notice(texts.get("set_aside_title")).show(ctx, |ui| {
-        ui.label(texts.fill("set_aside_text", &[("file", set_aside.file.display().to_string())]));
+        ui.label(texts.fill("set_aside_text", &[("file", set_aside.file.display().to_string().into())]));
         if ui.button(texts.get("set_aside_ok")).clicked() {
             commands.remove_resource::<SetAside>();
         }

@@ -19,9 +19,9 @@ use crate::steps::step::Step;
 use crate::steps::strength::analysis::StrengthAnalysis;
 use crate::steps::strength::cross_section::{CrossSection, CutView};
 use crate::steps::suggestions::SuggestionsAnalysis;
-use crate::text::lang::Texts;
-use crate::text::words::OnModel;
-use crate::text::{problems, words};
+use crate::text::lang::{Texts, figure};
+use crate::text::words::{Medium, OnModel};
+use crate::text::{problems, summary, words};
 use bevy::ecs::system::SystemParam;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, egui};
@@ -50,13 +50,12 @@ impl Analyses<'_> {
         let t = &self.texts;
         match step {
             Step::Connectedness => self.connectedness_first.current(revision).map(|a| match a.groups {
-                0 | 1 => t.get("seems_one_piece").to_owned(),
-                n => t.fill("seems_pieces", &[("n", n.to_string())]),
+                pieces => t.fill("seems_pieces", &[("pieces", pieces.max(1).into())]),
             }),
             Step::Balance => self
                 .balance_first
                 .current(revision)
-                .map(|b| t.get(if b.approved { "seems_to_stand" } else { "seems_to_fall" }).to_owned()),
+                .map(|b| t.get(if b.approved { "seems_to_stand" } else { "seems_to_fall" })),
             _ => None,
         }
     }
@@ -65,9 +64,11 @@ impl Analyses<'_> {
     fn verdict(&self, step: Step, revision: u64) -> Option<String> {
         let t = &self.texts;
         match step {
-            Step::Connectedness => self.connectedness.current(revision).map(|c| words::connectedness(t, c)),
-            Step::Balance => self.balance.current(revision).map(|b| words::balance(t, b)),
-            Step::Strength => self.strength.current(revision).map(|s| words::strength(t, s)),
+            Step::Connectedness => {
+                self.connectedness.current(revision).map(|c| words::connectedness(t, c, Medium::Coloured))
+            }
+            Step::Balance => self.balance.current(revision).map(|b| words::balance(t, b, Medium::Coloured)),
+            Step::Strength => self.strength.current(revision).map(|s| words::strength(t, s, Medium::Coloured)),
             Step::Import | Step::Export => None,
         }
     }
@@ -110,14 +111,14 @@ pub(super) fn show_panel(
         .show(ctx, |ui| {
             let t = &analyses.texts;
             if let Some((path, stage)) = loading.progress() {
-                let file = ("file", file_name(path));
+                let file = || ("file", file_name(path).into());
                 ui.horizontal(|ui| {
                     ui.spinner();
                     ui.label(match stage {
                         LoadStage::Reading(share) => {
-                            t.fill("loading_reading", &[file, ("percent", format!("{:.0}", share * 100.0))])
+                            t.fill("loading_reading", &[file(), ("percent", figure(f64::from(share) * 100.0, 0))])
                         }
-                        LoadStage::Building => t.fill("loading_building", &[file]),
+                        LoadStage::Building => t.fill("loading_building", &[file()]),
                     });
                 });
             }
@@ -125,7 +126,7 @@ pub(super) fn show_panel(
                 let file = path.display().to_string();
                 ui.colored_label(
                     RED,
-                    t.fill("cannot_read", &[("file", file), ("why", problems::load_error(t, error))]),
+                    t.fill("cannot_read", &[("file", file.into()), ("why", problems::load_error(t, error).into())]),
                 );
             }
             let Some(current) = current else { return };
@@ -136,7 +137,7 @@ pub(super) fn show_panel(
             step_body(ui, *step, &current, &verdicts, &analyses, &mut editing);
             if let Some(next) = step.next() {
                 ui.add_space(6.0);
-                let button = egui::Button::new(t.fill("next", &[("step", t.get(next.text_key()).to_owned())]));
+                let button = egui::Button::new(t.fill("next", &[("step", t.get(next.text_key()).into())]));
                 if ui.add_enabled(verdicts.of(*step) == Some(true), button).clicked() {
                     editing.steps.write(GoTo(next));
                 }
@@ -156,17 +157,17 @@ fn model_heading(ui: &mut egui::Ui, current: &CurrentModel, analyses: &Analyses)
     let (lo, hi) = current.file_bounds();
     let size = (hi - lo) * model.print_scale(analyses.profile.0.target_size_mm);
     ui.heading(file_name(current.path()));
-    let whole = |x: f64| format!("{x:.0}");
+    let whole = |x: f64| figure(x, 0);
     ui.label(t.fill(
         "size",
         &[
-            ("triangles", model.triangles.len().to_string()),
-            ("x", whole(size.x)),
-            ("y", whole(size.y)),
-            ("z", whole(size.z)),
+            ("triangles", model.triangles.len().into()),
+            ("x_mm", whole(size.x)),
+            ("y_mm", whole(size.y)),
+            ("z_mm", whole(size.z)),
         ],
     ));
-    let busy: Vec<&str> = [
+    let busy: Vec<String> = [
         (Step::Connectedness, analyses.connectedness.busy()),
         (Step::Balance, analyses.balance.busy()),
         (Step::Strength, analyses.strength.busy()),
@@ -178,7 +179,7 @@ fn model_heading(ui: &mut egui::Ui, current: &CurrentModel, analyses: &Analyses)
     if !busy.is_empty() {
         ui.horizontal(|ui| {
             ui.spinner();
-            ui.label(t.fill("working_on", &[("steps", busy.join(", "))]));
+            ui.label(t.fill("working_on", &[("steps", busy.join(", ").into())]));
         });
     }
 }
@@ -224,7 +225,7 @@ fn step_body(
             ui.horizontal_wrapped(|ui| {
                 mark(ui, verdicts.of(analysed));
                 let said = analyses.verdict(analysed, revision).or_else(|| analyses.first_look(analysed, revision));
-                ui.label(said.unwrap_or_else(|| t.get("checking").to_owned()));
+                ui.label(said.unwrap_or_else(|| t.get("checking")));
             });
             fixes(ui, analysed, current, analyses, editing);
             if analysed == Step::Balance {
@@ -308,12 +309,12 @@ fn test_balance(ui: &mut egui::Ui, t: &Texts, revision: u64, analyses: &Analyses
         }
         return;
     };
-    let angle = |deg: f32| ("angle", format!("{deg:.0}"));
+    let angle = |deg: f32| ("degrees", figure(deg.into(), 0));
     ui.label(match (fall.rest_seconds(), fall.fell(), fall.start) {
-        (None, _, _) => t.get("sim_watch").to_owned(),
+        (None, _, _) => t.get("sim_watch"),
         (Some(_), true, _) => t.fill("sim_fell", &[angle(fall.tilt_deg)]),
         (Some(_), false, Start::Nudged) => t.fill("sim_nudged", &[angle(fall.start_tilt_deg)]),
-        (Some(_), false, Start::Upright) => t.get("sim_stands").to_owned(),
+        (Some(_), false, Start::Upright) => t.get("sim_stands"),
     });
     ui.horizontal(|ui| {
         if ui.button(t.get("sim_again")).clicked() {
@@ -365,10 +366,10 @@ fn look_inside(ui: &mut egui::Ui, revision: u64, analyses: &Analyses, editing: &
         });
         ui.add(egui::Slider::new(&mut plane.along, 0.0..=1.0).show_value(false).text(t.get("cut_where")));
         if let Some((_, section)) = analyses.cut.section.as_ref().filter(|(r, _)| *r == revision) {
-            let area = ("area", format!("{:.0}", section.area()));
+            let area = ("area_mm2", figure(section.area(), 0));
             ui.label(match analyses.cut.safety_factor {
-                Some(f) if f >= 1.0 => t.fill("cut_holds", &[area, ("factor", format!("{f:.1}"))]),
-                Some(f) => t.fill("cut_weak", &[area, ("percent", format!("{:.0}", f * 100.0))]),
+                Some(f) if f >= 1.0 => t.fill("cut_holds", &[area, ("factor", figure(f, 1))]),
+                Some(f) => t.fill("cut_weak", &[area, ("percent", figure(f * 100.0, 0))]),
                 None => t.fill("cut_free", &[area]),
             });
         }
@@ -397,7 +398,7 @@ fn tools(ui: &mut egui::Ui, t: &Texts, editing: &mut Editing) {
         }
     });
     if let Some(refused) = &editing.corrections.refused {
-        ui.colored_label(RED, t.fill("refused", &[("why", problems::correction_error(t, refused))]));
+        ui.colored_label(RED, t.fill("refused", &[("why", problems::correction_error(t, refused).into())]));
     }
 }
 
@@ -412,7 +413,7 @@ fn export_step(ui: &mut egui::Ui, current: &CurrentModel, verdicts: &Verdicts, t
         return;
     }
     ui.label(t.get("ready"));
-    if ui.button(t.fill("save", &[("name", print_name(current.path()))])).clicked() {
+    if ui.button(t.fill("save", &[("name", print_name(current.path()).into())])).clicked() {
         editing.exports.write(ExportPrint);
     }
     export_result(ui, current, t, editing);
@@ -429,21 +430,16 @@ fn export_result(ui: &mut egui::Ui, current: &CurrentModel, t: &Texts, editing: 
     match editing.export.current(current.revision()) {
         Some(Ok(done)) => {
             let folder = done.files[0].parent().map_or_else(String::new, |p| p.display().to_string());
-            ui.colored_label(GREEN, t.fill("saved", &[("name", file_name(&done.files[0])), ("folder", folder)]));
-            let repairs = done.repairs;
-            for (key, n) in [
-                ("repaired_holes", repairs.holes_filled),
-                ("repaired_gaps", repairs.gaps_closed),
-                ("repaired_specks", repairs.specks_left_out),
-                ("repaired_hollows", repairs.hollows_filled),
-            ] {
-                if n > 0 {
-                    ui.small(t.fill(key, &[("n", n.to_string())]));
-                }
+            ui.colored_label(
+                GREEN,
+                t.fill("saved", &[("name", file_name(&done.files[0]).into()), ("folder", folder.into())]),
+            );
+            for repaired in summary::repairs(t, &done.repairs) {
+                ui.small(repaired);
             }
         }
         Some(Err(error)) => {
-            ui.colored_label(RED, t.fill("not_saved", &[("why", problems::export_error(t, error))]));
+            ui.colored_label(RED, t.fill("not_saved", &[("why", problems::export_error(t, error).into())]));
         }
         None => {}
     }

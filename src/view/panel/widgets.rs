@@ -21,10 +21,10 @@ pub fn mark(ui: &mut egui::Ui, verdict: Option<bool>) {
 /// "just now", "5 minutes ago", "3 hours ago" or "2 days ago".
 pub fn how_long_ago(texts: &Texts, minutes: u64) -> String {
     match minutes {
-        0 => texts.get("just_now").to_owned(),
-        m if m < 120 => texts.fill("minutes_ago", &[("n", m.to_string())]),
-        m if m < 48 * 60 => texts.fill("hours_ago", &[("n", (m / 60).to_string())]),
-        m => texts.fill("days_ago", &[("n", (m / (24 * 60)).to_string())]),
+        0 => texts.get("just_now"),
+        m if m < 120 => texts.fill("minutes_ago", &[("minutes", m.into())]),
+        m if m < 48 * 60 => texts.fill("hours_ago", &[("hours", (m / 60).into())]),
+        m => texts.fill("days_ago", &[("days", (m / (24 * 60)).into())]),
     }
 }
 

@@ -10,7 +10,7 @@ mod problem;
 mod stl;
 mod threemf;
 
-pub use problem::{Element, Problem};
+pub use problem::{Element, Problem, Warning};
 
 use crate::mesh::axes::UpAxis;
 use crate::mesh::model::{Model, RawMesh};
@@ -65,7 +65,7 @@ pub struct Loaded {
     pub model: Model,
     pub format: Format,
     /// For example a missing MTL file, or comma decimals converted.
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Warning>,
 }
 
 /// Why a file could not be read, and where.
@@ -104,7 +104,7 @@ pub fn load_path(path: &Path, options: &ImportOptions) -> Result<Loaded, ImportE
 
 /// Reads a model file as the triangle soup it holds, before welding and clean-up, in the file's
 /// axes: what another tool that reads the same file sees.
-pub fn read_raw_path(path: &Path) -> Result<(RawMesh, Format, Vec<String>), ImportError> {
+pub fn read_raw_path(path: &Path) -> Result<(RawMesh, Format, Vec<Warning>), ImportError> {
     read_raw(&read_file(path)?, format_of(path)?, path.parent())
 }
 
@@ -173,7 +173,7 @@ pub fn load_bytes(bytes: &[u8], name: &str, options: &ImportOptions) -> Result<L
     build(raw, format, warnings, options)
 }
 
-fn read_raw(bytes: &[u8], format: Format, dir: Option<&Path>) -> Result<(RawMesh, Format, Vec<String>), ImportError> {
+fn read_raw(bytes: &[u8], format: Format, dir: Option<&Path>) -> Result<(RawMesh, Format, Vec<Warning>), ImportError> {
     if bytes.is_empty() {
         return Err(ImportError::new(Problem::Empty));
     }
@@ -190,7 +190,7 @@ fn read_raw(bytes: &[u8], format: Format, dir: Option<&Path>) -> Result<(RawMesh
     Ok((raw, format, warnings))
 }
 
-fn build(raw: RawMesh, format: Format, warnings: Vec<String>, options: &ImportOptions) -> Result<Loaded, ImportError> {
+fn build(raw: RawMesh, format: Format, warnings: Vec<Warning>, options: &ImportOptions) -> Result<Loaded, ImportError> {
     let up = options.up.unwrap_or(format.default_up());
     let model =
         crate::timing::stage("weld and clean", || Model::from_raw(raw, up)).map_err(|e| ImportError::new(e.into()))?;

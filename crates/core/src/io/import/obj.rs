@@ -1,7 +1,7 @@
 //! OBJ through tobj, after a validation pass that names the first malformed line, and with comma
 //! decimals (old Blocks exports from Dutch machines) turned into points first.
 
-use super::{Element, Format, ImportError, Problem};
+use super::{Element, Format, ImportError, Problem, Warning};
 use crate::mesh::model::{Material, RawMesh};
 use glam::DVec3;
 use std::cell::RefCell;
@@ -17,13 +17,13 @@ const MAX_MATERIAL_FILE_BYTES: u64 = 16 << 20;
 /// Keywords whose arguments are numbers, in OBJ and MTL files: where comma decimals appear.
 const NUMERIC_KEYWORDS: &[&str] = &["v", "vt", "vn", "vp", "Ka", "Kd", "Ks", "Ke", "Ns", "Ni", "d", "Tr", "Tf"];
 
-pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<String>) -> Result<RawMesh, ImportError> {
+pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<Warning>) -> Result<RawMesh, ImportError> {
     if let Some(line) = line_with_nul(bytes) {
         return Err(ImportError::at_line(line, Problem::NotText(Format::Obj)));
     }
     let text = prepare_lines(&String::from_utf8_lossy(bytes));
     let text = if has_comma_decimals(&text) {
-        warnings.push("numbers use a comma as decimal separator; read as points".to_owned());
+        warnings.push(Warning::CommaDecimals);
         commas_to_points(&text)
     } else {
         text
@@ -32,19 +32,22 @@ pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<String>)
 
     let mtl_warnings = RefCell::new(Vec::new());
     let load_mtl = |name: &Path| {
-        let Some(dir) = dir else {
-            mtl_warnings.borrow_mut().push(format!("material file {} not looked for", name.display()));
-            return Err(tobj::LoadError::OpenFileFailed);
-        };
-        let warn = |why: String| {
-            mtl_warnings.borrow_mut().push(format!("material file {} {why}: colours left grey", name.display()));
+        let file = name.display().to_string();
+        let warn = |warning: Warning| {
+            mtl_warnings.borrow_mut().push(warning);
             tobj::LoadError::OpenFileFailed
         };
-        let bytes = read_material_file(&dir.join(name)).map_err(|e| warn(format!("not read ({e})")))?;
+        let Some(dir) = dir else { return Err(warn(Warning::MaterialsNotLookedFor { file })) };
+        let bytes = read_material_file(&dir.join(name), &file).map_err(warn)?;
         let text = String::from_utf8_lossy(&bytes);
         let text = if has_comma_decimals(&text) { commas_to_points(&text) } else { text.into_owned() };
-        let text = prepare_colours(&text).map_err(|e| warn(format!("is broken ({e})")))?;
-        tobj::load_mtl_buf(&mut text.as_bytes()).map_err(|e| warn(format!("is broken ({e})")))
+        let broken = |line: Option<ImportError>, detail: String| Warning::MaterialsBroken {
+            file: file.clone(),
+            line: line.map(Box::new),
+            detail,
+        };
+        let text = prepare_colours(&text).map_err(|e| warn(broken(Some(e.clone()), e.to_string())))?;
+        tobj::load_mtl_buf(&mut text.as_bytes()).map_err(|e| warn(broken(None, e.to_string())))
     };
     let options = tobj::LoadOptions {
         triangulate: true,
@@ -109,15 +112,17 @@ fn prepare_lines(text: &str) -> String {
 
 /// An MTL file's bytes, if it is a file of a plausible size: `mtllib` may name anything, a
 /// device that never ends (`/dev/zero`) or a folder.
-fn read_material_file(path: &Path) -> std::io::Result<Vec<u8>> {
-    let metadata = std::fs::metadata(path)?;
+/// A materials file's bytes, or why they are not read (`file` as the OBJ names it).
+fn read_material_file(path: &Path, file: &str) -> Result<Vec<u8>, Warning> {
+    let unread = |e: std::io::Error| Warning::MaterialsUnread { file: file.to_owned(), trouble: (&e).into() };
+    let metadata = std::fs::metadata(path).map_err(unread)?;
     if !metadata.is_file() {
-        return Err(std::io::Error::other("not a file"));
+        return Err(Warning::MaterialsNotAFile { file: file.to_owned() });
     }
     if metadata.len() > MAX_MATERIAL_FILE_BYTES {
-        return Err(std::io::Error::other(format!("{} bytes, more than a material file has", metadata.len())));
+        return Err(Warning::MaterialsTooLarge { file: file.to_owned(), bytes: metadata.len() });
     }
-    std::fs::read(path)
+    std::fs::read(path).map_err(unread)
 }
 
 /// Colour lines (`Kd`, `Ka`, `Ks`, `Ke`) with the three numbers tobj needs (it panics on fewer):
@@ -322,7 +327,7 @@ mod tests {
         let text = format!("mtllib nowhere.mtl\nusemtl red\n{QUAD}");
         let raw = read(text.as_bytes(), Some(dir.path()), &mut warnings).unwrap();
         assert_eq!(raw.triangles.len(), 2);
-        assert!(warnings.iter().any(|w| w.contains("nowhere.mtl")), "{warnings:?}");
+        assert!(warnings.iter().any(|w| w.to_string().contains("nowhere.mtl")), "{warnings:?}");
     }
 
     #[test]
@@ -338,7 +343,7 @@ mod tests {
         // The fuzzer's find: tobj panics on a colour of fewer than three numbers.
         let (raw, warnings) = read_with("short.mtl");
         assert!(raw.materials.is_empty());
-        assert!(warnings.iter().any(|w| w.contains("line 2") && w.contains("3 numbers")), "{warnings:?}");
+        assert!(warnings.iter().any(|w| w.to_string().contains("line 2: a colour needs 3 numbers")), "{warnings:?}");
         let (raw, warnings) = read_with("grey.mtl");
         assert_eq!(raw.materials[0].color, [0.5; 3], "{warnings:?}");
         assert_eq!(raw.materials[1].color, [0.8, 1.0, 0.0], "shown as colours can be");
@@ -346,7 +351,7 @@ mod tests {
         for endless in ["/dev/zero", "."] {
             let (raw, warnings) = read_with(endless);
             assert_eq!(raw.triangles.len(), 2);
-            assert!(warnings.iter().any(|w| w.contains("not a file")), "{warnings:?}");
+            assert!(warnings.iter().any(|w| w.to_string().contains("not a file")), "{warnings:?}");
         }
     }
 

@@ -122,3 +122,49 @@ fn which(element: &Element, number: &Option<usize>) -> String {
         None => format!("a {element}"),
     }
 }
+
+/// What a reader noticed in a file it could still read, and worked around: as a kind with its
+/// figures, like a [`Problem`], so the app and the terminal say it in the user's language.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Warning {
+    /// Numbers such as `1,5`, read as `1.5`.
+    CommaDecimals,
+    /// The OBJ names a materials file, but was read without a folder to look for it in.
+    MaterialsNotLookedFor { file: String },
+    /// The materials file could not be opened or read.
+    MaterialsUnread { file: String, trouble: FileTrouble },
+    /// The materials file's name is a folder or another thing that is not a file.
+    MaterialsNotAFile { file: String },
+    /// The materials file is larger than one ever is.
+    MaterialsTooLarge { file: String, bytes: u64 },
+    /// The materials file does not read as one: a line of it (`line`), or the MTL reader's own
+    /// words (`detail`, English).
+    MaterialsBroken { file: String, line: Option<Box<super::ImportError>>, detail: String },
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Warning::CommaDecimals => f.write_str("numbers use a comma as decimal separator; read as points"),
+            Warning::MaterialsNotLookedFor { file } => write!(f, "material file {file} not looked for"),
+            Warning::MaterialsUnread { file, trouble } => {
+                write!(f, "material file {file} not read ({trouble}): colours left grey")
+            }
+            Warning::MaterialsNotAFile { file } => {
+                write!(f, "material file {file} not read (not a file): colours left grey")
+            }
+            Warning::MaterialsTooLarge { file, bytes } => {
+                write!(
+                    f,
+                    "material file {file} not read ({bytes} bytes, more than a material file has): colours left grey"
+                )
+            }
+            Warning::MaterialsBroken { file, line: Some(error), .. } => {
+                write!(f, "material file {file} is broken ({error}): colours left grey")
+            }
+            Warning::MaterialsBroken { file, line: None, detail } => {
+                write!(f, "material file {file} is broken ({detail}): colours left grey")
+            }
+        }
+    }
+}
