@@ -64,7 +64,7 @@ fn a_model_in_two_pieces_is_rejected_and_says_where() {
     let text = String::from_utf8_lossy(&printready(&["check", &asset("edge-towers.obj")]).stdout).into_owned();
     assert!(
         text.contains("connectedness: It prints as 2 pieces: one comes loose from the main one")
-            && text.contains("They meet only at an edge, at (30.0, 30.0, 30.0) mm."),
+            && text.contains("They meet only at an edge, at (50.1, 50.1, 50.1) mm."),
         "{text}"
     );
 }
@@ -80,10 +80,12 @@ fn check_lang_nl_says_the_summaries_in_dutch_with_the_singular_for_one_and_decim
         "{text}"
     );
     assert!(text.contains(" mm. Daarvan zweeft er één in de lucht.\n"), "{text}");
-    let balance = text.lines().find(|l| l.starts_with("  evenwicht: Het blijft staan: je moet het ")).expect(&text);
-    let degrees = balance.split(" graden kantelen voordat het omvalt.").next().unwrap().rsplit(' ').next().unwrap();
+    // At 60 mm it falls at a touch: the tilt it takes, in degrees with a decimal comma.
+    let balance = text.lines().find(|l| l.starts_with("  evenwicht: Het valt om bij een tikje: ")).expect(&text);
+    let degrees = balance.split(" graden kantelen is al genoeg.").next().unwrap().rsplit(' ').next().unwrap();
     assert!(degrees.contains(',') && degrees.replace(',', ".").parse::<f64>().is_ok(), "{balance}");
-    assert!(balance.contains(" Het kantelt over de rand van ("), "{balance}");
+    assert!(balance.contains(" Het kantelt over de rand van (0,0; 0,0; 0,0) mm tot ("), "{balance}");
+    assert!(balance.ends_with(" Nodig is een kanteling van minstens 5,0 graden."), "{balance}");
     // The same check in English, and the JSON document the same in either language.
     let english = String::from_utf8_lossy(
         &printready(&["check", "--lang", "en", "--size-mm", "60", &asset("floating-roof.obj")]).stdout,

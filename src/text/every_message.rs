@@ -36,7 +36,9 @@ fn counts_are_said_in_the_singular_for_one_and_the_plural_otherwise_in_both_lang
             ("ready", n(ready)),
         ]
     };
-    let cases: Vec<(Language, &str, Vec<(&str, Value)>, &str)> = vec![
+    // The language, the message, its variables, and the sentence it must be.
+    type Case<'a> = (Language, &'a str, Vec<(&'a str, Value)>, &'a str);
+    let cases: Vec<Case> = vec![
         (En, "pieces_floating", vec![("floating", n(1))], "One of them floats in the air."),
         (En, "pieces_floating", vec![("floating", n(2))], "2 of them float in the air."),
         (Nl, "pieces_floating", vec![("floating", n(1))], "Daarvan zweeft er één in de lucht."),

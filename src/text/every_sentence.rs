@@ -188,16 +188,16 @@ fn analysis_sentences(texts: &[Texts]) -> Vec<Vec<String>> {
             panic!("{} is analysed", path.display())
         };
         let on = words::OnModel { model, bounds: model.bounds(), profile: &profile, pieces: &c.group_list };
-        let fixes = suggestions::suggest(model, &c, &b, &s, &profile);
+        let fixes = suggestions::suggest(model, c, b, s, &profile);
         let mut strong = s.clone();
         strong.thin_regions.clear();
         strong.min_safety_factor = None;
         for (t, said) in texts.iter().zip(&mut said) {
             for medium in [Medium::Coloured, Medium::Plain] {
                 said.extend([
-                    words::connectedness(t, &c, medium),
-                    words::balance(t, &b, medium),
-                    words::strength(t, &s, medium),
+                    words::connectedness(t, c, medium),
+                    words::balance(t, b, medium),
+                    words::strength(t, s, medium),
                 ]);
             }
             said.push(words::tilt_wanted(t, &profile));

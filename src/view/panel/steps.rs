@@ -49,9 +49,10 @@ impl Analyses<'_> {
     fn first_look(&self, step: Step, revision: u64) -> Option<String> {
         let t = &self.texts;
         match step {
-            Step::Connectedness => self.connectedness_first.current(revision).map(|a| match a.groups {
-                pieces => t.fill("seems_pieces", &[("pieces", pieces.max(1).into())]),
-            }),
+            Step::Connectedness => self
+                .connectedness_first
+                .current(revision)
+                .map(|a| t.fill("seems_pieces", &[("pieces", a.groups.max(1).into())])),
             Step::Balance => self
                 .balance_first
                 .current(revision)
