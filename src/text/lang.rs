@@ -187,10 +187,6 @@ impl Texts {
         Texts { language, words: Arc::new(language.bundle()), english: Arc::new(Language::En.bundle()) }
     }
 
-    pub fn language(&self) -> Language {
-        self.language
-    }
-
     /// The message `key`, which has no variables.
     pub fn get(&self, key: &str) -> String {
         self.fill(key, &[])

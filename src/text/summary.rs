@@ -84,32 +84,39 @@ fn surface(t: &Texts, m: &ModelFacts) -> String {
 /// What the clean-up on import did, a sentence per kind of triangle it took care of.
 fn clean_up(t: &Texts, m: &ModelFacts) -> Vec<String> {
     let c = &m.cleanup;
-    [
-        ("cleaned_duplicates", "triangles", c.duplicate_triangles),
-        ("cleaned_degenerate", "triangles", c.degenerate_triangles),
-        ("cleaned_sheets", "triangles", c.sheet_triangles),
-        ("cleaned_touching", "triangles", c.touching_face_triangles),
-        ("cleaned_reoriented", "triangles", c.reoriented_triangles),
-        ("cleaned_flipped", "shells", c.flipped_shells),
-    ]
-    .into_iter()
-    .filter(|(_, _, count)| *count > 0)
-    .map(|(key, name, count)| t.fill(key, &[(name, count.into())]))
-    .collect()
+    counted(
+        t,
+        &[
+            ("cleaned_duplicates", "triangles", c.duplicate_triangles),
+            ("cleaned_degenerate", "triangles", c.degenerate_triangles),
+            ("cleaned_sheets", "triangles", c.sheet_triangles),
+            ("cleaned_touching", "triangles", c.touching_face_triangles),
+            ("cleaned_reoriented", "triangles", c.reoriented_triangles),
+            ("cleaned_flipped", "shells", c.flipped_shells),
+        ],
+    )
 }
 
 /// One plain sentence per kind of repair an export made (the panel says them too).
 pub fn repairs(t: &Texts, r: &Repairs) -> Vec<String> {
-    [
-        ("repaired_holes", "holes", r.holes_filled),
-        ("repaired_gaps", "pairs", r.gaps_closed),
-        ("repaired_specks", "specks", r.specks_left_out),
-        ("repaired_hollows", "hollows", r.hollows_filled),
-    ]
-    .into_iter()
-    .filter(|(_, _, count)| *count > 0)
-    .map(|(key, name, count)| t.fill(key, &[(name, count.into())]))
-    .collect()
+    counted(
+        t,
+        &[
+            ("repaired_holes", "holes", r.holes_filled),
+            ("repaired_gaps", "pairs", r.gaps_closed),
+            ("repaired_specks", "specks", r.specks_left_out),
+            ("repaired_hollows", "hollows", r.hollows_filled),
+        ],
+    )
+}
+
+/// The message of each (message, its count's variable, count) whose count is not 0.
+fn counted(t: &Texts, counts: &[(&str, &str, usize)]) -> Vec<String> {
+    counts
+        .iter()
+        .filter(|(_, _, count)| *count > 0)
+        .map(|(key, name, count)| t.fill(key, &[(name, (*count).into())]))
+        .collect()
 }
 
 #[cfg(test)]

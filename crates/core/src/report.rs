@@ -182,16 +182,6 @@ impl SuggestionReport {
             Correction::DeleteComponent { .. } => None,
         }
     }
-
-    /// Why it is suggested, in words.
-    pub fn reason(&self) -> &str {
-        match self {
-            SuggestionReport::Strut { reason, .. }
-            | SuggestionReport::Pedestal { reason, .. }
-            | SuggestionReport::FlattenGround { reason, .. }
-            | SuggestionReport::Thicken { reason, .. } => reason,
-        }
-    }
 }
 
 /// The whole `check --json` document.
