@@ -292,14 +292,22 @@ fn a_bad_profile_names_the_key() {
 }
 
 #[test]
-fn export_writes_the_file_and_says_so() {
+fn export_writes_the_file_and_says_so_in_the_language_asked_for() {
     let dir = tempfile::tempdir().unwrap();
     let out_path = dir.path().join("seesaw.3mf").display().to_string();
-    let out = printready(&["export", &sample(), "-o", &out_path, "--size-mm", "150"]);
+    let out = printready(&["export", &sample(), "-o", &out_path, "--size-mm", "150", "--lang", "en"]);
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("24 triangles, 150.0 x 36.0 x 51.0 mm"), "{text}");
     assert!(Path::new(&out_path).is_file());
+    let dutch = printready(&["export", &sample(), "-o", &out_path, "--size-mm", "150", "--lang", "nl"]);
+    let text = String::from_utf8_lossy(&dutch.stdout);
+    assert!(text.contains(" geschreven: 24 driehoeken, 150,0 x 36,0 x 51,0 mm"), "{text}");
+    let refused = printready(&["export", &asset("leaning-tower.obj"), "-o", &out_path, "--lang", "nl"]);
+    assert_eq!(refused.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&refused.stdout).contains("leaning-tower.obj: afgekeurd, "));
+    let said = String::from_utf8_lossy(&refused.stderr);
+    assert!(said.contains("niet opgeslagen omdat de controles het model afkeuren"), "{said}");
 
     let bad = printready(&["export", &sample(), "-o", &dir.path().join("x.gcode").display().to_string()]);
     assert_eq!(bad.status.code(), Some(2));
