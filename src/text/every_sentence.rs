@@ -153,8 +153,8 @@ fn every_warning() -> Vec<Warning> {
         Warning::MaterialsUnread { file: file(), trouble: FileTrouble::NotFound },
         Warning::MaterialsNotAFile { file: file() },
         Warning::MaterialsTooLarge { file: file(), bytes: 20_000_000 },
-        Warning::MaterialsBroken { file: file(), line: Some(Box::new(colour)), detail: String::new() },
-        Warning::MaterialsBroken { file: file(), line: None, detail: "unexpected end".to_owned() },
+        Warning::MaterialsBadLine { file: file(), error: Box::new(colour) },
+        Warning::MaterialsBroken { file: file(), detail: "unexpected end".to_owned() },
     ]
 }
 
@@ -165,8 +165,8 @@ fn warning_number(warning: &Warning) -> usize {
         Warning::MaterialsUnread { .. } => 2,
         Warning::MaterialsNotAFile { .. } => 3,
         Warning::MaterialsTooLarge { .. } => 4,
-        Warning::MaterialsBroken { line: Some(_), .. } => 5,
-        Warning::MaterialsBroken { line: None, .. } => 6,
+        Warning::MaterialsBadLine { .. } => 5,
+        Warning::MaterialsBroken { .. } => 6,
     }
 }
 

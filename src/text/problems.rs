@@ -94,11 +94,11 @@ pub fn warning(t: &Texts, warning: &Warning) -> String {
         Warning::MaterialsTooLarge { file: f, bytes } => {
             t.fill("warning_materials_too_large", &[file(f), ("bytes", (*bytes).into())])
         }
-        Warning::MaterialsBroken { file: f, line: Some(error), .. } => {
+        Warning::MaterialsBadLine { file: f, error } => {
             t.fill("warning_materials_broken", &[file(f), ("why", import_error(t, error).into())])
         }
         // The MTL reader's own words are English: the log has them.
-        Warning::MaterialsBroken { file: f, line: None, .. } => t.fill("warning_materials_unreadable", &[file(f)]),
+        Warning::MaterialsBroken { file: f, .. } => t.fill("warning_materials_unreadable", &[file(f)]),
     }
 }
 

@@ -41,13 +41,10 @@ pub(super) fn read(bytes: &[u8], dir: Option<&Path>, warnings: &mut Vec<Warning>
         let bytes = read_material_file(&dir.join(name), &file).map_err(warn)?;
         let text = String::from_utf8_lossy(&bytes);
         let text = if has_comma_decimals(&text) { commas_to_points(&text) } else { text.into_owned() };
-        let broken = |line: Option<ImportError>, detail: String| Warning::MaterialsBroken {
-            file: file.clone(),
-            line: line.map(Box::new),
-            detail,
-        };
-        let text = prepare_colours(&text).map_err(|e| warn(broken(Some(e.clone()), e.to_string())))?;
-        tobj::load_mtl_buf(&mut text.as_bytes()).map_err(|e| warn(broken(None, e.to_string())))
+        let text = prepare_colours(&text)
+            .map_err(|error| warn(Warning::MaterialsBadLine { file: file.clone(), error: Box::new(error) }))?;
+        tobj::load_mtl_buf(&mut text.as_bytes())
+            .map_err(|e| warn(Warning::MaterialsBroken { file: file.clone(), detail: e.to_string() }))
     };
     let options = tobj::LoadOptions {
         triangulate: true,
@@ -110,9 +107,9 @@ fn prepare_lines(text: &str) -> String {
     out
 }
 
-/// An MTL file's bytes, if it is a file of a plausible size: `mtllib` may name anything, a
-/// device that never ends (`/dev/zero`) or a folder.
-/// A materials file's bytes, or why they are not read (`file` as the OBJ names it).
+/// An MTL file's bytes, if it is a file of a plausible size (`mtllib` may name anything, a
+/// device that never ends (`/dev/zero`) or a folder), or why they are not read; `file` is its
+/// name as the OBJ gives it.
 fn read_material_file(path: &Path, file: &str) -> Result<Vec<u8>, Warning> {
     let unread = |e: std::io::Error| Warning::MaterialsUnread { file: file.to_owned(), trouble: (&e).into() };
     let metadata = std::fs::metadata(path).map_err(unread)?;

@@ -137,9 +137,10 @@ pub enum Warning {
     MaterialsNotAFile { file: String },
     /// The materials file is larger than one ever is.
     MaterialsTooLarge { file: String, bytes: u64 },
-    /// The materials file does not read as one: a line of it (`line`), or the MTL reader's own
-    /// words (`detail`, English).
-    MaterialsBroken { file: String, line: Option<Box<super::ImportError>>, detail: String },
+    /// A line of the materials file is wrong.
+    MaterialsBadLine { file: String, error: Box<super::ImportError> },
+    /// The MTL reader could not read the materials file, in its own words (`detail`, English).
+    MaterialsBroken { file: String, detail: String },
 }
 
 impl fmt::Display for Warning {
@@ -159,10 +160,10 @@ impl fmt::Display for Warning {
                     "material file {file} not read ({bytes} bytes, more than a material file has): colours left grey"
                 )
             }
-            Warning::MaterialsBroken { file, line: Some(error), .. } => {
+            Warning::MaterialsBadLine { file, error } => {
                 write!(f, "material file {file} is broken ({error}): colours left grey")
             }
-            Warning::MaterialsBroken { file, line: None, detail } => {
+            Warning::MaterialsBroken { file, detail } => {
                 write!(f, "material file {file} is broken ({detail}): colours left grey")
             }
         }
