@@ -1,7 +1,10 @@
 //! Import and export: round trips, real tools reading what we write, and bad input.
 
+mod common;
+
+use common::assert_same_triangles;
 use glam::DVec3;
-use printready_core::Model;
+
 use printready_core::io::export::{ExportFormat, export};
 use printready_core::io::import::{Format, ImportOptions, Problem, load_bytes, load_path, read_file_in_chunks};
 use std::path::{Path, PathBuf};
@@ -24,33 +27,6 @@ fn tool(name: &str) -> Option<PathBuf> {
         eprintln!("{name} not installed: test skipped");
     }
     found
-}
-
-/// The model's triangles as corner positions, each rotated to start at its smallest corner and
-/// the list sorted, so two models with the same triangles compare equal whatever their order.
-fn triangle_set(model: &Model) -> Vec<[[f64; 3]; 3]> {
-    let mut set: Vec<[[f64; 3]; 3]> = model
-        .solid_triangles()
-        .iter()
-        .map(|t| {
-            let c = t.map(|v| model.positions[v as usize].to_array());
-            let k = (0..3).min_by(|&a, &b| c[a].partial_cmp(&c[b]).unwrap()).unwrap();
-            [c[k], c[(k + 1) % 3], c[(k + 2) % 3]]
-        })
-        .collect();
-    set.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    set
-}
-
-fn assert_same_triangles(a: &Model, b: &Model, tolerance: f64) {
-    let (sa, sb) = (triangle_set(a), triangle_set(b));
-    assert_eq!(sa.len(), sb.len());
-    for (ta, tb) in sa.iter().zip(&sb) {
-        for (pa, pb) in ta.iter().zip(tb) {
-            let d = DVec3::from_array(*pa).distance(DVec3::from_array(*pb));
-            assert!(d <= tolerance, "{ta:?} != {tb:?}");
-        }
-    }
 }
 
 #[test]

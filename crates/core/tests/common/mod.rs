@@ -57,3 +57,60 @@ pub fn corpus_dir() -> Option<std::path::PathBuf> {
     eprintln!("corpus absent at {}: corpus tests skipped", dir.display());
     None
 }
+
+/// Asserts that two models have the same solid triangles, corner for corner within `tolerance`,
+/// whatever their order and whichever corner each starts at. Vertices of either model within
+/// `tolerance` of each other count as one corner: a model read from 32-bit floats may keep apart
+/// two points that 64-bit coordinates welded.
+pub fn assert_same_triangles(a: &printready_core::Model, b: &printready_core::Model, tolerance: f64) {
+    use glam::DVec3;
+    use std::collections::HashMap;
+    let cell = |p: DVec3| (p / tolerance.max(1e-12)).floor().as_i64vec3().to_array();
+    let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+    for (i, p) in b.positions.iter().enumerate() {
+        grid.entry(cell(*p)).or_default().push(i as u32);
+    }
+    // The first of `b`'s vertices within `tolerance` of `p`: the corner `p` is.
+    let corner = |p: DVec3| {
+        let [x, y, z] = cell(p);
+        let near =
+            (-1..=1).flat_map(|dx| (-1..=1).flat_map(move |dy| (-1..=1).map(move |dz| [x + dx, y + dy, z + dz])));
+        near.flat_map(|c| grid.get(&c).into_iter().flatten())
+            .copied()
+            .filter(|&i| b.positions[i as usize].distance(p) <= tolerance)
+            .min()
+            .unwrap_or_else(|| panic!("no vertex of the second model within {tolerance} of {p}"))
+    };
+    let canonical = |t: [u32; 3]| {
+        let k = (0..3).min_by_key(|&k| t[k]).unwrap();
+        [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+    };
+    let corners = |m: &printready_core::Model| -> Vec<[u32; 3]> {
+        let mut triangles: Vec<[u32; 3]> =
+            m.solid_triangles().iter().map(|t| canonical(t.map(|v| corner(m.positions[v as usize])))).collect();
+        triangles.sort_unstable();
+        triangles
+    };
+    let (in_a, in_b) = (corners(a), corners(b));
+    assert_eq!(in_a.len(), in_b.len(), "solid triangles");
+    let in_b_set: std::collections::HashSet<[u32; 3]> = in_b.iter().copied().collect();
+    let missing: Vec<_> = in_a.iter().filter(|t| !in_b_set.contains(*t)).collect();
+    if let Some(first) = missing.first() {
+        let at = first.map(|v| b.positions[v as usize]);
+        panic!("{} triangles of the first model are not in the second, one at {at:?}", missing.len());
+    }
+}
+
+/// The files under `dir`, at any depth, whose extension is `ext`.
+pub fn files_under(dir: &std::path::Path, ext: &str) -> Vec<std::path::PathBuf> {
+    let mut found = Vec::new();
+    for entry in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            found.extend(files_under(&path, ext));
+        } else if path.extension().is_some_and(|e| e == ext) {
+            found.push(path);
+        }
+    }
+    found
+}

@@ -1,15 +1,17 @@
-//! Reading models: OBJ (with MTL), STL (ASCII and binary), PLY and 3MF.
+//! Reading models: OBJ (with MTL), STL (ASCII and binary), PLY, 3MF and glTF (`.gltf`, `.glb`).
 //!
 //! Every reader produces a [`RawMesh`] in the file's axes; [`Model::from_raw`] then welds, cleans
 //! and turns it Y up. A file that cannot be read gives an [`ImportError`] naming the line where
 //! the format has lines, never a panic.
 
+mod gltf;
 mod obj;
 mod ply;
 mod problem;
 mod stl;
 mod threemf;
 
+pub use gltf::AccessorUse;
 pub use problem::{Element, Problem, Warning};
 
 use crate::mesh::axes::UpAxis;
@@ -29,6 +31,8 @@ pub enum Format {
     Stl,
     Ply,
     ThreeMf,
+    /// glTF 2.0, JSON (`.gltf`) or binary (`.glb`).
+    Gltf,
 }
 
 impl Format {
@@ -40,14 +44,15 @@ impl Format {
             "stl" => Some(Format::Stl),
             "ply" => Some(Format::Ply),
             "3mf" => Some(Format::ThreeMf),
+            "gltf" | "glb" => Some(Format::Gltf),
             _ => None,
         }
     }
 
-    /// OBJ files are Y up (Blocks and most modelling tools); the rest Z up.
+    /// OBJ files are Y up (Blocks and most modelling tools), glTF by its definition; the rest Z up.
     pub fn default_up(self) -> UpAxis {
         match self {
-            Format::Obj => UpAxis::Y,
+            Format::Obj | Format::Gltf => UpAxis::Y,
             Format::Stl | Format::Ply | Format::ThreeMf => UpAxis::Z,
         }
     }
@@ -97,7 +102,7 @@ impl fmt::Display for ImportError {
 
 impl std::error::Error for ImportError {}
 
-/// Reads a model file; sibling files (an OBJ's MTL) are looked up beside it.
+/// Reads a model file; sibling files (an OBJ's MTL, a glTF's buffers) are looked up beside it.
 pub fn load_path(path: &Path, options: &ImportOptions) -> Result<Loaded, ImportError> {
     load_file_bytes(&crate::timing::stage("read", || read_file(path))?, path, options)
 }
@@ -165,8 +170,8 @@ fn format_of(path: &Path) -> Result<Format, ImportError> {
     Format::from_path(path).ok_or_else(|| ImportError::new(Problem::UnknownType))
 }
 
-/// Reads a model from memory; `name` gives the format by its extension. An OBJ's MTL is not
-/// looked for.
+/// Reads a model from memory; `name` gives the format by its extension. An OBJ's MTL and a glTF's
+/// buffer files are not looked for.
 pub fn load_bytes(bytes: &[u8], name: &str, options: &ImportOptions) -> Result<Loaded, ImportError> {
     let format = Format::from_path(Path::new(name)).ok_or_else(|| ImportError::new(Problem::UnknownType))?;
     let (raw, format, warnings) = read_raw(bytes, format, None)?;
@@ -183,6 +188,7 @@ fn read_raw(bytes: &[u8], format: Format, dir: Option<&Path>) -> Result<(RawMesh
         Format::Stl => stl::read(bytes)?,
         Format::Ply => ply::read(bytes)?,
         Format::ThreeMf => threemf::read(bytes)?,
+        Format::Gltf => gltf::read(bytes, dir)?,
     };
     if raw.triangles.is_empty() {
         return Err(ImportError::new(Problem::NoTriangles));

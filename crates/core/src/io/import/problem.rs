@@ -2,6 +2,7 @@
 //! it in English (its `Display`), the app in the child's language.
 
 use super::Format;
+use super::gltf::AccessorUse;
 use crate::io::FileTrouble;
 use crate::mesh::model::BuildError;
 use std::fmt;
@@ -41,6 +42,7 @@ impl fmt::Display for Format {
             Format::Stl => "STL",
             Format::Ply => "PLY",
             Format::ThreeMf => "3MF",
+            Format::Gltf => "glTF",
         })
     }
 }
@@ -56,7 +58,7 @@ pub enum Problem {
     Folder,
     #[error("the file is {gigabytes:.1} GB; printready opens models up to {limit_gb} GB")]
     TooLarge { gigabytes: f64, limit_gb: u64 },
-    #[error("unknown file type: printready reads .obj, .stl, .ply and .3mf files")]
+    #[error("unknown file type: printready reads .obj, .stl, .ply, .3mf, .gltf and .glb files")]
     UnknownType,
     #[error("the file is empty")]
     Empty,
@@ -96,6 +98,20 @@ pub enum Problem {
     NestedTooDeep { limit: usize },
     #[error("3MF components place more than {limit} objects")]
     TooManyPlaced { limit: usize },
+    /// `uri` is the file the glTF names, `None` for a GLB's own chunk; `trouble` why that file
+    /// was not read, `None` when it was not looked for (a model read from memory).
+    #[error("the glTF file's buffer {buffer} is not there{}", buffer_source(.uri, .trouble))]
+    BufferMissing { buffer: usize, uri: Option<String>, trouble: Option<FileTrouble> },
+    #[error("the glTF file's buffer {buffer} cannot be decoded: {why}")]
+    BufferUnreadable { buffer: usize, why: String },
+    #[error("the glTF file's buffer {buffer} should have {needed} bytes, it has {found}")]
+    BufferTooShort { buffer: usize, needed: u64, found: u64 },
+    #[error("glTF accessor {accessor} reads up to byte {end} of data that has {length} bytes")]
+    AccessorOutOfRange { accessor: usize, end: u64, length: u64 },
+    #[error("glTF accessor {accessor} should hold {}", what_it_holds(.purpose))]
+    AccessorType { accessor: usize, purpose: AccessorUse },
+    #[error("glTF accessor {accessor} is sparse, which printready does not read")]
+    SparseAccessor { accessor: usize },
 }
 
 impl From<BuildError> for Problem {
@@ -113,6 +129,21 @@ impl From<BuildError> for Problem {
                 count,
             },
         }
+    }
+}
+
+fn buffer_source(uri: &Option<String>, trouble: &Option<FileTrouble>) -> String {
+    match (uri, trouble) {
+        (None, _) => " (a GLB file without its binary chunk)".to_owned(),
+        (Some(uri), None) => format!(" ({uri} not looked for)"),
+        (Some(uri), Some(trouble)) => format!(" ({uri}: {trouble})"),
+    }
+}
+
+fn what_it_holds(purpose: &AccessorUse) -> &'static str {
+    match purpose {
+        AccessorUse::Positions => "positions, three 32-bit floats each",
+        AccessorUse::Indices => "corner numbers, unsigned whole numbers",
     }
 }
 
