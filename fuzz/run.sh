@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 seconds=${1:-600}
 shift $(($# > 0 ? 1 : 0))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(obj obj_mtl stl ply threemf profile mesh)
+[ ${#targets[@]} -gt 0 ] || targets=(obj obj_mtl stl ply threemf gltf profile mesh)
 work=${FUZZ_WORK:-$PWD}
 build=(--sanitizer none -O)
 [ -z "${FUZZ_TARGET_DIR:-}" ] || build+=(--target-dir "$FUZZ_TARGET_DIR")

@@ -419,7 +419,7 @@ fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
     run_until_loaded(&mut app);
     rescan(&mut app);
     let listed = |app: &App| -> Vec<PathBuf> {
-        app.world().resource::<Library>().files.iter().map(|f| f.path.clone()).collect()
+        app.world().resource::<Library>().found.models.iter().map(|m| m.file.clone()).collect()
     };
     assert_eq!(listed(&app), vec![open.clone()], "autosaves are not listed");
 

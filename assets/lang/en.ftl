@@ -166,7 +166,7 @@ problem_cannot_open = cannot open the file: { $why }
 problem_cannot_read = cannot read the file: { $why }
 problem_folder = this is a folder, not a model file
 problem_too_large = the file is { $size_gb } GB; printready opens models up to { $limit_gb } GB
-problem_unknown_type = printready reads .obj, .stl, .ply and .3mf files, and this is none of them
+problem_unknown_type = printready reads .obj, .stl, .ply, .3mf, .gltf and .glb files, and this is none of them
 problem_empty = the file is empty
 problem_no_triangles = the file has no triangles
 problem_zero_area = every triangle of the file has zero area
@@ -204,6 +204,23 @@ problem_too_many =
         [one] its parts place more than 1 object
        *[other] its parts place more than { $objects } objects
     }
+problem_buffer_missing = the glTF file's data { $buffer } is in { $file }, which cannot be read: { $why }
+problem_buffer_not_looked_for = the glTF file's data { $buffer } is in { $file }, which was not looked for
+problem_buffer_not_in_glb = the GLB file has no data block, but it says its data is there
+problem_buffer_unreadable = the glTF file's data { $buffer } is not written as data can be
+problem_buffer_too_short =
+    { $needed ->
+        [one] the glTF file's data { $buffer } should have 1 byte, but has { $found }
+       *[other] the glTF file's data { $buffer } should have { $needed } bytes, but has { $found }
+    }
+problem_accessor_out_of_range =
+    { $length ->
+        [one] the glTF file's list { $accessor } reads up to byte { $end } of data that has 1 byte
+       *[other] the glTF file's list { $accessor } reads up to byte { $end } of data that has { $length } bytes
+    }
+problem_accessor_positions = the glTF file's list { $accessor } should hold corner positions as three decimal numbers each
+problem_accessor_indices = the glTF file's list { $accessor } should hold corner numbers as whole numbers
+problem_accessor_sparse = the glTF file's list { $accessor } is a sparse list, which printready does not read
 element_vertex = vertex
 element_texture_coordinate = texture coordinate
 element_normal = normal
@@ -265,6 +282,10 @@ export_anyway = Export anyway
 
 models = Models
 no_models = No models found: open one with printready MODEL, or name the class's folder with --models DIR.
+models_search = Search by name
+models_none_match = No model has that in its name.
+models_autosaves = Blocks auto-saves
+models_not_checked = not checked yet: open it to check it
 just_now = just now
 minutes_ago = { $minutes } min ago
 hours_ago =

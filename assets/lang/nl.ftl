@@ -165,7 +165,7 @@ problem_cannot_open = het bestand gaat niet open: { $why }
 problem_cannot_read = het bestand kan niet gelezen worden: { $why }
 problem_folder = dit is een map, geen modelbestand
 problem_too_large = het bestand is { $size_gb } GB; printready opent modellen tot { $limit_gb } GB
-problem_unknown_type = printready leest .obj-, .stl-, .ply- en .3mf-bestanden, en dit is geen van die
+problem_unknown_type = printready leest .obj-, .stl-, .ply-, .3mf-, .gltf- en .glb-bestanden, en dit is geen van die
 problem_empty = het bestand is leeg
 problem_no_triangles = het bestand heeft geen driehoeken
 problem_zero_area = elke driehoek van het bestand is plat als een lijn
@@ -203,6 +203,23 @@ problem_too_many =
         [one] de delen plaatsen meer dan 1 object
        *[other] de delen plaatsen meer dan { $objects } objecten
     }
+problem_buffer_missing = de gegevens { $buffer } van het glTF-bestand staan in { $file }, dat niet gelezen kan worden: { $why }
+problem_buffer_not_looked_for = de gegevens { $buffer } van het glTF-bestand staan in { $file }, waar niet naar gezocht is
+problem_buffer_not_in_glb = het GLB-bestand heeft geen gegevensblok, maar zegt dat zijn gegevens daar staan
+problem_buffer_unreadable = de gegevens { $buffer } van het glTF-bestand zijn niet leesbaar geschreven
+problem_buffer_too_short =
+    { $needed ->
+        [one] de gegevens { $buffer } van het glTF-bestand horen 1 byte te hebben, maar hebben er { $found }
+       *[other] de gegevens { $buffer } van het glTF-bestand horen { $needed } bytes te hebben, maar hebben er { $found }
+    }
+problem_accessor_out_of_range =
+    { $length ->
+        [one] lijst { $accessor } van het glTF-bestand leest tot byte { $end } van gegevens met 1 byte
+       *[other] lijst { $accessor } van het glTF-bestand leest tot byte { $end } van gegevens met { $length } bytes
+    }
+problem_accessor_positions = lijst { $accessor } van het glTF-bestand hoort hoekposities te bevatten, elk als drie kommagetallen
+problem_accessor_indices = lijst { $accessor } van het glTF-bestand hoort hoeknummers te bevatten, als hele getallen
+problem_accessor_sparse = lijst { $accessor } van het glTF-bestand is een dunne lijst, en die leest printready niet
 element_vertex = hoekpunt
 element_texture_coordinate = textuurcoördinaat
 element_normal = normaal
@@ -264,6 +281,10 @@ export_anyway = Toch opslaan
 
 models = Modellen
 no_models = Geen modellen gevonden: open er een met printready MODEL, of noem de map van de klas met --models MAP.
+models_search = Zoek op naam
+models_none_match = Geen model heeft dat in zijn naam.
+models_autosaves = Automatisch bewaard door Blocks
+models_not_checked = nog niet gecontroleerd: open het om het te controleren
 just_now = zojuist
 minutes_ago = { $minutes } min geleden
 hours_ago = { $hours } uur geleden

@@ -1,12 +1,14 @@
 //! `printready check MODEL...`: every analysis of each model, as a few lines for a person or one
 //! JSON document (`--json`), with the suggested fixes (`--suggest`), and where the time went
-//! (`--timings`, on stderr).
+//! (`--timings`, on stderr). A folder stands for every model the class library finds in it (a
+//! Blocks save once, its auto-saves left out).
 
 use super::{ERROR, LanguageArg, ModelOptions, OK, REJECTED, display};
 use crate::text::lang::Texts;
 use crate::text::summary;
 use clap::Args;
 use printready_core::io::import::load_path;
+use printready_core::io::library::find_models;
 use printready_core::report::{CheckReport, ModelReport};
 use printready_core::timing;
 use std::path::PathBuf;
@@ -14,6 +16,7 @@ use std::time::{Duration, Instant};
 
 #[derive(Args, Debug)]
 pub struct CheckArgs {
+    /// Model files, or folders: each model in a folder is checked.
     #[arg(required = true, value_name = "MODEL")]
     pub models: Vec<PathBuf>,
     /// One JSON document for the whole run instead of the summaries.
@@ -35,9 +38,9 @@ pub struct CheckArgs {
 pub(super) fn run(args: &CheckArgs) -> Result<u8, String> {
     let profile = args.options.profile()?;
     let texts = Texts::of(args.language.language());
+    let models = models_to_check(&args.models)?;
     // Each model's report, and its summary, said while the model is still at hand.
-    let checked: Vec<(ModelReport, String)> = args
-        .models
+    let checked: Vec<(ModelReport, String)> = models
         .iter()
         .map(|path| {
             let check = || {
@@ -84,6 +87,23 @@ pub(super) fn run(args: &CheckArgs) -> Result<u8, String> {
         }
     }
     Ok(status)
+}
+
+/// The files to check: each model file as given, each folder's models as the library finds them.
+fn models_to_check(given: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
+    let mut files = Vec::new();
+    for path in given {
+        if !path.is_dir() {
+            files.push(path.clone());
+            continue;
+        }
+        let found = find_models(std::slice::from_ref(path)).models;
+        if found.is_empty() {
+            return Err(format!("no models found in {}", display(path)));
+        }
+        files.extend(found.into_iter().map(|entry| entry.file));
+    }
+    Ok(files)
 }
 
 /// The stages of a check, in the order they run; the thesis's baseline and the thickness run

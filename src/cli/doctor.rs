@@ -137,7 +137,7 @@ pub fn examine(
         (true, true) => Readiness::Headset,
         (false, true) => Readiness::FlatScreen,
     };
-    let models = find_models(&class_folders);
+    let models = find_models(&class_folders).models;
     let newest = models.first();
     Checkup {
         headset: HeadsetCheck { runtime, problem, session },
@@ -146,7 +146,7 @@ pub fn examine(
         blocks: BlocksCheck {
             folders: class_folders.iter().map(|f| f.display().to_string()).collect(),
             models: models.len(),
-            newest: newest.map(|m| m.path.display().to_string()),
+            newest: newest.map(|m| m.file.display().to_string()),
             newest_minutes_ago: newest
                 .and_then(|m| SystemTime::now().duration_since(m.modified).ok())
                 .map(|d| d.as_secs() / 60),

@@ -17,7 +17,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use printready_core::edit::suggestions::{Suggestion, suggest};
 use printready_core::io::export::{ExportFormat, export_solid, write_atomically};
 use printready_core::io::import::{ImportError, ImportOptions, load_path};
-use printready_core::io::library::find_models;
+use printready_core::io::library::{Entry, Verdicts, find_models, remember_verdicts};
 use printready_core::report::ModelReport;
 use printready_core::{Model, PrintProfile, parallel};
 use std::fmt::Write as _;
@@ -72,7 +72,7 @@ const PICTURE_TIMEOUT: Duration = Duration::from_secs(120);
 
 /// One model, checked.
 struct Row {
-    path: PathBuf,
+    entry: Entry,
     checked: Result<Checked, ImportError>,
     picture: Option<Vec<u8>>,
     /// PrusaSlicer's estimate, or why there is none; `None` when it was not asked.
@@ -136,7 +136,9 @@ pub fn write_report(
     language: Language,
     estimates: Option<usize>,
 ) -> Result<Written, String> {
-    let files: Vec<PathBuf> = find_models(folders).into_iter().map(|f| f.path).collect();
+    // The children's models: Blocks' own auto-saves are not theirs to print.
+    let entries = find_models(folders).models;
+    let files: Vec<PathBuf> = entries.iter().map(|e| e.file.clone()).collect();
     if files.is_empty() {
         return Err(format!("no models found in {}", list(folders)));
     }
@@ -172,13 +174,13 @@ pub fn write_report(
         .map(|shot| shot.as_ref().and_then(|shot| std::fs::read(&shot.file).ok()).filter(|png| !png.is_empty()))
         .collect();
     progress.finish_and_clear();
-    let mut rows: Vec<Row> = files
+    let mut rows: Vec<Row> = entries
         .into_iter()
         .zip(checked)
         .zip(pictures)
-        .map(|((path, checked), picture)| Row { path, checked, picture, estimate: None })
+        .map(|((entry, checked), picture)| Row { entry, checked, picture, estimate: None })
         .collect();
-    rows.sort_by(|a, b| a.attention().cmp(&b.attention()).then_with(|| a.path.cmp(&b.path)));
+    rows.sort_by(|a, b| a.attention().cmp(&b.attention()).then_with(|| a.entry.name.cmp(&b.entry.name)));
     let slicer = which_slicer();
     if let Some(slicer) = &slicer {
         let readable = rows.iter_mut().filter_map(|r| r.checked.as_ref().ok().map(|c| (c, &mut r.estimate)));
@@ -200,10 +202,14 @@ fn list(folders: &[PathBuf]) -> String {
     folders.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", ")
 }
 
+/// Checks one model; its verdicts are kept beside it for the app's Models window.
 fn check(path: &Path, profile: &PrintProfile) -> Result<Checked, ImportError> {
     let loaded = load_path(path, &ImportOptions::default());
     let report = ModelReport::new(&path.display().to_string(), &loaded, profile);
     let loaded = loaded?;
+    let [one_piece, stands, strong] = verdicts(&report);
+    // A class folder the report may not write to keeps no verdicts: the report is the same.
+    let _ = remember_verdicts(path, Verdicts { one_piece, stands, strong });
     let suggestions = match (&report.connectedness, &report.balance, &report.strength) {
         (Some(c), Some(b), Some(s)) if !report.approved => suggest(&loaded.model, c, b, s, profile),
         _ => Vec::new(),
@@ -391,13 +397,10 @@ fn what_to_do(checked: &Checked, profile: &PrintProfile, t: &Texts) -> String {
 }
 
 fn table_row(row: &Row, profile: &PrintProfile, t: &Texts) -> String {
-    let name = row.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-    let folder = row.path.parent().map_or_else(String::new, |p| p.display().to_string());
-    let name_cell = format!(
-        "<td class=\"name\"><b>{}</b><br><span class=\"folder\">{}</span></td>",
-        escape(&name),
-        escape(&folder)
-    );
+    let name = &row.entry.name;
+    let folder = row.entry.file.parent().map_or_else(String::new, |p| p.display().to_string());
+    let name_cell =
+        format!("<td class=\"name\"><b>{}</b><br><span class=\"folder\">{}</span></td>", escape(name), escape(&folder));
     let checked = match &row.checked {
         Ok(checked) => checked,
         Err(why) => {
@@ -411,7 +414,7 @@ fn table_row(row: &Row, profile: &PrintProfile, t: &Texts) -> String {
     let picture = row.picture.as_ref().map_or_else(String::new, |png| {
         format!(
             "<img alt=\"{}\" src=\"data:image/png;base64,{}\">",
-            escape(&name),
+            escape(name),
             base64::engine::general_purpose::STANDARD.encode(png)
         )
     });

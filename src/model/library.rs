@@ -8,7 +8,7 @@ use super::load::OpenModel;
 use crate::schedule::AppSystems;
 use bevy::prelude::*;
 use bevy::tasks::{IoTaskPool, Task, futures::check_ready};
-use printready_core::io::library::{ModelFile, find_models};
+use printready_core::io::library::{self, find_models};
 use std::path::PathBuf;
 use std::time::{Duration, SystemTime};
 
@@ -25,7 +25,7 @@ pub struct ClassFolders(pub Vec<PathBuf>);
 /// The models found at the last scan, and the open file as it was then.
 #[derive(Resource)]
 pub struct Library {
-    pub files: Vec<ModelFile>,
+    pub found: library::Library,
     every: Timer,
     /// The scan in progress: folders are read off the main thread, so a slow school share never
     /// holds up a frame.
@@ -38,7 +38,7 @@ pub struct Library {
 type OpenFile = (PathBuf, Option<SystemTime>);
 
 struct Scan {
-    files: Vec<ModelFile>,
+    found: library::Library,
     open_file: Option<OpenFile>,
 }
 
@@ -52,7 +52,7 @@ impl Library {
     /// A library rescanned at this interval.
     pub fn every(interval: Duration) -> Self {
         Library {
-            files: Vec::new(),
+            found: library::Library::default(),
             every: Timer::new(interval, TimerMode::Repeating),
             scanning: None,
             scanned: false,
@@ -72,7 +72,7 @@ fn scan_folders(
     if let Some(task) = library.scanning.as_mut() {
         let Some(scan) = check_ready(task) else { return };
         library.scanning = None;
-        library.files = scan.files;
+        library.found = scan.found;
         if let Some((path, modified)) = &scan.open_file {
             let saved_again = matches!(&library.open_file, Some((was, before)) if was == path && before != modified);
             if saved_again && modified.is_some() {
@@ -94,6 +94,6 @@ fn scan_folders(
             let modified = std::fs::metadata(&path).and_then(|m| m.modified()).ok();
             (path, modified)
         });
-        Scan { files: find_models(&dirs), open_file }
+        Scan { found: find_models(&dirs), open_file }
     }));
 }

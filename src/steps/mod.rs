@@ -6,6 +6,7 @@ pub mod balance;
 pub mod connectedness;
 pub mod export;
 pub mod gate;
+pub mod kept;
 pub mod step;
 pub mod strength;
 pub mod suggestions;
@@ -21,5 +22,6 @@ pub(super) fn plugin(app: &mut App) {
         suggestions::plugin,
         export::plugin,
         gate::plugin,
+        kept::plugin,
     ));
 }

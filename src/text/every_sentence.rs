@@ -12,13 +12,31 @@ use printready_core::edit::corrections::CorrectionError;
 use printready_core::edit::suggestions;
 use printready_core::io::FileTrouble;
 use printready_core::io::export::ExportError;
-use printready_core::io::import::{Element, Format, ImportError, ImportOptions, Problem, Warning, load_path};
+use printready_core::io::import::{
+    AccessorUse, Element, Format, ImportError, ImportOptions, Problem, Warning, load_path,
+};
 use printready_core::report::ModelReport;
 use printready_core::volume::union::UnionError;
 use std::collections::BTreeSet;
 
 /// Words that are the same in both languages, or names: never a sign of English.
-const SHARED: &[&str] = &["mm", "gb", "obj", "stl", "ply", "3mf", "printready", "blocks", "check", "export", "object"];
+const SHARED: &[&str] = &[
+    "mm",
+    "gb",
+    "obj",
+    "stl",
+    "ply",
+    "3mf",
+    "gltf",
+    "glb",
+    "gl",
+    "tf",
+    "printready",
+    "blocks",
+    "check",
+    "export",
+    "object",
+];
 /// English's commonest words, which a Dutch sentence never has.
 const ENGLISH: &[&str] = &["the", "and", "it", "to", "not", "with", "cannot", "has", "this", "there"];
 
@@ -70,6 +88,15 @@ fn every_import_problem() -> Vec<Problem> {
         Problem::MissingObject { id: 7 },
         Problem::NestedTooDeep { limit: 16 },
         Problem::TooManyPlaced { limit: 100_000 },
+        Problem::BufferMissing { buffer: 0, uri: Some("model.bin".to_owned()), trouble: Some(FileTrouble::NotFound) },
+        Problem::BufferMissing { buffer: 1, uri: Some("model.bin".to_owned()), trouble: None },
+        Problem::BufferMissing { buffer: 0, uri: None, trouble: None },
+        Problem::BufferUnreadable { buffer: 0, why: "Invalid symbol 36, offset 4.".to_owned() },
+        Problem::BufferTooShort { buffer: 0, needed: 648, found: 600 },
+        Problem::AccessorOutOfRange { accessor: 2, end: 888, length: 648 },
+        Problem::AccessorType { accessor: 0, purpose: AccessorUse::Positions },
+        Problem::AccessorType { accessor: 1, purpose: AccessorUse::Indices },
+        Problem::SparseAccessor { accessor: 0 },
     ]
 }
 
@@ -97,6 +124,12 @@ fn problem_number(problem: &Problem) -> usize {
         Problem::MissingObject { .. } => 19,
         Problem::NestedTooDeep { .. } => 20,
         Problem::TooManyPlaced { .. } => 21,
+        Problem::BufferMissing { .. } => 22,
+        Problem::BufferUnreadable { .. } => 23,
+        Problem::BufferTooShort { .. } => 24,
+        Problem::AccessorOutOfRange { .. } => 25,
+        Problem::AccessorType { .. } => 26,
+        Problem::SparseAccessor { .. } => 27,
     }
 }
 

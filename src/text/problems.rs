@@ -6,7 +6,7 @@ use super::lang::{Texts, figure};
 use printready_core::edit::corrections::CorrectionError;
 use printready_core::io::FileTrouble;
 use printready_core::io::export::ExportError;
-use printready_core::io::import::{Element, ImportError, Problem, Warning};
+use printready_core::io::import::{AccessorUse, Element, ImportError, Problem, Warning};
 use printready_core::volume::union::UnionError;
 
 /// Why the app did not open a file.
@@ -78,6 +78,37 @@ fn import_problem(t: &Texts, problem: &Problem) -> String {
         Problem::MissingObject { id } => t.fill("problem_missing_object", &[("id", (*id).into())]),
         Problem::NestedTooDeep { limit } => t.fill("problem_too_deep", &[("levels", (*limit).into())]),
         Problem::TooManyPlaced { limit } => t.fill("problem_too_many", &[("objects", (*limit).into())]),
+        Problem::BufferMissing { buffer, uri, trouble } => {
+            let buffer = ("buffer", (*buffer).into());
+            match (uri, trouble) {
+                (None, _) => t.fill("problem_buffer_not_in_glb", &[buffer]),
+                (Some(uri), None) => t.fill("problem_buffer_not_looked_for", &[buffer, ("file", uri.as_str().into())]),
+                (Some(uri), Some(trouble)) => t.fill(
+                    "problem_buffer_missing",
+                    &[buffer, ("file", uri.as_str().into()), ("why", file_trouble(t, trouble).into())],
+                ),
+            }
+        }
+        // The decoder's own words are English: the log has them.
+        Problem::BufferUnreadable { buffer, .. } => {
+            t.fill("problem_buffer_unreadable", &[("buffer", (*buffer).into())])
+        }
+        Problem::BufferTooShort { buffer, needed, found } => t.fill(
+            "problem_buffer_too_short",
+            &[("buffer", (*buffer).into()), ("needed", (*needed).into()), ("found", (*found).into())],
+        ),
+        Problem::AccessorOutOfRange { accessor, end, length } => t.fill(
+            "problem_accessor_out_of_range",
+            &[("accessor", (*accessor).into()), ("end", (*end).into()), ("length", (*length).into())],
+        ),
+        Problem::AccessorType { accessor, purpose } => t.fill(
+            match purpose {
+                AccessorUse::Positions => "problem_accessor_positions",
+                AccessorUse::Indices => "problem_accessor_indices",
+            },
+            &[("accessor", (*accessor).into())],
+        ),
+        Problem::SparseAccessor { accessor } => t.fill("problem_accessor_sparse", &[("accessor", (*accessor).into())]),
     }
 }
 

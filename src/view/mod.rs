@@ -12,6 +12,7 @@ pub mod panel;
 pub mod room;
 pub mod screenshot;
 pub mod simulator;
+pub mod thumbnails;
 pub mod world_panel;
 
 use bevy::prelude::*;
@@ -24,5 +25,5 @@ pub(super) fn plugin(app: &mut App) {
 
 /// What needs a window to draw in.
 pub(super) fn window_plugin(app: &mut App) {
-    app.add_plugins((camera::plugin, panel::plugin, screenshot::plugin));
+    app.add_plugins((camera::plugin, panel::plugin, screenshot::plugin, thumbnails::plugin));
 }

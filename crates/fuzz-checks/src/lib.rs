@@ -17,12 +17,13 @@ use std::sync::LazyLock;
 pub type Check = fn(&[u8]);
 
 /// The targets by name, as `fuzz/fuzz_targets/` and `regressions/` name them.
-pub const TARGETS: [(&str, Check); 7] = [
+pub const TARGETS: [(&str, Check); 8] = [
     ("obj", obj),
     ("obj_mtl", obj_with_mtl),
     ("stl", stl),
     ("ply", ply),
     ("threemf", threemf),
+    ("gltf", gltf),
     ("profile", profile),
     ("mesh", mesh),
 ];
@@ -50,6 +51,12 @@ pub fn ply(data: &[u8]) {
 /// The 3MF reader (a zip of XML, its objects placed through components): any bytes.
 pub fn threemf(data: &[u8]) {
     check_loaded(&load_bytes(data, "fuzz.3mf", &ImportOptions::default()));
+}
+
+/// The glTF reader, JSON and binary (GLB) alike, its buffers in data URIs or the GLB's chunk:
+/// any bytes.
+pub fn gltf(data: &[u8]) {
+    check_loaded(&load_bytes(data, "fuzz.glb", &ImportOptions::default()));
 }
 
 /// The OBJ reader with its MTL: the input is the OBJ, a NUL byte, then the MTL (an OBJ with a NUL

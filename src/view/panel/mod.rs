@@ -11,7 +11,7 @@ use bevy_egui::EguiPrimaryContextPass;
 
 pub fn plugin(app: &mut App) {
     crate::third_party::egui::plugin(app);
-    app.add_systems(
+    app.init_resource::<models::ModelSearch>().add_systems(
         EguiPrimaryContextPass,
         (steps::show_panel, models::show_models, restore::show_restore_offer, restore::show_set_aside)
             .run_if(not(resource_exists::<PictureOnly>)),
