@@ -14,7 +14,7 @@ use printready::editing::tools::pedestal::PedestalHeight;
 use printready::editing::tools::strut::StrutPreview;
 use printready::input::controller::Controller;
 use printready::model::current::{CurrentModel, ModelChanged, ModelOpened, Profile};
-use printready::model::library::Library;
+use printready::model::library::{ClassFolders, Library};
 use printready::model::load::{LoadStatus, Loading, OpenModel, TriangleLimit};
 use printready::model::mesh::ModelView;
 use printready::model::placement::{ModelPlacement, Workspace};
@@ -442,6 +442,24 @@ fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
     let current = app.world().resource::<CurrentModel>();
     assert_eq!((current.path().to_path_buf(), current.model().triangles.len()), (open, 48));
     assert!(current.revision() > revision);
+}
+
+#[test]
+fn a_class_folder_in_blocks_layout_lists_each_save_once_by_its_folder_and_the_autosaves_apart() {
+    let class = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/class");
+    let mut app = create_app(asset("seesaw.obj"));
+    app.insert_resource(ClassFolders(vec![class.clone()]));
+    run_until_loaded(&mut app);
+    rescan(&mut app);
+    let found = &app.world().resource::<Library>().found;
+    let mut names: Vec<&str> =
+        found.models.iter().filter(|m| m.file.starts_with(&class)).map(|m| m.name.as_str()).collect();
+    names.sort();
+    assert_eq!(names, ["Floating roof", "Leaning tower", "Seesaw", "overhang.glb", "slide.gltf", "thin-wall.stl"]);
+    let blocks_pictures =
+        found.models.iter().filter(|m| m.thumbnail.as_ref().is_some_and(|t| t.ends_with("thumbnail.png")));
+    assert_eq!(blocks_pictures.count(), 3);
+    assert_eq!(found.autosaves.len(), 2);
 }
 
 #[test]

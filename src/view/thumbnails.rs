@@ -236,3 +236,18 @@ fn despawn(commands: &mut Commands, scene: &[Entity]) {
         commands.entity(*entity).despawn();
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_thumbnail_is_kept_small_and_an_unreadable_one_is_left_out() {
+        let class = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/class");
+        let seesaw = decode(&class.join("Seesaw/thumbnail.png")).expect("Blocks' picture decodes");
+        assert_eq!(seesaw.size, [KEPT_PIXELS as usize; 2], "a 128-pixel picture kept at 96");
+        assert!(seesaw.pixels.iter().any(|p| p.r() > p.b() + 60), "the seesaw's red board is in it");
+        assert!(decode(&class.join("Seesaw/model.obj")).is_none());
+        assert!(decode(&class.join("nothing.png")).is_none());
+    }
+}
