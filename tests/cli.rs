@@ -532,3 +532,98 @@ fn a_damaged_recording_to_replay_is_refused_with_its_line_before_any_window() {
     assert_eq!(out.status.code(), Some(2), "{said}");
     assert!(said.contains("damaged.jsonl: line 3:"), "{said}");
 }
+
+/// `from`, every file and folder in it, copied into `to`: the class folder the tests check, so
+/// what printready keeps beside the models (`.printready/`) stays out of `assets/`.
+fn copy_folder(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for entry in std::fs::read_dir(from).unwrap().map(|e| e.unwrap().path()) {
+        let target = to.join(entry.file_name().unwrap());
+        if entry.is_dir() {
+            copy_folder(&entry, &target);
+        } else {
+            std::fs::copy(&entry, &target).unwrap();
+        }
+    }
+}
+
+fn class_folder() -> tempfile::TempDir {
+    let class = tempfile::tempdir().unwrap();
+    copy_folder(&Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/class"), class.path());
+    class
+}
+
+#[test]
+fn report_of_a_blocks_class_folder_has_one_row_per_model_named_by_its_folder() {
+    let class = class_folder();
+    let page = class.path().join("report.html");
+    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
+        .args(["report", class.path().to_str().unwrap(), "-o", page.to_str().unwrap(), "--estimates", "0"])
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1), "some need attention: {}", String::from_utf8_lossy(&out.stderr));
+    let html = std::fs::read_to_string(&page).unwrap();
+    let mut names: Vec<&str> = html
+        .split("<tr class=\"model")
+        .skip(1)
+        .map(|row| row.split("<b>").nth(1).unwrap().split("</b>").next().unwrap())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["Floating roof", "Leaning tower", "Seesaw", "overhang.glb", "slide.gltf", "thin-wall.stl"]);
+    // Each model's verdicts are kept beside it for the app's Models window.
+    assert!(class.path().join("Seesaw/.printready/checks/model-triangulated.obj.json").is_file());
+}
+
+#[test]
+fn check_of_a_folder_checks_each_model_the_library_finds_there() {
+    let class = class_folder();
+    let out = printready(&["check", "--json", class.path().to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1), "{}", String::from_utf8_lossy(&out.stderr));
+    let json = stdout_json(&out);
+    let mut files: Vec<String> = json["models"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| {
+            let file = PathBuf::from(m["file"].as_str().unwrap());
+            file.strip_prefix(class.path()).unwrap().display().to_string()
+        })
+        .collect();
+    files.sort();
+    assert_eq!(
+        files,
+        [
+            "Floating roof/model-triangulated.obj",
+            "Leaning tower/model-triangulated.obj",
+            "Seesaw/model-triangulated.obj",
+            "overhang.glb",
+            "slide.gltf",
+            "thin-wall.stl"
+        ]
+    );
+    let empty = tempfile::tempdir().unwrap();
+    let out = printready(&["check", empty.path().to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no models found in"));
+}
+
+#[test]
+fn a_gltf_and_a_glb_are_checked_exported_and_fixed_like_an_obj() {
+    let gltf = |name: &str| Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/gltf").join(name).display().to_string();
+    let out = printready(&["check", &gltf("seesaw.gltf"), &gltf("leaning-tower.glb")]);
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "the tower falls: {said}");
+    assert!(said.contains("seesaw.gltf: ok, 24 triangles") && said.contains("leaning-tower.glb: rejected"), "{said}");
+    let dir = tempfile::tempdir().unwrap();
+    let print = dir.path().join("seesaw.3mf");
+    let out = printready(&["export", &gltf("seesaw.gltf"), "-o", print.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(print.is_file());
+    let fixed = dir.path().join("tower.stl");
+    let out = printready(&["fix", "--auto", &gltf("leaning-tower.glb"), "-o", fixed.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stdout));
+    let out = printready(&["check", fixed.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "the fixed tower stands: {}", String::from_utf8_lossy(&out.stdout));
+}

@@ -225,7 +225,10 @@ mod tests {
         assert!(!names.iter().any(|n| n.starts_with("model")), "no file of a save listed apart: {names:?}");
         assert!(names.contains(&"Blocks auto-saves"), "{names:?}");
         assert!(!names.iter().any(|n| n.starts_with("2026-12-15")), "the auto-saves folded: {names:?}");
-        assert_eq!(drawn.pictures, 3, "Blocks' three thumbnails");
+        // Blocks' three thumbnails, and any picture printready rendered of the others here.
+        let saves = found.models.iter().filter(|m| m.thumbnail.as_ref().is_some_and(|t| t.ends_with("thumbnail.png")));
+        assert_eq!(saves.count(), 3);
+        assert_eq!(drawn.pictures, found.models.iter().filter(|m| m.thumbnail.is_some()).count());
 
         // A click on the seesaw's row opens its save.
         let (_, at) = drawn.texts.iter().find(|(t, _)| t.starts_with("Seesaw")).unwrap();
