@@ -137,6 +137,9 @@ pub struct AppPlugin {
     pub profile: printready_core::PrintProfile,
     /// The class folders the Models window lists.
     pub class_folders: Vec<PathBuf>,
+    /// The Models window open at the start: the app was started without a model, so the one to
+    /// check is still to be picked.
+    pub models_window_open: bool,
     pub language: text::lang::Language,
     /// Start a headset session (an OpenXR runtime is there): bevy_mod_openxr's plugins.
     pub headset: bool,
@@ -177,6 +180,7 @@ impl Plugin for AppPlugin {
             .insert_resource(model::load::ModelSource(self.model.clone()))
             .insert_resource(model::current::Profile(self.profile.clone()))
             .insert_resource(model::library::ClassFolders(self.class_folders.clone()))
+            .insert_resource(view::panel::ModelsWindowOpen(self.models_window_open))
             .insert_resource(text::lang::Texts::of(self.language))
             .add_plugins((FeaturePlugins, view::window_plugin))
             .insert_resource(self.step);

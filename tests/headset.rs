@@ -79,6 +79,7 @@ fn main() -> ExitCode {
         picture: false,
         profile: Default::default(),
         class_folders: Vec::new(),
+        models_window_open: false,
         language: printready::text::lang::Language::En,
         headset: true,
         simulator: false,

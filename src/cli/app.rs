@@ -39,6 +39,7 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
     eprintln!("{display}");
     let profile = cli.session.profile.load()?;
     let class_folders = cli.session.class_folders(&profile);
+    let models_window_open = cli.model.is_none() && demo.is_none() && first_shot.is_none();
     Ok(crate::run_app(crate::AppPlugin {
         model: match (&demo, &first_shot) {
             (Some(models), _) => models[0].clone(),
@@ -56,6 +57,7 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
         picture: cli.picture || first_shot.is_some(),
         profile,
         class_folders,
+        models_window_open,
         language: cli.session.language.language(),
         headset: matches!(display, Display::Headset { .. }),
         simulator: cli.simulator,

@@ -191,6 +191,7 @@ fn run_session(profile: &PrintProfile, frames: u64) -> SessionSeen {
         picture: false,
         profile: profile.clone(),
         class_folders: Vec::new(),
+        models_window_open: false,
         language: Language::En,
         headset: true,
         simulator: false,

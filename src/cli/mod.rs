@@ -190,7 +190,7 @@ impl SessionArgs {
 pub struct ModelOptions {
     #[command(flatten)]
     pub profile: ProfileArg,
-    /// The file's up axis; OBJ files are read as Y up, STL, PLY and 3MF as Z up.
+    /// The file's up axis; OBJ and glTF files are read as Y up, STL, PLY and 3MF as Z up.
     #[arg(long, value_name = "y|z")]
     pub up: Option<UpAxis>,
     /// Longest side of the print in millimetres (the profile's target size otherwise).

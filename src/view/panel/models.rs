@@ -3,6 +3,7 @@
 //! the one a child names, and Blocks' own auto-saves wait, folded, below. A click (or the
 //! controller's ray, in the headset's world panel; Tab and Enter from the keyboard) opens one.
 
+use super::ModelsWindowOpen;
 use super::widgets::{GREEN, RED, how_long_ago};
 use crate::model::current::CurrentModel;
 use crate::model::library::Library;
@@ -32,6 +33,7 @@ pub(super) fn show_models(
     texts: Res<Texts>,
     mut search: ResMut<ModelSearch>,
     mut thumbnails: ResMut<Thumbnails>,
+    starts_open: Res<ModelsWindowOpen>,
     mut open: MessageWriter<OpenModel>,
 ) -> Result {
     let ctx = contexts.ctx_mut()?.clone();
@@ -39,7 +41,7 @@ pub(super) fn show_models(
     egui::Window::new(texts.get("models"))
         .anchor(egui::Align2::RIGHT_TOP, [-12.0, 12.0])
         .resizable(false)
-        .default_open(false)
+        .default_open(starts_open.0)
         .show(&ctx, |ui| {
             let picture = |entry: &Entry| {
                 let path = entry.thumbnail.as_ref()?;
@@ -134,7 +136,7 @@ fn model_row(
                 response
             }
         };
-        ui.add(egui::Button::selectable(is_open, label).min_size(egui::vec2(200.0, PICTURE)))
+        ui.add(egui::Button::selectable(is_open, label).min_size(egui::vec2(0.0, PICTURE)))
     });
     let said = match entry.verdicts {
         Some(verdicts) => Step::CHECKS
