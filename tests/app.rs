@@ -34,6 +34,7 @@ use printready::text::words::{self, Medium};
 use printready::view::world_panel::{self, PanelPointer, WorldPanel};
 use printready_core::edit::corrections::{Correction, History};
 use printready_core::edit::suggestions::Aim;
+use printready_core::io::library::Verdicts;
 mod common;
 
 use common::{asset, copy_model, create_app, make_edit, on_part, run_until_edited, run_until_idle, run_until_loaded};
@@ -442,6 +443,26 @@ fn the_browser_sees_a_new_file_and_opens_the_open_one_again_when_it_changes() {
     let current = app.world().resource::<CurrentModel>();
     assert_eq!((current.path().to_path_buf(), current.model().triangles.len()), (open, 48));
     assert!(current.revision() > revision);
+}
+
+#[test]
+fn the_verdicts_of_a_model_as_opened_are_kept_beside_it_for_the_models_window() {
+    let mut app = create_app(asset("leaning-tower.obj"));
+    run_until_idle(&mut app);
+    rescan(&mut app);
+    let open = app.world().resource::<CurrentModel>().path().to_path_buf();
+    let kept = open.parent().unwrap().join(".printready/checks/leaning-tower.obj.json");
+    for _ in 0..200 {
+        if kept.is_file() {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    assert!(kept.is_file(), "{} kept", kept.display());
+    rescan(&mut app);
+    let found = &app.world().resource::<Library>().found;
+    let tower = found.models.iter().find(|m| m.file == open).unwrap();
+    assert_eq!(tower.verdicts, Some(Verdicts { one_piece: true, stands: false, strong: true }), "it falls over");
 }
 
 #[test]

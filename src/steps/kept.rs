@@ -1,6 +1,7 @@
 //! The verdicts of a model as it was opened, kept beside its file (in `.printready/checks/`) for
 //! the Models window's marks; the class report keeps its own the same way. Those of an edited
-//! model are not the file's, and are not kept.
+//! model are not the file's, and are not kept; nor are any in the open day's demo, which writes
+//! nothing beside the models it shows.
 
 use super::gate::Verdicts;
 use super::step::Step;
@@ -12,8 +13,15 @@ use printready_core::io::library::{self, remember_verdicts};
 use std::path::PathBuf;
 
 pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<Unkept>().add_systems(Update, keep_verdicts.in_set(AppSystems::Show));
+    app.init_resource::<Unkept>()
+        .insert_resource(KeepBesideModels(true))
+        .add_systems(Update, keep_verdicts.run_if(|keep: Res<KeepBesideModels>| keep.0).in_set(AppSystems::Show));
 }
+
+/// Whether what printready learns of a model (its verdicts here, its picture in
+/// `view::thumbnails`) is kept beside its file.
+#[derive(Resource, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KeepBesideModels(pub bool);
 
 /// The file opened last, and its revision once it is the current model, until its verdicts are
 /// kept.

@@ -257,7 +257,7 @@ fn every_message(t: &Texts, language: Language) -> Vec<String> {
 #[test]
 fn every_import_problem_and_warning_has_an_example() {
     let numbers: BTreeSet<usize> = every_import_problem().iter().map(problem_number).collect();
-    assert_eq!(numbers, (0..22).collect());
+    assert_eq!(numbers, (0..28).collect());
     let numbers: BTreeSet<usize> = every_warning().iter().map(warning_number).collect();
     assert_eq!(numbers, (0..7).collect());
 }

@@ -13,14 +13,17 @@ use crate::schedule::AppSystems;
 use crate::steps::balance::simulation::{Fall, Simulate, Start};
 use crate::steps::export::PrintFolder;
 use crate::steps::gate::{GoTo, Verdicts};
+use crate::steps::kept::KeepBesideModels;
 use crate::steps::step::Step;
 use crate::text::lang::Texts;
 use bevy::prelude::*;
 use std::path::{Path, PathBuf};
 
 pub fn plugin(app: &mut App) {
+    // Nothing is written beside the models shown: prints go to a folder of the demo's own.
     app.init_resource::<DemoPace>()
         .insert_resource(PrintFolder(std::env::temp_dir().join("printready-demo")))
+        .insert_resource(KeepBesideModels(false))
         .add_systems(Startup, show_banner)
         .add_systems(Update, (notice_visitor, play).chain().in_set(AppSystems::Input))
         .add_systems(Update, hide_banner_for_visitors.in_set(AppSystems::Show));

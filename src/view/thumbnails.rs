@@ -5,6 +5,8 @@
 
 use crate::model::library::Library;
 use crate::model::mesh::{build_mesh, model_material};
+use crate::steps::kept::KeepBesideModels;
+use crate::view::panel::PictureOnly;
 use bevy::asset::RenderAssetUsages;
 use bevy::camera::RenderTarget;
 use bevy::camera::visibility::RenderLayers;
@@ -33,10 +35,17 @@ const FRAMES_BEFORE_THE_PICTURE: u32 = 8;
 const MOST_TRIANGLES: usize = 300_000;
 
 pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<Thumbnails>().init_resource::<Studio>().add_systems(Update, render_missing_pictures);
+    // Not for the class report's pictures (`--pictures`), which have no panel to show them in,
+    // nor where nothing is kept beside the models (the open day's demo).
+    app.init_resource::<Studio>().add_systems(
+        Update,
+        render_missing_pictures
+            .run_if(not(resource_exists::<PictureOnly>))
+            .run_if(|keep: Res<KeepBesideModels>| keep.0),
+    );
 }
 
-/// The pictures decoded so far, as textures of the panels' egui context.
+/// The pictures decoded so far, as textures of the panels' egui context (the panels keep it).
 #[derive(Resource, Default)]
 pub struct Thumbnails {
     shown: HashMap<PathBuf, (SystemTime, egui::TextureHandle)>,

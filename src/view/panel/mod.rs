@@ -11,11 +11,14 @@ use bevy_egui::EguiPrimaryContextPass;
 
 pub fn plugin(app: &mut App) {
     crate::third_party::egui::plugin(app);
-    app.init_resource::<models::ModelSearch>().init_resource::<ModelsWindowOpen>().add_systems(
-        EguiPrimaryContextPass,
-        (steps::show_panel, models::show_models, restore::show_restore_offer, restore::show_set_aside)
-            .run_if(not(resource_exists::<PictureOnly>)),
-    );
+    app.init_resource::<models::ModelSearch>()
+        .init_resource::<ModelsWindowOpen>()
+        .init_resource::<crate::view::thumbnails::Thumbnails>()
+        .add_systems(
+            EguiPrimaryContextPass,
+            (steps::show_panel, models::show_models, restore::show_restore_offer, restore::show_set_aside)
+                .run_if(not(resource_exists::<PictureOnly>)),
+        );
 }
 
 /// Whether the Models window is open at the start (it is folded otherwise).

@@ -248,6 +248,29 @@ mod tests {
     }
 
     #[test]
+    fn tab_and_enter_open_a_model_from_the_keyboard() {
+        let found = class();
+        let texts = Texts::of(Language::En);
+        let shown = Shown { found: &found, open: None, now: SystemTime::now(), texts: &texts };
+        let ctx = egui::Context::default();
+        let mut search = String::new();
+        let key = |key, pressed| egui::Event::Key {
+            key,
+            physical_key: None,
+            pressed,
+            repeat: false,
+            modifiers: egui::Modifiers::NONE,
+        };
+        frame(&ctx, &shown, &mut search, Vec::new());
+        // The first Tab goes to the search box, the second to the first model.
+        for _ in 0..2 {
+            frame(&ctx, &shown, &mut search, vec![key(egui::Key::Tab, true), key(egui::Key::Tab, false)]);
+        }
+        let entered = frame(&ctx, &shown, &mut search, vec![key(egui::Key::Enter, true), key(egui::Key::Enter, false)]);
+        assert_eq!(entered.clicked.as_ref(), Some(&found.models[0].file));
+    }
+
+    #[test]
     fn the_search_box_narrows_the_list_to_the_names_that_have_it() {
         let found = class();
         let texts = Texts::of(Language::Nl);
