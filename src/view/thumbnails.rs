@@ -118,7 +118,6 @@ enum Job {
 #[derive(Resource)]
 struct PictureSaved;
 
-#[allow(clippy::too_many_arguments)]
 fn render_missing_pictures(
     mut commands: Commands,
     library: Res<Library>,

@@ -31,9 +31,8 @@ pub(super) fn show_models(
     library: Res<Library>,
     current: Option<Res<CurrentModel>>,
     texts: Res<Texts>,
-    mut search: ResMut<ModelSearch>,
+    (mut search, starts_open): (ResMut<ModelSearch>, Res<ModelsWindowOpen>),
     mut thumbnails: ResMut<Thumbnails>,
-    starts_open: Res<ModelsWindowOpen>,
     mut open: MessageWriter<OpenModel>,
 ) -> Result {
     let ctx = contexts.ctx_mut()?.clone();
