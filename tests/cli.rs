@@ -435,6 +435,18 @@ fn the_app_without_a_display_says_so_instead_of_panicking() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("no display to open a window on"));
 }
 
+/// `printready report CLASS -o PAGE` with no estimates and no display: these tests are about the
+/// page; .ci/run looks at it with the pictures.
+fn report_without_pictures(class: &Path, page: &Path, more: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_printready"))
+        .args(["report", class.to_str().unwrap(), "-o", page.to_str().unwrap(), "--estimates", "0"])
+        .args(more)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap()
+}
+
 #[test]
 fn report_has_a_row_per_model_the_unreadable_first_and_no_autosaves() {
     let class = tempfile::tempdir().unwrap();
@@ -447,13 +459,7 @@ fn report_has_a_row_per_model_the_unreadable_first_and_no_autosaves() {
     std::fs::create_dir(class.path().join(".printready")).unwrap();
     std::fs::copy(asset("seesaw.obj"), class.path().join(".printready/seesaw.obj")).unwrap();
     let page = class.path().join("report.html");
-    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
-        .args(["report", class.path().to_str().unwrap(), "-o", page.to_str().unwrap(), "--estimates", "0"])
-        // No pictures: this test is about the page, .ci/run looks at it with the pictures.
-        .env_remove("DISPLAY")
-        .env_remove("WAYLAND_DISPLAY")
-        .output()
-        .unwrap();
+    let out = report_without_pictures(class.path(), &page, &[]);
     assert_eq!(out.status.code(), Some(2), "a file could not be read: {}", String::from_utf8_lossy(&out.stderr));
     let html = std::fs::read_to_string(&page).unwrap();
     let rows: Vec<&str> = html.split("<tr class=\"model").skip(1).collect();
@@ -466,13 +472,7 @@ fn report_has_a_row_per_model_the_unreadable_first_and_no_autosaves() {
         String::from_utf8_lossy(&out.stdout).contains(": 1 needs attention, 1 could not be read, 1 ready to print")
     );
 
-    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
-        .args(["report", class.path().to_str().unwrap(), "-o", page.to_str().unwrap(), "--estimates", "0"])
-        .args(["--lang", "nl"])
-        .env_remove("DISPLAY")
-        .env_remove("WAYLAND_DISPLAY")
-        .output()
-        .unwrap();
+    let out = report_without_pictures(class.path(), &page, &["--lang", "nl"]);
     let html = std::fs::read_to_string(&page).unwrap();
     let rows: Vec<&str> = html.split("<tr class=\"model").skip(1).collect();
     assert!(html.contains("<html lang=\"nl\">") && html.contains("3 modellen uit "), "{html}");
@@ -557,12 +557,7 @@ fn class_folder() -> tempfile::TempDir {
 fn report_of_a_blocks_class_folder_has_one_row_per_model_named_by_its_folder() {
     let class = class_folder();
     let page = class.path().join("report.html");
-    let out = Command::new(env!("CARGO_BIN_EXE_printready"))
-        .args(["report", class.path().to_str().unwrap(), "-o", page.to_str().unwrap(), "--estimates", "0"])
-        .env_remove("DISPLAY")
-        .env_remove("WAYLAND_DISPLAY")
-        .output()
-        .unwrap();
+    let out = report_without_pictures(class.path(), &page, &[]);
     assert_eq!(out.status.code(), Some(1), "some need attention: {}", String::from_utf8_lossy(&out.stderr));
     let html = std::fs::read_to_string(&page).unwrap();
     let mut names: Vec<&str> = html

@@ -183,42 +183,57 @@ mod tests {
         clicked: Option<PathBuf>,
     }
 
-    fn frame(ctx: &egui::Context, shown: &Shown, search: &mut String, events: Vec<egui::Event>) -> Frame {
-        let input = egui::RawInput {
-            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(600.0, 900.0))),
-            events,
-            ..default()
-        };
-        let mut clicked = None;
-        let mut output = ctx.run_ui(input, |ui| {
-            clicked = model_list(ui, shown, search, |entry| entry.thumbnail.as_ref().map(|_| PICTURE));
-        });
-        // No renderer takes the font atlas.
-        output.textures_delta.clear();
-        let (mut texts, mut pictures) = (Vec::new(), 0);
-        let mut shapes: Vec<Shape> = output.shapes.into_iter().map(|c| c.shape).collect();
-        while let Some(shape) = shapes.pop() {
-            match shape {
-                Shape::Vec(inner) => shapes.extend(inner),
-                Shape::Text(text) => texts.push((text.galley.text().to_owned(), text.pos)),
-                Shape::Rect(rect) if rect.brush.as_ref().is_some_and(|b| b.fill_texture_id == PICTURE) => pictures += 1,
-                Shape::Mesh(mesh) if mesh.texture_id == PICTURE => pictures += 1,
-                _ => {}
-            }
+    /// The list of the class in `assets/class/` in `language`, drawn frame after frame.
+    struct List {
+        found: library::Library,
+        texts: Texts,
+        ctx: egui::Context,
+        now: SystemTime,
+    }
+
+    impl List {
+        fn new(language: Language) -> Self {
+            List { found: class(), texts: Texts::of(language), ctx: egui::Context::default(), now: SystemTime::now() }
         }
-        texts.sort_by(|a, b| a.1.y.total_cmp(&b.1.y));
-        Frame { texts, pictures, clicked }
+
+        fn frame(&self, search: &mut String, events: Vec<egui::Event>) -> Frame {
+            let shown = Shown { found: &self.found, open: None, now: self.now, texts: &self.texts };
+            let input = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(600.0, 900.0))),
+                events,
+                ..default()
+            };
+            let mut clicked = None;
+            let mut output = self.ctx.run_ui(input, |ui| {
+                clicked = model_list(ui, &shown, search, |entry| entry.thumbnail.as_ref().map(|_| PICTURE));
+            });
+            // No renderer takes the font atlas.
+            output.textures_delta.clear();
+            let (mut texts, mut pictures) = (Vec::new(), 0);
+            let mut shapes: Vec<Shape> = output.shapes.into_iter().map(|c| c.shape).collect();
+            while let Some(shape) = shapes.pop() {
+                match shape {
+                    Shape::Vec(inner) => shapes.extend(inner),
+                    Shape::Text(text) => texts.push((text.galley.text().to_owned(), text.pos)),
+                    Shape::Rect(rect) if rect.brush.as_ref().is_some_and(|b| b.fill_texture_id == PICTURE) => {
+                        pictures += 1
+                    }
+                    Shape::Mesh(mesh) if mesh.texture_id == PICTURE => pictures += 1,
+                    _ => {}
+                }
+            }
+            texts.sort_by(|a, b| a.1.y.total_cmp(&b.1.y));
+            Frame { texts, pictures, clicked }
+        }
     }
 
     #[test]
     fn the_list_shows_each_model_of_a_class_once_by_name_with_its_picture_and_opens_the_one_clicked() {
-        let found = class();
-        let texts = Texts::of(Language::En);
-        let shown = Shown { found: &found, open: None, now: SystemTime::now(), texts: &texts };
-        let ctx = egui::Context::default();
+        let list = List::new(Language::En);
+        let found = &list.found;
         let mut search = String::new();
-        frame(&ctx, &shown, &mut search, Vec::new());
-        let drawn = frame(&ctx, &shown, &mut search, Vec::new());
+        list.frame(&mut search, Vec::new());
+        let drawn = list.frame(&mut search, Vec::new());
         let names: Vec<&str> = drawn.texts.iter().map(|(t, _)| t.lines().next().unwrap_or_default()).collect();
         for name in ["Seesaw", "Leaning tower", "Floating roof", "thin-wall.stl", "slide.gltf", "overhang.glb"] {
             assert_eq!(names.iter().filter(|n| **n == name).count(), 1, "{name} once in {names:?}");
@@ -240,18 +255,15 @@ mod tests {
             pressed,
             modifiers: egui::Modifiers::NONE,
         };
-        frame(&ctx, &shown, &mut search, vec![egui::Event::PointerMoved(at), button(true)]);
-        let released = frame(&ctx, &shown, &mut search, vec![button(false)]);
+        list.frame(&mut search, vec![egui::Event::PointerMoved(at), button(true)]);
+        let released = list.frame(&mut search, vec![button(false)]);
         let seesaw = found.models.iter().find(|m| m.name == "Seesaw").unwrap();
         assert_eq!(released.clicked.as_ref(), Some(&seesaw.file));
     }
 
     #[test]
     fn tab_and_enter_open_a_model_from_the_keyboard() {
-        let found = class();
-        let texts = Texts::of(Language::En);
-        let shown = Shown { found: &found, open: None, now: SystemTime::now(), texts: &texts };
-        let ctx = egui::Context::default();
+        let list = List::new(Language::En);
         let mut search = String::new();
         let key = |key, pressed| egui::Event::Key {
             key,
@@ -260,30 +272,27 @@ mod tests {
             repeat: false,
             modifiers: egui::Modifiers::NONE,
         };
-        frame(&ctx, &shown, &mut search, Vec::new());
+        list.frame(&mut search, Vec::new());
         // The first Tab goes to the search box, the second to the first model.
         for _ in 0..2 {
-            frame(&ctx, &shown, &mut search, vec![key(egui::Key::Tab, true), key(egui::Key::Tab, false)]);
+            list.frame(&mut search, vec![key(egui::Key::Tab, true), key(egui::Key::Tab, false)]);
         }
-        let entered = frame(&ctx, &shown, &mut search, vec![key(egui::Key::Enter, true), key(egui::Key::Enter, false)]);
-        assert_eq!(entered.clicked.as_ref(), Some(&found.models[0].file));
+        let entered = list.frame(&mut search, vec![key(egui::Key::Enter, true), key(egui::Key::Enter, false)]);
+        assert_eq!(entered.clicked.as_ref(), Some(&list.found.models[0].file));
     }
 
     #[test]
     fn the_search_box_narrows_the_list_to_the_names_that_have_it() {
-        let found = class();
-        let texts = Texts::of(Language::Nl);
-        let shown = Shown { found: &found, open: None, now: SystemTime::now(), texts: &texts };
-        let ctx = egui::Context::default();
+        let list = List::new(Language::Nl);
         let names = |search: &str| {
             let mut search = search.to_owned();
-            frame(&ctx, &shown, &mut search, Vec::new());
-            let drawn = frame(&ctx, &shown, &mut search, Vec::new());
+            list.frame(&mut search, Vec::new());
+            let drawn = list.frame(&mut search, Vec::new());
             drawn.texts.into_iter().map(|(t, _)| t.lines().next().unwrap_or_default().to_owned()).collect::<Vec<_>>()
         };
         let tower = names("TOWER");
         assert!(tower.contains(&"Leaning tower".to_owned()) && !tower.contains(&"Seesaw".to_owned()), "{tower:?}");
         let none = names("dinosaur");
-        assert!(none.contains(&texts.get("models_none_match")), "{none:?}");
+        assert!(none.contains(&list.texts.get("models_none_match")), "{none:?}");
     }
 }
