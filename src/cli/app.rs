@@ -39,7 +39,7 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
     eprintln!("{display}");
     let profile = cli.session.profile.load()?;
     let class_folders = cli.session.class_folders(&profile);
-    let models_window_open = cli.model.is_none() && demo.is_none() && first_shot.is_none();
+    let models_window_open = cli.picks_a_model();
     Ok(crate::run_app(crate::AppPlugin {
         model: match (&demo, &first_shot) {
             (Some(models), _) => models[0].clone(),
@@ -66,6 +66,14 @@ pub(super) fn open(cli: Cli) -> Result<u8, String> {
         record: cli.record,
         replay,
     }))
+}
+
+impl Cli {
+    /// Started without a model to open (nor a demo's, nor pictures to take): the one to check is
+    /// still to be picked, so the Models window opens at the start.
+    fn picks_a_model(&self) -> bool {
+        self.model.is_none() && self.demo.is_none() && self.pictures.is_none()
+    }
 }
 
 /// The display the app's window opens on, or why there is none (winit would panic without one).
@@ -129,6 +137,17 @@ pub fn choose(choice: XrChoice, probe: impl FnOnce() -> Result<String, String>) 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use clap::Parser;
+
+    #[test]
+    fn the_models_window_opens_at_the_start_only_when_no_model_was_given() {
+        let picks = |args: &[&str]| Cli::try_parse_from(args).unwrap().picks_a_model();
+        assert!(picks(&["printready"]));
+        assert!(picks(&["printready", "--models", "class", "--lang", "nl"]));
+        assert!(!picks(&["printready", "robot.obj"]));
+        assert!(!picks(&["printready", "--demo", "assets/models"]));
+        assert!(!picks(&["printready", "--pictures", "list.txt"]));
+    }
 
     #[test]
     fn the_choice_and_the_runtime_decide_where_it_runs() {

@@ -1,29 +1,23 @@
-//! The models' pictures in the Models window: each PNG decoded in the background into a small
-//! texture, decoded again when the model changes; and, for a model without Blocks' own picture,
-//! one rendered here off screen (a camera of its own drawing into an image, the model alone on its
-//! render layer) and kept in `.printready/thumbnails/` beside it, one model at a time.
+//! A picture of each model without Blocks' own, for the Models window: rendered off screen (a
+//! camera of its own drawing into an image, the model alone on its render layer), one model at a
+//! time, and kept in `.printready/thumbnails/` beside it, where the class library finds it.
 
 use crate::model::library::Library;
 use crate::model::mesh::{build_mesh, model_material};
 use crate::steps::kept::KeepBesideModels;
 use crate::view::panel::PictureOnly;
-use bevy::asset::RenderAssetUsages;
 use bevy::camera::RenderTarget;
 use bevy::camera::visibility::RenderLayers;
-use bevy::image::{CompressedImageFormats, ImageSampler, ImageType};
 use bevy::prelude::*;
 use bevy::render::render_resource::TextureFormat;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
-use bevy::tasks::{AsyncComputeTaskPool, IoTaskPool, Task, futures::check_ready};
-use bevy_egui::egui;
+use bevy::tasks::{AsyncComputeTaskPool, Task, futures::check_ready};
 use printready_core::io::import::{ImportOptions, load_path};
 use printready_core::io::library::{Entry, rendered_thumbnail};
-use std::collections::{HashMap, HashSet};
-use std::path::{Path, PathBuf};
+use std::collections::HashSet;
+use std::path::PathBuf;
 use std::time::SystemTime;
 
-/// The largest side of a picture as the window keeps it, in pixels: a row shows it at 48 points.
-const KEPT_PIXELS: u32 = 96;
 /// The side of a rendered picture, in pixels.
 const RENDERED_PIXELS: u32 = 256;
 /// The render layer only the picture's camera, model and light are on.
@@ -43,59 +37,6 @@ pub(super) fn plugin(app: &mut App) {
             .run_if(not(resource_exists::<PictureOnly>))
             .run_if(|keep: Res<KeepBesideModels>| keep.0),
     );
-}
-
-/// The pictures decoded so far, as textures of the panels' egui context (the panels keep it).
-#[derive(Resource, Default)]
-pub struct Thumbnails {
-    shown: HashMap<PathBuf, (SystemTime, egui::TextureHandle)>,
-    decoding: HashMap<PathBuf, (SystemTime, Task<Option<egui::ColorImage>>)>,
-}
-
-impl Thumbnails {
-    /// The picture at `path` of a model saved at `saved`, once decoded: the first call starts
-    /// decoding it in the background, a later one for a newer save decodes it again.
-    pub fn texture(&mut self, ctx: &egui::Context, path: &Path, saved: SystemTime) -> Option<egui::TextureId> {
-        if let Some((when, texture)) = self.shown.get(path)
-            && *when == saved
-        {
-            return Some(texture.id());
-        }
-        match self.decoding.get_mut(path) {
-            Some((when, task)) if *when == saved => {
-                let decoded = check_ready(task)?;
-                self.decoding.remove(path);
-                // An unreadable picture is left out; the row keeps its grey square.
-                let texture = ctx.load_texture(path.display().to_string(), decoded?, egui::TextureOptions::LINEAR);
-                let id = texture.id();
-                self.shown.insert(path.to_path_buf(), (saved, texture));
-                Some(id)
-            }
-            _ => {
-                let file = path.to_path_buf();
-                let task = IoTaskPool::get().spawn(async move { decode(&file) });
-                self.decoding.insert(path.to_path_buf(), (saved, task));
-                self.shown.get(path).map(|(_, texture)| texture.id())
-            }
-        }
-    }
-}
-
-/// A PNG as a picture of at most [`KEPT_PIXELS`] a side.
-fn decode(path: &Path) -> Option<egui::ColorImage> {
-    let bytes = std::fs::read(path).ok()?;
-    let image = Image::from_buffer(
-        &bytes,
-        ImageType::Extension("png"),
-        CompressedImageFormats::NONE,
-        true,
-        ImageSampler::Default,
-        RenderAssetUsages::MAIN_WORLD,
-    )
-    .ok()?;
-    let small = image.try_into_dynamic().ok()?.thumbnail(KEPT_PIXELS, KEPT_PIXELS).to_rgba8();
-    let size = [small.width() as usize, small.height() as usize];
-    Some(egui::ColorImage::from_rgba_unmultiplied(size, small.as_raw()))
 }
 
 /// The picture being rendered, and the models tried already (each once a session per save).
@@ -242,20 +183,5 @@ fn spawn_scene(
 fn despawn(commands: &mut Commands, scene: &[Entity]) {
     for entity in scene {
         commands.entity(*entity).despawn();
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_thumbnail_is_kept_small_and_an_unreadable_one_is_left_out() {
-        let class = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/class");
-        let seesaw = decode(&class.join("Seesaw/thumbnail.png")).expect("Blocks' picture decodes");
-        assert_eq!(seesaw.size, [KEPT_PIXELS as usize; 2], "a 128-pixel picture kept at 96");
-        assert!(seesaw.pixels.iter().any(|p| p.r() > p.b() + 60), "the seesaw's red board is in it");
-        assert!(decode(&class.join("Seesaw/model.obj")).is_none());
-        assert!(decode(&class.join("nothing.png")).is_none());
     }
 }

@@ -2,6 +2,7 @@
 //! class's models and the offer to restore an autosave. Hidden for `--picture`.
 
 mod models;
+mod pictures;
 mod restore;
 mod steps;
 mod widgets;
@@ -13,7 +14,7 @@ pub fn plugin(app: &mut App) {
     crate::third_party::egui::plugin(app);
     app.init_resource::<models::ModelSearch>()
         .init_resource::<ModelsWindowOpen>()
-        .init_resource::<crate::view::thumbnails::Thumbnails>()
+        .init_resource::<pictures::Thumbnails>()
         .add_systems(
             EguiPrimaryContextPass,
             (steps::show_panel, models::show_models, restore::show_restore_offer, restore::show_set_aside)

@@ -4,13 +4,13 @@
 //! controller's ray, in the headset's world panel; Tab and Enter from the keyboard) opens one.
 
 use super::ModelsWindowOpen;
+use super::pictures::Thumbnails;
 use super::widgets::{GREEN, RED, how_long_ago};
 use crate::model::current::CurrentModel;
 use crate::model::library::Library;
 use crate::model::load::OpenModel;
 use crate::steps::step::Step;
 use crate::text::lang::Texts;
-use crate::view::thumbnails::Thumbnails;
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, egui};
 use printready_core::io::library::{self, Entry, Verdicts};
