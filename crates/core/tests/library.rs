@@ -87,6 +87,17 @@ fn a_class_folder_gives_one_entry_per_model_named_by_its_folder_newest_first() {
 }
 
 #[test]
+fn a_blocks_file_outside_a_save_folder_is_named_by_its_folder_too() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("Rocket")).unwrap();
+    std::fs::copy(class().join("Seesaw/model.obj"), dir.path().join("Rocket/model.obj")).unwrap();
+    std::fs::copy(class().join("thin-wall.stl"), dir.path().join("Rocket/thin-wall.stl")).unwrap();
+    let mut names: Vec<String> = find_models(&[dir.path().to_path_buf()]).models.into_iter().map(|m| m.name).collect();
+    names.sort();
+    assert_eq!(names, ["Rocket (model.obj)", "thin-wall.stl"], "no materials or Blocks file: not a save");
+}
+
+#[test]
 fn a_rendered_thumbnail_and_kept_verdicts_count_while_the_model_is_unchanged() {
     let dir = tempfile::tempdir().unwrap();
     copy_class(&class(), dir.path(), &[]);

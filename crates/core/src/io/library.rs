@@ -132,10 +132,21 @@ fn collect(folder: &Path, depth: usize, found: &mut Vec<Entry>) {
         files.retain(|(path, _)| !own(path));
     }
     for (file, modified) in files {
-        let name = file.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+        let name = loose_file_name(&file);
         let thumbnail = fresh(rendered_thumbnail(&file), modified);
         let verdicts = recalled_verdicts(&file, modified);
         found.push(Entry { name, file, modified, thumbnail, kind: Kind::File, verdicts });
+    }
+}
+
+/// A model file's name, but for one of Blocks' own names, which every model of a class has: that
+/// one is named by its folder too ("Rocket (model.obj)").
+fn loose_file_name(file: &Path) -> String {
+    let name = file_name(file);
+    let folder = file.parent().and_then(Path::file_name).map(|f| f.to_string_lossy());
+    match folder {
+        Some(folder) if BLOCKS_MODEL_FILES.contains(&name.as_str()) => format!("{folder} ({name})"),
+        _ => name,
     }
 }
 
