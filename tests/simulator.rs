@@ -15,13 +15,16 @@ use printready::input::controller::{Controller, Hand};
 use printready::input::recording::{self, Recorder, Replay};
 use printready::input::simulator::{self, SimulatedHand, SimulatedHead, Steered};
 use printready::model::current::CurrentModel;
+use printready::model::library::ClassFolders;
 use printready::model::placement::Workspace;
 use printready::model::room;
+use printready::steps::kept::KeepBesideModels;
 use printready::steps::step::Step;
 use printready::view::grab::two_hand_grab;
 use printready::view::panel;
 use printready::view::world_panel::{self, PANEL_PIXELS, PanelPointer, WorldPanel};
 use printready_core::edit::corrections::Correction;
+use std::path::PathBuf;
 
 /// The headless app with the simulator and Bevy's input, on the sample.
 fn simulator_app() -> App {
@@ -149,21 +152,25 @@ fn both_hands_gripped_and_spread_scale_the_workspace_as_the_grab_says() {
     assert!(ratio > 1.3 && (got.scale.x / start.scale.x - ratio).abs() < 1e-3, "scaled by {ratio}: {got:?}");
 }
 
+/// The panels on the world panel, their egui without a renderer: the window's messages, no window.
+fn with_the_world_panel(app: &mut App) {
+    let no_window = bevy::window::WindowPlugin {
+        primary_window: None,
+        exit_condition: bevy::window::ExitCondition::DontExit,
+        ..default()
+    };
+    app.init_asset::<Image>().init_asset::<bevy::shader::Shader>().add_plugins((
+        no_window,
+        room::plugin,
+        panel::plugin,
+        world_panel::plugin,
+    ));
+}
+
 #[test]
 fn the_right_hand_aimed_at_the_world_panel_clicks_its_step_button() {
     let mut app = simulator_app_with(|app| {
-        // The panels' egui without a renderer: the window's messages, no window.
-        let no_window = bevy::window::WindowPlugin {
-            primary_window: None,
-            exit_condition: bevy::window::ExitCondition::DontExit,
-            ..default()
-        };
-        app.init_asset::<Image>().init_asset::<bevy::shader::Shader>().add_plugins((
-            no_window,
-            room::plugin,
-            panel::plugin,
-            world_panel::plugin,
-        ));
+        with_the_world_panel(app);
     });
     run_until_idle(&mut app);
     let world = app.world_mut();
@@ -183,6 +190,90 @@ fn the_right_hand_aimed_at_the_world_panel_clicks_its_step_button() {
         app.update();
     }
     assert_eq!(*app.world().resource::<Step>(), Step::Connectedness, "the click went to the panel's button");
+}
+
+/// The texts the world panel's egui drew last, each with its top left corner in panel points.
+#[derive(Resource, Default)]
+struct PanelTexts(Vec<(String, Vec2)>);
+
+/// The panel's size as its egui context's screen: without a renderer, nothing tells bevy_egui the
+/// size of the image the panel's camera draws into (the Models window is anchored to its right).
+fn panel_sized_screen(mut inputs: Query<&mut bevy_egui::EguiInput>) {
+    for mut input in &mut inputs {
+        input.0.screen_rect = Some(bevy_egui::egui::Rect::from_min_size(
+            bevy_egui::egui::Pos2::ZERO,
+            bevy_egui::egui::vec2(PANEL_PIXELS.x as f32, PANEL_PIXELS.y as f32),
+        ));
+    }
+}
+
+/// Keeps what the panel's egui pass drew before bevy_egui hands it to the renderer.
+fn keep_panel_texts(outputs: Query<&bevy_egui::EguiFullOutput>, mut kept: ResMut<PanelTexts>) {
+    use bevy_egui::egui::epaint::Shape;
+    let Some(output) = outputs.iter().find_map(|o| o.0.as_ref()) else { return };
+    let mut shapes: Vec<Shape> = output.shapes.iter().map(|c| c.shape.clone()).collect();
+    kept.0.clear();
+    while let Some(shape) = shapes.pop() {
+        match shape {
+            Shape::Vec(inner) => shapes.extend(inner),
+            Shape::Text(text) => kept.0.push((text.galley.text().to_owned(), Vec2::new(text.pos.x, text.pos.y))),
+            _ => {}
+        }
+    }
+}
+
+#[test]
+fn the_right_hand_aimed_at_a_model_in_the_world_panels_models_window_opens_it() {
+    let class = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/class");
+    let mut app = simulator_app_with(|app| {
+        with_the_world_panel(app);
+        // The bundled class is opened where it is: nothing kept beside it.
+        app.insert_resource(panel::ModelsWindowOpen(true))
+            .insert_resource(ClassFolders(vec![class.clone()]))
+            .insert_resource(KeepBesideModels(false))
+            .init_resource::<PanelTexts>()
+            .add_systems(
+                PreUpdate,
+                panel_sized_screen
+                    .after(bevy_egui::EguiPreUpdateSet::ProcessInput)
+                    .before(bevy_egui::EguiPreUpdateSet::BeginPass),
+            )
+            .add_systems(
+                PostUpdate,
+                keep_panel_texts
+                    .after(bevy_egui::EguiPostUpdateSet::EndPass)
+                    .before(bevy_egui::EguiPostUpdateSet::ProcessOutput),
+            );
+    });
+    run_until_idle(&mut app);
+    let mut seesaw = None;
+    for _ in 0..100 {
+        app.update();
+        seesaw =
+            app.world().resource::<PanelTexts>().0.iter().find(|(t, _)| t.starts_with("Seesaw")).map(|(_, at)| *at);
+        if seesaw.is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let at = seesaw.expect("the Models window on the world panel lists the seesaw's save");
+    let world = app.world_mut();
+    let (&WorldPanel { size_m, .. }, &panel) = world.query::<(&WorldPanel, &Transform)>().single(world).unwrap();
+    let share = (at + Vec2::new(6.0, 6.0)) / PANEL_PIXELS.as_vec2() - 0.5;
+    let row = panel.transform_point(Vec3::new(share.x * size_m.x, -share.y * size_m.y, 0.0));
+    move_right_hand_to(&mut app, row + Vec3::Z * 0.1);
+    app.update();
+    mouse_button(&mut app, MouseButton::Left, true);
+    mouse_button(&mut app, MouseButton::Left, false);
+    let save = class.join("Seesaw/model-triangulated.obj");
+    for _ in 0..400 {
+        app.update();
+        if app.world().resource::<CurrentModel>().path() == save {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert_eq!(app.world().resource::<CurrentModel>().path(), save, "the click on the row opened the save");
 }
 
 /// What a session leaves: the model, its history and the workspace.
