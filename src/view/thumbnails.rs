@@ -70,6 +70,8 @@ fn render_missing_pictures(
 ) {
     let studio = &mut *studio;
     match studio.job.take() {
+        // A new model to picture is looked for when the library is scanned again, not every frame.
+        None if !library.is_changed() => {}
         None => {
             let found = &library.found;
             let missing = found

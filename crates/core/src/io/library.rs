@@ -151,7 +151,7 @@ fn loose_file_name(file: &Path) -> String {
 }
 
 fn blocks_save(folder: &Path, file: PathBuf, modified: SystemTime) -> Entry {
-    let folder_name = folder.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let folder_name = file_name(folder);
     let in_autosaves = folder.parent().and_then(Path::file_name).is_some_and(|n| n == AUTOSAVES);
     let autosaved = folder_name.strip_prefix(AUTOSAVE_PREFIX).filter(|_| in_autosaves);
     let (kind, name) = match autosaved {

@@ -153,10 +153,9 @@ impl Reader {
         }
         let Some(positions) = primitive.get(&Semantic::Positions) else { return Ok(()) };
         let corners = self.accessor(&positions, AccessorUse::Positions)?;
-        let count = corners.len();
+        let count = corners.len() / 3;
         let base = self.raw.positions.len() as u32;
         self.raw.positions.extend(corners.chunks_exact(3).map(|p| at.transform_point3(DVec3::new(p[0], p[1], p[2]))));
-        let count = count / 3;
         let indices: Vec<u32> = match primitive.indices() {
             Some(indices) => self.accessor(&indices, AccessorUse::Indices)?.into_iter().map(|i| i as u32).collect(),
             None => (0..count as u32).collect(),
