@@ -393,11 +393,11 @@ impl Stress {
     }
 }
 
-/// The solid's filled cells with their as-printed masses, numbered compactly.
+/// The solid's filled cells with their as-printed masses.
 struct MassGrid<'a> {
     solid: &'a Solid,
-    /// Each filled cell's grid index, in index order, and how much of it the printer fills.
-    density: &'a [(usize, f64)],
+    /// How much of each filled cell the printer fills, in index order.
+    density: &'a [f64],
     grams_per_cell: f64,
     /// Cells whose centre lies below this stand on the build plate.
     floor_y: f64,
@@ -415,12 +415,23 @@ impl<'a> MassGrid<'a> {
         }
     }
 
-    /// The `k`th filled cell's place in the grid and what it weighs.
-    fn cell(&self, k: usize) -> ([usize; 3], Piece) {
-        let (n, fill) = self.density[k];
-        let cell = self.solid.cell_at(n);
-        let (centre, mass_g) = (self.solid.centre(cell), fill * self.grams_per_cell);
-        (cell, Piece { mass_g, moment: centre * mass_g, on_floor: centre.y < self.floor_y })
+    /// What a filled cell weighs, by its place in the grid and its number in index order.
+    fn piece(&self, cell: [usize; 3], number: usize) -> Piece {
+        let (centre, mass_g) = (self.solid.centre(cell), self.density[number] * self.grams_per_cell);
+        Piece { mass_g, moment: centre * mass_g, on_floor: centre.y < self.floor_y }
+    }
+
+    /// Every filled cell with its place and what it weighs, in index order, run along x by run.
+    fn each_cell(&self, mut visit: impl FnMut([usize; 3], Piece)) {
+        let mut number = 0;
+        for (j, k, _, row) in self.solid.runs().each_row() {
+            for &[s, e] in row {
+                for i in s as usize..e as usize {
+                    visit([i, j, k], self.piece([i, j, k], number));
+                    number += 1;
+                }
+            }
+        }
     }
 }
 
@@ -472,53 +483,30 @@ impl Runs {
         [across_x, across_y, along_z]
     }
 
+    /// The runs of the layers across `axis`: along x for layers across z (rows along y), along y
+    /// for layers across x (rows along z). The cells come in index order (z, then y, then x), so
+    /// each layer's runs come by row, then start.
     fn new(grid: &MassGrid, axis: usize) -> Runs {
-        let solid = grid.solid;
         let (u, w) = in_plane_axes(axis);
         let (run_axis, row_axis) = if w == 0 { (w, u) } else { (u, w) };
-        let dims = solid.dims;
-        // The filled cells come in index order: z, then y, then x, which is already by layer, row
-        // and place along the run for layers across z; for layers across x they are sorted stably
-        // by their layer first.
-        let order: Vec<u32> = if axis == 2 {
-            (0..grid.density.len() as u32).collect()
-        } else {
-            let layer_of = |n: usize| n % dims[0];
-            let mut next = vec![0usize; dims[0] + 1];
-            for &(n, _) in grid.density {
-                next[layer_of(n) + 1] += 1;
-            }
-            for l in 0..dims[0] {
-                next[l + 1] += next[l];
-            }
-            let mut order = vec![0u32; grid.density.len()];
-            for (k, &(n, _)) in grid.density.iter().enumerate() {
-                order[next[layer_of(n)]] = k as u32;
-                next[layer_of(n)] += 1;
-            }
-            order
-        };
-        let mut runs: Vec<Run> = Vec::new();
-        let mut layer_start = vec![0usize; dims[axis] + 1];
-        let mut layer = 0;
-        for &k in &order {
-            let (c, cell) = grid.cell(k as usize);
-            while layer < c[axis] {
-                layer += 1;
-                layer_start[layer] = runs.len();
-            }
-            let (row, along) = (c[row_axis] as u32, c[run_axis] as u32);
-            let in_layer = runs.len() > layer_start[layer];
-            match runs.last_mut() {
-                Some(run) if in_layer && run.row == row && run.end == along => {
+        let mut layers: Vec<Vec<Run>> = vec![Vec::new(); grid.solid.dims[axis]];
+        grid.each_cell(|cell, piece| {
+            let (row, along) = (cell[row_axis] as u32, cell[run_axis] as u32);
+            let layer = &mut layers[cell[axis]];
+            match layer.last_mut() {
+                Some(run) if run.row == row && run.end == along => {
                     run.end += 1;
-                    run.piece.add(cell);
+                    run.piece.add(piece);
                 }
-                _ => runs.push(Run { row, start: along, end: along + 1, piece: cell }),
+                _ => layer.push(Run { row, start: along, end: along + 1, piece }),
             }
-        }
-        layer_start[layer + 1..].fill(runs.len());
-        Runs { axis, run_axis, row_axis, layer_start, runs }
+        });
+        let mut layer_start = vec![0];
+        layer_start.extend(layers.iter().scan(0, |end, layer| {
+            *end += layer.len();
+            Some(*end)
+        }));
+        Runs { axis, run_axis, row_axis, layer_start, runs: layers.concat() }
     }
 
     /// The runs along x of layers across z, regrouped as the runs of the `layers` layers across

@@ -112,8 +112,7 @@ fn cuts_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize, sh
         // thesis's graph is a set of points: where the cut passes through a vertex, the crossings
         // of its edges are one point.
         let mut points: Vec<Crossing> = Vec::new();
-        let mut number: HashMap<[i64; 2], usize> = HashMap::new();
-        let mut graph: Vec<Vec<usize>> = Vec::new();
+        let mut number: HashMap<[i64; 2], usize> = HashMap::with_capacity(2 * candidates.len());
         let mut node = |(a, b): (u32, u32)| {
             let (pa, pb) = (positions[a as usize], positions[b as usize]);
             let t = (height - pa[axis]) / (pb[axis] - pa[axis]);
@@ -121,7 +120,6 @@ fn cuts_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize, sh
             let at = [along(right), along(up)];
             *number.entry(at.map(|x| (x * 1e9).round() as i64)).or_insert_with(|| {
                 points.push(Crossing { at, edge: (a, b), t });
-                graph.push(Vec::new());
                 points.len() - 1
             })
         };
@@ -129,18 +127,16 @@ fn cuts_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize, sh
         for &t in candidates {
             let tri = triangles[t];
             let above = tri.map(|v| positions[v as usize][axis] > height);
-            let crossed: Vec<usize> =
-                (0..3).filter(|&k| above[k] != above[(k + 1) % 3]).map(|k| node((tri[k], tri[(k + 1) % 3]))).collect();
-            if let [a, b] = crossed[..]
-                && a != b
-            {
-                edges.push((a, b));
+            // A plane crosses none or two of a triangle's edges.
+            let mut crossed = (0..3).filter(|&k| above[k] != above[(k + 1) % 3]);
+            if let (Some(k), Some(l)) = (crossed.next(), crossed.next()) {
+                let (a, b) = (node((tri[k], tri[(k + 1) % 3])), node((tri[l], tri[(l + 1) % 3])));
+                if a != b {
+                    edges.push((a, b));
+                }
             }
         }
-        for (a, b) in edges {
-            graph[a].push(b);
-            graph[b].push(a);
-        }
+        let graph = Graph::new(points.len(), &edges);
         for part in connected_parts(&graph) {
             let outline = find_outline(&graph, &part, |n| points[n].at);
             let at: Vec<[f64; 2]> = outline.iter().map(|&n| points[n].at).collect();
@@ -155,19 +151,57 @@ fn cuts_weakness(positions: &[[f64; 3]], triangles: &[[u32; 3]], axis: usize, sh
     weakness
 }
 
+/// A cut's points and the lines between them: each point's neighbours, in the order the lines
+/// were added.
+struct Graph {
+    /// Point `n`'s neighbours are `neighbours[first[n]..first[n + 1]]`.
+    first: Vec<usize>,
+    neighbours: Vec<usize>,
+}
+
+impl Graph {
+    fn new(points: usize, lines: &[(usize, usize)]) -> Graph {
+        let mut first = vec![0; points + 1];
+        for &(a, b) in lines {
+            first[a + 1] += 1;
+            first[b + 1] += 1;
+        }
+        for n in 0..points {
+            first[n + 1] += first[n];
+        }
+        let mut next = first.clone();
+        let mut neighbours = vec![0; first[points]];
+        for &(a, b) in lines {
+            for (from, to) in [(a, b), (b, a)] {
+                neighbours[next[from]] = to;
+                next[from] += 1;
+            }
+        }
+        Graph { first, neighbours }
+    }
+
+    fn len(&self) -> usize {
+        self.first.len() - 1
+    }
+
+    fn of(&self, n: usize) -> &[usize] {
+        &self.neighbours[self.first[n]..self.first[n + 1]]
+    }
+}
+
 /// The connected parts of a cut's graph (the thesis's FindConnectedGraph), in a fixed order.
-fn connected_parts(graph: &[Vec<usize>]) -> Vec<Vec<usize>> {
+fn connected_parts(graph: &Graph) -> Vec<Vec<usize>> {
     let mut seen = vec![false; graph.len()];
     let mut parts = Vec::new();
     for start in 0..graph.len() {
-        if seen[start] || graph[start].is_empty() {
+        if seen[start] || graph.of(start).is_empty() {
             continue;
         }
         seen[start] = true;
         let mut part = vec![start];
         let mut queue = VecDeque::from([start]);
         while let Some(n) = queue.pop_front() {
-            for &m in &graph[n] {
+            for &m in graph.of(n) {
                 if !seen[m] {
                     seen[m] = true;
                     part.push(m);
@@ -182,7 +216,7 @@ fn connected_parts(graph: &[Vec<usize>]) -> Vec<Vec<usize>> {
 
 /// The thesis's FindOutline: from the lowest point, with the previous point one unit to its
 /// right, always on to the neighbour at the largest clockwise angle.
-fn find_outline(graph: &[Vec<usize>], part: &[usize], point: impl Fn(usize) -> [f64; 2]) -> Vec<usize> {
+fn find_outline(graph: &Graph, part: &[usize], point: impl Fn(usize) -> [f64; 2]) -> Vec<usize> {
     let start = *part
         .iter()
         .min_by(|&&a, &&b| {
@@ -199,7 +233,7 @@ fn find_outline(graph: &[Vec<usize>], part: &[usize], point: impl Fn(usize) -> [
     loop {
         let c = point(current);
         let back = [previous[0] - c[0], previous[1] - c[1]];
-        let next = graph[current].iter().copied().max_by(|&a, &b| {
+        let next = graph.of(current).iter().copied().max_by(|&a, &b| {
             let angle = |n: usize| {
                 let p = point(n);
                 clockwise_angle(back, [p[0] - c[0], p[1] - c[1]])
@@ -234,14 +268,20 @@ fn outline_weakness(points: &[[f64; 2]]) -> Vec<f64> {
     let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
     // The lines in cells of the thin distance, so each point looks only at lines near it.
     let cell = |p: [f64; 2]| ((p[0] / THIN_DISTANCE).floor() as i64, (p[1] / THIN_DISTANCE).floor() as i64);
-    let mut lines: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
+    let mut line_cells: Vec<((i64, i64), usize)> = Vec::with_capacity(n);
     for j in 0..n {
         let (a, b) = (cell(points[j]), cell(points[(j + 1) % n]));
         for x in a.0.min(b.0)..=a.0.max(b.0) {
             for y in a.1.min(b.1)..=a.1.max(b.1) {
-                lines.entry((x, y)).or_default().push(j);
+                line_cells.push(((x, y), j));
             }
         }
+    }
+    // Each cell's lines, in the order of the outline, as a stretch of the sorted list.
+    line_cells.sort_unstable();
+    let mut lines: HashMap<(i64, i64), std::ops::Range<usize>> = HashMap::with_capacity(line_cells.len());
+    for (k, &(c, _)) in line_cells.iter().enumerate() {
+        lines.entry(c).or_insert(k..k).end = k + 1;
     }
     let mut seen = vec![usize::MAX; n];
     (0..n)
@@ -260,7 +300,7 @@ fn outline_weakness(points: &[[f64; 2]]) -> Vec<f64> {
             let (cx, cy) = cell(p);
             for x in cx - 1..=cx + 1 {
                 for y in cy - 1..=cy + 1 {
-                    for &j in lines.get(&(x, y)).into_iter().flatten() {
+                    for &(_, j) in lines.get(&(x, y)).map_or(&[][..], |r| &line_cells[r.clone()]) {
                         if seen[j] == i || j == i || (j + 1) % n == i {
                             continue;
                         }

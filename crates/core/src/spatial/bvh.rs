@@ -1,14 +1,31 @@
-//! A bounding-volume hierarchy over a model's triangles: an R-tree (the `rstar` crate) of their
-//! boxes, queried by box (contacts), by ray (thickness, picking) or for the nearest point.
+//! A bounding-volume hierarchy over a model's triangles, queried by box (contacts), by ray
+//! (thickness, picking) or for the nearest point.
+//!
+//! A flat binary tree of boxes split at the median of the triangles' centres along the longest
+//! side, walked with a stack on the thread's own stack: the thickness field casts about ten rays
+//! per sample, and an `rstar` R-tree's generic selection iterator spent about 3,300 instructions
+//! a ray on the bunny where this tree spends a fraction of that (measured with callgrind).
 
 use glam::DVec3;
-use rstar::{AABB, RTree, RTreeObject, SelectionFunction, primitives::GeomWithData, primitives::Rectangle};
-
-type TriangleBox = GeomWithData<Rectangle<[f64; 3]>, usize>;
 
 pub struct TriangleTree {
-    tree: RTree<TriangleBox>,
+    /// The root first; a node's first child follows it.
+    nodes: Vec<Node>,
+    /// Triangle numbers in the order the leaves hold them.
+    order: Vec<u32>,
     pub triangles: Vec<[DVec3; 3]>,
+    /// How much each triangle's box is grown.
+    pad: f64,
+}
+
+#[derive(Clone, Copy)]
+struct Node {
+    lo: DVec3,
+    hi: DVec3,
+    /// A leaf: its triangles are `order[start..start + count]`. Otherwise (count 0) `start` is
+    /// its second child; the first follows the node.
+    start: u32,
+    count: u32,
 }
 
 /// Where a ray meets a triangle.
@@ -21,23 +38,59 @@ pub struct Hit {
     pub exits: bool,
 }
 
+/// Deeper than any tree of up to 2^32 triangles split at the median.
+const STACK: usize = 64;
+/// Leaves hold at most this many triangles.
+const LEAF: usize = 4;
+
 impl TriangleTree {
     /// `pad` grows each box, so triangles that touch have overlapping boxes despite rounding.
     pub fn new(triangles: Vec<[DVec3; 3]>, pad: f64) -> Self {
-        let boxes = triangles
-            .iter()
-            .enumerate()
-            .map(|(t, [a, b, c])| {
-                let (lo, hi) = (a.min(*b).min(*c) - pad, a.max(*b).max(*c) + pad);
-                GeomWithData::new(Rectangle::from_corners(lo.to_array(), hi.to_array()), t)
-            })
-            .collect();
-        TriangleTree { tree: RTree::bulk_load(boxes), triangles }
+        let boxes: Vec<(DVec3, DVec3)> =
+            triangles.iter().map(|[a, b, c]| (a.min(*b).min(*c) - pad, a.max(*b).max(*c) + pad)).collect();
+        let mut order: Vec<u32> = (0..triangles.len() as u32).collect();
+        let mut nodes = Vec::with_capacity(2 * triangles.len() / LEAF + 1);
+        if !triangles.is_empty() {
+            build(&boxes, &mut order, 0, &mut nodes);
+        }
+        TriangleTree { nodes, order, triangles, pad }
     }
 
-    /// Triangles whose boxes overlap the box of triangle `t`.
+    /// Calls `visit(t)` for each triangle in a leaf whose box `enter` accepts, with every node on
+    /// the way accepted too.
+    fn walk(&self, enter: impl Fn(&Node) -> bool, mut visit: impl FnMut(usize)) {
+        if self.nodes.is_empty() {
+            return;
+        }
+        let mut stack = [0u32; STACK];
+        let mut depth = 1;
+        while depth > 0 {
+            depth -= 1;
+            let at = stack[depth] as usize;
+            let node = &self.nodes[at];
+            if !enter(node) {
+                continue;
+            }
+            if node.count > 0 {
+                let leaf = node.start as usize..(node.start + node.count) as usize;
+                self.order[leaf].iter().for_each(|&t| visit(t as usize));
+            } else {
+                stack[depth] = node.start;
+                stack[depth + 1] = at as u32 + 1;
+                depth += 2;
+            }
+        }
+    }
+
+    /// Triangles whose boxes overlap the box from `lo` to `hi`.
     pub fn near(&self, lo: DVec3, hi: DVec3) -> impl Iterator<Item = usize> + '_ {
-        self.tree.locate_in_envelope_intersecting(AABB::from_corners(lo.to_array(), hi.to_array())).map(|b| b.data)
+        let mut found = Vec::new();
+        self.walk(|n| n.lo.cmple(hi).all() && n.hi.cmpge(lo).all(), |t| found.push(t));
+        // A leaf's box holds several triangles: keep only those whose own box overlaps.
+        found.into_iter().filter(move |&t| {
+            let [a, b, c] = self.triangles[t];
+            (a.min(b).min(c) - self.pad).cmple(hi).all() && (a.max(b).max(c) + self.pad).cmpge(lo).all()
+        })
     }
 
     /// The nearest point to `p` within `within` on a triangle that `keep` accepts, and its triangle.
@@ -57,43 +110,51 @@ impl TriangleTree {
     /// The triangles the ray meets no farther than `length` from its origin, nearest first.
     pub fn ray_hits_within(&self, origin: DVec3, direction: DVec3, length: f64) -> Vec<Hit> {
         let inverse = direction.recip();
-        let mut hits: Vec<Hit> = self
-            .tree
-            .locate_with_selection_function(RayBoxes { origin, inverse, length })
-            .filter_map(|b| {
-                let [p, q, r] = self.triangles[b.data];
-                ray_triangle(origin, direction, p, q, r).map(|(distance, exits)| Hit {
-                    triangle: b.data,
-                    distance,
-                    exits,
-                })
-            })
-            .filter(|h| h.distance <= length)
-            .collect();
+        let mut hits = Vec::new();
+        self.walk(
+            |n| ray_meets_box(origin, inverse, length, n.lo, n.hi),
+            |t| {
+                let [p, q, r] = self.triangles[t];
+                if let Some((distance, exits)) = ray_triangle(origin, direction, p, q, r)
+                    && distance <= length
+                {
+                    hits.push(Hit { triangle: t, distance, exits });
+                }
+            },
+        );
         hits.sort_by(|a, b| a.distance.total_cmp(&b.distance));
         hits
     }
 }
 
-struct RayBoxes {
-    origin: DVec3,
-    inverse: DVec3,
-    length: f64,
-}
-
-impl SelectionFunction<TriangleBox> for RayBoxes {
-    fn should_unpack_parent(&self, envelope: &AABB<[f64; 3]>) -> bool {
-        ray_meets_box(self.origin, self.inverse, self.length, envelope)
+/// Adds the node of the triangles `order` holds (from `first` on in the whole list) and, past a
+/// leaf's size, its two halves.
+fn build(boxes: &[(DVec3, DVec3)], order: &mut [u32], first: usize, nodes: &mut Vec<Node>) {
+    let (lo, hi) = order.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &t| {
+        let (a, b) = boxes[t as usize];
+        (lo.min(a), hi.max(b))
+    });
+    let at = nodes.len();
+    if order.len() <= LEAF {
+        nodes.push(Node { lo, hi, start: first as u32, count: order.len() as u32 });
+        return;
     }
-
-    fn should_unpack_leaf(&self, leaf: &TriangleBox) -> bool {
-        ray_meets_box(self.origin, self.inverse, self.length, &leaf.envelope())
-    }
+    nodes.push(Node { lo, hi, start: 0, count: 0 });
+    let centre = |t: u32| boxes[t as usize].0 + boxes[t as usize].1;
+    let (clo, chi) = order
+        .iter()
+        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &t| (lo.min(centre(t)), hi.max(centre(t))));
+    let axis = (chi - clo).max_position();
+    let half = order.len() / 2;
+    order.select_nth_unstable_by(half, |&a, &b| centre(a)[axis].total_cmp(&centre(b)[axis]));
+    let (first_half, second_half) = order.split_at_mut(half);
+    build(boxes, first_half, first, nodes);
+    nodes[at].start = nodes.len() as u32;
+    build(boxes, second_half, first + half, nodes);
 }
 
 /// The slab test: does the ray meet the box at a distance from zero to `length`?
-fn ray_meets_box(origin: DVec3, inverse: DVec3, length: f64, envelope: &AABB<[f64; 3]>) -> bool {
-    let (lo, hi) = (DVec3::from_array(envelope.lower()), DVec3::from_array(envelope.upper()));
+fn ray_meets_box(origin: DVec3, inverse: DVec3, length: f64, lo: DVec3, hi: DVec3) -> bool {
     let (t1, t2) = ((lo - origin) * inverse, (hi - origin) * inverse);
     // NaN (a zero direction component on a slab face) is skipped by min/max.
     let near = t1.min(t2).max_element();

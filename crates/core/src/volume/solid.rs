@@ -9,6 +9,7 @@
 use crate::mesh::model::Model;
 use crate::mesh::topology::{EdgeTable, closed_shells, shells};
 use crate::profile::PrintProfile;
+use crate::spatial::union_find::UnionFind;
 use crate::volume::runs::RowRuns;
 use glam::{DVec2, DVec3};
 use std::sync::OnceLock;
@@ -34,7 +35,7 @@ pub struct Solid {
     /// The profile it was built for: its walls, skins and infill give the print density.
     profile: PrintProfile,
     /// Computed by the first analysis that needs it (balance and strength both do).
-    print_density: OnceLock<Vec<(usize, f64)>>,
+    print_density: OnceLock<Vec<f64>>,
     /// Computed by the first analysis that needs it (connectedness and balance both do).
     runs: OnceLock<RowRuns>,
 }
@@ -118,29 +119,17 @@ impl Solid {
         self.filled_cells() as f64 * self.cell_mm.powi(3)
     }
 
-    /// Each filled cell's grid index, in index order, with how much of it the printer fills (walls
-    /// and skins solid, infill inside) for the profile the solid was built for.
-    pub fn print_density(&self) -> &[(usize, f64)] {
+    /// How much of each filled cell the printer fills (walls and skins solid, infill inside) for
+    /// the profile the solid was built for, in index order: the order of the cells of [`runs`].
+    ///
+    /// [`runs`]: Solid::runs
+    pub fn print_density(&self) -> &[f64] {
         self.print_density.get_or_init(|| print_density(self, &self.profile))
     }
 
     /// The filled cells as runs along x.
     pub fn runs(&self) -> &RowRuns {
         self.runs.get_or_init(|| RowRuns::of(self))
-    }
-
-    /// The index of every filled cell, in index order. Filled cells never lie on the grid's edge:
-    /// it has a margin of empty cells on every side.
-    pub fn filled_indices(&self) -> Vec<usize> {
-        let mut out = Vec::with_capacity(self.filled_cells());
-        for (w, &word) in self.filled.iter().enumerate() {
-            let mut bits = word;
-            while bits != 0 {
-                out.push(w * 64 + bits.trailing_zeros() as usize);
-                bits &= bits - 1;
-            }
-        }
-        out
     }
 
     fn fill(&mut self, model: &Model) {
@@ -150,30 +139,26 @@ impl Solid {
         let table = EdgeTable::new(&indices);
         let (shell_of, shell_count) = shells(&table, indices.len());
         let closed = closed_shells(&table, &shell_of, shell_count);
+        let is_open = |t: usize| !closed[shell_of[t] as usize];
 
         // Cell centres are nudged up by an irrational fraction of a cell before they are compared
         // with crossings, so a face exactly through a row of centres fills on one side only.
         let nudge = 5f64.sqrt() * 1e-6 * self.cell_mm;
         let columns = self.dims[0] * self.dims[2];
         let mut crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
-        let mut open_crossings: Vec<Vec<f64>> = vec![Vec::new(); columns];
-        let mut open_triangles = Vec::new();
-        self.all_shells_closed = closed.iter().all(|c| *c);
+        let mut open_crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
+        let mut cap_crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
+        self.all_shells_closed = (0..indices.len()).all(|t| !is_open(t));
         for (t, tri) in triangles.iter().enumerate() {
-            let is_open = !closed[shell_of[t] as usize];
-            if is_open {
-                open_triangles.push(*tri);
-            }
-            self.rasterise(tri, |column, y, sign| {
-                if is_open {
-                    open_crossings[column].push(y);
-                } else {
-                    crossings[column].push((y, sign));
-                }
-            });
+            let list = if is_open(t) { &mut open_crossings } else { &mut crossings };
+            self.rasterise(tri, |column, y, sign| list[column].push((y, sign)));
+        }
+        let cap = caps(&table, &indices, &triangles, is_open);
+        for tri in &cap {
+            self.rasterise(tri, |column, y, sign| cap_crossings[column].push((y, sign)));
         }
         self.fill_closed(&mut crossings, nudge);
-        self.fill_open(open_triangles, &mut open_crossings, nudge);
+        self.fill_open(cap, &mut open_crossings, &mut cap_crossings, nudge);
     }
 
     /// Fills each column by the nonzero winding rule over the closed shells' crossings, counting
@@ -206,24 +191,43 @@ impl Solid {
     }
 
     /// Fills the stretches of each column between open shells' crossings whose middle the open
-    /// surface winds around (generalised winding number at least a half). The columns are shared
-    /// among the cores.
-    fn fill_open(&mut self, open_triangles: Vec<[DVec3; 3]>, open_crossings: &mut [Vec<f64>], nudge: f64) {
-        let open_surface = WindingClusters::new(open_triangles);
-        open_crossings.iter_mut().for_each(|list| list.sort_by(f64::total_cmp));
+    /// surface winds around (generalised winding number at least a half). The open surface and
+    /// its caps together are closed, so their winding number is the signed count of their
+    /// crossings below a point; the open surface's is that less the caps' alone, which are small
+    /// and near only a few points. The columns are shared among the cores.
+    fn fill_open(
+        &mut self,
+        caps: Vec<[DVec3; 3]>,
+        open_crossings: &mut [Vec<(f64, i32)>],
+        cap_crossings: &mut [Vec<(f64, i32)>],
+        nudge: f64,
+    ) {
+        let caps = WindingClusters::new(caps);
+        let by_height = |a: &(f64, i32), b: &(f64, i32)| a.0.total_cmp(&b.0);
+        open_crossings.iter_mut().for_each(|list| list.sort_by(by_height));
+        cap_crossings.iter_mut().for_each(|list| list.sort_by(by_height));
         let columns: Vec<usize> = (0..open_crossings.len()).filter(|&c| open_crossings[c].len() >= 2).collect();
         let solid = &*self;
         let stretches_inside = |&column: &usize| {
             let (i, k) = (column % solid.dims[0], column / solid.dims[0]);
             let base = solid.centre([i, 0, k]);
+            let (open, cap) = (&open_crossings[column], &cap_crossings[column]);
             let mut inside = Vec::new();
-            for pair in open_crossings[column].windows(2) {
-                let rows = solid.rows_between(pair[0] - nudge, pair[1] - nudge);
+            // The signed count of the crossings below the stretch's middle, open and cap.
+            let (mut below, mut next_cap) = (0, 0);
+            for pair in open.windows(2) {
+                below += pair[0].1;
+                let rows = solid.rows_between(pair[0].0 - nudge, pair[1].0 - nudge);
                 if rows.clone().all(|j| solid.is_filled([i, j, k])) {
                     continue;
                 }
-                let probe = DVec3::new(base.x, (pair[0] + pair[1]) / 2.0, base.z);
-                if open_surface.winding_number(probe).abs() >= 0.5 {
+                let y = probe_height(pair[0].0, pair[1].0, &cap[next_cap..]);
+                while next_cap < cap.len() && cap[next_cap].0 < y {
+                    below += cap[next_cap].1;
+                    next_cap += 1;
+                }
+                let probe = DVec3::new(base.x, y, base.z);
+                if (f64::from(below) - caps.winding_number_near_a_half(probe, below)).abs() >= 0.5 {
                     inside.push((i, k, rows));
                 }
             }
@@ -284,6 +288,75 @@ impl Solid {
             }
         }
     }
+}
+
+/// Where to probe the stretch from `lo` to `hi`: its middle, unless a cap crosses the column that
+/// close to it (`caps`: the column's cap crossings from somewhere below `hi` on, by height), where
+/// the caps' winding number jumps; then the middle of the longest stretch between the caps.
+fn probe_height(lo: f64, hi: f64, caps: &[(f64, i32)]) -> f64 {
+    let middle = (lo + hi) / 2.0;
+    let within: Vec<f64> = caps.iter().map(|c| c.0).take_while(|&y| y < hi).filter(|&y| y > lo).collect();
+    if within.iter().all(|y| (y - middle).abs() > 1e-6 * (hi - lo)) {
+        return middle;
+    }
+    let ends: Vec<f64> = std::iter::once(lo).chain(within).chain(std::iter::once(hi)).collect();
+    let widest = ends.windows(2).max_by(|a, b| (a[1] - a[0]).total_cmp(&(b[1] - b[0]))).unwrap_or(&ends[..2]);
+    (widest[0] + widest[1]) / 2.0
+}
+
+/// Triangles that close the open shells: the open triangles' boundary (each edge as often as the
+/// triangles on it leave it uncancelled, so edges where the orientation flips count too), each
+/// connected loop coned from the middle of its corners, turned so each cap edge cancels its
+/// boundary edge.
+fn caps(
+    table: &EdgeTable,
+    indices: &[[u32; 3]],
+    triangles: &[[DVec3; 3]],
+    is_open: impl Fn(usize) -> bool,
+) -> Vec<[DVec3; 3]> {
+    let corner = |t: u32, v: u32| {
+        let k = indices[t as usize].iter().position(|&x| x == v).unwrap_or(0);
+        triangles[t as usize][k]
+    };
+    // Each boundary edge from a to b as the open triangles run along it, with a triangle using
+    // each end, and how often.
+    let mut boundary: Vec<([u32; 2], [DVec3; 2], usize)> = Vec::new();
+    for uses in table.edges() {
+        let (key, first, _) = uses[0];
+        if !is_open(first as usize) {
+            continue;
+        }
+        let net: i32 = uses.iter().map(|&(_, _, low_to_high)| if low_to_high { 1 } else { -1 }).sum();
+        if net == 0 {
+            continue;
+        }
+        let (lo, hi) = ((key >> 32) as u32, key as u32);
+        let [a, b] = if net > 0 { [lo, hi] } else { [hi, lo] };
+        boundary.push(([a, b], [corner(first, a), corner(first, b)], net.unsigned_abs() as usize));
+    }
+    // The loops: boundary edges joined at their ends.
+    let mut vertices: Vec<u32> = boundary.iter().flat_map(|(ends, _, _)| *ends).collect();
+    vertices.sort_unstable();
+    vertices.dedup();
+    let slot = |v: u32| vertices.binary_search(&v).unwrap_or(0);
+    let mut loops = UnionFind::new(vertices.len());
+    for ([a, b], _, _) in &boundary {
+        loops.union(slot(*a), slot(*b));
+    }
+    let (loop_of, loop_count) = loops.numbered(boundary.iter().map(|([a, _], _, _)| slot(*a)));
+    let mut middle = vec![(DVec3::ZERO, 0.0); loop_count];
+    for (&l, (_, [p, q], _)) in loop_of.iter().zip(&boundary) {
+        middle[l].0 += *p + *q;
+        middle[l].1 += 2.0;
+    }
+    loop_of
+        .iter()
+        .zip(&boundary)
+        .flat_map(|(&l, (_, [p, q], times))| {
+            let apex = middle[l].0 / middle[l].1;
+            std::iter::repeat_n([*q, *p, apex], *times)
+        })
+        .collect()
 }
 
 /// The cell size: the profile's, or coarser so the grid stays under the cap.
@@ -363,6 +436,17 @@ impl WindingClusters {
         Self::split(second_half, first + half, clusters);
     }
 
+    /// The winding number at `p`, summed triangle by triangle where the clusters' estimate makes
+    /// the open surface's (`below` less it) so near a half that their error (a few thousandths
+    /// at three radii, measured on the corpus) could decide which side it falls.
+    fn winding_number_near_a_half(&self, p: DVec3, below: i32) -> f64 {
+        let estimate = self.winding_number(p);
+        if ((f64::from(below) - estimate).abs() - 0.5).abs() > 0.05 {
+            return estimate;
+        }
+        winding_number(&self.triangles, p)
+    }
+
     fn winding_number(&self, p: DVec3) -> f64 {
         // Far enough that the dipole term is within a few percent of the exact sum.
         const FAR: f64 = 3.0;
@@ -398,41 +482,38 @@ pub fn winding_number(triangles: &[[DVec3; 3]], p: DVec3) -> f64 {
     total / (4.0 * std::f64::consts::PI)
 }
 
-/// How much of each filled cell the printer fills, 0..1: walls (perimeters x line width, measured
-/// across each layer) and top and bottom skins (layers x layer height, measured up and down) are
-/// solid, the rest is infill. A cell partly in the wall counts by the part that is.
-fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<(usize, f64)> {
+/// How much of each filled cell the printer fills, 0..1, in index order: walls (perimeters x line
+/// width, measured across each layer) and top and bottom skins (layers x layer height, measured up
+/// and down) are solid, the rest is infill. A cell partly in the wall counts by the part that is.
+fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<f64> {
     let c = solid.cell_mm;
     let wall = f64::from(profile.perimeters) * profile.line_width_mm;
     let skin = f64::from(profile.top_bottom_layers) * profile.layer_height_mm;
-    let filled = solid.filled_indices();
-    let [_, dy, dz] = solid.dims;
+    let runs = solid.runs();
+    let [dx, dy, dz] = solid.dims;
     let reach = (wall / c).ceil() as usize + 1;
     let vertical_reach = (skin / c).ceil() as usize + 1;
     // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
     let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
     // Along x, each cell's distance in cells to the nearest empty cell of its row (0 when empty,
-    // capped past the reach): filled cells come in index order, so rows of x come as runs.
+    // capped past the reach). The grid's margin is empty, so a run never wraps onto the next row.
     let far = (reach + 1) as u8;
     let mut along_x = vec![0u8; solid.cell_count()];
-    let mut k = 0;
-    while k < filled.len() {
-        let mut end = k + 1;
-        while end < filled.len() && filled[end] == filled[end - 1] + 1 {
-            end += 1;
+    for (j, k, _, row) in runs.each_row() {
+        let row_start = solid.index([0, j, k]);
+        for &[s, e] in row {
+            for i in s..e {
+                let to_empty = (i - s + 1).min(e - i) as usize;
+                along_x[row_start + i as usize] = to_empty.min(far as usize) as u8;
+            }
         }
-        // Cells filled[k]..=filled[end - 1] are one run; the cells just outside it are empty
-        // (the grid's margin is empty, so a run never wraps onto the next row).
-        for (offset, &n) in filled[k..end].iter().enumerate() {
-            let to_empty = (offset + 1).min(end - k - offset);
-            along_x[n] = to_empty.min(far as usize) as u8;
-        }
-        k = end;
     }
-    let chunks: Vec<&[usize]> = filled.chunks(1 << 16).collect();
     let along_x = &along_x;
-    let density_of = |n: usize| {
-        let [i, j, k] = solid.cell_at(n);
+    let deep = deep_cells(solid, reach, vertical_reach);
+    let density_of = |n: usize, [i, j, k]: Cell| {
+        if deep[n / 64] >> (n % 64) & 1 == 1 {
+            return profile.infill;
+        }
         // Across the layer: the nearest empty cell centre over the rows of z within reach (exact
         // Euclidean distance from the distances along x); the surface lies half a cell short of it.
         let mut nearest = f64::INFINITY;
@@ -455,9 +536,56 @@ fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<(usize, f64)> {
         }
         let skin_part = part(vertical - c / 2.0, skin);
         let shell = wall_part.max(skin_part);
-        (n, shell + (1.0 - shell) * profile.infill)
+        shell + (1.0 - shell) * profile.infill
     };
-    crate::parallel::map(&chunks, |chunk| chunk.iter().map(|&n| density_of(n)).collect::<Vec<_>>()).concat()
+    // Planes of z shared among the cores, each giving its cells in index order.
+    let planes: Vec<usize> = (0..dz).collect();
+    crate::parallel::map(&planes, |&k| {
+        let mut out = Vec::new();
+        for j in 0..dy {
+            let (_, row) = runs.row(k * dy + j);
+            for &[s, e] in row {
+                out.extend((s as usize..e as usize).map(|i| density_of((k * dy + j) * dx + i, [i, j, k])));
+            }
+        }
+        out
+    })
+    .concat()
+}
+
+/// The filled cells whose every neighbour within `reach` cells along x and z (the square around
+/// it in its layer) and `vertical_reach` along y is filled too: no wall or skin reaches them, so
+/// they are infill. The grid's filled bits eroded along x, that eroded along z, and the filled
+/// bits eroded along y, one shifted copy of the bits at a time. A row's neighbours past its end
+/// are the next row's first cells, but the grid's margin cell at each end is empty and within
+/// reach of every cell that would look past it.
+fn deep_cells(solid: &Solid, reach: usize, vertical_reach: usize) -> Vec<u64> {
+    let filled = solid.filled_words();
+    let [dx, dy, _] = solid.dims;
+    let eroded = |from: &[u64], step: usize, steps: usize| {
+        let mut bits = from.to_vec();
+        for d in 1..=steps {
+            for offset in [(d * step) as isize, -((d * step) as isize)] {
+                and_shifted(&mut bits, from, offset);
+            }
+        }
+        bits
+    };
+    let across = eroded(&eroded(filled, 1, reach), dx * dy, reach);
+    let vertical = eroded(filled, dx, vertical_reach);
+    across.iter().zip(&vertical).map(|(a, v)| a & v).collect()
+}
+
+/// `bits[n] &= from[n + offset]` for every bit, bits past either end of `from` counting as zero.
+fn and_shifted(bits: &mut [u64], from: &[u64], offset: isize) {
+    let (words, shift) = (offset.div_euclid(64), offset.rem_euclid(64) as u32);
+    let word = |w: isize| if w >= 0 && (w as usize) < from.len() { from[w as usize] } else { 0 };
+    for (w, b) in bits.iter_mut().enumerate() {
+        let at = w as isize + words;
+        let low = word(at) >> shift;
+        let high = if shift == 0 { 0 } else { word(at + 1) << (64 - shift) };
+        *b &= low | high;
+    }
 }
 
 #[cfg(test)]
@@ -511,6 +639,27 @@ mod tests {
     }
 
     #[test]
+    fn deep_cells_are_those_whose_whole_neighbourhood_is_filled() {
+        // Two cubes overlapping along a vertical edge: inner corners across x and z at once.
+        let raw = merge(vec![raw_cube(DVec3::ZERO, 10.0), raw_cube(DVec3::new(5.0, 2.0, 5.0), 10.0)]);
+        let solid = Solid::build(&Model::from_raw(raw, UpAxis::Y).unwrap(), &profile(0.5));
+        let (reach, vertical_reach) = (4, 3);
+        let deep = deep_cells(&solid, reach, vertical_reach);
+        let around = |c: usize, r: usize, a: usize| c.saturating_sub(r)..=(c + r).min(solid.dims[a] - 1);
+        let mut count = 0;
+        for n in 0..solid.cell_count() {
+            let [i, j, k] = solid.cell_at(n);
+            let square = around(i, reach, 0).all(|x| around(k, reach, 2).all(|z| solid.is_filled([x, j, z])));
+            let column = around(j, vertical_reach, 1).all(|y| solid.is_filled([i, y, k]));
+            let near_edge = (0..3).any(|a| [i, j, k][a] < reach || [i, j, k][a] + reach >= solid.dims[a]);
+            let expected = square && column && !near_edge;
+            assert_eq!(deep[n / 64] >> (n % 64) & 1 == 1, expected, "{:?}", [i, j, k]);
+            count += usize::from(expected);
+        }
+        assert!(count > 1000, "the test has deep cells: {count}");
+    }
+
+    #[test]
     fn the_cap_coarsens_the_cells() {
         let model = Model::from_raw(raw_cube(DVec3::ZERO, 1.0), UpAxis::Y).unwrap();
         let solid = Solid::build(&model, &PrintProfile { max_solid_cells: 10_000, ..profile(0.4) });
@@ -560,6 +709,31 @@ mod tests {
             assert!((fast - exact).abs() < 0.03, "{p}: {fast} vs {exact}");
         }
         assert!((winding_number(&triangles, DVec3::splat(5.0)) - 5.0 / 6.0).abs() < 1e-9, "five of six faces");
+    }
+
+    #[test]
+    fn caps_close_open_shells_so_their_winding_number_is_whole() {
+        // A box without one face, and a box with one triangle turned inside out.
+        let model = Model::from_raw(raw_cube(DVec3::ZERO, 10.0), UpAxis::Y).unwrap();
+        let box_triangles = model.solid_triangles();
+        let without_a_face = box_triangles[..10].to_vec();
+        let mut turned = box_triangles.clone();
+        turned[0].swap(1, 2);
+        for indices in [without_a_face, turned] {
+            let triangles: Vec<[DVec3; 3]> = indices.iter().map(|t| t.map(|v| model.positions[v as usize])).collect();
+            let cap = caps(&EdgeTable::new(&indices), &indices, &triangles, |_| true);
+            assert!(!cap.is_empty());
+            let closed: Vec<[DVec3; 3]> = triangles.iter().chain(&cap).copied().collect();
+            let points = [DVec3::new(3.0, 4.0, 6.0), DVec3::new(8.0, 1.0, 2.0), DVec3::new(20.0, 5.0, 5.0)];
+            for p in points {
+                let whole = winding_number(&closed, p);
+                assert!((whole - whole.round()).abs() < 1e-9, "{p}: {whole}");
+                let open = winding_number(&triangles, p);
+                assert!((open - (whole - winding_number(&cap, p))).abs() < 1e-9);
+            }
+            assert_eq!(winding_number(&closed, points[0]).round(), 1.0, "inside");
+            assert_eq!(winding_number(&closed, points[2]).round(), 0.0, "outside");
+        }
     }
 
     #[test]
