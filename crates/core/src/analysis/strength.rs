@@ -476,23 +476,19 @@ impl Runs {
     /// The runs for each of the three axes. Runs go along x where the layers allow it (along y
     /// for layers across x), rows along the remaining axis.
     fn of(grid: &MassGrid) -> [Runs; 3] {
-        let [across_x, along_z] = parallel::map(&[0, 2], |&axis| Runs::new(grid, axis))
-            .try_into()
-            .unwrap_or_else(|_| unreachable!("two axes, two results"));
-        let across_y = along_z.regrouped(grid.solid.dims[1]);
-        [across_x, across_y, along_z]
+        let (across_x, across_z) = parallel::join(|| Runs::across_x(grid), || Runs::across_z(grid));
+        let across_y = across_z.regrouped(grid.solid.dims[1]);
+        [across_x, across_y, across_z]
     }
 
-    /// The runs of the layers across `axis`: along x for layers across z (rows along y), along y
-    /// for layers across x (rows along z). The cells come in index order (z, then y, then x), so
-    /// each layer's runs come by row, then start.
-    fn new(grid: &MassGrid, axis: usize) -> Runs {
-        let (u, w) = in_plane_axes(axis);
-        let (run_axis, row_axis) = if w == 0 { (w, u) } else { (u, w) };
-        let mut layers: Vec<Vec<Run>> = vec![Vec::new(); grid.solid.dims[axis]];
-        grid.each_cell(|cell, piece| {
-            let (row, along) = (cell[row_axis] as u32, cell[run_axis] as u32);
-            let layer = &mut layers[cell[axis]];
+    /// The runs of the layers across x: the cells of each column along y, rows along z. The
+    /// cells come in index order (z, then y, then x), so each layer's runs come by row, then
+    /// start.
+    fn across_x(grid: &MassGrid) -> Runs {
+        let mut layers: Vec<Vec<Run>> = vec![Vec::new(); grid.solid.dims[0]];
+        grid.each_cell(|[i, j, k], piece| {
+            let (row, along) = (k as u32, j as u32);
+            let layer = &mut layers[i];
             match layer.last_mut() {
                 Some(run) if run.row == row && run.end == along => {
                     run.end += 1;
@@ -506,7 +502,28 @@ impl Runs {
             *end += layer.len();
             Some(*end)
         }));
-        Runs { axis, run_axis, row_axis, layer_start, runs: layers.concat() }
+        Runs { axis: 0, run_axis: 1, row_axis: 2, layer_start, runs: layers.concat() }
+    }
+
+    /// The runs of the layers across z: the solid's runs along x, rows along y, each weighed cell
+    /// by cell.
+    fn across_z(grid: &MassGrid) -> Runs {
+        let solid = grid.solid;
+        let mut runs = Vec::with_capacity(solid.runs().runs().len());
+        let mut layer_start = vec![0; solid.dims[2] + 1];
+        let mut number = 0;
+        for (j, k, _, row) in solid.runs().each_row() {
+            for &[s, e] in row {
+                let mut piece = Piece::default();
+                for i in s as usize..e as usize {
+                    piece.add(grid.piece([i, j, k], number));
+                    number += 1;
+                }
+                runs.push(Run { row: j as u32, start: s, end: e, piece });
+            }
+            layer_start[k + 1] = runs.len();
+        }
+        Runs { axis: 2, run_axis: 0, row_axis: 1, layer_start, runs }
     }
 
     /// The runs along x of layers across z, regrouped as the runs of the `layers` layers across

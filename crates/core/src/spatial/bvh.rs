@@ -48,10 +48,11 @@ impl TriangleTree {
     pub fn new(triangles: Vec<[DVec3; 3]>, pad: f64) -> Self {
         let boxes: Vec<(DVec3, DVec3)> =
             triangles.iter().map(|[a, b, c]| (a.min(*b).min(*c) - pad, a.max(*b).max(*c) + pad)).collect();
+        let centres: Vec<DVec3> = boxes.iter().map(|(lo, hi)| lo + hi).collect();
         let mut order: Vec<u32> = (0..triangles.len() as u32).collect();
         let mut nodes = Vec::with_capacity(2 * triangles.len() / LEAF + 1);
         if !triangles.is_empty() {
-            build(&boxes, &mut order, 0, &mut nodes);
+            build(&boxes, &centres, &mut order, 0, &mut nodes);
         }
         TriangleTree { nodes, order, triangles, pad }
     }
@@ -128,29 +129,30 @@ impl TriangleTree {
 }
 
 /// Adds the node of the triangles `order` holds (from `first` on in the whole list) and, past a
-/// leaf's size, its two halves.
-fn build(boxes: &[(DVec3, DVec3)], order: &mut [u32], first: usize, nodes: &mut Vec<Node>) {
-    let (lo, hi) = order.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &t| {
+/// leaf's size, its two halves split at the median of their boxes' centres (`centres`, doubled)
+/// along the longest side of the centres' box.
+fn build(boxes: &[(DVec3, DVec3)], centres: &[DVec3], order: &mut [u32], first: usize, nodes: &mut Vec<Node>) {
+    let (mut lo, mut hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
+    let (mut centre_lo, mut centre_hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
+    for &t in order.iter() {
         let (a, b) = boxes[t as usize];
-        (lo.min(a), hi.max(b))
-    });
+        (lo, hi) = (lo.min(a), hi.max(b));
+        let c = centres[t as usize];
+        (centre_lo, centre_hi) = (centre_lo.min(c), centre_hi.max(c));
+    }
     let at = nodes.len();
     if order.len() <= LEAF {
         nodes.push(Node { lo, hi, start: first as u32, count: order.len() as u32 });
         return;
     }
     nodes.push(Node { lo, hi, start: 0, count: 0 });
-    let centre = |t: u32| boxes[t as usize].0 + boxes[t as usize].1;
-    let (clo, chi) = order
-        .iter()
-        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &t| (lo.min(centre(t)), hi.max(centre(t))));
-    let axis = (chi - clo).max_position();
+    let axis = (centre_hi - centre_lo).max_position();
     let half = order.len() / 2;
-    order.select_nth_unstable_by(half, |&a, &b| centre(a)[axis].total_cmp(&centre(b)[axis]));
+    order.select_nth_unstable_by(half, |&a, &b| centres[a as usize][axis].total_cmp(&centres[b as usize][axis]));
     let (first_half, second_half) = order.split_at_mut(half);
-    build(boxes, first_half, first, nodes);
+    build(boxes, centres, first_half, first, nodes);
     nodes[at].start = nodes.len() as u32;
-    build(boxes, second_half, first + half, nodes);
+    build(boxes, centres, second_half, first + half, nodes);
 }
 
 /// The slab test: does the ray meet the box at a distance from zero to `length`?

@@ -503,89 +503,69 @@ fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<f64> {
         let row_start = solid.index([0, j, k]);
         for &[s, e] in row {
             for i in s..e {
-                let to_empty = (i - s + 1).min(e - i) as usize;
-                along_x[row_start + i as usize] = to_empty.min(far as usize) as u8;
+                along_x[row_start + i as usize] = (i - s + 1).min(e - i).min(u32::from(far)) as u8;
             }
         }
     }
     let along_x = &along_x;
-    let deep = deep_cells(solid, reach, vertical_reach);
-    let density_of = |n: usize, [i, j, k]: Cell| {
-        if deep[n / 64] >> (n % 64) & 1 == 1 {
-            return profile.infill;
-        }
-        // Across the layer: the nearest empty cell centre over the rows of z within reach (exact
-        // Euclidean distance from the distances along x); the surface lies half a cell short of it.
-        let mut nearest = f64::INFINITY;
-        for kk in k.saturating_sub(reach)..=(k + reach).min(dz - 1) {
-            let dx = along_x[solid.index([i, j, kk])];
-            if dx < far {
-                let dk = kk as f64 - k as f64;
-                nearest = nearest.min((f64::from(dx) * f64::from(dx) + dk * dk).sqrt() * c);
-            }
-        }
-        let wall_part = part(nearest - c / 2.0, wall);
-        let mut vertical = f64::INFINITY;
-        for d in 1..=vertical_reach {
-            let up = j + d < dy && !solid.is_filled([i, j + d, k]);
-            let down = j >= d && !solid.is_filled([i, j - d, k]);
-            if up || down {
-                vertical = d as f64 * c;
-                break;
-            }
-        }
-        let skin_part = part(vertical - c / 2.0, skin);
-        let shell = wall_part.max(skin_part);
-        shell + (1.0 - shell) * profile.infill
-    };
-    // Planes of z shared among the cores, each giving its cells in index order.
+    // A plane of z at a time, on the cores, each giving its cells in index order.
     let planes: Vec<usize> = (0..dz).collect();
     crate::parallel::map(&planes, |&k| {
+        let plane = |j: usize| runs.row(k * dy + j).1;
+        // Along y, each cell's distance in cells to the nearest empty cell of its column, capped
+        // past the vertical reach: counted from below, then from above.
+        let capped = (vertical_reach + 1) as u8;
+        let mut along_y = vec![0u8; dx * dy];
+        for j in 1..dy {
+            let (below, here) = along_y.split_at_mut(j * dx);
+            let (below, here) = (&below[(j - 1) * dx..], &mut here[..dx]);
+            for &[s, e] in plane(j) {
+                for i in s as usize..e as usize {
+                    here[i] = (below[i] + 1).min(capped);
+                }
+            }
+        }
+        for j in (0..dy - 1).rev() {
+            let (here, above) = along_y.split_at_mut((j + 1) * dx);
+            let (here, above) = (&mut here[j * dx..], &above[..dx]);
+            for &[s, e] in plane(j) {
+                for i in s as usize..e as usize {
+                    here[i] = here[i].min(above[i] + 1);
+                }
+            }
+        }
         let mut out = Vec::new();
+        // Across the layer, each cell's squared distance in cells to the nearest empty cell centre
+        // over the rows of z within reach (from the distances along x).
+        let mut nearest_squared = vec![u16::MAX; dx];
         for j in 0..dy {
-            let (_, row) = runs.row(k * dy + j);
-            for &[s, e] in row {
-                out.extend((s as usize..e as usize).map(|i| density_of((k * dy + j) * dx + i, [i, j, k])));
+            for &[s, e] in plane(j) {
+                let (s, e) = (s as usize, e as usize);
+                let nearest_squared = &mut nearest_squared[s..e];
+                nearest_squared.fill(u16::MAX);
+                for kk in k.saturating_sub(reach)..=(k + reach).min(dz - 1) {
+                    let dk = kk.abs_diff(k) as u16;
+                    let row_start = solid.index([0, j, kk]);
+                    for (n, &a) in nearest_squared.iter_mut().zip(&along_x[row_start + s..row_start + e]) {
+                        let a = u16::from(a);
+                        *n = (*n).min(if a < u16::from(far) { a * a + dk * dk } else { u16::MAX });
+                    }
+                }
+                out.extend(nearest_squared.iter().zip(&along_y[j * dx + s..j * dx + e]).map(|(&n, &v)| {
+                    if n == u16::MAX && v >= capped {
+                        return profile.infill; // no wall or skin reaches it
+                    }
+                    // The surface lies half a cell short of the nearest empty cell's centre.
+                    let nearest = if n == u16::MAX { f64::INFINITY } else { f64::from(n).sqrt() * c };
+                    let vertical = if v < capped { f64::from(v) * c } else { f64::INFINITY };
+                    let shell = part(nearest - c / 2.0, wall).max(part(vertical - c / 2.0, skin));
+                    shell + (1.0 - shell) * profile.infill
+                }));
             }
         }
         out
     })
     .concat()
-}
-
-/// The filled cells whose every neighbour within `reach` cells along x and z (the square around
-/// it in its layer) and `vertical_reach` along y is filled too: no wall or skin reaches them, so
-/// they are infill. The grid's filled bits eroded along x, that eroded along z, and the filled
-/// bits eroded along y, one shifted copy of the bits at a time. A row's neighbours past its end
-/// are the next row's first cells, but the grid's margin cell at each end is empty and within
-/// reach of every cell that would look past it.
-fn deep_cells(solid: &Solid, reach: usize, vertical_reach: usize) -> Vec<u64> {
-    let filled = solid.filled_words();
-    let [dx, dy, _] = solid.dims;
-    let eroded = |from: &[u64], step: usize, steps: usize| {
-        let mut bits = from.to_vec();
-        for d in 1..=steps {
-            for offset in [(d * step) as isize, -((d * step) as isize)] {
-                and_shifted(&mut bits, from, offset);
-            }
-        }
-        bits
-    };
-    let across = eroded(&eroded(filled, 1, reach), dx * dy, reach);
-    let vertical = eroded(filled, dx, vertical_reach);
-    across.iter().zip(&vertical).map(|(a, v)| a & v).collect()
-}
-
-/// `bits[n] &= from[n + offset]` for every bit, bits past either end of `from` counting as zero.
-fn and_shifted(bits: &mut [u64], from: &[u64], offset: isize) {
-    let (words, shift) = (offset.div_euclid(64), offset.rem_euclid(64) as u32);
-    let word = |w: isize| if w >= 0 && (w as usize) < from.len() { from[w as usize] } else { 0 };
-    for (w, b) in bits.iter_mut().enumerate() {
-        let at = w as isize + words;
-        let low = word(at) >> shift;
-        let high = if shift == 0 { 0 } else { word(at + 1) << (64 - shift) };
-        *b &= low | high;
-    }
 }
 
 #[cfg(test)]
@@ -639,24 +619,51 @@ mod tests {
     }
 
     #[test]
-    fn deep_cells_are_those_whose_whole_neighbourhood_is_filled() {
-        // Two cubes overlapping along a vertical edge: inner corners across x and z at once.
+    fn print_density_is_walls_and_skins_from_the_nearest_empty_cells() {
+        // Two cubes overlapping along a vertical edge: inner corners across x and z at once, and a
+        // step in y.
         let raw = merge(vec![raw_cube(DVec3::ZERO, 10.0), raw_cube(DVec3::new(5.0, 2.0, 5.0), 10.0)]);
-        let solid = Solid::build(&Model::from_raw(raw, UpAxis::Y).unwrap(), &profile(0.5));
-        let (reach, vertical_reach) = (4, 3);
-        let deep = deep_cells(&solid, reach, vertical_reach);
-        let around = |c: usize, r: usize, a: usize| c.saturating_sub(r)..=(c + r).min(solid.dims[a] - 1);
-        let mut count = 0;
+        let profile = PrintProfile { infill: 0.2, ..profile(0.5) };
+        let solid = Solid::build(&Model::from_raw(raw, UpAxis::Y).unwrap(), &profile);
+        let c = solid.cell_mm;
+        let (wall, skin) = (2.0 * profile.line_width_mm, 4.0 * profile.layer_height_mm);
+        let (reach, vertical_reach) = ((wall / c).ceil() as isize + 1, (skin / c).ceil() as isize + 1);
+        // Cells past the grid's edge are not there to be empty.
+        let inside = |cell: [isize; 3]| (0..3).all(|a| cell[a] >= 0 && (cell[a] as usize) < solid.dims[a]);
+        let empty = |cell: [isize; 3]| inside(cell) && !solid.is_filled(cell.map(|x| x as usize));
+        let part = |distance: f64, depth: f64| ((depth - (distance - c / 2.0)) / c).clamp(0.0, 1.0);
+        let mut cells = Vec::new();
         for n in 0..solid.cell_count() {
-            let [i, j, k] = solid.cell_at(n);
-            let square = around(i, reach, 0).all(|x| around(k, reach, 2).all(|z| solid.is_filled([x, j, z])));
-            let column = around(j, vertical_reach, 1).all(|y| solid.is_filled([i, y, k]));
-            let near_edge = (0..3).any(|a| [i, j, k][a] < reach || [i, j, k][a] + reach >= solid.dims[a]);
-            let expected = square && column && !near_edge;
-            assert_eq!(deep[n / 64] >> (n % 64) & 1 == 1, expected, "{:?}", [i, j, k]);
-            count += usize::from(expected);
+            if solid.is_filled(solid.cell_at(n)) {
+                cells.push(solid.cell_at(n).map(|x| x as isize));
+            }
         }
-        assert!(count > 1000, "the test has deep cells: {count}");
+        let density = solid.print_density();
+        assert_eq!(density.len(), cells.len());
+        let mut kinds = [0; 3];
+        for ([i, j, k], &got) in cells.into_iter().zip(density) {
+            let mut nearest = f64::INFINITY;
+            for di in -reach..=reach {
+                for dk in -reach..=reach {
+                    if empty([i + di, j, k + dk]) {
+                        nearest = nearest.min(((di * di + dk * dk) as f64).sqrt() * c);
+                    }
+                }
+            }
+            let vertical = (1..=vertical_reach)
+                .find(|&d| empty([i, j + d, k]) || empty([i, j - d, k]))
+                .map_or(f64::INFINITY, |d| d as f64 * c);
+            let shell = part(nearest - c / 2.0, wall).max(part(vertical - c / 2.0, skin));
+            assert_eq!(got, shell + (1.0 - shell) * profile.infill, "{:?}", [i, j, k]);
+            kinds[if shell == 0.0 {
+                0
+            } else if shell == 1.0 {
+                1
+            } else {
+                2
+            }] += 1;
+        }
+        assert!(kinds.iter().all(|&n| n > 100), "infill, solid and partly solid cells: {kinds:?}");
     }
 
     #[test]
