@@ -107,12 +107,14 @@ fn models_to_check(given: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
 }
 
 /// The stages of a check, in the order they run; the thesis's baseline and the thickness run
-/// beside the solid and the analyses of it.
-const STAGES: [&str; 10] = [
+/// beside the solid and the analyses of it, the print density beside connectedness, balance
+/// beside the sections.
+const STAGES: [&str; 11] = [
     "read",
     "weld and clean",
     "solid",
     "connectedness",
+    "print density",
     "balance",
     "thickness",
     "sections",
@@ -132,7 +134,9 @@ fn timings_table(file: &str, total: Duration, stages: &[(&str, Duration)], peak_
             table += &format!("  {name:<16} {:>8.3} s\n", times.iter().sum::<Duration>().as_secs_f64());
         }
     }
-    table + "  (the thesis baseline and thickness run while the solid is built and analysed)\n"
+    table
+        + "  (the thesis baseline and thickness run while the solid is built and analysed, the print density\n"
+        + "  beside connectedness, balance beside the sections)\n"
 }
 
 /// Starts the process's peak memory afresh, so the next reading is one model's (Linux).

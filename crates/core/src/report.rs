@@ -92,19 +92,27 @@ impl ModelReport {
                 let model = &loaded.model;
                 // What needs no solid is measured while the solid is built and analysed; the
                 // strength analysis's parts time themselves.
-                let (surface, (connectedness, balance, loads)) = parallel::join(
-                    || strength::SurfaceMeasures::measure(model, profile),
+                let ((facts, surface), (connectedness, balance, loads)) = parallel::join(
+                    || (ModelFacts::new(model, profile), strength::SurfaceMeasures::measure(model, profile)),
                     || {
                         let solid = stage("solid", || Solid::build(model, profile));
-                        let connectedness = stage("connectedness", || connectedness::analyse(model, &solid, profile));
-                        let balance = stage("balance", || balance::analyse(model, &solid, profile));
-                        (connectedness, balance, strength::section_loads(model, &solid, profile))
+                        // The print density, which balance and the loads weigh the cells by, while
+                        // the pieces are found; then balance and the loads, which share nothing.
+                        let (connectedness, _) = parallel::join(
+                            || stage("connectedness", || connectedness::analyse(model, &solid, profile)),
+                            || stage("print density", || solid.print_density().len()),
+                        );
+                        let (balance, loads) = parallel::join(
+                            || stage("balance", || balance::analyse(model, &solid, profile)),
+                            || strength::section_loads(model, &solid, profile),
+                        );
+                        (connectedness, balance, loads)
                     },
                 );
                 let strength = strength::from_parts(model, profile, surface, loads);
                 ModelReport {
                     file: file.to_owned(),
-                    model: Some(ModelFacts::new(&loaded.model, profile)),
+                    model: Some(facts),
                     approved: connectedness.approved && balance.approved && strength.approved,
                     suggestions: None,
                     connectedness: Some(connectedness),

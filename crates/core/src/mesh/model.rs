@@ -234,13 +234,18 @@ impl Model {
         let table = EdgeTable::new(&tris);
         let (shell_of, shell_count) = shells(&table, tris.len());
 
-        // Neighbours across edges used by exactly two triangles, with whether they run the edge the
-        // same way (then one of them is turned the wrong way).
-        let mut neighbours: Vec<Vec<(u32, bool)>> = vec![Vec::new(); tris.len()];
+        // Neighbours across edges used by exactly two triangles (one an edge, three at most), with
+        // whether they run the edge the same way (then one of them is turned the wrong way).
+        let mut neighbours: Vec<[Option<(u32, bool)>; 3]> = vec![[None; 3]; tris.len()];
+        let mut add = |t: u32, neighbour: (u32, bool)| {
+            if let Some(slot) = neighbours[t as usize].iter_mut().find(|n| n.is_none()) {
+                *slot = Some(neighbour);
+            }
+        };
         for edge in table.edges() {
             if let [(_, a, da), (_, b, db)] = edge {
-                neighbours[*a as usize].push((*b, da == db));
-                neighbours[*b as usize].push((*a, da == db));
+                add(*a, (*b, da == db));
+                add(*b, (*a, da == db));
             }
         }
         let closed = closed_shells(&table, &shell_of, shell_count);
@@ -256,7 +261,7 @@ impl Model {
             visited[start] = true;
             queue.push_back(start);
             while let Some(t) = queue.pop_front() {
-                for &(n, same_direction) in &neighbours[t] {
+                for &(n, same_direction) in neighbours[t].iter().flatten() {
                     let n = n as usize;
                     if !visited[n] {
                         visited[n] = true;

@@ -23,8 +23,10 @@ pub fn weld(positions: &[DVec3], used: &[bool]) -> (Vec<DVec3>, Vec<u32>) {
 
     let mut welded: Vec<DVec3> = Vec::new();
     let mut remap = vec![u32::MAX; positions.len()];
-    // Cells of the tolerance's size: a match lies in the cell of the point or one of its 26 neighbours.
-    let mut cells: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+    // Cells of the tolerance's size: a match lies in the cell of the point or one of its 26
+    // neighbours. Each cell keeps its first welded vertex, each welded vertex the cell's next one.
+    let mut cells: HashMap<[i64; 3], u32> = HashMap::with_capacity(positions.len());
+    let mut next_in_cell: Vec<u32> = Vec::new();
     let cell_of = |p: DVec3| -> [i64; 3] {
         if tolerance > 0.0 {
             let c = ((p - lo) / tolerance).floor();
@@ -39,22 +41,35 @@ pub fn weld(positions: &[DVec3], used: &[bool]) -> (Vec<DVec3>, Vec<u32>) {
         }
         let cell = cell_of(*p);
         let found = if tolerance > 0.0 {
-            neighbours(cell)
-                .find_map(|n| cells.get(&n)?.iter().copied().find(|&w| welded[w as usize].distance(*p) <= tolerance))
+            neighbours(cell).find_map(|n| {
+                in_cell(cells.get(&n).copied(), &next_in_cell).find(|&w| welded[w as usize].distance(*p) <= tolerance)
+            })
         } else {
-            cells.get(&cell).and_then(|list| list.first().copied())
+            cells.get(&cell).copied()
         };
         remap[i] = match found {
             Some(w) => w,
             None => {
                 let w = welded.len() as u32;
                 welded.push(*p);
-                cells.entry(cell).or_default().push(w);
+                next_in_cell.push(u32::MAX);
+                // Appended at the cell's end, so its vertices are tried in the order they came.
+                match in_cell(cells.get(&cell).copied(), &next_in_cell).last() {
+                    Some(last) => next_in_cell[last as usize] = w,
+                    None => {
+                        cells.insert(cell, w);
+                    }
+                }
                 w
             }
         };
     }
     (welded, remap)
+}
+
+/// The welded vertices of a cell from its first, in the order they were welded.
+fn in_cell(first: Option<u32>, next_in_cell: &[u32]) -> impl Iterator<Item = u32> + '_ {
+    std::iter::successors(first, |&w| Some(next_in_cell[w as usize]).filter(|&n| n != u32::MAX))
 }
 
 fn neighbours(c: [i64; 3]) -> impl Iterator<Item = [i64; 3]> {

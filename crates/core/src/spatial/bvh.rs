@@ -110,8 +110,16 @@ impl TriangleTree {
 
     /// The triangles the ray meets no farther than `length` from its origin, nearest first.
     pub fn ray_hits_within(&self, origin: DVec3, direction: DVec3, length: f64) -> Vec<Hit> {
-        let inverse = direction.recip();
         let mut hits = Vec::new();
+        self.each_ray_hit(origin, direction, length, |hit| hits.push(hit));
+        hits.sort_by(|a, b| a.distance.total_cmp(&b.distance));
+        hits
+    }
+
+    /// Calls `hit` for each triangle the ray meets no farther than `length` from its origin, in no
+    /// particular order.
+    pub fn each_ray_hit(&self, origin: DVec3, direction: DVec3, length: f64, mut hit: impl FnMut(Hit)) {
+        let inverse = direction.recip();
         self.walk(
             |n| ray_meets_box(origin, inverse, length, n.lo, n.hi),
             |t| {
@@ -119,12 +127,10 @@ impl TriangleTree {
                 if let Some((distance, exits)) = ray_triangle(origin, direction, p, q, r)
                     && distance <= length
                 {
-                    hits.push(Hit { triangle: t, distance, exits });
+                    hit(Hit { triangle: t, distance, exits });
                 }
             },
         );
-        hits.sort_by(|a, b| a.distance.total_cmp(&b.distance));
-        hits
     }
 }
 

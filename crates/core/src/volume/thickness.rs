@@ -170,7 +170,9 @@ fn exit_distance(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> Option
 
 /// The winding number of the solid's surface about a point: exits minus entries along any ray.
 fn winding(tree: &TriangleTree, origin: DVec3, direction: DVec3) -> i64 {
-    tree.ray_hits(origin, direction).iter().map(|h| if h.exits { 1 } else { -1 }).sum()
+    let mut winding = 0;
+    tree.each_ray_hit(origin, direction, f64::INFINITY, |h| winding += if h.exits { 1 } else { -1 });
+    winding
 }
 
 impl ThicknessField {
