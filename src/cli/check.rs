@@ -167,6 +167,6 @@ mod tests {
         assert_eq!(lines[1], "  read                0.005 s");
         assert_eq!(lines[2], "  solid               0.020 s");
         assert_eq!(lines[3], "  sections            0.025 s");
-        assert_eq!(lines.len(), 5);
+        assert_eq!(lines.len(), 6, "a line a stage run, and the two of the footnote");
     }
 }
