@@ -195,11 +195,13 @@ fn validate(text: &str) -> Result<(), ImportError> {
         }
     }
     let mut seen = [0usize; 3];
+    let mut args: Vec<&str> = Vec::new();
     for (number, line) in text.lines().enumerate() {
         let number = number + 1;
         let mut words = line.split_whitespace();
         let Some(keyword) = words.next() else { continue };
-        let args: Vec<&str> = words.collect();
+        args.clear();
+        args.extend(words);
         match keyword {
             "v" => {
                 check_numbers(number, Element::Vertex, &args, 3, 6)?;
@@ -226,11 +228,11 @@ fn check_numbers(line: usize, element: Element, args: &[&str], min: usize, max: 
         return Err(ImportError::at_line(line, problem));
     }
     for arg in args {
-        let text = arg.to_string();
+        let text = || arg.to_string();
         let value: f64 =
-            arg.parse().map_err(|_| ImportError::at_line(line, Problem::NotANumber { element, text: text.clone() }))?;
+            arg.parse().map_err(|_| ImportError::at_line(line, Problem::NotANumber { element, text: text() }))?;
         if !value.is_finite() {
-            return Err(ImportError::at_line(line, Problem::NotFinite { element, text }));
+            return Err(ImportError::at_line(line, Problem::NotFinite { element, text: text() }));
         }
     }
     Ok(())
