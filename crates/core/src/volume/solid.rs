@@ -318,8 +318,8 @@ fn caps(
         let k = indices[t as usize].iter().position(|&x| x == v).unwrap_or(0);
         triangles[t as usize][k]
     };
-    // Each boundary edge from a to b as the open triangles run along it, with a triangle using
-    // each end, and how often.
+    // Each boundary edge from a to b as the open triangles run along it, its ends' positions, and
+    // how many times the triangles on it leave it uncancelled.
     let mut boundary: Vec<([u32; 2], [DVec3; 2], usize)> = Vec::new();
     for uses in table.edges() {
         let (key, first, _) = uses[0];
