@@ -140,6 +140,7 @@ fn check_timings_gives_each_stage_and_the_peak_memory_on_stderr_and_leaves_the_r
         "weld and clean",
         "solid",
         "connectedness",
+        "print density",
         "balance",
         "thickness",
         "sections",

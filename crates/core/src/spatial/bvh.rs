@@ -3,8 +3,9 @@
 //!
 //! A flat binary tree of boxes split at the median of the triangles' centres along the longest
 //! side, walked with a stack on the thread's own stack: the thickness field casts about ten rays
-//! per sample, and an `rstar` R-tree's generic selection iterator spent about 3,300 instructions
-//! a ray on the bunny where this tree spends a fraction of that (measured with callgrind).
+//! per sample. On the bunny's field (58,910 rays) an `rstar` R-tree took about 5,900
+//! instructions a ray and 0.20 billion to build; this tree takes about 3,900 a ray and 0.12
+//! billion to build (callgrind).
 
 use glam::DVec3;
 

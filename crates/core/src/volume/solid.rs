@@ -517,20 +517,16 @@ fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<f64> {
         let capped = (vertical_reach + 1) as u8;
         let mut along_y = vec![0u8; dx * dy];
         for j in 1..dy {
-            let (below, here) = along_y.split_at_mut(j * dx);
-            let (below, here) = (&below[(j - 1) * dx..], &mut here[..dx]);
             for &[s, e] in plane(j) {
-                for i in s as usize..e as usize {
-                    here[i] = (below[i] + 1).min(capped);
+                for n in j * dx + s as usize..j * dx + e as usize {
+                    along_y[n] = (along_y[n - dx] + 1).min(capped);
                 }
             }
         }
         for j in (0..dy - 1).rev() {
-            let (here, above) = along_y.split_at_mut((j + 1) * dx);
-            let (here, above) = (&mut here[j * dx..], &above[..dx]);
             for &[s, e] in plane(j) {
-                for i in s as usize..e as usize {
-                    here[i] = here[i].min(above[i] + 1);
+                for n in j * dx + s as usize..j * dx + e as usize {
+                    along_y[n] = along_y[n].min(along_y[n + dx] + 1);
                 }
             }
         }
