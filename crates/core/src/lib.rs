@@ -20,6 +20,7 @@
 
 pub mod analysis;
 pub mod edit;
+pub mod elasticity;
 pub mod finite;
 pub mod io;
 pub mod mesh;

@@ -55,11 +55,7 @@ pub fn join<A: Send, B>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B) -> 
 /// [`with_threads`] allows); each thread takes the next item when it is done with one, so
 /// uneven items still keep every core busy.
 pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let cap = match THREADS.get() {
-        0 => cores(),
-        n => n,
-    };
-    let threads = cap.clamp(1, items.len().max(1));
+    let threads = allowed().clamp(1, items.len().max(1));
     let next = AtomicUsize::new(0);
     let mut results: Vec<Option<R>> = (0..items.len()).map(|_| None).collect();
     std::thread::scope(|scope| {
@@ -84,6 +80,40 @@ pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> 
         }
     });
     results.into_iter().map(|r| r.expect("every item was taken by a thread")).collect()
+}
+
+/// `f(start, chunk)` on `items` cut into one run of neighbours a thread (as many threads as
+/// [`map`] would use), `start` being the chunk's first index: for work on many small items, where
+/// taking them one at a time would cost more than the work.
+///
+/// ```
+/// let mut squares = vec![0; 100];
+/// printready_core::parallel::chunks(&mut squares, |start, chunk| {
+///     chunk.iter_mut().enumerate().for_each(|(n, x)| *x = (start + n) * (start + n));
+/// });
+/// assert_eq!(squares[9], 81);
+/// ```
+pub fn chunks<T: Send>(items: &mut [T], f: impl Fn(usize, &mut [T]) + Sync) {
+    let length = items.len().div_ceil(allowed().max(1)).max(1);
+    std::thread::scope(|scope| {
+        let mut parts = items.chunks_mut(length).enumerate();
+        let first = parts.next();
+        for (n, chunk) in parts {
+            let f = &f;
+            scope.spawn(carried(move || f(n * length, chunk)));
+        }
+        if let Some((_, chunk)) = first {
+            f(0, chunk);
+        }
+    });
+}
+
+/// The threads a spread of work may use here.
+fn allowed() -> usize {
+    match THREADS.get() {
+        0 => cores(),
+        n => n,
+    }
 }
 
 #[cfg(test)]

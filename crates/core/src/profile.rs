@@ -52,6 +52,12 @@ pub struct PrintProfile {
     pub solid_cell_mm: f64,
     /// Cap on the solid's cells; a larger model gets coarser cells.
     pub max_solid_cells: u64,
+    /// PLA's stiffness: about 3.5 GPa, and Poisson's ratio about 0.35 (typical of PLA data
+    /// sheets). Under its own weight on a fixed base a model's stresses hardly depend on them.
+    pub youngs_modulus_mpa: f64,
+    pub poisson_ratio: f64,
+    /// Cap on the elements of the finite-element solve; a larger model gets coarser elements.
+    pub max_elements: usize,
     /// Where the app looks for the class's models, instead of Blocks' usual save folders.
     pub models_dir: Option<PathBuf>,
 }
@@ -75,6 +81,9 @@ impl Default for PrintProfile {
             floor_tolerance_mm: 0.5,
             solid_cell_mm: 0.4,
             max_solid_cells: 16_000_000,
+            youngs_modulus_mpa: 3500.0,
+            poisson_ratio: 0.35,
+            max_elements: 40_000,
             models_dir: None,
         }
     }
@@ -86,6 +95,11 @@ const MAX_SOLID_CELLS: u64 = 64_000_000;
 /// The fewest: a solid ten cells across. Fewer than 27 cannot be had at all (the grid keeps an
 /// empty cell on each side), and the cell would grow without end.
 const MIN_SOLID_CELLS: u64 = 1_000;
+
+/// The fewest and most elements of the finite-element solve: a mesh too coarse to bend, and the
+/// most it solves in minutes.
+const MIN_ELEMENTS: usize = 100;
+const MAX_ELEMENTS: usize = 2_000_000;
 
 /// A profile that could not be read.
 #[derive(Debug, thiserror::Error)]
@@ -134,6 +148,9 @@ impl PrintProfile {
             ("drop_factor", self.drop_factor, (0.01, 100_000.0)),
             ("section_spacing_mm", self.section_spacing_mm, (0.01, 1000.0)),
             ("floor_tolerance_mm", self.floor_tolerance_mm, (0.0, 100.0)),
+            ("youngs_modulus_mpa", self.youngs_modulus_mpa, (1.0, 1e6)),
+            // Beyond a half the material would not resist a change of volume.
+            ("poisson_ratio", self.poisson_ratio, (0.0, 0.49)),
         ];
         for (name, value, (lo, hi)) in ranges {
             if !(lo..=hi).contains(&value) {
@@ -155,6 +172,12 @@ impl PrintProfile {
             return Err(format!(
                 "max_solid_cells must be from {MIN_SOLID_CELLS} (ten cells across) to {MAX_SOLID_CELLS} (the analyses take about 40 bytes a cell), not {}",
                 self.max_solid_cells
+            ));
+        }
+        if !(MIN_ELEMENTS..=MAX_ELEMENTS).contains(&self.max_elements) {
+            return Err(format!(
+                "max_elements must be from {MIN_ELEMENTS} to {MAX_ELEMENTS}, not {}",
+                self.max_elements
             ));
         }
         Ok(())

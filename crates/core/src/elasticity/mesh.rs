@@ -1,0 +1,165 @@
+//! The voxel mesh: the print solid's cells gathered into cubic elements of a whole number of cells
+//! a side, each kept when at least half its cells are filled, carrying the print density of its
+//! cells as its weight; the elements not joined face to face to the build plate are left out (a
+//! loose piece has no stiffness against its weight, and connectedness reports it).
+
+use super::element::CORNERS;
+use crate::spatial::union_find::UnionFind;
+use crate::volume::solid::Solid;
+use foldhash::{HashMap, HashMapExt};
+use glam::DVec3;
+
+/// Cubic elements on a grid, internal Y-up frame, millimetres.
+#[derive(Clone, Debug)]
+pub struct VoxelMesh {
+    /// Solid cells per element side.
+    pub cells_per_side: usize,
+    pub side_mm: f64,
+    /// The outer corner of element (0, 0, 0).
+    pub origin: DVec3,
+    /// Each element's place on the grid.
+    pub elements: Vec<[u32; 3]>,
+    /// Each element's corners as node numbers, in [`CORNERS`] order.
+    pub corners: Vec<[u32; 8]>,
+    /// Each node's place on the grid of corners.
+    pub nodes: Vec<[u32; 3]>,
+    /// Each element's printed mass as a fraction of solid PLA filling it.
+    pub density: Vec<f64>,
+    /// The nodes the build plate holds: the bottom corners of the lowest layer of elements.
+    pub fixed: Vec<bool>,
+    /// Elements left out because nothing joins them to the plate.
+    pub loose_elements: usize,
+}
+
+impl VoxelMesh {
+    /// The mesh of `solid` with elements `cells_per_side` cells a side.
+    pub fn new(solid: &Solid, cells_per_side: usize) -> VoxelMesh {
+        let k = cells_per_side.max(1);
+        let (blocks, density) = blocks(solid, k);
+        let element_of: HashMap<[u32; 3], usize> = blocks.iter().enumerate().map(|(e, &b)| (b, e)).collect();
+        // Face neighbours join; the pieces that reach the lowest layer stay.
+        let mut pieces = UnionFind::new(blocks.len());
+        for (e, b) in blocks.iter().enumerate() {
+            for axis in 0..3 {
+                let mut next = *b;
+                next[axis] += 1;
+                if let Some(&n) = element_of.get(&next) {
+                    pieces.union(e, n);
+                }
+            }
+        }
+        let floor = blocks.iter().map(|b| b[1]).min().unwrap_or(0);
+        let mut held = vec![false; blocks.len()];
+        for (e, b) in blocks.iter().enumerate() {
+            if b[1] == floor {
+                held[pieces.find(e)] = true;
+            }
+        }
+        let mut mesh = VoxelMesh {
+            cells_per_side: k,
+            side_mm: solid.cell_mm * k as f64,
+            // The grid's empty margin cell is no element's.
+            origin: solid.origin + solid.cell_mm,
+            elements: Vec::new(),
+            corners: Vec::new(),
+            nodes: Vec::new(),
+            density: Vec::new(),
+            fixed: Vec::new(),
+            loose_elements: 0,
+        };
+        let mut node_of: HashMap<[u32; 3], u32> = HashMap::with_capacity(2 * blocks.len());
+        for (e, b) in blocks.iter().enumerate() {
+            if !held[pieces.find(e)] {
+                mesh.loose_elements += 1;
+                continue;
+            }
+            let corners = CORNERS.map(|c| {
+                let at = [0, 1, 2].map(|a| b[a] + u32::from(c[a] > 0.0));
+                *node_of.entry(at).or_insert_with(|| {
+                    mesh.nodes.push(at);
+                    mesh.fixed.push(false);
+                    (mesh.nodes.len() - 1) as u32
+                })
+            });
+            if b[1] == floor {
+                // The first four corners are the face ζ = -1; y is η, so the face η = -1 is
+                // corners 0, 1, 4 and 5.
+                [0, 1, 4, 5].iter().for_each(|&c| mesh.fixed[corners[c] as usize] = true);
+            }
+            mesh.elements.push(*b);
+            mesh.corners.push(corners);
+            mesh.density.push(density[e]);
+        }
+        mesh
+    }
+
+    /// The mesh with the smallest elements that keeps to `budget` elements (at least one cell a
+    /// side).
+    pub fn within(solid: &Solid, budget: usize) -> VoxelMesh {
+        let cells = solid.filled_cells() as f64;
+        let mut k = ((cells / budget.max(1) as f64).cbrt().floor() as usize).max(1);
+        loop {
+            let mesh = VoxelMesh::new(solid, k);
+            if mesh.elements.len() + mesh.loose_elements <= budget {
+                return mesh;
+            }
+            k += 1;
+        }
+    }
+
+    /// A node's position, millimetres, internal frame.
+    pub fn position(&self, node: usize) -> DVec3 {
+        self.origin + DVec3::from_array(self.nodes[node].map(f64::from)) * self.side_mm
+    }
+
+    /// An element's centre, millimetres, internal frame.
+    pub fn centre(&self, element: usize) -> DVec3 {
+        self.origin + (DVec3::from_array(self.elements[element].map(f64::from)) + 0.5) * self.side_mm
+    }
+}
+
+/// The blocks of `k` × `k` × `k` cells at least half filled, with the mean print density of their
+/// cells (an empty cell weighs nothing), in grid order.
+fn blocks(solid: &Solid, k: usize) -> (Vec<[u32; 3]>, Vec<f64>) {
+    let runs = solid.runs();
+    let density = solid.print_density();
+    // Blocks start after the grid's empty margin, at the model's lowest corner, so that its faces
+    // on whole elements from there are faces of elements.
+    let [dx, dy, _] = solid.dims;
+    let (bx, by) = ((dx - 1).div_ceil(k), (dy - 1).div_ceil(k));
+    // One layer of blocks at a time: the rows come by z, then y, and the densities in their order.
+    let mut count = vec![0u32; bx * by];
+    let mut mass = vec![0.0; bx * by];
+    let (mut found, mut weights) = (Vec::new(), Vec::new());
+    let (mut layer, mut cell) = (0, 0);
+    let block = |at: usize| (at - 1) / k;
+    let mut flush = |layer: usize, count: &mut [u32], mass: &mut [f64]| {
+        for (n, c) in count.iter_mut().enumerate() {
+            if 2 * *c as usize >= k * k * k {
+                found.push([(n % bx) as u32, (n / bx) as u32, layer as u32]);
+                weights.push(mass[n] / (k * k * k) as f64);
+            }
+            *c = 0;
+            mass[n] = 0.0;
+        }
+    };
+    for (j, z, _, row) in runs.each_row() {
+        if row.is_empty() {
+            continue;
+        }
+        if block(z) != layer {
+            flush(layer, &mut count, &mut mass);
+            layer = block(z);
+        }
+        for &[s, e] in row {
+            for i in s as usize..e as usize {
+                let n = block(j) * bx + block(i);
+                count[n] += 1;
+                mass[n] += density[cell];
+                cell += 1;
+            }
+        }
+    }
+    flush(layer, &mut count, &mut mass);
+    (found, weights)
+}

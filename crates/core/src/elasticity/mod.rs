@@ -1,0 +1,215 @@
+//! Strength by three-dimensional linear elasticity: the print solid as a voxel mesh of cubic
+//! elements with incompatible modes ([`element`], CalculiX's C3D8I), PLA's stiffness, each
+//! element's as-printed weight times the drop factor pulling down, the bottom of the lowest layer
+//! held by the build plate, solved by preconditioned conjugate gradients ([`solve`]).
+//!
+//! Each element's stress is taken at its eight Gauss points; at each, the principal stresses
+//! against the strength between layers where the principal direction is nearer the vertical and
+//! along them otherwise give a safety factor, and the element's is the lowest. A re-entrant edge
+//! and the rim of the clamped base are singular in elasticity (the stress there grows without end
+//! as the mesh is refined), so, as engineers quote such results, only elements whose centre is at
+//! least [`QUOTED_FROM_SINGULAR_MM`] from every such edge are quoted.
+//!
+//! ```
+//! use printready_core::elasticity;
+//! use printready_core::io::import::{ImportOptions, load_bytes};
+//! use printready_core::volume::solid::Solid;
+//! use printready_core::PrintProfile;
+//!
+//! // A 4 x 20 x 4 post, printed 20 mm tall.
+//! let obj = "v 0 0 0\nv 4 0 0\nv 4 20 0\nv 0 20 0\nv 0 0 4\nv 4 0 4\nv 4 20 4\nv 0 20 4\n\
+//!            f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+//! let model = load_bytes(obj.as_bytes(), "post.obj", &ImportOptions::default()).unwrap().model;
+//! let profile = PrintProfile { target_size_mm: 20.0, infill: 1.0, solid_cell_mm: 0.5, ..PrintProfile::default() };
+//! let result = elasticity::analyse(&Solid::build(&model, &profile), &profile);
+//! // Its own weight times 150 over its section: 20 mm x 1.24 g/cm³ x 9.81 x 150 = 0.036 MPa at the foot.
+//! assert!(result.converged());
+//! assert!(result.min_safety_factor().unwrap() > 100.0);
+//! ```
+
+pub mod calculix;
+pub mod element;
+pub mod mesh;
+pub mod principal;
+pub mod solve;
+
+use crate::profile::PrintProfile;
+use crate::volume::solid::Solid;
+use element::{DOFS, Hexahedron, Material};
+use foldhash::{HashMap, HashSet, HashSetExt};
+use glam::DVec3;
+use mesh::VoxelMesh;
+use solve::Displacements;
+
+/// How far from a singular edge an element's centre must be for its stress to be quoted.
+pub const QUOTED_FROM_SINGULAR_MM: f64 = 1.5;
+/// Conjugate gradients stop when the residual force is this fraction of the load.
+const TOLERANCE: f64 = 1e-8;
+const GRAVITY: f64 = 9.81;
+
+/// The solved mesh, with each element's stresses and safety factor.
+#[derive(Clone, Debug)]
+pub struct Elasticity {
+    pub mesh: VoxelMesh,
+    pub solution: Displacements,
+    /// Each element's stresses at its Gauss points, MPa, xx, yy, zz, xy, yz, zx, internal frame.
+    pub stresses: Vec<[[f64; 6]; 8]>,
+    /// Each element's lowest safety factor over its Gauss points.
+    pub safety: Vec<f64>,
+    /// Whether each element is far enough from singular edges to be quoted.
+    pub quoted: Vec<bool>,
+    /// Where conjugate gradients would have stopped, had they not converged.
+    pub max_iterations: usize,
+}
+
+impl Elasticity {
+    pub fn converged(&self) -> bool {
+        self.solution.relative_residual <= TOLERANCE
+    }
+
+    /// The lowest quoted safety factor; none when no element is quoted or nothing is loaded.
+    pub fn min_safety_factor(&self) -> Option<f64> {
+        self.weakest().map(|e| self.safety[e])
+    }
+
+    /// The quoted element with the lowest safety factor.
+    pub fn weakest(&self) -> Option<usize> {
+        (0..self.safety.len())
+            .filter(|&e| self.quoted[e] && self.safety[e].is_finite())
+            .min_by(|&a, &b| self.safety[a].total_cmp(&self.safety[b]))
+    }
+}
+
+/// The material of the profile.
+pub fn material(profile: &PrintProfile) -> Material {
+    Material { youngs_modulus_mpa: profile.youngs_modulus_mpa, poisson_ratio: profile.poisson_ratio }
+}
+
+/// Solves the solid at the finest mesh the profile's element budget allows.
+pub fn analyse(solid: &Solid, profile: &PrintProfile) -> Elasticity {
+    analyse_mesh(VoxelMesh::within(solid, profile.max_elements), profile)
+}
+
+/// Solves the given mesh of a solid built for `profile`.
+pub fn analyse_mesh(mesh: VoxelMesh, profile: &PrintProfile) -> Elasticity {
+    let hexahedron = Hexahedron::new(&material(profile));
+    let force = nodal_forces(&mesh, profile);
+    // Conjugate gradients converge in at most as many steps as unknowns; far fewer in practice.
+    let max_iterations = 3 * mesh.nodes.len() + 10;
+    let solution = solve::displacements(&mesh, &hexahedron, &force, TOLERANCE, max_iterations);
+    let stresses: Vec<[[f64; 6]; 8]> = mesh
+        .corners
+        .iter()
+        .map(|corners| {
+            let mut u = [0.0; DOFS];
+            for (c, &n) in corners.iter().enumerate() {
+                u[3 * c..3 * c + 3].copy_from_slice(&solution.at_node[n as usize].to_array());
+            }
+            hexahedron.stresses(&u, mesh.side_mm)
+        })
+        .collect();
+    let safety = stresses
+        .iter()
+        .map(|points| points.iter().map(|s| safety_factor(*s, profile)).fold(f64::INFINITY, f64::min))
+        .collect();
+    let quoted = quoted(&mesh);
+    Elasticity { mesh, solution, stresses, safety, quoted, max_iterations }
+}
+
+/// Each node's share of the weight times the drop factor of the elements around it, N, downward.
+pub fn nodal_forces(mesh: &VoxelMesh, profile: &PrintProfile) -> Vec<DVec3> {
+    let per_mm3 = body_force_n_mm3(profile);
+    let mut force = vec![DVec3::ZERO; mesh.nodes.len()];
+    for (corners, density) in mesh.corners.iter().zip(&mesh.density) {
+        let share = per_mm3 * density * mesh.side_mm.powi(3) / 8.0;
+        corners.iter().for_each(|&n| force[n as usize].y -= share);
+    }
+    force
+}
+
+/// Solid PLA's weight times the drop factor, N per mm³.
+pub fn body_force_n_mm3(profile: &PrintProfile) -> f64 {
+    profile.density_g_cm3 * 1e-6 * GRAVITY * profile.drop_factor
+}
+
+/// The safety factor of a stress state: each principal stress, tension or compression, against the
+/// strength between layers where its direction is nearer the vertical (y) and along them
+/// otherwise.
+pub fn safety_factor(stress: [f64; 6], profile: &PrintProfile) -> f64 {
+    let p = principal::principal(stress);
+    p.values
+        .iter()
+        .zip(p.directions)
+        .map(|(value, direction)| {
+            let across_layers = direction.y.abs() > std::f64::consts::FRAC_1_SQRT_2;
+            let strength =
+                if across_layers { profile.strength_between_layers_mpa } else { profile.strength_in_plane_mpa };
+            strength / value.abs()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// An edge of the grid of corners: its lower end and the axis it runs along.
+type Edge = ([u32; 3], usize);
+
+/// Whether each element's centre is at least [`QUOTED_FROM_SINGULAR_MM`] from every singular
+/// edge: a re-entrant edge (three of the four elements around it there, or two across a diagonal)
+/// or the clamped base's rim (an edge of the base with an element on one side only).
+fn quoted(mesh: &VoxelMesh) -> Vec<bool> {
+    let at: HashSet<[u32; 3]> = mesh.elements.iter().copied().collect();
+    let floor = mesh.elements.iter().map(|e| e[1]).min().unwrap_or(0);
+    let mut seen: HashSet<Edge> = HashSet::with_capacity(3 * mesh.elements.len());
+    let mut singular: Vec<Edge> = Vec::new();
+    for element in &mesh.elements {
+        for axis in 0..3 {
+            let (b, c) = ((axis + 1) % 3, (axis + 2) % 3);
+            for (db, dc) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                let mut start = *element;
+                start[b] += db;
+                start[c] += dc;
+                if !seen.insert((start, axis)) {
+                    continue;
+                }
+                // The four elements around the edge: below and above it in b and in c.
+                let around = [(1, 1), (0, 1), (0, 0), (1, 0)].map(|(ob, oc)| {
+                    let mut e = start;
+                    (start[b] >= ob && start[c] >= oc) && {
+                        e[b] -= ob;
+                        e[c] -= oc;
+                        at.contains(&e)
+                    }
+                });
+                let count = around.iter().filter(|&&x| x).count();
+                let diagonal = count == 2 && around[0] == around[2];
+                let rim = axis != 1 && start[1] == floor && count == 1;
+                if count == 3 || diagonal || rim {
+                    singular.push((start, axis));
+                }
+            }
+        }
+    }
+    // Every element whose centre is within reach of a singular edge (in element sides).
+    let index: HashMap<[u32; 3], usize> = mesh.elements.iter().enumerate().map(|(e, &at)| (at, e)).collect();
+    let reach = QUOTED_FROM_SINGULAR_MM / mesh.side_mm;
+    let span = reach.ceil() as u32 + 1;
+    let mut quoted = vec![true; mesh.elements.len()];
+    for (start, axis) in singular {
+        let edge_start = DVec3::from_array(start.map(f64::from));
+        let (lo, hi) = (start.map(|s| s.saturating_sub(span)), start.map(|s| s + span));
+        for x in lo[0]..=hi[0] {
+            for y in lo[1]..=hi[1] {
+                for z in lo[2]..=hi[2] {
+                    let Some(&e) = index.get(&[x, y, z]) else { continue };
+                    let centre = DVec3::new(f64::from(x), f64::from(y), f64::from(z)) + 0.5;
+                    // The edge's nearest point: it is one element long.
+                    let mut nearest = edge_start;
+                    nearest[axis] += (centre[axis] - edge_start[axis]).clamp(0.0, 1.0);
+                    if centre.distance(nearest) < reach {
+                        quoted[e] = false;
+                    }
+                }
+            }
+        }
+    }
+    quoted
+}
