@@ -7,8 +7,8 @@
 //! against the strength between layers where the principal direction is nearer the vertical and
 //! along them otherwise give a safety factor, and the element's is the lowest. A re-entrant edge
 //! and the rim of the clamped base are singular in elasticity (the stress there grows without end
-//! as the mesh is refined), so, as engineers quote such results, only elements whose centre is at
-//! least [`QUOTED_FROM_SINGULAR_MM`] from every such edge are quoted.
+//! as the mesh is refined), so, as engineers quote such results, only elements whose Gauss points are
+//! all at least [`QUOTED_FROM_SINGULAR_MM`] from every such edge are quoted.
 //!
 //! ```
 //! use printready_core::elasticity;
@@ -41,7 +41,7 @@ use glam::DVec3;
 use mesh::VoxelMesh;
 use solve::Displacements;
 
-/// How far from a singular edge an element's centre must be for its stress to be quoted.
+/// How far from a singular edge an element's Gauss points must be for its stress to be quoted.
 pub const QUOTED_FROM_SINGULAR_MM: f64 = 1.5;
 /// Conjugate gradients stop when the residual force is this fraction of the load.
 const TOLERANCE: f64 = 1e-8;
@@ -152,8 +152,8 @@ pub fn safety_factor(stress: [f64; 6], profile: &PrintProfile) -> f64 {
 /// An edge of the grid of corners: its lower end and the axis it runs along.
 type Edge = ([u32; 3], usize);
 
-/// Whether each element's centre is at least [`QUOTED_FROM_SINGULAR_MM`] from every singular
-/// edge: a re-entrant edge (three of the four elements around it there, or two across a diagonal)
+/// Whether each element's Gauss points are all at least [`QUOTED_FROM_SINGULAR_MM`] from every
+/// singular edge: a re-entrant edge (three of the four elements around it there, or two across a diagonal)
 /// or the clamped base's rim (an edge of the base with an element on one side only).
 fn quoted(mesh: &VoxelMesh) -> Vec<bool> {
     let at: HashSet<[u32; 3]> = mesh.elements.iter().copied().collect();
@@ -192,6 +192,8 @@ fn quoted(mesh: &VoxelMesh) -> Vec<bool> {
     let index: HashMap<[u32; 3], usize> = mesh.elements.iter().enumerate().map(|(e, &at)| (at, e)).collect();
     let reach = QUOTED_FROM_SINGULAR_MM / mesh.side_mm;
     let span = reach.ceil() as u32 + 1;
+    // A Gauss point's distance from its element's centre along each axis, in element sides.
+    const GAUSS_OFFSET: f64 = 0.5 / 1.732_050_807_568_877_2;
     let mut quoted = vec![true; mesh.elements.len()];
     for (start, axis) in singular {
         let edge_start = DVec3::from_array(start.map(f64::from));
@@ -201,10 +203,14 @@ fn quoted(mesh: &VoxelMesh) -> Vec<bool> {
                 for z in lo[2]..=hi[2] {
                     let Some(&e) = index.get(&[x, y, z]) else { continue };
                     let centre = DVec3::new(f64::from(x), f64::from(y), f64::from(z)) + 0.5;
-                    // The edge's nearest point: it is one element long.
-                    let mut nearest = edge_start;
-                    nearest[axis] += (centre[axis] - edge_start[axis]).clamp(0.0, 1.0);
-                    if centre.distance(nearest) < reach {
+                    let near = element::CORNERS.iter().any(|c| {
+                        let point = centre + DVec3::from_array(*c) * GAUSS_OFFSET;
+                        // The edge's nearest point: it is one element long.
+                        let mut nearest = edge_start;
+                        nearest[axis] += (point[axis] - edge_start[axis]).clamp(0.0, 1.0);
+                        point.distance(nearest) < reach
+                    });
+                    if near {
                         quoted[e] = false;
                     }
                 }

@@ -1,0 +1,99 @@
+//! The finite-element solve: its mesh, beam theory on a cantilever, and where stresses are quoted.
+//! (`benches/peer/calculix.py` holds it against CalculiX on the same meshes.)
+
+mod common;
+
+use common::{cuboid, load};
+use printready_core::elasticity::element::CORNERS;
+use printready_core::elasticity::{self, QUOTED_FROM_SINGULAR_MM, body_force_n_mm3, mesh::VoxelMesh};
+use printready_core::io::import::{ImportOptions, load_path};
+use printready_core::volume::solid::Solid;
+use printready_core::{Model, PrintProfile};
+use std::path::Path;
+
+fn shape(name: &str) -> Model {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/shapes").join(format!("{name}.obj"));
+    load_path(&path, &ImportOptions::default()).unwrap().model
+}
+
+/// At the model's own size, solid throughout, cells of 0.5 mm on the shapes' faces.
+fn solid_profile(model: &Model) -> PrintProfile {
+    PrintProfile { target_size_mm: model.opened_extent, infill: 1.0, solid_cell_mm: 0.5, ..PrintProfile::default() }
+}
+
+#[test]
+fn the_mesh_of_boxes_on_whole_millimetres_is_their_volume() {
+    let model = shape("cantilever");
+    let solid = Solid::build(&model, &solid_profile(&model));
+    // A 10 x 30 x 10 post and a 10 x 10 x 40 arm.
+    assert_eq!(VoxelMesh::new(&solid, 2).elements.len(), 7000);
+    assert_eq!(VoxelMesh::new(&solid, 1).elements.len(), 56_000);
+    let within = VoxelMesh::within(&solid, 10_000);
+    assert_eq!((within.side_mm, within.elements.len()), (1.0, 7000), "the finest mesh within 10,000 elements");
+}
+
+#[test]
+fn a_piece_not_joined_to_the_plate_is_left_out_of_the_mesh() {
+    let (model, profile) =
+        load(&[cuboid([0.0, 0.0, 0.0], [10.0, 10.0, 10.0]), cuboid([20.0, 5.0, 0.0], [4.0, 4.0, 4.0])]);
+    let profile = PrintProfile { solid_cell_mm: 0.5, ..profile };
+    let mesh = VoxelMesh::new(&Solid::build(&model, &profile), 2);
+    assert_eq!((mesh.elements.len(), mesh.loose_elements), (1000, 64));
+    assert_eq!(mesh.fixed.iter().filter(|&&f| f).count(), 11 * 11, "the block's base is held");
+}
+
+/// A slender cantilever: a 10 x 10 arm reaching 100 mm from the face (z = 10) of a 10 x 30 x 10
+/// post, its axis at y = 25. Under its weight times the drop factor it bends as a beam: at a Gauss
+/// point s from the root and y' above the axis, sigma_zz = M y' / I with M = w (100 - s)² / 2.
+/// Away from the root and the free end (s from 20 to 60 mm, where the shear's correction to beam
+/// theory is under half a percent) the solve agrees within 3 % at the points nearest the top and
+/// bottom faces.
+#[test]
+fn a_cantilever_arm_meets_beam_theory_away_from_its_root() {
+    let (model, profile) =
+        load(&[cuboid([0.0, 0.0, 0.0], [10.0, 30.0, 10.0]), cuboid([0.0, 20.0, 10.0], [10.0, 10.0, 100.0])]);
+    let profile = PrintProfile { infill: 1.0, solid_cell_mm: 0.5, ..profile };
+    let result = elasticity::analyse_mesh(VoxelMesh::new(&Solid::build(&model, &profile), 2), &profile);
+    assert!(result.converged(), "residual {}", result.solution.relative_residual);
+    let mesh = &result.mesh;
+    let w = body_force_n_mm3(&profile) * 100.0;
+    let inertia = 1e4 / 12.0;
+    let offset = mesh.side_mm / 2.0 / 3f64.sqrt();
+    let mut compared = 0;
+    for (e, stresses) in result.stresses.iter().enumerate() {
+        for (p, stress) in stresses.iter().enumerate() {
+            let at = mesh.centre(e) + glam::DVec3::from_array(CORNERS[p]) * offset;
+            let (s, y) = (at.z - 10.0, at.y - 25.0);
+            if !(20.0..=60.0).contains(&s) || y.abs() < 4.5 {
+                continue;
+            }
+            let beam = w * (100.0 - s).powi(2) / 2.0 * y / inertia;
+            assert!((stress[2] - beam).abs() <= 0.03 * beam.abs(), "{} MPa at {at}, beam theory {beam}", stress[2]);
+            compared += 1;
+        }
+    }
+    // 40 elements along, 10 across, top and bottom rows, four points each.
+    assert_eq!(compared, 40 * 10 * 2 * 4);
+}
+
+/// The cantilever shape's arm leaves the post's face (z = 10) flush with its top: its root's
+/// lower edge is re-entrant, its upper is not. The elements whose Gauss points come within 1.5 mm
+/// of the lower edge are not quoted (with elements of 1 mm, those whose centre is within 2 mm of
+/// it in y and z), those along the upper are, and the weakest quoted place is at the root.
+#[test]
+fn stresses_are_quoted_away_from_the_re_entrant_root() {
+    let model = shape("cantilever");
+    let profile = solid_profile(&model);
+    let result = elasticity::analyse_mesh(VoxelMesh::new(&Solid::build(&model, &profile), 2), &profile);
+    let mesh = &result.mesh;
+    let gauss = 0.5 / 3f64.sqrt();
+    for e in 0..mesh.elements.len() {
+        let c = mesh.centre(e);
+        let nearest = glam::DVec2::new((c.y - 20.0).abs() - gauss, (c.z - 10.0).abs() - gauss);
+        if c.y > 29.0 || nearest.length() < QUOTED_FROM_SINGULAR_MM {
+            assert_eq!(result.quoted[e], c.y > 29.0, "{c}");
+        }
+    }
+    let at = mesh.centre(result.weakest().unwrap());
+    assert!((at.z - 10.0).abs() < 3.0, "weakest at {at}");
+}
