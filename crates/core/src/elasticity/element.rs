@@ -52,14 +52,14 @@ impl Material {
         let (e, nu) = (self.youngs_modulus_mpa, self.poisson_ratio);
         let lambda = e * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
         let mu = e / (2.0 * (1.0 + nu));
-        let mut d = [[0.0; 6]; 6];
-        for a in 0..3 {
-            for b in 0..3 {
-                d[a][b] = if a == b { lambda + 2.0 * mu } else { lambda };
-            }
-            d[a + 3][a + 3] = mu;
-        }
-        d
+        std::array::from_fn(|a| {
+            std::array::from_fn(|b| match (a, b) {
+                (0..3, 0..3) if a == b => lambda + 2.0 * mu,
+                (0..3, 0..3) => lambda,
+                _ if a == b => mu,
+                _ => 0.0,
+            })
+        })
     }
 }
 
@@ -236,7 +236,8 @@ mod tests {
             }
         }
         // Three translations and three rotations.
-        let motions: [Box<dyn Fn([f64; 3]) -> [f64; 3]>; 6] = [
+        type Motion = Box<dyn Fn([f64; 3]) -> [f64; 3]>;
+        let motions: [Motion; 6] = [
             Box::new(|_| [1.0, 0.0, 0.0]),
             Box::new(|_| [0.0, 1.0, 0.0]),
             Box::new(|_| [0.0, 0.0, 1.0]),

@@ -1,7 +1,8 @@
 //! Strength by three-dimensional linear elasticity: the print solid as a voxel mesh of cubic
 //! elements with incompatible modes ([`element`], CalculiX's C3D8I), PLA's stiffness, each
 //! element's as-printed weight times the drop factor pulling down, the bottom of the lowest layer
-//! held by the build plate, solved by preconditioned conjugate gradients ([`solve`]).
+//! held by the build plate, solved by conjugate gradients with a multigrid preconditioner
+//! ([`solve`]).
 //!
 //! Each element's stress is taken at its eight Gauss points; at each, the principal stresses
 //! against the strength between layers where the principal direction is nearer the vertical and
@@ -43,8 +44,12 @@ use solve::Displacements;
 
 /// How far from a singular edge an element's Gauss points must be for its stress to be quoted.
 pub const QUOTED_FROM_SINGULAR_MM: f64 = 1.5;
-/// Conjugate gradients stop when the residual force is this fraction of the load.
-const TOLERANCE: f64 = 1e-8;
+/// Conjugate gradients stop when the residual force is this fraction of the load (the safety
+/// factors then agree with a converged solve to about seven figures), or after so many
+/// iterations: the multigrid cycle brings the playground shapes and the corpus's models there in
+/// 15 to 70.
+const TOLERANCE: f64 = 1e-6;
+const MAX_ITERATIONS: usize = 1000;
 const GRAVITY: f64 = 9.81;
 
 /// The solved mesh, with each element's stresses and safety factor.
@@ -58,8 +63,6 @@ pub struct Elasticity {
     pub safety: Vec<f64>,
     /// Whether each element is far enough from singular edges to be quoted.
     pub quoted: Vec<bool>,
-    /// Where conjugate gradients would have stopped, had they not converged.
-    pub max_iterations: usize,
 }
 
 impl Elasticity {
@@ -94,9 +97,7 @@ pub fn analyse(solid: &Solid, profile: &PrintProfile) -> Elasticity {
 pub fn analyse_mesh(mesh: VoxelMesh, profile: &PrintProfile) -> Elasticity {
     let hexahedron = Hexahedron::new(&material(profile));
     let force = nodal_forces(&mesh, profile);
-    // Conjugate gradients converge in at most as many steps as unknowns; far fewer in practice.
-    let max_iterations = 3 * mesh.nodes.len() + 10;
-    let solution = solve::displacements(&mesh, &hexahedron, &force, TOLERANCE, max_iterations);
+    let solution = solve::displacements(&mesh, &hexahedron, &force, TOLERANCE, MAX_ITERATIONS);
     let stresses: Vec<[[f64; 6]; 8]> = mesh
         .corners
         .iter()
@@ -113,7 +114,7 @@ pub fn analyse_mesh(mesh: VoxelMesh, profile: &PrintProfile) -> Elasticity {
         .map(|points| points.iter().map(|s| safety_factor(*s, profile)).fold(f64::INFINITY, f64::min))
         .collect();
     let quoted = quoted(&mesh);
-    Elasticity { mesh, solution, stresses, safety, quoted, max_iterations }
+    Elasticity { mesh, solution, stresses, safety, quoted }
 }
 
 /// Each node's share of the weight times the drop factor of the elements around it, N, downward.

@@ -1,11 +1,19 @@
 //! The displacements of the voxel mesh under its loads, by conjugate gradients preconditioned with
-//! each node's own 3 × 3 block of the stiffness, never assembling the matrix: every element is the
-//! same cube, so the stiffness times a vector is, at each node, the unit cube's rows for that
-//! corner times the displacements of the elements around it. Each core takes a run of nodes.
+//! one geometric multigrid V-cycle, as large voxel finite-element codes solve: never assembling
+//! the fine matrix (every element is the same cube, so the stiffness times a vector is, at each
+//! node, the unit cube's rows for that corner times the displacements of the elements around it).
+//!
+//! Each coarser level merges the elements two by two by two; its stiffness is the Galerkin
+//! product Pᵀ K P of the finer one with P the trilinear interpolation from the coarse corners,
+//! formed element by element (a fine element's corners lie in its parent's cube), so the coarse
+//! levels know exactly what the fine mesh holds, a wall of one element included. Smoothing is
+//! damped Jacobi on each node's 3 × 3 block; the coarsest level, a few hundred nodes, is solved
+//! exactly. Each core takes a run of nodes.
 
-use super::element::{DOFS, Hexahedron};
+use super::element::{CORNERS, DOFS, Hexahedron};
 use super::mesh::VoxelMesh;
 use crate::parallel;
+use foldhash::{HashMap, HashMapExt};
 use glam::{DMat3, DVec3};
 
 /// Where conjugate gradients stopped.
@@ -18,79 +26,15 @@ pub struct Displacements {
     pub relative_residual: f64,
 }
 
-/// The elements around each node, by the corner the node is of each: `around[n][c]` is the element
-/// whose corner `c` node `n` is, or `NONE`.
-struct Around(Vec<[u32; 8]>);
+type Matrix = [[f64; DOFS]; DOFS];
 
-const NONE: u32 = u32::MAX;
-
-impl Around {
-    fn new(mesh: &VoxelMesh) -> Around {
-        let mut around = vec![[NONE; 8]; mesh.nodes.len()];
-        for (e, corners) in mesh.corners.iter().enumerate() {
-            for (c, &n) in corners.iter().enumerate() {
-                around[n as usize][c] = e as u32;
-            }
-        }
-        Around(around)
-    }
-}
-
-/// The stiffness of the mesh, applied without being assembled.
-struct Stiffness<'a> {
-    mesh: &'a VoxelMesh,
-    /// The unit cube's stiffness times the element side.
-    element: [[f64; DOFS]; DOFS],
-    around: Around,
-}
-
-impl Stiffness<'_> {
-    /// `out = K x` at the free nodes, zero at the fixed.
-    fn apply(&self, x: &[DVec3], out: &mut [DVec3]) {
-        parallel::chunks(out, |start, chunk| {
-            for (offset, y) in chunk.iter_mut().enumerate() {
-                let n = start + offset;
-                *y = DVec3::ZERO;
-                if self.mesh.fixed[n] {
-                    continue;
-                }
-                for (c, &e) in self.around.0[n].iter().enumerate() {
-                    if e == NONE {
-                        continue;
-                    }
-                    let rows = &self.element[3 * c..3 * c + 3];
-                    for (m, &node) in self.mesh.corners[e as usize].iter().enumerate() {
-                        let v = x[node as usize];
-                        for (a, row) in rows.iter().enumerate() {
-                            y[a] += row[3 * m] * v.x + row[3 * m + 1] * v.y + row[3 * m + 2] * v.z;
-                        }
-                    }
-                }
-            }
-        });
-    }
-
-    /// Each free node's block of the diagonal, inverted.
-    fn block_preconditioner(&self) -> Vec<DMat3> {
-        (0..self.mesh.nodes.len())
-            .map(|n| {
-                if self.mesh.fixed[n] {
-                    return DMat3::ZERO;
-                }
-                let mut block = DMat3::ZERO;
-                for (c, &e) in self.around.0[n].iter().enumerate() {
-                    if e != NONE {
-                        let k = &self.element;
-                        block += DMat3::from_cols_array_2d(&std::array::from_fn(|col| {
-                            std::array::from_fn(|row| k[3 * c + row][3 * c + col])
-                        }));
-                    }
-                }
-                block.inverse()
-            })
-            .collect()
-    }
-}
+/// Jacobi sweeps before and after each coarse correction.
+const SWEEPS: usize = 1;
+/// Power iterations that estimate the largest eigenvalue of each level's block-Jacobi operator,
+/// which the damping is set from.
+const POWER_ITERATIONS: usize = 12;
+/// The level with at most this many nodes is solved exactly.
+const COARSEST_NODES: usize = 400;
 
 /// Solves `K u = f` for the nodes' displacements under the nodal forces `force` (N), the fixed
 /// nodes held still, until the residual is `tolerance` of the load or `max_iterations` have run.
@@ -101,37 +45,574 @@ pub fn displacements(
     tolerance: f64,
     max_iterations: usize,
 ) -> Displacements {
-    let side = mesh.side_mm;
-    let stiffness =
-        Stiffness { mesh, element: hexahedron.stiffness.map(|row| row.map(|k| k * side)), around: Around::new(mesh) };
-    let precondition = stiffness.block_preconditioner();
+    let multigrid = Multigrid::new(mesh, hexahedron.stiffness.map(|row| row.map(|k| k * mesh.side_mm)));
+    let fine = &multigrid.levels[0];
     let nodes = mesh.nodes.len();
-    let free = |n: usize| !mesh.fixed[n];
     let dot = |a: &[DVec3], b: &[DVec3]| a.iter().zip(b).map(|(a, b)| a.dot(*b)).sum::<f64>();
 
     let mut u = vec![DVec3::ZERO; nodes];
-    let mut r: Vec<DVec3> = (0..nodes).map(|n| if free(n) { force[n] } else { DVec3::ZERO }).collect();
+    let mut r: Vec<DVec3> = (0..nodes).map(|n| if mesh.fixed[n] { DVec3::ZERO } else { force[n] }).collect();
     let load = dot(&r, &r).sqrt();
-    let mut z: Vec<DVec3> = r.iter().zip(&precondition).map(|(r, m)| *m * *r).collect();
+    let mut residual = if load > 0.0 { 1.0 } else { 0.0 };
+    let mut z = multigrid.cycle(0, &r);
     let mut p = z.clone();
     let mut kp = vec![DVec3::ZERO; nodes];
     let mut rz = dot(&r, &z);
     let mut iterations = 0;
-    let mut residual = if load > 0.0 { 1.0 } else { 0.0 };
     while residual > tolerance && iterations < max_iterations {
-        stiffness.apply(&p, &mut kp);
+        fine.apply(&p, &mut kp);
         let alpha = rz / dot(&p, &kp);
         for n in 0..nodes {
             u[n] += alpha * p[n];
             r[n] -= alpha * kp[n];
-            z[n] = precondition[n] * r[n];
         }
+        iterations += 1;
+        residual = dot(&r, &r).sqrt() / load;
+        if residual <= tolerance {
+            break;
+        }
+        z = multigrid.cycle(0, &r);
         let next = dot(&r, &z);
         let beta = next / rz;
         rz = next;
         p.iter_mut().zip(&z).for_each(|(p, z)| *p = *z + beta * *p);
-        iterations += 1;
-        residual = dot(&r, &r).sqrt() / load;
     }
     Displacements { at_node: u, iterations, relative_residual: residual }
+}
+
+/// One level's element stiffnesses: a few distinct matrices, and which each element has. The
+/// mesh's elements are all the same cube, and most coarse elements are full ones, so a level has
+/// far fewer matrices than elements and they stay in the processor's cache.
+struct Stiffnesses {
+    matrices: Vec<Matrix>,
+    of_element: Vec<u32>,
+}
+
+/// A mesh of cubes at one level: its elements' places and corners, its nodes, their stiffness.
+struct Level {
+    places: Vec<[u32; 3]>,
+    corners: Vec<[u32; 8]>,
+    nodes: Vec<[u32; 3]>,
+    fixed: Vec<bool>,
+    /// `around[n][c]` is the element whose corner `c` node `n` is, or `NONE`.
+    around: Vec<[u32; 8]>,
+    stiffness: Stiffnesses,
+    /// Inside the mesh, where the eight elements around a node have the same matrix, its row of
+    /// the stiffness is 27 blocks (one for itself and each neighbour), half the work of going
+    /// through the eight elements.
+    stencils: Vec<[DMat3; 27]>,
+    /// Each node's stencil, or `NONE`, and its 27 neighbours (x fastest, from -1 to 1).
+    stencil_of: Vec<u32>,
+    neighbours: Vec<[u32; 27]>,
+    /// Each node's diagonal block, inverted (zero at a fixed node).
+    inverse_blocks: Vec<DMat3>,
+    /// The Jacobi sweeps' damping: 4 / 3 over the largest eigenvalue of D⁻¹ K, which damps the
+    /// upper two thirds of the spectrum, what the coarser levels cannot see.
+    damping: f64,
+}
+
+const NONE: u32 = u32::MAX;
+
+impl Level {
+    fn new(
+        places: Vec<[u32; 3]>,
+        corners: Vec<[u32; 8]>,
+        nodes: Vec<[u32; 3]>,
+        fixed: Vec<bool>,
+        stiffness: Stiffnesses,
+    ) -> Level {
+        let mut around = vec![[NONE; 8]; nodes.len()];
+        for (e, element) in corners.iter().enumerate() {
+            for (c, &n) in element.iter().enumerate() {
+                around[n as usize][c] = e as u32;
+            }
+        }
+        let (stencils, stencil_of, neighbours) = stencils(&around, &corners, &stiffness);
+        let mut level = Level {
+            places,
+            corners,
+            nodes,
+            fixed,
+            around,
+            stiffness,
+            stencils,
+            stencil_of,
+            neighbours,
+            inverse_blocks: Vec::new(),
+            damping: 0.0,
+        };
+        let blocks: Vec<DMat3> = (0..level.nodes.len()).map(|n| level.block(n)).collect();
+        // A coarse node that only fine fixed nodes depend on has no stiffness: it is fixed too.
+        let largest = blocks.iter().map(|b| b.x_axis.x.max(b.y_axis.y).max(b.z_axis.z)).fold(0.0, f64::max);
+        for (n, block) in blocks.iter().enumerate() {
+            if block.determinant().abs() <= 1e-12 * largest.powi(3) {
+                level.fixed[n] = true;
+            }
+        }
+        level.inverse_blocks =
+            blocks.iter().zip(&level.fixed).map(|(b, &fixed)| if fixed { DMat3::ZERO } else { b.inverse() }).collect();
+        level.damping = 4.0 / 3.0 / level.largest_eigenvalue();
+        level
+    }
+
+    /// The largest eigenvalue of D⁻¹ K, by power iteration from a rough vector.
+    fn largest_eigenvalue(&self) -> f64 {
+        let mut x: Vec<DVec3> = (0..self.nodes.len())
+            .map(|n| {
+                if self.fixed[n] {
+                    DVec3::ZERO
+                } else {
+                    DVec3::new(1.0, -0.7, 0.3) * if n % 2 == 0 { 1.0 } else { -1.0 }
+                }
+            })
+            .collect();
+        let mut kx = vec![DVec3::ZERO; x.len()];
+        let mut estimate = 1.0;
+        for _ in 0..POWER_ITERATIONS {
+            let length = x.iter().map(|v| v.length_squared()).sum::<f64>().sqrt();
+            if length == 0.0 {
+                break;
+            }
+            self.apply(&x, &mut kx);
+            for n in 0..x.len() {
+                x[n] = self.inverse_blocks[n] * kx[n] / length;
+            }
+            estimate = x.iter().map(|v| v.length_squared()).sum::<f64>().sqrt();
+        }
+        estimate
+    }
+
+    fn matrix(&self, element: usize) -> &Matrix {
+        &self.stiffness.matrices[self.stiffness.of_element[element] as usize]
+    }
+
+    /// Node `n`'s 3 × 3 block of the diagonal.
+    fn block(&self, n: usize) -> DMat3 {
+        let mut block = DMat3::ZERO;
+        for (c, &e) in self.around[n].iter().enumerate() {
+            if e != NONE {
+                let k = self.matrix(e as usize);
+                block += DMat3::from_cols_array_2d(&std::array::from_fn(|col| {
+                    std::array::from_fn(|row| k[3 * c + row][3 * c + col])
+                }));
+            }
+        }
+        block
+    }
+
+    /// `out = K x` at the free nodes, zero at the fixed.
+    fn apply(&self, x: &[DVec3], out: &mut [DVec3]) {
+        parallel::chunks(out, |start, chunk| {
+            for (offset, y) in chunk.iter_mut().enumerate() {
+                let n = start + offset;
+                *y = DVec3::ZERO;
+                if self.fixed[n] {
+                    continue;
+                }
+                if let Some(blocks) = self.stencils.get(self.stencil_of[n] as usize) {
+                    *y = blocks.iter().zip(&self.neighbours[n]).map(|(b, &m)| *b * x[m as usize]).sum();
+                    continue;
+                }
+                for (c, &e) in self.around[n].iter().enumerate() {
+                    if e == NONE {
+                        continue;
+                    }
+                    let rows = &self.matrix(e as usize)[3 * c..3 * c + 3];
+                    for (m, &node) in self.corners[e as usize].iter().enumerate() {
+                        let v = x[node as usize];
+                        for (a, row) in rows.iter().enumerate() {
+                            y[a] += row[3 * m] * v.x + row[3 * m + 1] * v.y + row[3 * m + 2] * v.z;
+                        }
+                    }
+                }
+            }
+        });
+    }
+
+    /// `SWEEPS` damped Jacobi sweeps on `K x = b` from `x` (from zero when `from_zero`, which
+    /// saves the first product).
+    fn smooth(&self, b: &[DVec3], x: &mut [DVec3], scratch: &mut [DVec3], from_zero: bool) {
+        for sweep in 0..SWEEPS {
+            if from_zero && sweep == 0 {
+                scratch.fill(DVec3::ZERO);
+            } else {
+                self.apply(x, scratch);
+            }
+            for n in 0..x.len() {
+                x[n] += self.damping * (self.inverse_blocks[n] * (b[n] - scratch[n]));
+            }
+        }
+    }
+}
+
+/// The stencils of a level's inner nodes: for each matrix that all eight elements around some
+/// node have, its 27 blocks; each node's stencil (or `NONE`); each node's neighbours.
+fn stencils(
+    around: &[[u32; 8]],
+    corners: &[[u32; 8]],
+    stiffness: &Stiffnesses,
+) -> (Vec<[DMat3; 27]>, Vec<u32>, Vec<[u32; 27]>) {
+    let offset = |c: usize| CORNERS[c].map(|x| usize::from(x > 0.0));
+    // The slot of the neighbour at corner m of the element whose corner c the node is.
+    let slot = |c: usize, m: usize| {
+        let (from, to) = (offset(c), offset(m));
+        (0..3).rev().fold(0, |s, a| 3 * s + (to[a] + 1 - from[a]))
+    };
+    let mut stencil_for: HashMap<u32, u32> = HashMap::new();
+    let mut stencils = Vec::new();
+    let mut stencil_of = vec![NONE; around.len()];
+    let mut neighbours = vec![[NONE; 27]; around.len()];
+    for (n, elements) in around.iter().enumerate() {
+        if elements.contains(&NONE) {
+            continue;
+        }
+        let id = stiffness.of_element[elements[0] as usize];
+        if elements.iter().any(|&e| stiffness.of_element[e as usize] != id) {
+            continue;
+        }
+        for (c, &e) in elements.iter().enumerate() {
+            for (m, &node) in corners[e as usize].iter().enumerate() {
+                neighbours[n][slot(c, m)] = node;
+            }
+        }
+        stencil_of[n] = *stencil_for.entry(id).or_insert_with(|| {
+            let k = &stiffness.matrices[id as usize];
+            let mut blocks = [DMat3::ZERO; 27];
+            for c in 0..8 {
+                for m in 0..8 {
+                    blocks[slot(c, m)] += DMat3::from_cols_array_2d(&std::array::from_fn(|col| {
+                        std::array::from_fn(|row| k[3 * c + row][3 * m + col])
+                    }));
+                }
+            }
+            stencils.push(blocks);
+            (stencils.len() - 1) as u32
+        });
+    }
+    (stencils, stencil_of, neighbours)
+}
+
+/// From a level to the next coarser: each fine node's value from up to eight coarse nodes.
+struct Interpolation(Vec<[(u32, f64); 8]>);
+
+/// The levels, finest first, the interpolations between them, and the coarsest level's factor.
+struct Multigrid {
+    levels: Vec<Level>,
+    interpolations: Vec<Interpolation>,
+    coarsest: DenseCholesky,
+}
+
+impl Multigrid {
+    fn new(mesh: &VoxelMesh, element: Matrix) -> Multigrid {
+        let fine = Level::new(
+            mesh.elements.clone(),
+            mesh.corners.clone(),
+            mesh.nodes.clone(),
+            mesh.fixed.clone(),
+            Stiffnesses { matrices: vec![element], of_element: vec![0; mesh.elements.len()] },
+        );
+        let mut levels = vec![fine];
+        let mut interpolations = Vec::new();
+        let weights = octant_weights();
+        loop {
+            let finer = levels.last().expect("the fine level");
+            if finer.nodes.len() <= COARSEST_NODES {
+                break;
+            }
+            let (coarse, interpolation) = coarsen(finer, &weights);
+            if coarse.nodes.len() >= finer.nodes.len() {
+                break;
+            }
+            levels.push(coarse);
+            interpolations.push(interpolation);
+        }
+        let coarsest = DenseCholesky::new(levels.last().expect("the fine level"));
+        Multigrid { levels, interpolations, coarsest }
+    }
+
+    /// One V-cycle from level `l` on the residual `b`: the correction it proposes.
+    fn cycle(&self, l: usize, b: &[DVec3]) -> Vec<DVec3> {
+        if l + 1 == self.levels.len() {
+            return self.coarsest.solve(b);
+        }
+        let level = &self.levels[l];
+        let mut x = vec![DVec3::ZERO; b.len()];
+        let mut scratch = vec![DVec3::ZERO; b.len()];
+        level.smooth(b, &mut x, &mut scratch, true);
+        level.apply(&x, &mut scratch);
+        let interpolation = &self.interpolations[l];
+        let mut coarse_b = vec![DVec3::ZERO; self.levels[l + 1].nodes.len()];
+        for (n, weights) in interpolation.0.iter().enumerate() {
+            let residual = b[n] - scratch[n];
+            for &(c, w) in weights.iter().filter(|(_, w)| *w != 0.0) {
+                coarse_b[c as usize] += w * residual;
+            }
+        }
+        let coarse = &self.levels[l + 1];
+        coarse_b.iter_mut().zip(&coarse.fixed).filter(|(_, fixed)| **fixed).for_each(|(b, _)| *b = DVec3::ZERO);
+        let correction = self.cycle(l + 1, &coarse_b);
+        for (n, weights) in interpolation.0.iter().enumerate() {
+            x[n] += weights.iter().map(|&(c, w)| w * correction[c as usize]).sum::<DVec3>();
+        }
+        level.smooth(b, &mut x, &mut scratch, false);
+        x
+    }
+}
+
+/// For a fine element in each octant of its parent (octant bits x, y, z as in the corner's
+/// place), the weight of each parent corner at each fine corner: `w[octant][fine][coarse]`.
+fn octant_weights() -> [[[f64; 8]; 8]; 8] {
+    let offset = |c: usize| CORNERS[c].map(|x| usize::from(x > 0.0));
+    std::array::from_fn(|octant| {
+        let o = [octant & 1, (octant >> 1) & 1, (octant >> 2) & 1];
+        std::array::from_fn(|fine| {
+            let at = offset(fine);
+            std::array::from_fn(|coarse| {
+                let corner = offset(coarse);
+                (0..3)
+                    .map(|a| {
+                        let t = (o[a] + at[a]) as f64 / 2.0;
+                        if corner[a] == 1 { t } else { 1.0 - t }
+                    })
+                    .product()
+            })
+        })
+    })
+}
+
+/// The next coarser level of `fine` and the interpolation to it.
+fn coarsen(fine: &Level, weights: &[[[f64; 8]; 8]; 8]) -> (Level, Interpolation) {
+    let mut parent_of: HashMap<[u32; 3], usize> = HashMap::with_capacity(fine.places.len() / 4);
+    let mut places = Vec::new();
+    let parents: Vec<usize> = fine
+        .places
+        .iter()
+        .map(|p| {
+            let parent = p.map(|x| x / 2);
+            *parent_of.entry(parent).or_insert_with(|| {
+                places.push(parent);
+                places.len() - 1
+            })
+        })
+        .collect();
+    let mut node_of: HashMap<[u32; 3], u32> = HashMap::with_capacity(2 * places.len());
+    let mut nodes = Vec::new();
+    let corners: Vec<[u32; 8]> = places
+        .iter()
+        .map(|place| {
+            CORNERS.map(|c| {
+                let at = [0, 1, 2].map(|a| place[a] + u32::from(c[a] > 0.0));
+                *node_of.entry(at).or_insert_with(|| {
+                    nodes.push(at);
+                    (nodes.len() - 1) as u32
+                })
+            })
+        })
+        .collect();
+    let octant = |p: [u32; 3]| (p[0] & 1 | (p[1] & 1) << 1 | (p[2] & 1) << 2) as usize;
+    // Each parent's stiffness is the sum over its children of Wᵀ K W, the fine fixed corners' rows
+    // and columns left out. Each product is made once for each child's matrix, octant and fixed
+    // corners, and each sum once for each set of products.
+    let mut product_of: HashMap<(u32, usize, u8), u32> = HashMap::new();
+    let mut products: Vec<Matrix> = Vec::new();
+    let mut children = vec![[NONE; 8]; places.len()];
+    for (e, place) in fine.places.iter().enumerate() {
+        let fixed_corners =
+            fine.corners[e].iter().enumerate().fold(0u8, |m, (c, &n)| m | u8::from(fine.fixed[n as usize]) << c);
+        let key = (fine.stiffness.of_element[e], octant(*place), fixed_corners);
+        let product = *product_of.entry(key).or_insert_with(|| {
+            products.push(galerkin(fine.matrix(e), &weights[key.1], fixed_corners));
+            (products.len() - 1) as u32
+        });
+        children[parents[e]][key.1] = product;
+    }
+    let mut matrix_of: HashMap<[u32; 8], u32> = HashMap::new();
+    let mut matrices: Vec<Matrix> = Vec::new();
+    let of_element = children
+        .iter()
+        .map(|present| {
+            *matrix_of.entry(*present).or_insert_with(|| {
+                let mut sum = [[0.0; DOFS]; DOFS];
+                for &p in present.iter().filter(|&&p| p != NONE) {
+                    for (row, add) in sum.iter_mut().zip(&products[p as usize]) {
+                        row.iter_mut().zip(add).for_each(|(s, a)| *s += a);
+                    }
+                }
+                matrices.push(sum);
+                (matrices.len() - 1) as u32
+            })
+        })
+        .collect();
+    let mut interpolation = vec![[(0u32, 0.0); 8]; fine.nodes.len()];
+    let mut done = vec![false; fine.nodes.len()];
+    for (e, place) in fine.places.iter().enumerate() {
+        let w = &weights[octant(*place)];
+        for (f, &n) in fine.corners[e].iter().enumerate() {
+            let n = n as usize;
+            if done[n] || fine.fixed[n] {
+                continue;
+            }
+            done[n] = true;
+            interpolation[n] = std::array::from_fn(|coarse| (corners[parents[e]][coarse], w[f][coarse]));
+        }
+    }
+    let fixed = vec![false; nodes.len()];
+    let stiffness = Stiffnesses { matrices, of_element };
+    (Level::new(places, corners, nodes, fixed, stiffness), Interpolation(interpolation))
+}
+
+/// Wᵀ K W for a child element of stiffness `k` whose corners' values come from its parent's by
+/// the weights `w[fine][coarse]`, the corners in the bit mask `fixed` held still.
+fn galerkin(k: &Matrix, w: &[[f64; 8]; 8], fixed: u8) -> Matrix {
+    let free = |corner: usize| fixed >> corner & 1 == 0;
+    let mut kw = [[0.0; DOFS]; DOFS];
+    for (r, row) in k.iter().enumerate().filter(|(r, _)| free(r / 3)) {
+        for coarse in 0..8 {
+            for a in 0..3 {
+                kw[r][3 * coarse + a] = (0..8).filter(|&f| free(f)).map(|f| row[3 * f + a] * w[f][coarse]).sum::<f64>();
+            }
+        }
+    }
+    let mut product = [[0.0; DOFS]; DOFS];
+    for coarse in 0..8 {
+        for a in 0..3 {
+            for (column, value) in product[3 * coarse + a].iter_mut().enumerate() {
+                *value = (0..8).map(|f| w[f][coarse] * kw[3 * f + a][column]).sum::<f64>();
+            }
+        }
+    }
+    product
+}
+
+/// The coarsest level's stiffness over its free degrees of freedom, assembled and factored.
+struct DenseCholesky {
+    /// Each node's first degree of freedom in the factor, or `NONE` when fixed.
+    first: Vec<u32>,
+    size: usize,
+    factor: Vec<f64>,
+}
+
+impl DenseCholesky {
+    fn new(level: &Level) -> DenseCholesky {
+        let mut first = vec![NONE; level.nodes.len()];
+        let mut size = 0;
+        for (n, f) in first.iter_mut().enumerate() {
+            if !level.fixed[n] {
+                *f = size as u32;
+                size += 3;
+            }
+        }
+        let mut a = vec![0.0; size * size];
+        for (e, corners) in level.corners.iter().enumerate() {
+            let k = level.matrix(e);
+            for (r, &row_node) in corners.iter().enumerate() {
+                for (c, &column_node) in corners.iter().enumerate() {
+                    let (i, j) = (first[row_node as usize], first[column_node as usize]);
+                    if i == NONE || j == NONE {
+                        continue;
+                    }
+                    for a_ in 0..3 {
+                        for b in 0..3 {
+                            a[(i as usize + a_) * size + j as usize + b] += k[3 * r + a_][3 * c + b];
+                        }
+                    }
+                }
+            }
+        }
+        for j in 0..size {
+            let d = (a[j * size + j] - (0..j).map(|k| a[j * size + k] * a[j * size + k]).sum::<f64>()).sqrt();
+            a[j * size + j] = d;
+            for i in j + 1..size {
+                let s = a[i * size + j] - (0..j).map(|k| a[i * size + k] * a[j * size + k]).sum::<f64>();
+                a[i * size + j] = s / d;
+            }
+        }
+        DenseCholesky { first, size, factor: a }
+    }
+
+    fn solve(&self, b: &[DVec3]) -> Vec<DVec3> {
+        let (n, l) = (self.size, &self.factor);
+        let mut y = vec![0.0; n];
+        for (node, &f) in self.first.iter().enumerate() {
+            if f != NONE {
+                y[f as usize..f as usize + 3].copy_from_slice(&b[node].to_array());
+            }
+        }
+        for i in 0..n {
+            y[i] = (y[i] - (0..i).map(|k| l[i * n + k] * y[k]).sum::<f64>()) / l[i * n + i];
+        }
+        for i in (0..n).rev() {
+            y[i] = (y[i] - (i + 1..n).map(|k| l[k * n + i] * y[k]).sum::<f64>()) / l[i * n + i];
+        }
+        self.first
+            .iter()
+            .map(|&f| if f == NONE { DVec3::ZERO } else { DVec3::from_slice(&y[f as usize..f as usize + 3]) })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::elasticity::element::Material;
+
+    /// A mesh of `n` × `n` × `n` elements, its base held.
+    fn block(n: u32) -> VoxelMesh {
+        let mut node_of = HashMap::new();
+        let mut nodes = Vec::new();
+        let mut elements = Vec::new();
+        let mut corners = Vec::new();
+        for z in 0..n {
+            for y in 0..n {
+                for x in 0..n {
+                    elements.push([x, y, z]);
+                    corners.push(CORNERS.map(|c| {
+                        let at = [x + u32::from(c[0] > 0.0), y + u32::from(c[1] > 0.0), z + u32::from(c[2] > 0.0)];
+                        *node_of.entry(at).or_insert_with(|| {
+                            nodes.push(at);
+                            (nodes.len() - 1) as u32
+                        })
+                    }));
+                }
+            }
+        }
+        let fixed = nodes.iter().map(|p: &[u32; 3]| p[1] == 0).collect();
+        let density = vec![1.0; elements.len()];
+        VoxelMesh {
+            cells_per_side: 1,
+            side_mm: 1.0,
+            origin: DVec3::ZERO,
+            elements,
+            corners,
+            nodes,
+            density,
+            fixed,
+            loose_elements: 0,
+        }
+    }
+
+    #[test]
+    fn the_coarse_stiffness_is_the_galerkin_product() {
+        let mesh = block(8);
+        let k = Hexahedron::new(&Material { youngs_modulus_mpa: 1.0, poisson_ratio: 0.3 }).stiffness;
+        let multigrid = Multigrid::new(&mesh, k);
+        let (fine, coarse, p) = (&multigrid.levels[0], &multigrid.levels[1], &multigrid.interpolations[0]);
+        let v: Vec<DVec3> = (0..coarse.nodes.len())
+            .map(|n| if coarse.fixed[n] { DVec3::ZERO } else { DVec3::new(n as f64 % 7.0, (n * n) as f64 % 5.0, 1.0) })
+            .collect();
+        let fine_v: Vec<DVec3> = p.0.iter().map(|w| w.iter().map(|&(c, w)| w * v[c as usize]).sum::<DVec3>()).collect();
+        let mut kv = vec![DVec3::ZERO; fine.nodes.len()];
+        fine.apply(&fine_v, &mut kv);
+        let mut galerkin = vec![DVec3::ZERO; coarse.nodes.len()];
+        for (n, w) in p.0.iter().enumerate() {
+            for &(c, w) in w {
+                galerkin[c as usize] += w * kv[n];
+            }
+        }
+        let mut direct = vec![DVec3::ZERO; coarse.nodes.len()];
+        coarse.apply(&v, &mut direct);
+        for n in 0..coarse.nodes.len() {
+            assert!(galerkin[n].abs_diff_eq(direct[n], 1e-9), "node {n}: {} against {}", galerkin[n], direct[n]);
+        }
+    }
 }
