@@ -145,6 +145,7 @@ fn check_timings_gives_each_stage_and_the_peak_memory_on_stderr_and_leaves_the_r
         "thickness",
         "sections",
         "section loads",
+        "finite elements",
         "thesis baseline",
         "suggestions",
     ] {

@@ -80,6 +80,7 @@ too_thin_near =
        *[other] { $places } places are too thin to print, the thinnest { $thinnest_mm } mm, near { $place }.
     }
 breaks_at = It would break in a drop at { $axis } = { $offset_mm } mm, near { $place }: it holds only { $percent }% of the force.
+breaks_near = It would break in a drop near { $place }: it holds only { $percent }% of the force.
 
 seems_pieces =
     { $pieces ->

@@ -79,6 +79,7 @@ too_thin_near =
        *[other] { $places } plekken zijn te dun om te printen, de dunste { $thinnest_mm } mm, bij { $place }.
     }
 breaks_at = Het breekt bij een val op { $axis } = { $offset_mm } mm, bij { $place }: het houdt maar { $percent }% van de kracht.
+breaks_near = Het breekt bij een val bij { $place }: het houdt maar { $percent }% van de kracht.
 
 seems_pieces =
     { $pieces ->

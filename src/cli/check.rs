@@ -108,8 +108,8 @@ fn models_to_check(given: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
 
 /// The stages of a check, in the order they run; the thesis's baseline and the thickness run
 /// beside the solid and the analyses of it, the print density beside connectedness, balance
-/// beside the sections.
-const STAGES: [&str; 11] = [
+/// beside the sections, the finite elements after them.
+const STAGES: [&str; 12] = [
     "read",
     "weld and clean",
     "solid",
@@ -119,6 +119,7 @@ const STAGES: [&str; 11] = [
     "thickness",
     "sections",
     "section loads",
+    "finite elements",
     "thesis baseline",
     "suggestions",
 ];

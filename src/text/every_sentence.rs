@@ -224,7 +224,7 @@ fn analysis_sentences(texts: &[Texts]) -> Vec<Vec<String>> {
         let fixes = suggestions::suggest(model, c, b, s, &profile);
         let mut strong = s.clone();
         strong.thin_regions.clear();
-        strong.min_safety_factor = None;
+        strong.deciding = None;
         for (t, said) in texts.iter().zip(&mut said) {
             for medium in [Medium::Coloured, Medium::Plain] {
                 said.extend([

@@ -5,7 +5,7 @@ use super::lang::{Texts, Value, figure};
 use bevy::math::DVec3;
 use printready_core::analysis::balance::Balance;
 use printready_core::analysis::connectedness::{Connectedness, Group, WeakJointKind};
-use printready_core::analysis::strength::Strength;
+use printready_core::analysis::strength::{Deciding, Strength};
 use printready_core::edit::corrections::Correction;
 use printready_core::edit::suggestions::{Aim, Suggestion};
 use printready_core::{Model, PrintProfile};
@@ -105,10 +105,11 @@ pub fn strength(t: &Texts, s: &Strength, medium: Medium) -> String {
             _ => t.fill("too_thin", &said),
         });
     }
-    if let Some(f) = s.min_safety_factor.filter(|f| *f < 1.0) {
-        let percent = ("percent", figure(f * 100.0, 0));
-        problems.push(match (medium, s.weakest_sections.first()) {
-            (Medium::Plain, Some(weak)) => t.fill(
+    let deciding = s.deciding.as_ref();
+    if let Some(d) = deciding.filter(|d| d.safety_factor() < 1.0) {
+        let percent = ("percent", figure(d.safety_factor() * 100.0, 0));
+        problems.push(match (medium, d) {
+            (Medium::Plain, Deciding::Sections(weak)) => t.fill(
                 "breaks_at",
                 &[
                     ("axis", weak.axis.into()),
@@ -117,12 +118,15 @@ pub fn strength(t: &Texts, s: &Strength, medium: Medium) -> String {
                     percent,
                 ],
             ),
+            (Medium::Plain, Deciding::FiniteElements(place)) => {
+                t.fill("breaks_near", &[("place", point(t, place.position_mm)), percent])
+            }
             _ => t.fill("breaks", &[percent]),
         });
     }
-    match (problems.is_empty(), s.min_safety_factor) {
+    match (problems.is_empty(), deciding) {
         (false, _) => problems.join(" "),
-        (true, Some(f)) => t.fill("strong", &[("factor", one_decimal(f))]),
+        (true, Some(d)) => t.fill("strong", &[("factor", one_decimal(d.safety_factor()))]),
         (true, None) => t.get("strong_nothing_hangs"),
     }
 }
@@ -250,7 +254,7 @@ mod tests {
         let mut strong =
             printready_core::analysis::strength::analyse(&model, &Solid::build(&model, &profile), &profile);
         strong.thin_regions.clear();
-        strong.min_safety_factor = None;
+        strong.deciding = None;
         let said = |language| strength(&Texts::of(language), &strong, Medium::Coloured);
         assert_eq!(said(Language::Nl), "Het is stevig: geen deel hangt aan een ander.");
         assert_eq!(said(Language::En), "It is strong: no part of it hangs on another.");

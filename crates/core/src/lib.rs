@@ -1,8 +1,9 @@
 //! Pure geometry for printready: the model, its file formats, the print profile and the report.
 //!
 //! Laid out by kind: `mesh` (the model, axes, welding, topology), `spatial` (BVH, contacts,
-//! union-find), `volume` (the solid, sections, thickness, the union), `analysis` (connectedness,
-//! balance, strength and the thesis's baseline), `edit` (corrections, suggestions) and `io`
+//! union-find), `volume` (the solid, sections, thickness, the union), `elasticity` (the
+//! finite-element solve), `analysis` (connectedness, balance, strength and the thesis's baseline),
+//! `edit` (corrections, suggestions) and `io`
 //! (import, export, the class's model library). The analyses return figures; the words and
 //! colours for them are the app's. This crate never depends on Bevy, so it builds and tests in
 //! seconds.

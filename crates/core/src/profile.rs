@@ -83,7 +83,7 @@ impl Default for PrintProfile {
             max_solid_cells: 16_000_000,
             youngs_modulus_mpa: 3500.0,
             poisson_ratio: 0.35,
-            max_elements: 40_000,
+            max_elements: 10_000,
             models_dir: None,
         }
     }

@@ -92,7 +92,7 @@ impl ModelReport {
                 let model = &loaded.model;
                 // What needs no solid is measured while the solid is built and analysed; the
                 // strength analysis's parts time themselves.
-                let ((facts, surface), (connectedness, balance, loads)) = parallel::join(
+                let ((facts, surface), (connectedness, balance, loads, elasticity)) = parallel::join(
                     || (ModelFacts::new(model, profile), strength::SurfaceMeasures::measure(model, profile)),
                     || {
                         let solid = stage("solid", || Solid::build(model, profile));
@@ -106,10 +106,10 @@ impl ModelReport {
                             || stage("balance", || balance::analyse(model, &solid, profile)),
                             || strength::section_loads(model, &solid, profile),
                         );
-                        (connectedness, balance, loads)
+                        (connectedness, balance, loads, strength::finite_elements(&solid, profile))
                     },
                 );
-                let strength = strength::from_parts(model, profile, surface, loads);
+                let strength = strength::from_parts(model, profile, surface, loads, elasticity);
                 ModelReport {
                     file: file.to_owned(),
                     model: Some(facts),

@@ -7,6 +7,7 @@ mod common;
 
 use common::corpus_dir;
 use printready_core::PrintProfile;
+use printready_core::analysis::strength::MESHED_ENOUGH;
 use printready_core::io::import::{ImportOptions, load_path, read_raw_path};
 use printready_core::mesh::axes::UpAxis;
 use printready_core::mesh::topology::Topology;
@@ -103,7 +104,8 @@ fn every_corpus_model_matches_trimesh() {
 }
 
 /// Strength on every corpus model: it finishes, every figure is finite, every thin region is
-/// under the minimum feature, and the weakest sections come weakest first.
+/// under the minimum feature, the weakest sections and places come weakest first, and the verdict
+/// is the deciding safety factor's.
 #[test]
 fn every_corpus_model_gets_a_sound_strength_report() {
     let Some(dir) = corpus_dir() else { return };
@@ -122,6 +124,23 @@ fn every_corpus_model_gets_a_sound_strength_report() {
         assert!(factors.windows(2).all(|w| w[0] <= w[1]), "{name}: {factors:?}");
         assert_eq!(report.min_safety_factor, factors.first().copied(), "{name}");
         assert!(report.thesis.max_weakness.is_finite(), "{name}");
-        assert_eq!(report.approved, report.thin_regions.is_empty() && factors.first().is_none_or(|&f| f >= 1.0));
+        // Where the solve converged on a mesh that holds the solid, the verdict goes by it or by a
+        // weaker section too narrow for its mesh; elsewhere by the sections.
+        let deciding = report.deciding.as_ref().map(|d| d.safety_factor());
+        match report.finite_elements.as_ref() {
+            Some(fe) => {
+                let places: Vec<f64> = fe.weakest_places.iter().map(|p| p.safety_factor).collect();
+                assert!(places.iter().all(|f| f.is_finite() && *f > 0.0), "{name}: {places:?}");
+                assert!(places.windows(2).all(|w| w[0] <= w[1]), "{name}: {places:?}");
+                assert_eq!(fe.min_safety_factor, places.first().copied(), "{name}");
+                if fe.converged && fe.solid_meshed >= MESHED_ENOUGH {
+                    assert!(deciding.is_none_or(|d| places.first().is_none_or(|&f| d <= f)), "{name}: {deciding:?}");
+                } else {
+                    assert_eq!(deciding, report.min_safety_factor, "{name}: the sections decide");
+                }
+            }
+            None => assert_eq!(deciding, report.min_safety_factor, "{name}: the sections decide"),
+        }
+        assert_eq!(report.approved, report.thin_regions.is_empty() && deciding.is_none_or(|f| f >= 1.0), "{name}");
     }
 }

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{cuboid, load};
+use common::{corpus_dir, cuboid, load};
 use printready_core::elasticity::element::CORNERS;
 use printready_core::elasticity::{self, QUOTED_FROM_SINGULAR_MM, body_force_n_mm3, mesh::VoxelMesh};
 use printready_core::io::import::{ImportOptions, load_path};
@@ -96,4 +96,19 @@ fn stresses_are_quoted_away_from_the_re_entrant_root() {
     }
     let at = mesh.centre(result.weakest().unwrap());
     assert!((at.z - 10.0).abs() < 3.0, "weakest at {at}");
+}
+
+/// The bunny at the default profile: its coarsest multigrid level has a vanishing pivot, which
+/// once made the whole solve not a number.
+#[test]
+fn the_bunny_is_solved_at_every_budget() {
+    let Some(corpus) = corpus_dir() else { return };
+    let path = corpus.join("alecjacobson__common-3d-test-models/data/stanford-bunny.obj");
+    let model = load_path(&path, &ImportOptions::default()).unwrap().model;
+    for max_elements in [5_000, 40_000] {
+        let profile = PrintProfile { max_elements, ..PrintProfile::default() };
+        let result = elasticity::analyse(&Solid::build(&model, &profile), &profile).unwrap();
+        assert!(result.converged(), "{max_elements}: residual {}", result.solution.relative_residual);
+        assert!(result.min_safety_factor().is_some_and(f64::is_finite), "{max_elements}");
+    }
 }

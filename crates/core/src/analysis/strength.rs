@@ -16,6 +16,7 @@
 //! The verdict: no thin region, and a safety factor of at least 1 everywhere.
 
 use crate::analysis::thesis_weakness::{self, ThesisWeakness};
+use crate::elasticity::{self, Elasticity};
 use crate::mesh::model::Model;
 use crate::numbers::{round_point, round_significant, round_to};
 use crate::parallel;
@@ -43,6 +44,10 @@ pub struct Strength {
     pub min_safety_factor: Option<f64>,
     /// Weakest first, each a different place.
     pub weakest_sections: Vec<WeakSection>,
+    /// The finite-element solve; none where the solid has no element on the plate.
+    pub finite_elements: Option<FiniteElements>,
+    /// What the verdict goes by; none where nothing is loaded.
+    pub deciding: Option<Deciding>,
     pub drop_factor: f64,
     /// Every region that carries a load, internal frame: for the app's colours and section viewer.
     #[serde(skip)]
@@ -69,6 +74,66 @@ pub struct WeakSection {
     /// The hanging piece's weight times the drop factor.
     pub load_n: f64,
 }
+
+/// The finite-element solve's result in the report ([`crate::elasticity`]).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FiniteElements {
+    pub element_mm: f64,
+    pub elements: usize,
+    /// Left out: nothing joins them to the plate.
+    pub loose_elements: usize,
+    /// The share of the solid the elements hold (walls thinner than half an element are lost);
+    /// under [`MESHED_ENOUGH`] the solve does not judge.
+    pub solid_meshed: f64,
+    pub iterations: usize,
+    /// The residual fell to the solve's tolerance; where it did not, the verdict is the sections'.
+    pub converged: bool,
+    /// Stresses are quoted at Gauss points at least this far from re-entrant edges and the
+    /// clamped base's rim, where elasticity's stress has no finite value.
+    pub quoted_from_singular_mm: f64,
+    /// Over the quoted elements; none where nothing is loaded.
+    pub min_safety_factor: Option<f64>,
+    /// Weakest first, each at least [`PLACES_APART_MM`] from the others.
+    pub weakest_places: Vec<WeakPlace>,
+}
+
+/// An element near breaking, the file's axes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WeakPlace {
+    /// The element's centre.
+    pub position_mm: [f64; 3],
+    pub safety_factor: f64,
+    /// The principal stress it is nearest breaking by, tension positive.
+    pub stress_mpa: f64,
+    /// Against the strength between layers (the stress's direction nearer the vertical).
+    pub across_layers: bool,
+}
+
+/// The weakest place the verdict goes by. The solve judges what its mesh resolves; a section
+/// narrower than two elements across (a neck, a thin spike) the solve cannot see, so the sections
+/// judge those, and everything where the solve did not run, did not converge or holds less than
+/// [`MESHED_ENOUGH`] of the solid.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "by", rename_all = "snake_case")]
+pub enum Deciding {
+    FiniteElements(WeakPlace),
+    Sections(WeakSection),
+}
+
+impl Deciding {
+    pub fn safety_factor(&self) -> f64 {
+        match self {
+            Deciding::FiniteElements(p) => p.safety_factor,
+            Deciding::Sections(s) => s.safety_factor,
+        }
+    }
+}
+
+/// The share of the solid a mesh must hold for the solve to judge the print.
+pub const MESHED_ENOUGH: f64 = 0.9;
+
+/// How far apart the weakest places the report lists are.
+pub const PLACES_APART_MM: f64 = 10.0;
 
 /// One region of a cut with the load it carries, millimetres, internal frame.
 #[derive(Clone, Debug, PartialEq)]
@@ -142,19 +207,37 @@ impl SurfaceMeasures {
     }
 }
 
-/// Runs the strength analysis: the surface's measures and the sections' loads at once.
+/// Runs the strength analysis: the surface's measures and the sections' loads at once, then the
+/// finite-element solve.
 pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
     let (surface, loads) =
         parallel::join(|| SurfaceMeasures::measure(model, profile), || section_loads(model, solid, profile));
-    from_parts(model, profile, surface, loads)
+    let elasticity = finite_elements(solid, profile);
+    from_parts(model, profile, surface, loads, elasticity)
 }
 
-/// The strength report from the surface's measures and the loads of `section_loads`.
+/// The fast first look: the surface's measures and the sections' loads, no finite elements (the
+/// suggestions try their fixes with it).
+pub fn first_look(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
+    let (surface, loads) =
+        parallel::join(|| SurfaceMeasures::measure(model, profile), || section_loads(model, solid, profile));
+    from_parts(model, profile, surface, loads, None)
+}
+
+/// The finite-element solve of the solid within the profile's element budget; none where no
+/// element rests on the plate.
+pub fn finite_elements(solid: &Solid, profile: &PrintProfile) -> Option<Elasticity> {
+    timing::stage("finite elements", || elasticity::analyse(solid, profile))
+}
+
+/// The strength report from the surface's measures, the loads of `section_loads` and the
+/// finite-element solve where it ran.
 pub fn from_parts(
     model: &Model,
     profile: &PrintProfile,
     SurfaceMeasures { thesis, field }: SurfaceMeasures,
     mut loads: Vec<SectionLoad>,
+    elasticity: Option<Elasticity>,
 ) -> Strength {
     loads.sort_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor));
 
@@ -176,15 +259,71 @@ pub fn from_parts(
     }
     let weakest_sections = weakest.iter().map(|l| weak_section(l, model)).collect();
     let min_safety_factor = loads.first().map(|l| round_significant(l.safety_factor));
+    let finite_elements = elasticity.as_ref().map(|e| finite_elements_report(e, model, profile));
+    let deciding = deciding(&loads, elasticity.as_ref(), finite_elements.as_ref(), model);
     Strength {
-        approved: thin_regions.is_empty() && min_safety_factor.is_none_or(|f| f >= 1.0),
+        approved: thin_regions.is_empty() && deciding.as_ref().is_none_or(|d| d.safety_factor() >= 1.0),
         thesis,
         min_thickness_mm: field.min_thickness_mm().map(|t| round_to(t, 1e-3)),
         thin_regions,
         min_safety_factor,
         weakest_sections,
+        finite_elements,
+        deciding,
         drop_factor: profile.drop_factor,
         loads,
+    }
+}
+
+/// The weakest of the solve's weakest place and the sections it cannot resolve (all of them
+/// where it did not run or converge); `loads` weakest first.
+fn deciding(
+    loads: &[SectionLoad],
+    elasticity: Option<&Elasticity>,
+    report: Option<&FiniteElements>,
+    model: &Model,
+) -> Option<Deciding> {
+    // A solve that quotes no element (everything within reach of a singular edge), or whose
+    // elements miss much of the solid (walls thinner than they are), judges nothing.
+    let solved = elasticity.filter(|e| e.converged() && e.weakest().is_some() && e.mesh.cells_kept >= MESHED_ENOUGH);
+    // Two elements across a square region.
+    let resolved_mm2 = solved.map_or(f64::INFINITY, |e| (2.0 * e.mesh.side_mm).powi(2));
+    let section = loads.iter().find(|l| l.area_mm2 < resolved_mm2);
+    let place = solved.and(report).and_then(|r| r.weakest_places.first());
+    match (section, place) {
+        (Some(section), Some(place)) if section.safety_factor >= place.safety_factor => {
+            Some(Deciding::FiniteElements(place.clone()))
+        }
+        (Some(section), _) => Some(Deciding::Sections(weak_section(section, model))),
+        (None, Some(place)) => Some(Deciding::FiniteElements(place.clone())),
+        (None, None) => None,
+    }
+}
+
+fn finite_elements_report(result: &Elasticity, model: &Model, profile: &PrintProfile) -> FiniteElements {
+    let weakest_places = result
+        .weakest_places(REPORTED_SECTIONS, PLACES_APART_MM)
+        .into_iter()
+        .map(|e| {
+            let governing = result.governing(e, profile);
+            WeakPlace {
+                position_mm: round_point(model.up.to_file(result.mesh.centre(e)).to_array()),
+                safety_factor: round_significant(governing.safety_factor),
+                stress_mpa: round_significant(governing.stress_mpa),
+                across_layers: governing.across_layers,
+            }
+        })
+        .collect();
+    FiniteElements {
+        element_mm: round_to(result.mesh.side_mm, 1e-6),
+        elements: result.mesh.elements.len(),
+        loose_elements: result.mesh.loose_elements,
+        solid_meshed: round_to(result.mesh.cells_kept, 1e-3),
+        iterations: result.solution.iterations,
+        converged: result.converged(),
+        quoted_from_singular_mm: elasticity::QUOTED_FROM_SINGULAR_MM,
+        min_safety_factor: result.min_safety_factor().map(round_significant),
+        weakest_places,
     }
 }
 

@@ -200,7 +200,8 @@ fn reinforcement(model: &Model, strength: &Strength, profile: &PrintProfile) -> 
         let correction = Correction::AddStrut { from: end(from), to: end(to), radius: radius_mm / scale };
         let mut trial = model.clone();
         if History::default().apply(&mut trial, correction.clone()).is_ok() {
-            let result = strength::analyse(&trial, &Solid::build(&trial, profile), profile);
+            // The sections judge the trials: a solve each would take seconds.
+            let result = strength::first_look(&trial, &Solid::build(&trial, profile), profile);
             let factor = result.min_safety_factor.unwrap_or(f64::INFINITY);
             if best.as_ref().is_none_or(|(f, _)| factor > *f) {
                 let reason = format!(

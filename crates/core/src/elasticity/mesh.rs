@@ -29,13 +29,16 @@ pub struct VoxelMesh {
     pub fixed: Vec<bool>,
     /// Elements left out because nothing joins them to the plate.
     pub loose_elements: usize,
+    /// The share of the solid's filled cells inside the elements kept: walls thinner than half an
+    /// element are lost, and the mesh then does not stand for the print.
+    pub cells_kept: f64,
 }
 
 impl VoxelMesh {
     /// The mesh of `solid` with elements `cells_per_side` cells a side.
     pub fn new(solid: &Solid, cells_per_side: usize) -> VoxelMesh {
         let k = cells_per_side.max(1);
-        let (blocks, density) = blocks(solid, k);
+        let (blocks, density, filled) = blocks(solid, k);
         let element_of: HashMap<[u32; 3], usize> = blocks.iter().enumerate().map(|(e, &b)| (b, e)).collect();
         // Face neighbours join; the pieces that reach the lowest layer stay.
         let mut pieces = UnionFind::new(blocks.len());
@@ -66,7 +69,9 @@ impl VoxelMesh {
             density: Vec::new(),
             fixed: Vec::new(),
             loose_elements: 0,
+            cells_kept: 0.0,
         };
+        let mut kept = 0;
         let mut node_of: HashMap<[u32; 3], u32> = HashMap::with_capacity(2 * blocks.len());
         for (e, b) in blocks.iter().enumerate() {
             if !held[pieces.find(e)] {
@@ -86,10 +91,12 @@ impl VoxelMesh {
                 // corners 0, 1, 4 and 5.
                 [0, 1, 4, 5].iter().for_each(|&c| mesh.fixed[corners[c] as usize] = true);
             }
+            kept += filled[e];
             mesh.elements.push(*b);
             mesh.corners.push(corners);
             mesh.density.push(density[e]);
         }
+        mesh.cells_kept = kept as f64 / solid.filled_cells().max(1) as f64;
         mesh
     }
 
@@ -119,8 +126,8 @@ impl VoxelMesh {
 }
 
 /// The blocks of `k` × `k` × `k` cells at least half filled, with the mean print density of their
-/// cells (an empty cell weighs nothing), in grid order.
-fn blocks(solid: &Solid, k: usize) -> (Vec<[u32; 3]>, Vec<f64>) {
+/// cells (an empty cell weighs nothing) and how many are filled, in grid order.
+fn blocks(solid: &Solid, k: usize) -> (Vec<[u32; 3]>, Vec<f64>, Vec<usize>) {
     let runs = solid.runs();
     let density = solid.print_density();
     // Blocks start after the grid's empty margin, at the model's lowest corner, so that its faces
@@ -130,7 +137,7 @@ fn blocks(solid: &Solid, k: usize) -> (Vec<[u32; 3]>, Vec<f64>) {
     // One layer of blocks at a time: the rows come by z, then y, and the densities in their order.
     let mut count = vec![0u32; bx * by];
     let mut mass = vec![0.0; bx * by];
-    let (mut found, mut weights) = (Vec::new(), Vec::new());
+    let (mut found, mut weights, mut filled) = (Vec::new(), Vec::new(), Vec::new());
     let (mut layer, mut cell) = (0, 0);
     let block = |at: usize| (at - 1) / k;
     let mut flush = |layer: usize, count: &mut [u32], mass: &mut [f64]| {
@@ -138,6 +145,7 @@ fn blocks(solid: &Solid, k: usize) -> (Vec<[u32; 3]>, Vec<f64>) {
             if 2 * *c as usize >= k * k * k {
                 found.push([(n % bx) as u32, (n / bx) as u32, layer as u32]);
                 weights.push(mass[n] / (k * k * k) as f64);
+                filled.push(*c as usize);
             }
             *c = 0;
             mass[n] = 0.0;
@@ -161,5 +169,5 @@ fn blocks(solid: &Solid, k: usize) -> (Vec<[u32; 3]>, Vec<f64>) {
         }
     }
     flush(layer, &mut count, &mut mass);
-    (found, weights)
+    (found, weights, filled)
 }

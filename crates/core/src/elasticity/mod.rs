@@ -22,7 +22,7 @@
 //!            f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
 //! let model = load_bytes(obj.as_bytes(), "post.obj", &ImportOptions::default()).unwrap().model;
 //! let profile = PrintProfile { target_size_mm: 20.0, infill: 1.0, solid_cell_mm: 0.5, ..PrintProfile::default() };
-//! let result = elasticity::analyse(&Solid::build(&model, &profile), &profile);
+//! let result = elasticity::analyse(&Solid::build(&model, &profile), &profile).unwrap();
 //! // Its own weight times 150 over its section: 20 mm x 1.24 g/cm³ x 9.81 x 150 = 0.036 MPa at the foot.
 //! assert!(result.converged());
 //! assert!(result.min_safety_factor().unwrap() > 100.0);
@@ -46,10 +46,11 @@ use solve::Displacements;
 pub const QUOTED_FROM_SINGULAR_MM: f64 = 1.5;
 /// Conjugate gradients stop when the residual force is this fraction of the load (the safety
 /// factors then agree with a converged solve to about seven figures), or after so many
-/// iterations: the multigrid cycle brings the playground shapes and the corpus's models there in
-/// 15 to 70.
+/// iterations: the multigrid cycle brings the playground shapes there in 15 to 35, most of the
+/// corpus's models in under 100, thin shells (a tube, a round tray) in several hundred, where the
+/// solve gives up and the sections decide.
 const TOLERANCE: f64 = 1e-6;
-const MAX_ITERATIONS: usize = 1000;
+const MAX_ITERATIONS: usize = 400;
 const GRAVITY: f64 = 9.81;
 
 /// The solved mesh, with each element's stresses and safety factor.
@@ -77,9 +78,34 @@ impl Elasticity {
 
     /// The quoted element with the lowest safety factor.
     pub fn weakest(&self) -> Option<usize> {
-        (0..self.safety.len())
-            .filter(|&e| self.quoted[e] && self.safety[e].is_finite())
-            .min_by(|&a, &b| self.safety[a].total_cmp(&self.safety[b]))
+        self.weakest_places(1, 0.0).first().copied()
+    }
+
+    /// Up to `count` quoted elements, weakest first, each at least `apart_mm` from those before.
+    pub fn weakest_places(&self, count: usize, apart_mm: f64) -> Vec<usize> {
+        let mut order: Vec<usize> =
+            (0..self.safety.len()).filter(|&e| self.quoted[e] && self.safety[e].is_finite()).collect();
+        order.sort_by(|&a, &b| self.safety[a].total_cmp(&self.safety[b]));
+        let mut places: Vec<usize> = Vec::new();
+        for e in order {
+            if places.len() == count {
+                break;
+            }
+            let centre = self.mesh.centre(e);
+            if places.iter().all(|&p| self.mesh.centre(p).distance(centre) >= apart_mm) {
+                places.push(e);
+            }
+        }
+        places
+    }
+
+    /// The principal stress that element `e` is nearest breaking by, over its Gauss points.
+    pub fn governing(&self, e: usize, profile: &PrintProfile) -> Governing {
+        self.stresses[e]
+            .iter()
+            .map(|s| governing(*s, profile))
+            .min_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor))
+            .expect("eight Gauss points")
     }
 }
 
@@ -88,9 +114,11 @@ pub fn material(profile: &PrintProfile) -> Material {
     Material { youngs_modulus_mpa: profile.youngs_modulus_mpa, poisson_ratio: profile.poisson_ratio }
 }
 
-/// Solves the solid at the finest mesh the profile's element budget allows.
-pub fn analyse(solid: &Solid, profile: &PrintProfile) -> Elasticity {
-    analyse_mesh(VoxelMesh::within(solid, profile.max_elements), profile)
+/// Solves the solid at the finest mesh the profile's element budget allows; none where no
+/// element rests on the plate.
+pub fn analyse(solid: &Solid, profile: &PrintProfile) -> Option<Elasticity> {
+    let mesh = VoxelMesh::within(solid, profile.max_elements);
+    (!mesh.elements.is_empty()).then(|| analyse_mesh(mesh, profile))
 }
 
 /// Solves the given mesh of a solid built for `profile`.
@@ -137,17 +165,33 @@ pub fn body_force_n_mm3(profile: &PrintProfile) -> f64 {
 /// strength between layers where its direction is nearer the vertical (y) and along them
 /// otherwise.
 pub fn safety_factor(stress: [f64; 6], profile: &PrintProfile) -> f64 {
+    governing(stress, profile).safety_factor
+}
+
+/// The principal stress that a stress state is nearest breaking by.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Governing {
+    pub safety_factor: f64,
+    /// MPa, tension positive.
+    pub stress_mpa: f64,
+    /// Against the strength between layers (its direction nearer the vertical).
+    pub across_layers: bool,
+}
+
+/// The principal stress of `stress` with the lowest safety factor, and that factor.
+pub fn governing(stress: [f64; 6], profile: &PrintProfile) -> Governing {
     let p = principal::principal(stress);
     p.values
         .iter()
         .zip(p.directions)
-        .map(|(value, direction)| {
+        .map(|(&value, direction)| {
             let across_layers = direction.y.abs() > std::f64::consts::FRAC_1_SQRT_2;
             let strength =
                 if across_layers { profile.strength_between_layers_mpa } else { profile.strength_in_plane_mpa };
-            strength / value.abs()
+            Governing { safety_factor: strength / value.abs(), stress_mpa: value, across_layers }
         })
-        .fold(f64::INFINITY, f64::min)
+        .min_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor))
+        .expect("three principal stresses")
 }
 
 /// An edge of the grid of corners: its lower end and the axis it runs along.

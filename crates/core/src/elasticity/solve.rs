@@ -28,13 +28,17 @@ pub struct Displacements {
 
 type Matrix = [[f64; DOFS]; DOFS];
 
-/// Jacobi sweeps before and after each coarse correction.
-const SWEEPS: usize = 1;
+/// Jacobi sweeps before and after each coarse correction: one on the finest level, where a sweep
+/// costs the most, more below, where they are cheap and make the cycle a better preconditioner.
+const FINE_SWEEPS: usize = 1;
+const COARSE_SWEEPS: usize = 3;
 /// Power iterations that estimate the largest eigenvalue of each level's block-Jacobi operator,
 /// which the damping is set from.
 const POWER_ITERATIONS: usize = 12;
+/// Levels with fewer nodes work on one thread.
+const PARALLEL_NODES: usize = 4096;
 /// The level with at most this many nodes is solved exactly.
-const COARSEST_NODES: usize = 400;
+const COARSEST_NODES: usize = 150;
 
 /// Solves `K u = f` for the nodes' displacements under the nodal forces `force` (N), the fixed
 /// nodes held still, until the residual is `tolerance` of the load or `max_iterations` have run.
@@ -151,7 +155,9 @@ impl Level {
         }
         level.inverse_blocks =
             blocks.iter().zip(&level.fixed).map(|(b, &fixed)| if fixed { DMat3::ZERO } else { b.inverse() }).collect();
-        level.damping = 4.0 / 3.0 / level.largest_eigenvalue();
+        // A level whose nodes are all held has nothing to smooth.
+        let largest = level.largest_eigenvalue();
+        level.damping = if largest > 0.0 { 4.0 / 3.0 / largest } else { 0.0 };
         level
     }
 
@@ -202,7 +208,7 @@ impl Level {
 
     /// `out = K x` at the free nodes, zero at the fixed.
     fn apply(&self, x: &[DVec3], out: &mut [DVec3]) {
-        parallel::chunks(out, |start, chunk| {
+        let rows = |start: usize, chunk: &mut [DVec3]| {
             for (offset, y) in chunk.iter_mut().enumerate() {
                 let n = start + offset;
                 *y = DVec3::ZERO;
@@ -226,13 +232,19 @@ impl Level {
                     }
                 }
             }
-        });
+        };
+        // Starting threads costs more than a small level's product.
+        if out.len() < PARALLEL_NODES {
+            rows(0, out);
+        } else {
+            parallel::chunks(out, rows);
+        }
     }
 
-    /// `SWEEPS` damped Jacobi sweeps on `K x = b` from `x` (from zero when `from_zero`, which
+    /// `sweeps` damped Jacobi sweeps on `K x = b` from `x` (from zero when `from_zero`, which
     /// saves the first product).
-    fn smooth(&self, b: &[DVec3], x: &mut [DVec3], scratch: &mut [DVec3], from_zero: bool) {
-        for sweep in 0..SWEEPS {
+    fn smooth(&self, b: &[DVec3], x: &mut [DVec3], scratch: &mut [DVec3], sweeps: usize, from_zero: bool) {
+        for sweep in 0..sweeps {
             if from_zero && sweep == 0 {
                 scratch.fill(DVec3::ZERO);
             } else {
@@ -338,7 +350,8 @@ impl Multigrid {
         let level = &self.levels[l];
         let mut x = vec![DVec3::ZERO; b.len()];
         let mut scratch = vec![DVec3::ZERO; b.len()];
-        level.smooth(b, &mut x, &mut scratch, true);
+        let sweeps = if l == 0 { FINE_SWEEPS } else { COARSE_SWEEPS };
+        level.smooth(b, &mut x, &mut scratch, sweeps, true);
         level.apply(&x, &mut scratch);
         let interpolation = &self.interpolations[l];
         let mut coarse_b = vec![DVec3::ZERO; self.levels[l + 1].nodes.len()];
@@ -354,7 +367,7 @@ impl Multigrid {
         for (n, weights) in interpolation.0.iter().enumerate() {
             x[n] += weights.iter().map(|&(c, w)| w * correction[c as usize]).sum::<DVec3>();
         }
-        level.smooth(b, &mut x, &mut scratch, false);
+        level.smooth(b, &mut x, &mut scratch, sweeps, false);
         x
     }
 }
@@ -490,6 +503,8 @@ struct DenseCholesky {
     first: Vec<u32>,
     size: usize,
     factor: Vec<f64>,
+    /// Degrees of freedom left out, as adding nothing to the stiffness.
+    dropped: Vec<bool>,
 }
 
 impl DenseCholesky {
@@ -519,15 +534,26 @@ impl DenseCholesky {
                 }
             }
         }
+        // A pivot that vanishes to rounding (met on the bunny's coarsest level) belongs to a degree
+        // of freedom that adds no stiffness the others do not: it is left out of the solve.
+        let mut dropped = vec![false; size];
         for j in 0..size {
-            let d = (a[j * size + j] - (0..j).map(|k| a[j * size + k] * a[j * size + k]).sum::<f64>()).sqrt();
+            let diagonal = a[j * size + j];
+            let pivot = diagonal - (0..j).map(|k| a[j * size + k] * a[j * size + k]).sum::<f64>();
+            if pivot <= 1e-9 * diagonal {
+                dropped[j] = true;
+                a[j * size + j] = 1.0;
+                (j + 1..size).for_each(|i| a[i * size + j] = 0.0);
+                continue;
+            }
+            let d = pivot.sqrt();
             a[j * size + j] = d;
             for i in j + 1..size {
                 let s = a[i * size + j] - (0..j).map(|k| a[i * size + k] * a[j * size + k]).sum::<f64>();
                 a[i * size + j] = s / d;
             }
         }
-        DenseCholesky { first, size, factor: a }
+        DenseCholesky { first, size, factor: a, dropped }
     }
 
     fn solve(&self, b: &[DVec3]) -> Vec<DVec3> {
@@ -539,10 +565,18 @@ impl DenseCholesky {
             }
         }
         for i in 0..n {
-            y[i] = (y[i] - (0..i).map(|k| l[i * n + k] * y[k]).sum::<f64>()) / l[i * n + i];
+            y[i] = if self.dropped[i] {
+                0.0
+            } else {
+                (y[i] - (0..i).map(|k| l[i * n + k] * y[k]).sum::<f64>()) / l[i * n + i]
+            };
         }
         for i in (0..n).rev() {
-            y[i] = (y[i] - (i + 1..n).map(|k| l[k * n + i] * y[k]).sum::<f64>()) / l[i * n + i];
+            y[i] = if self.dropped[i] {
+                0.0
+            } else {
+                (y[i] - (i + 1..n).map(|k| l[k * n + i] * y[k]).sum::<f64>()) / l[i * n + i]
+            };
         }
         self.first
             .iter()
@@ -588,6 +622,7 @@ mod tests {
             density,
             fixed,
             loose_elements: 0,
+            cells_kept: 1.0,
         }
     }
 
