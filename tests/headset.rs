@@ -301,12 +301,13 @@ fn rehearse(
                         .observe(save_to_disk("target/xr-panel.png"));
                 }
             }
-            if frame == 4 * HOLD {
-                if *stage.step != Step::Connectedness {
-                    return fail(&mut exit, format!("the click on the panel left the step at {:?}", *stage.step));
-                }
+            // The panel is drawn into a texture a frame or more behind the controller, so the
+            // click can take a few frames to land.
+            if frame >= 4 * HOLD && *stage.step == Step::Connectedness {
                 println!("the right controller's ray clicked \"One piece\" on the panel");
                 next(&mut rehearsal, &stage, Part::DrawStrut);
+            } else if frame == 8 * HOLD {
+                return fail(&mut exit, format!("the click on the panel left the step at {:?}", *stage.step));
             }
         }
         Part::DrawStrut => {

@@ -35,7 +35,10 @@ fn start_analysis(
     threads: Res<AnalysisThreads>,
     mut analysis: ResMut<StrengthAnalysis>,
 ) {
-    analysis.start_on(&current, &profile.0, *threads, strength::analyse);
+    // The sections alone, as before the finite-element solve: the app does not yet show the
+    // solve's result after the sections' (the check and the report do), and the solve's seconds
+    // on every edit would keep a child waiting.
+    analysis.start_on(&current, &profile.0, *threads, strength::first_look);
 }
 
 fn finish_analysis(

@@ -276,7 +276,8 @@ pub fn from_parts(
 }
 
 /// The weakest of the solve's weakest place and the sections it cannot resolve (all of them
-/// where it did not run or converge); `loads` weakest first.
+/// where it did not run, did not converge, quotes nothing or meshes too little of the solid);
+/// `loads` weakest first.
 fn deciding(
     loads: &[SectionLoad],
     elasticity: Option<&Elasticity>,
