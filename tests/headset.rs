@@ -307,7 +307,7 @@ fn rehearse(
                 println!("the right controller's ray clicked \"One piece\" on the panel");
                 next(&mut rehearsal, &stage, Part::DrawStrut);
             } else if frame == 8 * HOLD {
-                return fail(&mut exit, format!("the click on the panel left the step at {:?}", *stage.step));
+                fail(&mut exit, format!("the click on the panel left the step at {:?}", *stage.step));
             }
         }
         Part::DrawStrut => {
