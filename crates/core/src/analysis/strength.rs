@@ -210,18 +210,19 @@ impl SurfaceMeasures {
 /// Runs the strength analysis: the surface's measures and the sections' loads at once, then the
 /// finite-element solve.
 pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
-    let (surface, loads) =
-        parallel::join(|| SurfaceMeasures::measure(model, profile), || section_loads(model, solid, profile));
-    let elasticity = finite_elements(solid, profile);
-    from_parts(model, profile, surface, loads, elasticity)
+    let (surface, loads) = surface_and_loads(model, solid, profile);
+    from_parts(model, profile, surface, loads, finite_elements(solid, profile))
 }
 
 /// The fast first look: the surface's measures and the sections' loads, no finite elements (the
 /// suggestions try their fixes with it).
 pub fn first_look(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
-    let (surface, loads) =
-        parallel::join(|| SurfaceMeasures::measure(model, profile), || section_loads(model, solid, profile));
+    let (surface, loads) = surface_and_loads(model, solid, profile);
     from_parts(model, profile, surface, loads, None)
+}
+
+fn surface_and_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> (SurfaceMeasures, Vec<SectionLoad>) {
+    parallel::join(|| SurfaceMeasures::measure(model, profile), || section_loads(model, solid, profile))
 }
 
 /// The finite-element solve of the solid within the profile's element budget; none where no

@@ -197,10 +197,7 @@ impl Level {
         let mut block = DMat3::ZERO;
         for (c, &e) in self.around[n].iter().enumerate() {
             if e != NONE {
-                let k = self.matrix(e as usize);
-                block += DMat3::from_cols_array_2d(&std::array::from_fn(|col| {
-                    std::array::from_fn(|row| k[3 * c + row][3 * c + col])
-                }));
+                block += corner_block(self.matrix(e as usize), c, c);
             }
         }
         block
@@ -257,6 +254,12 @@ impl Level {
     }
 }
 
+/// The 3 × 3 block of an element matrix that couples corner `row`'s displacement to corner
+/// `column`'s.
+fn corner_block(k: &Matrix, row: usize, column: usize) -> DMat3 {
+    DMat3::from_cols_array_2d(&std::array::from_fn(|col| std::array::from_fn(|r| k[3 * row + r][3 * column + col])))
+}
+
 /// The stencils of a level's inner nodes: for each matrix that all eight elements around some
 /// node have, its 27 blocks; each node's stencil (or `NONE`); each node's neighbours.
 fn stencils(
@@ -292,9 +295,7 @@ fn stencils(
             let mut blocks = [DMat3::ZERO; 27];
             for c in 0..8 {
                 for m in 0..8 {
-                    blocks[slot(c, m)] += DMat3::from_cols_array_2d(&std::array::from_fn(|col| {
-                        std::array::from_fn(|row| k[3 * c + row][3 * m + col])
-                    }));
+                    blocks[slot(c, m)] += corner_block(k, c, m);
                 }
             }
             stencils.push(blocks);
