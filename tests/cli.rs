@@ -146,6 +146,7 @@ fn check_timings_gives_each_stage_and_the_peak_memory_on_stderr_and_leaves_the_r
         "sections",
         "section loads",
         "finite elements",
+        "buckling",
         "thesis baseline",
         "suggestions",
     ] {

@@ -55,6 +55,7 @@ too_thin =
        *[other] { $places } places are too thin to print, the thinnest { $thinnest_mm } mm (orange dots).
     }
 breaks = It would break in a drop where it is red: it holds only { $percent }% of the force.
+buckles = It is too slender: in a drop it would bend sideways and snap, it holds only { $percent }% of the force.
 
 # ... and in plain text (the terminal), where places are said in millimetres:
 point = ({ $x_mm }, { $y_mm }, { $z_mm }) mm
@@ -81,6 +82,7 @@ too_thin_near =
     }
 breaks_at = It would break in a drop at { $axis } = { $offset_mm } mm, near { $place }: it holds only { $percent }% of the force.
 breaks_near = It would break in a drop near { $place }: it holds only { $percent }% of the force.
+buckles_near = It is too slender near { $place }: in a drop it would bend sideways and snap, it holds only { $percent }% of the force. Make it thicker or shorter.
 
 seems_pieces =
     { $pieces ->

@@ -54,6 +54,7 @@ too_thin =
        *[other] { $places } plekken zijn te dun om te printen, de dunste { $thinnest_mm } mm (oranje stippen).
     }
 breaks = Het breekt bij een val waar het rood is: het houdt maar { $percent }% van de kracht.
+buckles = Het is te dun en te lang: bij een val buigt het opzij en knakt het, het houdt maar { $percent }% van de kracht.
 
 # ... en als gewone tekst (de terminal), waar plekken in millimeters gezegd worden:
 point = ({ $x_mm }; { $y_mm }; { $z_mm }) mm
@@ -80,6 +81,7 @@ too_thin_near =
     }
 breaks_at = Het breekt bij een val op { $axis } = { $offset_mm } mm, bij { $place }: het houdt maar { $percent }% van de kracht.
 breaks_near = Het breekt bij een val bij { $place }: het houdt maar { $percent }% van de kracht.
+buckles_near = Het is te dun en te lang bij { $place }: bij een val buigt het opzij en knakt het, het houdt maar { $percent }% van de kracht. Maak het dikker of korter.
 
 seems_pieces =
     { $pieces ->

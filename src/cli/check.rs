@@ -109,7 +109,7 @@ fn models_to_check(given: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
 /// The stages of a check, in the order they run; the thesis's baseline and the thickness run
 /// beside the solid and the analyses of it, the print density beside connectedness, balance
 /// beside the sections, the finite elements after them.
-const STAGES: [&str; 12] = [
+const STAGES: [&str; 13] = [
     "read",
     "weld and clean",
     "solid",
@@ -120,6 +120,7 @@ const STAGES: [&str; 12] = [
     "sections",
     "section loads",
     "finite elements",
+    "buckling",
     "thesis baseline",
     "suggestions",
 ];

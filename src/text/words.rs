@@ -93,7 +93,7 @@ pub fn tilt_wanted(t: &Texts, profile: &PrintProfile) -> String {
     t.fill("tilt_wanted", &[("degrees", one_decimal(profile.min_tip_angle_deg))])
 }
 
-/// Is it strong enough: its thin walls and the cut that breaks first in a drop.
+/// Is it strong enough: its thin walls and the place that breaks or buckles first in a drop.
 pub fn strength(t: &Texts, s: &Strength, medium: Medium) -> String {
     let mut problems = Vec::new();
     if let Some(thinnest) = s.thin_regions.iter().map(|r| r.thickness_mm).reduce(f64::min) {
@@ -121,6 +121,10 @@ pub fn strength(t: &Texts, s: &Strength, medium: Medium) -> String {
             (Medium::Plain, Deciding::FiniteElements(place)) => {
                 t.fill("breaks_near", &[("place", point(t, place.position_mm)), percent])
             }
+            (Medium::Plain, Deciding::Buckling(b)) => {
+                t.fill("buckles_near", &[("place", point(t, b.position_mm)), percent])
+            }
+            (_, Deciding::Buckling(_)) => t.fill("buckles", &[percent]),
             _ => t.fill("breaks", &[percent]),
         });
     }

@@ -1,6 +1,6 @@
-//! Meshes a model as the finite-element solve does, solves it, and writes the CalculiX deck of the
-//! same mesh (`mesh.inp`) and printready's own results (`printready.json`) into a folder, for
-//! `benches/peer/calculix.py`. The model prints at its own size in millimetres.
+//! Meshes a model as the finite-element solve does, solves it, and writes the CalculiX decks of
+//! the same mesh (`mesh.inp` for the stresses, `buckle.inp` for the buckling factor) and
+//! printready's own results (`printready.json`) into a folder, for `benches/peer/calculix.py`. The model prints at its own size in millimetres.
 //!
 //!     cargo run -p printready-core --example calculix_deck -- MODEL FOLDER [ELEMENT_MM] [CELL_MM]
 //!
@@ -30,16 +30,19 @@ fn main() -> Result<(), String> {
     let result = elasticity::analyse_mesh(VoxelMesh::new(&solid, cells_per_side), &profile);
     let folder = PathBuf::from(folder);
     std::fs::create_dir_all(&folder).map_err(|e| e.to_string())?;
-    std::fs::write(folder.join("mesh.inp"), calculix::deck(&result.mesh, &profile)).map_err(|e| e.to_string())?;
+    for (name, step) in [("mesh.inp", calculix::Step::Stresses), ("buckle.inp", calculix::Step::Buckling)] {
+        std::fs::write(folder.join(name), calculix::deck(&result.mesh, &profile, step)).map_err(|e| e.to_string())?;
+    }
     let json = serde_json::to_string(&calculix::results(&result, &profile)).map_err(|e| e.to_string())?;
     std::fs::write(folder.join("printready.json"), json).map_err(|e| e.to_string())?;
     eprintln!(
-        "{} elements of {} mm, {} iterations, residual {:.1e}, weakest quoted safety factor {:?}",
+        "{} elements of {} mm, {} iterations, residual {:.1e}, weakest quoted safety factor {:?}, buckles at {:?}",
         result.mesh.elements.len(),
         result.mesh.side_mm,
         result.solution.iterations,
         result.solution.relative_residual,
-        result.min_safety_factor()
+        result.min_safety_factor(),
+        result.buckling.as_ref().map(|b| b.load_factor)
     );
     Ok(())
 }

@@ -112,3 +112,54 @@ fn the_bunny_is_solved_at_every_budget() {
         assert!(result.min_safety_factor().is_some_and(f64::is_finite), "{max_elements}");
     }
 }
+
+/// A 4 x 4 post 100 mm tall, printed solid, under its own weight times the drop factor: a
+/// uniform column fixed at its foot buckles when its weight reaches 7.837 E I / L² (Greenhill
+/// 1881), about 20 times the drop load here. The solve's first mode within 2 %.
+#[test]
+fn a_post_under_its_own_weight_buckles_at_greenhills_load() {
+    let (model, profile) = load(&[cuboid([0.0, 0.0, 0.0], [4.0, 100.0, 4.0])]);
+    let profile = PrintProfile { infill: 1.0, solid_cell_mm: 0.5, ..profile };
+    let result = elasticity::analyse_mesh(VoxelMesh::new(&Solid::build(&model, &profile), 2), &profile);
+    let buckling = result.buckling.expect("the post is compressed");
+    assert!(buckling.converged);
+    let (inertia, length) = (4f64.powi(4) / 12.0, 100.0);
+    let weight = body_force_n_mm3(&profile) * 16.0 * length;
+    let greenhill = 7.837 * profile.youngs_modulus_mpa * inertia / length.powi(2) / weight;
+    assert!((buckling.load_factor / greenhill - 1.0).abs() < 0.02, "{} against {greenhill}", buckling.load_factor);
+    assert!(result.mesh.centre(buckling.element).y < 10.0, "it bends most at the foot");
+}
+
+/// The table shape's 2 x 2 leg, 60 mm tall, under a 40 x 4 x 40 top, printed solid: Euler's
+/// column fixed at its foot, free at its head, its load (the top's weight times the drop factor,
+/// and the leg's own as 0.315 of it at the head, Greenhill's share) acting through the top's
+/// centre 2 mm above the leg (k L with cot(k L) = 2 k), buckles at about a quarter of the drop
+/// load. The solve's first mode within 3 %, and the strength verdict
+/// rejects the print for it.
+#[test]
+fn a_slender_table_leg_buckles_at_eulers_load_and_the_print_is_rejected() {
+    let model = shape("table");
+    let profile = solid_profile(&model);
+    let solid = Solid::build(&model, &profile);
+    let result = elasticity::analyse_mesh(VoxelMesh::new(&solid, 2), &profile);
+    let buckling = result.buckling.as_ref().expect("the leg is compressed");
+    assert!(buckling.converged);
+    let (inertia, length, above) = (16.0 / 12.0, 60.0, 2.0);
+    // cot(z) = z above / length, by Newton's method from pi / 2.
+    let mut z = std::f64::consts::FRAC_PI_2;
+    for _ in 0..20 {
+        let f = z.cos() - above / length * z * z.sin();
+        let df = -z.sin() - above / length * (z.sin() + z * z.cos());
+        z -= f / df;
+    }
+    let euler = profile.youngs_modulus_mpa * inertia * (z / length).powi(2);
+    let load = body_force_n_mm3(&profile) * (40.0 * 4.0 * 40.0 + 0.315 * 2.0 * 2.0 * length);
+    assert!((buckling.load_factor / (euler / load) - 1.0).abs() < 0.03, "{} against {}", buckling.load_factor, euler / load);
+
+    let strength = printready_core::analysis::strength::analyse(&model, &solid, &profile);
+    assert!(!strength.approved);
+    match strength.deciding {
+        Some(printready_core::analysis::strength::Deciding::Buckling(b)) => assert!(b.load_factor < 0.3, "{b:?}"),
+        other => panic!("decided by {other:?}"),
+    }
+}

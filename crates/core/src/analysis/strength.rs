@@ -95,6 +95,20 @@ pub struct FiniteElements {
     pub min_safety_factor: Option<f64>,
     /// Weakest first, each at least [`PLACES_APART_MM`] from the others.
     pub weakest_places: Vec<WeakPlace>,
+    /// The first buckling mode; none where the solve did not converge or nothing is compressed.
+    pub buckling: Option<Buckling>,
+}
+
+/// The first buckling mode ([`crate::elasticity::buckling`]), the file's axes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Buckling {
+    /// The drop load times this buckles the print: under 1, a drop buckles it.
+    pub load_factor: f64,
+    /// Where the mode bends most (that element's centre).
+    pub position_mm: [f64; 3],
+    pub iterations: usize,
+    /// The mode settled; where it did not, buckling does not judge.
+    pub converged: bool,
 }
 
 /// An element near breaking, the file's axes.
@@ -109,22 +123,25 @@ pub struct WeakPlace {
     pub across_layers: bool,
 }
 
-/// The weakest place the verdict goes by. The solve judges what its mesh resolves; a section
-/// narrower than two elements across (a neck, a thin spike) the solve cannot see, so the sections
-/// judge those, and everything where the solve did not run, did not converge or holds less than
-/// [`MESHED_ENOUGH`] of the solid.
+/// The weakest place the verdict goes by. The solve judges what its mesh resolves, and buckling
+/// where its mode settled; a section narrower than two elements across (a neck, a thin spike)
+/// the solve cannot see, so the sections judge those, and everything where the solve did not
+/// run, did not converge or holds less than [`MESHED_ENOUGH`] of the solid.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(tag = "by", rename_all = "snake_case")]
 pub enum Deciding {
     FiniteElements(WeakPlace),
     Sections(WeakSection),
+    Buckling(Buckling),
 }
 
 impl Deciding {
+    /// The drop load times this breaks or buckles the print.
     pub fn safety_factor(&self) -> f64 {
         match self {
             Deciding::FiniteElements(p) => p.safety_factor,
             Deciding::Sections(s) => s.safety_factor,
+            Deciding::Buckling(b) => b.load_factor,
         }
     }
 }
@@ -228,7 +245,7 @@ fn surface_and_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> (S
 /// The finite-element solve of the solid within the profile's element budget; none where no
 /// element rests on the plate.
 pub fn finite_elements(solid: &Solid, profile: &PrintProfile) -> Option<Elasticity> {
-    timing::stage("finite elements", || elasticity::analyse(solid, profile))
+    elasticity::analyse(solid, profile)
 }
 
 /// The strength report from the surface's measures, the loads of `section_loads` and the
@@ -276,9 +293,9 @@ pub fn from_parts(
     }
 }
 
-/// The weakest of the solve's weakest place and the sections it cannot resolve (all of them
-/// where it did not run, did not converge, quotes nothing or meshes too little of the solid);
-/// `loads` weakest first.
+/// The weakest of the solve's weakest place, its buckling and the sections it cannot resolve
+/// (all of them where it did not run, did not converge, quotes nothing or meshes too little of
+/// the solid); `loads` weakest first.
 fn deciding(
     loads: &[SectionLoad],
     elasticity: Option<&Elasticity>,
@@ -291,14 +308,21 @@ fn deciding(
     // Two elements across a square region.
     let resolved_mm2 = solved.map_or(f64::INFINITY, |e| (2.0 * e.mesh.side_mm).powi(2));
     let section = loads.iter().find(|l| l.area_mm2 < resolved_mm2);
-    let place = solved.and(report).and_then(|r| r.weakest_places.first());
-    match (section, place) {
+    let report = solved.and(report);
+    let place = report.and_then(|r| r.weakest_places.first());
+    let breaking = match (section, place) {
         (Some(section), Some(place)) if section.safety_factor >= place.safety_factor => {
             Some(Deciding::FiniteElements(place.clone()))
         }
         (Some(section), _) => Some(Deciding::Sections(weak_section(section, model))),
         (None, Some(place)) => Some(Deciding::FiniteElements(place.clone())),
         (None, None) => None,
+    };
+    let buckling = report.and_then(|r| r.buckling.as_ref()).filter(|b| b.converged);
+    match (breaking, buckling) {
+        (Some(breaking), Some(b)) if breaking.safety_factor() <= b.load_factor => Some(breaking),
+        (_, Some(b)) => Some(Deciding::Buckling(b.clone())),
+        (breaking, None) => breaking,
     }
 }
 
@@ -326,6 +350,12 @@ fn finite_elements_report(result: &Elasticity, model: &Model, profile: &PrintPro
         quoted_from_singular_mm: elasticity::QUOTED_FROM_SINGULAR_MM,
         min_safety_factor: result.min_safety_factor().map(round_significant),
         weakest_places,
+        buckling: result.buckling.as_ref().map(|b| Buckling {
+            load_factor: round_significant(b.load_factor),
+            position_mm: round_point(model.up.to_file(result.mesh.centre(b.element)).to_array()),
+            iterations: b.iterations,
+            converged: b.converged,
+        }),
     }
 }
 

@@ -77,8 +77,7 @@ pub struct Hexahedron {
 impl Hexahedron {
     pub fn new(material: &Material) -> Hexahedron {
         let elasticity = material.elasticity();
-        let g = 1.0 / 3f64.sqrt();
-        let points: Vec<[f64; 3]> = CORNERS.iter().map(|c| c.map(|x| x * g)).collect();
+        let points = gauss_points();
         // The unit cube's Jacobian is I / 2 (det 1 / 8); each Gauss weight is 1.
         let det = 0.125;
         let mut kuu = [[0.0; DOFS]; DOFS];
@@ -139,16 +138,26 @@ impl Hexahedron {
     }
 }
 
-/// Strain from the corners' displacements at natural point `p` of the unit cube (6 × 24).
-fn corner_strain([x, y, z]: [f64; 3]) -> Vec<[f64; DOFS]> {
-    let mut b = vec![[0.0; DOFS]; 6];
-    for (n, c) in CORNERS.iter().enumerate() {
-        // dN/dx = 2 dN/dξ on the unit cube.
-        let gradient = [
+/// The Gauss points in natural coordinates, in the corners' order, each at ±1/√3.
+pub fn gauss_points() -> [[f64; 3]; 8] {
+    CORNERS.map(|c| c.map(|x| x / 3f64.sqrt()))
+}
+
+/// The shape functions' gradients at natural point `p`, on the unit cube (d/dx = 2 d/dξ).
+pub fn shape_gradients([x, y, z]: [f64; 3]) -> [[f64; 3]; 8] {
+    CORNERS.map(|c| {
+        [
             0.25 * c[0] * (1.0 + c[1] * y) * (1.0 + c[2] * z),
             0.25 * c[1] * (1.0 + c[0] * x) * (1.0 + c[2] * z),
             0.25 * c[2] * (1.0 + c[0] * x) * (1.0 + c[1] * y),
-        ];
+        ]
+    })
+}
+
+/// Strain from the corners' displacements at natural point `p` of the unit cube (6 × 24).
+fn corner_strain(p: [f64; 3]) -> Vec<[f64; DOFS]> {
+    let mut b = vec![[0.0; DOFS]; 6];
+    for (n, gradient) in shape_gradients(p).into_iter().enumerate() {
         place(&mut b, 3 * n, gradient);
     }
     b

@@ -28,6 +28,7 @@
 //! assert!(result.min_safety_factor().unwrap() > 100.0);
 //! ```
 
+pub mod buckling;
 pub mod calculix;
 pub mod element;
 pub mod mesh;
@@ -35,12 +36,14 @@ pub mod principal;
 pub mod solve;
 
 use crate::profile::PrintProfile;
+use crate::timing;
 use crate::volume::solid::Solid;
 use element::{DOFS, Hexahedron, Material};
 use foldhash::{HashMap, HashSet, HashSetExt};
 use glam::DVec3;
+use buckling::Buckling;
 use mesh::VoxelMesh;
-use solve::Displacements;
+use solve::{Displacements, Solver};
 
 /// How far from a singular edge an element's Gauss points must be for its stress to be quoted.
 pub const QUOTED_FROM_SINGULAR_MM: f64 = 1.5;
@@ -64,6 +67,9 @@ pub struct Elasticity {
     pub safety: Vec<f64>,
     /// Whether each element is far enough from singular edges to be quoted.
     pub quoted: Vec<bool>,
+    /// The first buckling mode under these stresses, where the solve converged and something is
+    /// compressed.
+    pub buckling: Option<Buckling>,
 }
 
 impl Elasticity {
@@ -115,34 +121,44 @@ pub fn material(profile: &PrintProfile) -> Material {
 }
 
 /// Solves the solid at the finest mesh the profile's element budget allows; none where no
-/// element rests on the plate.
+/// element rests on the plate. Timed as the stages "finite elements" and "buckling".
 pub fn analyse(solid: &Solid, profile: &PrintProfile) -> Option<Elasticity> {
-    let mesh = VoxelMesh::within(solid, profile.max_elements);
+    let mesh = timing::stage("finite elements", || VoxelMesh::within(solid, profile.max_elements));
     (!mesh.elements.is_empty()).then(|| analyse_mesh(mesh, profile))
 }
 
-/// Solves the given mesh of a solid built for `profile`.
+/// Solves the given mesh of a solid built for `profile`, then finds its first buckling mode
+/// where the solve converged.
 pub fn analyse_mesh(mesh: VoxelMesh, profile: &PrintProfile) -> Elasticity {
     let hexahedron = Hexahedron::new(&material(profile));
-    let force = nodal_forces(&mesh, profile);
-    let solution = solve::displacements(&mesh, &hexahedron, &force, TOLERANCE, MAX_ITERATIONS);
-    let stresses: Vec<[[f64; 6]; 8]> = mesh
-        .corners
-        .iter()
-        .map(|corners| {
-            let mut u = [0.0; DOFS];
-            for (c, &n) in corners.iter().enumerate() {
-                u[3 * c..3 * c + 3].copy_from_slice(&solution.at_node[n as usize].to_array());
-            }
-            hexahedron.stresses(&u, mesh.side_mm)
-        })
-        .collect();
-    let safety = stresses
-        .iter()
-        .map(|points| points.iter().map(|s| safety_factor(*s, profile)).fold(f64::INFINITY, f64::min))
-        .collect();
-    let quoted = quoted(&mesh);
-    Elasticity { mesh, solution, stresses, safety, quoted }
+    let (solver, mut result) = timing::stage("finite elements", || {
+        let force = nodal_forces(&mesh, profile);
+        let solver = Solver::new(&mesh, &hexahedron);
+        let solution = solver.displacements(&force, TOLERANCE, MAX_ITERATIONS);
+        let stresses: Vec<[[f64; 6]; 8]> = mesh
+            .corners
+            .iter()
+            .map(|corners| {
+                let mut u = [0.0; DOFS];
+                for (c, &n) in corners.iter().enumerate() {
+                    u[3 * c..3 * c + 3].copy_from_slice(&solution.at_node[n as usize].to_array());
+                }
+                hexahedron.stresses(&u, mesh.side_mm)
+            })
+            .collect();
+        let safety = stresses
+            .iter()
+            .map(|points| points.iter().map(|s| safety_factor(*s, profile)).fold(f64::INFINITY, f64::min))
+            .collect();
+        let quoted = quoted(&mesh);
+        (solver, Elasticity { mesh, solution, stresses, safety, quoted, buckling: None })
+    });
+    if result.converged() {
+        result.buckling = timing::stage("buckling", || {
+            buckling::buckling(&result.mesh, &hexahedron, &result.stresses, &solver)
+        });
+    }
+    result
 }
 
 /// Each node's share of the weight times the drop factor of the elements around it, N, downward.

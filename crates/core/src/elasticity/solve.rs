@@ -40,48 +40,69 @@ const PARALLEL_NODES: usize = 4096;
 /// The level with at most this many nodes is solved exactly.
 const COARSEST_NODES: usize = 150;
 
-/// Solves `K u = f` for the nodes' displacements under the nodal forces `force` (N), the fixed
-/// nodes held still, until the residual is `tolerance` of the load or `max_iterations` have run.
-pub fn displacements(
-    mesh: &VoxelMesh,
-    hexahedron: &Hexahedron,
-    force: &[DVec3],
-    tolerance: f64,
-    max_iterations: usize,
-) -> Displacements {
-    let multigrid = Multigrid::new(mesh, hexahedron.stiffness.map(|row| row.map(|k| k * mesh.side_mm)));
-    let fine = &multigrid.levels[0];
-    let nodes = mesh.nodes.len();
-    let dot = |a: &[DVec3], b: &[DVec3]| a.iter().zip(b).map(|(a, b)| a.dot(*b)).sum::<f64>();
+/// The mesh's stiffness and its multigrid, built once for every solve on the mesh (the static
+/// solve, then the buckling modes).
+pub struct Solver {
+    multigrid: Multigrid,
+    fixed: Vec<bool>,
+}
 
-    let mut u = vec![DVec3::ZERO; nodes];
-    let mut r: Vec<DVec3> = (0..nodes).map(|n| if mesh.fixed[n] { DVec3::ZERO } else { force[n] }).collect();
-    let load = dot(&r, &r).sqrt();
-    let mut residual = if load > 0.0 { 1.0 } else { 0.0 };
-    let mut z = multigrid.cycle(0, &r);
-    let mut p = z.clone();
-    let mut kp = vec![DVec3::ZERO; nodes];
-    let mut rz = dot(&r, &z);
-    let mut iterations = 0;
-    while residual > tolerance && iterations < max_iterations {
-        fine.apply(&p, &mut kp);
-        let alpha = rz / dot(&p, &kp);
-        for n in 0..nodes {
-            u[n] += alpha * p[n];
-            r[n] -= alpha * kp[n];
-        }
-        iterations += 1;
-        residual = dot(&r, &r).sqrt() / load;
-        if residual <= tolerance {
-            break;
-        }
-        z = multigrid.cycle(0, &r);
-        let next = dot(&r, &z);
-        let beta = next / rz;
-        rz = next;
-        p.iter_mut().zip(&z).for_each(|(p, z)| *p = *z + beta * *p);
+impl Solver {
+    pub fn new(mesh: &VoxelMesh, hexahedron: &Hexahedron) -> Solver {
+        let multigrid = Multigrid::new(mesh, hexahedron.stiffness.map(|row| row.map(|k| k * mesh.side_mm)));
+        Solver { multigrid, fixed: mesh.fixed.clone() }
     }
-    Displacements { at_node: u, iterations, relative_residual: residual }
+
+    /// Solves `K u = f` for the nodes' displacements under the nodal forces `force` (N), the fixed
+    /// nodes held still, until the residual is `tolerance` of the load or `max_iterations` have run.
+    pub fn displacements(&self, force: &[DVec3], tolerance: f64, max_iterations: usize) -> Displacements {
+        let nodes = self.fixed.len();
+        let mut u = vec![DVec3::ZERO; nodes];
+        let mut r: Vec<DVec3> = (0..nodes).map(|n| if self.fixed[n] { DVec3::ZERO } else { force[n] }).collect();
+        let load = dot(&r, &r).sqrt();
+        let mut residual = if load > 0.0 { 1.0 } else { 0.0 };
+        let mut z = self.precondition(&r);
+        let mut p = z.clone();
+        let mut kp = vec![DVec3::ZERO; nodes];
+        let mut rz = dot(&r, &z);
+        let mut iterations = 0;
+        while residual > tolerance && iterations < max_iterations {
+            self.stiffness_times(&p, &mut kp);
+            let alpha = rz / dot(&p, &kp);
+            for n in 0..nodes {
+                u[n] += alpha * p[n];
+                r[n] -= alpha * kp[n];
+            }
+            iterations += 1;
+            residual = dot(&r, &r).sqrt() / load;
+            if residual <= tolerance {
+                break;
+            }
+            z = self.precondition(&r);
+            let next = dot(&r, &z);
+            let beta = next / rz;
+            rz = next;
+            p.iter_mut().zip(&z).for_each(|(p, z)| *p = *z + beta * *p);
+        }
+        Displacements { at_node: u, iterations, relative_residual: residual }
+    }
+
+    /// `K x`, zero at the fixed nodes.
+    pub fn stiffness_times(&self, x: &[DVec3], out: &mut [DVec3]) {
+        self.multigrid.levels[0].apply(x, out);
+    }
+
+    /// One multigrid V-cycle on `r`: an approximation of `K⁻¹ r`, zero at the fixed nodes.
+    pub fn precondition(&self, r: &[DVec3]) -> Vec<DVec3> {
+        let mut z = self.multigrid.cycle(0, r);
+        z.iter_mut().zip(&self.fixed).filter(|(_, fixed)| **fixed).for_each(|(z, _)| *z = DVec3::ZERO);
+        z
+    }
+}
+
+/// The dot product of two nodal vectors, all three components.
+pub fn dot(a: &[DVec3], b: &[DVec3]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a.dot(*b)).sum()
 }
 
 /// One level's element stiffnesses: a few distinct matrices, and which each element has. The
