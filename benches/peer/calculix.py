@@ -6,7 +6,10 @@ ccx solves the deck; this script reads ccx's Gauss-point stresses, applies the s
 independently (numpy's eigenvectors; each principal stress against the strength between layers
 where its direction is nearer the vertical, along them otherwise) over the elements printready
 quotes (1.5 mm from singular edges), and compares the weakest quoted safety factor (within 5 %)
-and its place (within 2 mm). Exits 1 when a shape is outside either.
+and its place (within 2 mm). It also has ccx find the first buckling factors of the same load
+(`*BUCKLE`, six modes: asked for one, its Lanczos iteration can miss the lowest) and compares the
+lowest with printready's (within 5 % where it is under 100, where buckling can decide a verdict;
+printed above). Exits 1 when a shape is outside any of these.
 
     cargo build -p printready-core --example calculix_deck
     python3 benches/peer/calculix.py [--shapes cantilever,bridge,...] [--element-mm 1]
@@ -24,8 +27,14 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SHAPES_DIR = os.path.join(HERE, "..", "..", "assets", "shapes")
-SHAPES = ["cantilever", "t", "l", "bridge", "frame", "plate", "tower", "post"]
+SHAPES = ["cantilever", "t", "l", "bridge", "frame", "plate", "tower", "post", "table"]
 SAFETY_TOLERANCE = 0.05
+BUCKLING_TOLERANCE = 0.05
+# Above this many times the drop load, buckling cannot decide a verdict (the section or solve's
+# weakest place is weaker). There the plate's first mode is local to the re-entrant corners under
+# it, where the two solvers differ by 29 % (printready 1162, CalculiX 900), a difference not yet
+# explained; every other shape's agrees within 0.1 % there too.
+BUCKLING_JUDGED_BELOW = 100.0
 PLACE_TOLERANCE_MM = 2.0
 # CalculiX numbers the Gauss points with x fastest, then y, then z; printready in its corners'
 # order, whose third and fourth (and seventh and eighth) are swapped against that.
@@ -62,6 +71,23 @@ def ccx_stresses(folder):
     return stresses
 
 
+def ccx_buckling(folder):
+    """The lowest positive buckling factor ccx finds for the buckling deck."""
+    subprocess.run(["ccx", "-i", "buckle"], cwd=folder, capture_output=True, check=True)
+    with open(os.path.join(folder, "buckle.dat")) as f:
+        lines = f.read().splitlines()
+    start = next(i for i, line in enumerate(lines) if "B U C K L I N G" in line)
+    factors = []
+    for line in lines[start + 1 :]:
+        parts = line.split()
+        if len(parts) == 2 and parts[0].isdigit():
+            factors.append(float(parts[1]))
+        elif factors:
+            break
+    positive = [f for f in factors if f > 0]
+    return min(positive) if positive else None
+
+
 def safety(stress, in_plane, between_layers):
     xx, yy, zz, xy, yz, zx = stress
     values, vectors = np.linalg.eigh(np.array([[xx, xy, zx], [xy, yy, yz], [zx, yz, zz]]))
@@ -76,6 +102,7 @@ def compare(binary, shape, element_mm):
     with tempfile.TemporaryDirectory() as folder:
         ours = solve_ours(binary, shape, folder, element_mm)
         theirs = ccx_stresses(folder)
+        their_buckling = ccx_buckling(folder)
     elements = ours["elements"]
     worst_stress_gap = 0.0
     factors = {}
@@ -93,6 +120,12 @@ def compare(binary, shape, element_mm):
     ours_factor, ours_place = ours["min_safety_factor"], np.array(ours["weakest_mm"])
     apart = min(float(np.linalg.norm(ours_place - np.array(p))) for p in places)
     gap = abs(ours_factor - weakest) / weakest
+    our_buckling = ours["buckling_load_factor"]
+    if our_buckling is None or their_buckling is None:
+        buckling_gap = 0.0 if our_buckling == their_buckling else float("inf")
+    else:
+        buckling_gap = abs(our_buckling - their_buckling) / their_buckling
+    buckling_judged = their_buckling is not None and their_buckling < BUCKLING_JUDGED_BELOW
     return {
         "shape": shape,
         "elements": len(elements),
@@ -102,7 +135,10 @@ def compare(binary, shape, element_mm):
         "gap": gap,
         "apart_mm": apart,
         "stress_gap": worst_stress_gap,
-        "ok": gap <= SAFETY_TOLERANCE and apart <= PLACE_TOLERANCE_MM,
+        "buckling": (our_buckling, their_buckling, buckling_gap, buckling_judged),
+        "ok": gap <= SAFETY_TOLERANCE
+        and apart <= PLACE_TOLERANCE_MM
+        and (not buckling_judged or buckling_gap <= BUCKLING_TOLERANCE),
     }
 
 
@@ -131,19 +167,28 @@ def main():
     if args.convergence:
         convergence(args.deck, shapes, [2.0, 1.0, 0.5])
         return
-    print("| shape | elements | CG iterations | printready | CalculiX | gap | weakest apart | largest stress gap |")
-    print("|---|---|---|---|---|---|---|---|")
+    print(
+        "| shape | elements | CG iterations | printready | CalculiX | gap | weakest apart | largest stress gap "
+        "| buckling: printready | CalculiX | gap |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     failed = []
     for shape in shapes:
         r = compare(args.deck, shape, args.element_mm)
+        ours_b, theirs_b, b_gap, judged = r["buckling"]
         print(
             f"| {r['shape']} | {r['elements']:,} | {r['iterations']} | {r['ours']:.3f} | {r['ccx']:.3f} | "
-            f"{100 * r['gap']:.1e} % | {r['apart_mm']:.2f} mm | {100 * r['stress_gap']:.1e} % |"
+            f"{100 * r['gap']:.1e} % | {r['apart_mm']:.2f} mm | {100 * r['stress_gap']:.1e} % | "
+            f"{figure(ours_b)} | {figure(theirs_b)} | {100 * b_gap:.2f} %{'' if judged else ' (not judged)'} |"
         )
         if not r["ok"]:
             failed.append(shape)
     if failed:
         sys.exit(f"outside {100 * SAFETY_TOLERANCE:.0f} % or {PLACE_TOLERANCE_MM} mm: {', '.join(failed)}")
+
+
+def figure(x):
+    return "none" if x is None else f"{x:.4g}"
 
 
 if __name__ == "__main__":

@@ -263,4 +263,28 @@ mod tests {
         assert_eq!(said(Language::Nl), "Het is stevig: geen deel hangt aan een ander.");
         assert_eq!(said(Language::En), "It is strong: no part of it hangs on another.");
     }
+
+    #[test]
+    fn a_table_on_a_slender_leg_is_said_to_buckle_where_it_gives_way() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/shapes/table.obj");
+        let model = load_path(&path, &ImportOptions::default()).unwrap().model;
+        let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+        let s = printready_core::analysis::strength::analyse(&model, &Solid::build(&model, &profile), &profile);
+        let Some(Deciding::Buckling(b)) = &s.deciding else { panic!("decided by {:?}", s.deciding) };
+        let percent = (b.load_factor * 100.0).round();
+        let said = |language, medium| strength(&Texts::of(language), &s, medium);
+        let plain = said(Language::En, Medium::Plain);
+        assert!(plain.starts_with("It is too slender near "), "{plain}");
+        assert!(
+            plain.ends_with(&format!(
+                ": in a drop it would bend sideways and snap, it holds only {percent}% of the force. Make it thicker \
+                 or shorter."
+            )),
+            "{plain}"
+        );
+        assert_eq!(
+            said(Language::Nl, Medium::Coloured),
+            format!("Het is te dun en te lang: bij een val buigt het opzij en knakt het, het houdt maar {percent}% van de kracht.")
+        );
+    }
 }
