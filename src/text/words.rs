@@ -284,7 +284,9 @@ mod tests {
         );
         assert_eq!(
             said(Language::Nl, Medium::Coloured),
-            format!("Het is te dun en te lang: bij een val buigt het opzij en knakt het, het houdt maar {percent}% van de kracht.")
+            format!(
+                "Het is te dun en te lang: bij een val buigt het opzij en knakt het, het houdt maar {percent}% van de kracht."
+            )
         );
     }
 }

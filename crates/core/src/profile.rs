@@ -56,7 +56,9 @@ pub struct PrintProfile {
     /// sheets). Under its own weight on a fixed base a model's stresses hardly depend on them.
     pub youngs_modulus_mpa: f64,
     pub poisson_ratio: f64,
-    /// Cap on the elements of the finite-element solve; a larger model gets coarser elements.
+    /// Budget of the finite-element solve's elements; a larger model gets coarser elements. Where
+    /// the mesh within it would hold under 90 % of the solid (a slender leg lost between
+    /// elements), up to twice as many.
     pub max_elements: usize,
     /// Where the app looks for the class's models, instead of Blocks' usual save folders.
     pub models_dir: Option<PathBuf>,

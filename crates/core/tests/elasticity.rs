@@ -5,7 +5,8 @@ mod common;
 
 use common::{corpus_dir, cuboid, load};
 use printready_core::elasticity::element::CORNERS;
-use printready_core::elasticity::{self, QUOTED_FROM_SINGULAR_MM, body_force_n_mm3, mesh::VoxelMesh};
+use printready_core::elasticity::mesh::{MESHED_ENOUGH, VoxelMesh};
+use printready_core::elasticity::{self, QUOTED_FROM_SINGULAR_MM, body_force_n_mm3};
 use printready_core::io::import::{ImportOptions, load_path};
 use printready_core::volume::solid::Solid;
 use printready_core::{Model, PrintProfile};
@@ -154,7 +155,12 @@ fn a_slender_table_leg_buckles_at_eulers_load_and_the_print_is_rejected() {
     }
     let euler = profile.youngs_modulus_mpa * inertia * (z / length).powi(2);
     let load = body_force_n_mm3(&profile) * (40.0 * 4.0 * 40.0 + 0.315 * 2.0 * 2.0 * length);
-    assert!((buckling.load_factor / (euler / load) - 1.0).abs() < 0.03, "{} against {}", buckling.load_factor, euler / load);
+    assert!(
+        (buckling.load_factor / (euler / load) - 1.0).abs() < 0.03,
+        "{} against {}",
+        buckling.load_factor,
+        euler / load
+    );
 
     let strength = printready_core::analysis::strength::analyse(&model, &solid, &profile);
     assert!(!strength.approved);
@@ -162,4 +168,19 @@ fn a_slender_table_leg_buckles_at_eulers_load_and_the_print_is_rejected() {
         Some(printready_core::analysis::strength::Deciding::Buckling(b)) => assert!(b.load_factor < 0.3, "{b:?}"),
         other => panic!("decided by {other:?}"),
     }
+}
+
+/// The table at its own size on the default profile's 0.4 mm cells: within 10,000 elements the
+/// mesh (1.2 mm) holds 86 % of the solid, its 2 mm leg thinned, and the solve could not judge; the
+/// coarsest finer mesh that holds 90 % (0.8 mm) is within twice the budget, so it is taken.
+#[test]
+fn a_slender_leg_the_budget_would_lose_gets_finer_elements_within_twice_the_budget() {
+    let model = shape("table");
+    let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+    let solid = Solid::build(&model, &profile);
+    let within_budget = VoxelMesh::new(&solid, 3);
+    assert!(within_budget.elements.len() <= 10_000 && within_budget.cells_kept < MESHED_ENOUGH);
+    let mesh = VoxelMesh::within(&solid, 10_000);
+    assert_eq!(mesh.cells_per_side, 2);
+    assert!(mesh.elements.len() <= 20_000 && mesh.cells_kept >= MESHED_ENOUGH, "{}", mesh.cells_kept);
 }

@@ -146,8 +146,7 @@ impl Deciding {
     }
 }
 
-/// The share of the solid a mesh must hold for the solve to judge the print.
-pub const MESHED_ENOUGH: f64 = 0.9;
+pub use crate::elasticity::mesh::MESHED_ENOUGH;
 
 /// How far apart the weakest places the report lists are.
 pub const PLACES_APART_MM: f64 = 10.0;

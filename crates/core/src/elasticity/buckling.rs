@@ -80,11 +80,8 @@ pub fn buckling(
     let mut iterations = 0;
     let mut converged = false;
     while !modes.is_empty() && iterations < MAX_ITERATIONS {
-        let residuals: Vec<Vec<DVec3>> = modes
-            .iter()
-            .zip(&mu)
-            .map(|(x, &mu)| x.b.iter().zip(&x.k).map(|(b, k)| *b - mu * *k).collect())
-            .collect();
+        let residuals: Vec<Vec<DVec3>> =
+            modes.iter().zip(&mu).map(|(x, &mu)| x.b.iter().zip(&x.k).map(|(b, k)| *b - mu * *k).collect()).collect();
         let scale = norm(&modes[0].b) + mu[0].abs() * norm(&modes[0].k);
         if norm(&residuals[0]) <= TOLERANCE * scale {
             converged = true;
@@ -104,7 +101,8 @@ pub fn buckling(
         return None;
     }
     let energies: Vec<f64> = (0..mesh.elements.len()).map(|e| element_energy(mesh, hexahedron, &mode.at, e)).collect();
-    let element = (0..energies.len()).max_by(|&a, &b| energies[a].total_cmp(&energies[b])).expect("a mesh with elements");
+    let element =
+        (0..energies.len()).max_by(|&a, &b| energies[a].total_cmp(&energies[b])).expect("a mesh with elements");
     Some(Buckling { load_factor: 1.0 / mu, mode: mode.at, element, iterations, converged })
 }
 
@@ -182,7 +180,8 @@ fn rayleigh_ritz(basis: Vec<Vector>, kept: usize) -> (Vec<Vector>, Vec<f64>, Vec
         .collect();
     let (values, vectors) = symmetric_eigen(reduced);
     let wanted = BLOCK.min(n);
-    let ritz = |j: usize, from: usize| Vector::combination(basis[from..].iter(), vectors[from..].iter().map(|row| row[j]));
+    let ritz =
+        |j: usize, from: usize| Vector::combination(basis[from..].iter(), vectors[from..].iter().map(|row| row[j]));
     let modes = (0..wanted).map(|j| ritz(j, 0)).collect();
     let steps = if kept < n { (0..wanted).map(|j| ritz(j, kept)).collect() } else { Vec::new() };
     (modes, values[..wanted].to_vec(), steps)

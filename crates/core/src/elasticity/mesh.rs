@@ -101,17 +101,30 @@ impl VoxelMesh {
     }
 
     /// The mesh with the smallest elements that keeps to `budget` elements (at least one cell a
-    /// side).
+    /// side). Where it holds less than [`MESHED_ENOUGH`] of the solid (a slender leg, a thin wall
+    /// lost between its elements), the coarsest finer one within twice the budget that holds
+    /// enough, if one does.
     pub fn within(solid: &Solid, budget: usize) -> VoxelMesh {
         let cells = solid.filled_cells() as f64;
+        let size = |mesh: &VoxelMesh| mesh.elements.len() + mesh.loose_elements;
         let mut k = ((cells / budget.max(1) as f64).cbrt().floor() as usize).max(1);
-        loop {
-            let mesh = VoxelMesh::new(solid, k);
-            if mesh.elements.len() + mesh.loose_elements <= budget {
-                return mesh;
-            }
+        let mut mesh = VoxelMesh::new(solid, k);
+        while size(&mesh) > budget {
             k += 1;
+            mesh = VoxelMesh::new(solid, k);
         }
+        if mesh.cells_kept < MESHED_ENOUGH {
+            for smaller in (1..k).rev() {
+                let candidate = VoxelMesh::new(solid, smaller);
+                if size(&candidate) > 2 * budget {
+                    break;
+                }
+                if candidate.cells_kept >= MESHED_ENOUGH {
+                    return candidate;
+                }
+            }
+        }
+        mesh
     }
 
     /// A node's position, millimetres, internal frame.
@@ -124,6 +137,9 @@ impl VoxelMesh {
         self.origin + (DVec3::from_array(self.elements[element].map(f64::from)) + 0.5) * self.side_mm
     }
 }
+
+/// The share of the solid a mesh must hold for the solve to judge the print.
+pub const MESHED_ENOUGH: f64 = 0.9;
 
 /// The blocks of `k` × `k` × `k` cells at least half filled, with the mean print density of their
 /// cells (an empty cell weighs nothing) and how many are filled, in grid order.

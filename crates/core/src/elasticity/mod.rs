@@ -38,10 +38,10 @@ pub mod solve;
 use crate::profile::PrintProfile;
 use crate::timing;
 use crate::volume::solid::Solid;
+use buckling::Buckling;
 use element::{DOFS, Hexahedron, Material};
 use foldhash::{HashMap, HashSet, HashSetExt};
 use glam::DVec3;
-use buckling::Buckling;
 use mesh::VoxelMesh;
 use solve::{Displacements, Solver};
 
@@ -154,9 +154,8 @@ pub fn analyse_mesh(mesh: VoxelMesh, profile: &PrintProfile) -> Elasticity {
         (solver, Elasticity { mesh, solution, stresses, safety, quoted, buckling: None })
     });
     if result.converged() {
-        result.buckling = timing::stage("buckling", || {
-            buckling::buckling(&result.mesh, &hexahedron, &result.stresses, &solver)
-        });
+        result.buckling =
+            timing::stage("buckling", || buckling::buckling(&result.mesh, &hexahedron, &result.stresses, &solver));
     }
     result
 }
