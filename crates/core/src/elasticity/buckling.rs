@@ -29,6 +29,7 @@
 
 use super::element::{Hexahedron, gauss_points, shape_gradients};
 use super::mesh::VoxelMesh;
+use super::principal::diagonalise;
 use super::solve::{Solver, dot};
 use glam::{DMat3, DVec3};
 
@@ -187,48 +188,16 @@ fn rayleigh_ritz(basis: Vec<Vector>, kept: usize) -> (Vec<Vector>, Vec<f64>, Vec
 }
 
 /// The eigenvalues of a small symmetric matrix, largest first, and its eigenvectors as columns
-/// (`vectors[i][j]` is entry `i` of the `j`-th), by cyclic Jacobi rotations.
-fn symmetric_eigen(mut a: Vec<Vec<f64>>) -> (Vec<f64>, Vec<Vec<f64>>) {
+/// (`vectors[i][j]` is entry `i` of the `j`-th).
+fn symmetric_eigen(a: Vec<Vec<f64>>) -> (Vec<f64>, Vec<Vec<f64>>) {
     let n = a.len();
-    let mut v: Vec<Vec<f64>> = (0..n).map(|i| (0..n).map(|j| f64::from(u8::from(i == j))).collect()).collect();
-    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-    for _ in 0..100 {
-        let off: f64 = (0..n).flat_map(|i| (i + 1..n).map(move |j| (i, j))).map(|(i, j)| a[i][j].abs()).sum();
-        if off <= 1e-15 * scale || scale == 0.0 {
-            break;
-        }
-        for p in 0..n {
-            for q in p + 1..n {
-                if a[p][q] == 0.0 {
-                    continue;
-                }
-                // The rotation in the p-q plane that zeroes a[p][q].
-                let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-                let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
-                let c = 1.0 / (t * t + 1.0).sqrt();
-                let s = t * c;
-                for row in a.iter_mut() {
-                    let (kp, kq) = (row[p], row[q]);
-                    row[p] = c * kp - s * kq;
-                    row[q] = s * kp + c * kq;
-                }
-                let (row_p, row_q) = (a[p].clone(), a[q].clone());
-                for k in 0..n {
-                    a[p][k] = c * row_p[k] - s * row_q[k];
-                    a[q][k] = s * row_p[k] + c * row_q[k];
-                }
-                for row in v.iter_mut() {
-                    let (vp, vq) = (row[p], row[q]);
-                    row[p] = c * vp - s * vq;
-                    row[q] = s * vp + c * vq;
-                }
-            }
-        }
-    }
+    let mut a: Vec<f64> = a.concat();
+    let mut v: Vec<f64> = (0..n * n).map(|i| f64::from(u8::from(i % (n + 1) == 0))).collect();
+    diagonalise(&mut a, &mut v, n);
     let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&i, &j| a[j][j].total_cmp(&a[i][i]));
-    let values = order.iter().map(|&i| a[i][i]).collect();
-    let vectors = (0..n).map(|row| order.iter().map(|&j| v[row][j]).collect()).collect();
+    order.sort_by(|&i, &j| a[j * (n + 1)].total_cmp(&a[i * (n + 1)]));
+    let values = order.iter().map(|&i| a[i * (n + 1)]).collect();
+    let vectors = (0..n).map(|row| order.iter().map(|&j| v[row * n + j]).collect()).collect();
     (values, vectors)
 }
 

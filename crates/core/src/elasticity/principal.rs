@@ -20,43 +20,50 @@ pub struct Principal {
 /// assert!((p.directions[0].x.abs() - 0.5f64.sqrt()).abs() < 1e-9);
 /// ```
 pub fn principal([xx, yy, zz, xy, yz, zx]: [f64; 6]) -> Principal {
-    let mut a = [[xx, xy, zx], [xy, yy, yz], [zx, yz, zz]];
-    // The rotations so far, by rows: its columns become the directions.
-    let mut v = DMat3::IDENTITY.to_cols_array_2d();
-    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-    for _ in 0..50 {
-        let off = a[0][1].abs() + a[1][2].abs() + a[0][2].abs();
+    let mut a = [xx, xy, zx, xy, yy, yz, zx, yz, zz];
+    let mut v = DMat3::IDENTITY.to_cols_array();
+    diagonalise(&mut a, &mut v, 3);
+    let mut order = [0, 1, 2];
+    order.sort_by(|&i, &j| a[4 * j].total_cmp(&a[4 * i]));
+    let direction = |i: usize| DVec3::new(v[i], v[3 + i], v[6 + i]).normalize_or_zero();
+    Principal { values: order.map(|i| a[4 * i]), directions: order.map(direction) }
+}
+
+/// Diagonalises the symmetric `n × n` matrix `a` (by rows) by cyclic Jacobi rotations: `a` ends
+/// with the eigenvalues on its diagonal, and the rotations are applied to `v`'s columns (start it
+/// as the identity and its columns become the eigenvectors).
+pub fn diagonalise(a: &mut [f64], v: &mut [f64], n: usize) {
+    let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for _ in 0..100 {
+        let off: f64 = (0..n).flat_map(|p| (p + 1..n).map(move |q| (p, q))).map(|(p, q)| a[p * n + q].abs()).sum();
         if off <= 1e-15 * scale || scale == 0.0 {
             break;
         }
-        for (p, q) in [(0, 1), (1, 2), (0, 2)] {
-            if a[p][q] == 0.0 {
-                continue;
-            }
-            // The rotation in the p-q plane that zeroes a[p][q].
-            let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
-            let c = 1.0 / (t * t + 1.0).sqrt();
-            let s = t * c;
-            for row in &mut a {
-                let (akp, akq) = (row[p], row[q]);
-                row[p] = c * akp - s * akq;
-                row[q] = s * akp + c * akq;
-            }
-            let (row_p, row_q) = (a[p], a[q]);
-            a[p] = std::array::from_fn(|k| c * row_p[k] - s * row_q[k]);
-            a[q] = std::array::from_fn(|k| s * row_p[k] + c * row_q[k]);
-            for row in &mut v {
-                let (vp, vq) = (row[p], row[q]);
-                row[p] = c * vp - s * vq;
-                row[q] = s * vp + c * vq;
+        for p in 0..n {
+            for q in p + 1..n {
+                if a[p * n + q] == 0.0 {
+                    continue;
+                }
+                // The rotation in the p-q plane that zeroes a[p][q].
+                let theta = (a[q * n + q] - a[p * n + p]) / (2.0 * a[p * n + q]);
+                let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for m in [&mut *a, &mut *v] {
+                    for row in m.chunks_exact_mut(n) {
+                        let (kp, kq) = (row[p], row[q]);
+                        row[p] = c * kp - s * kq;
+                        row[q] = s * kp + c * kq;
+                    }
+                }
+                for k in 0..n {
+                    let (pk, qk) = (a[p * n + k], a[q * n + k]);
+                    a[p * n + k] = c * pk - s * qk;
+                    a[q * n + k] = s * pk + c * qk;
+                }
             }
         }
     }
-    let mut order = [0, 1, 2];
-    order.sort_by(|&i, &j| a[j][j].total_cmp(&a[i][i]));
-    let direction = |i: usize| DVec3::new(v[0][i], v[1][i], v[2][i]).normalize_or_zero();
-    Principal { values: order.map(|i| a[i][i]), directions: order.map(direction) }
 }
 
 #[cfg(test)]
