@@ -625,3 +625,20 @@ fn a_gltf_and_a_glb_are_checked_exported_and_fixed_like_an_obj() {
     let out = printready(&["check", fixed.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(0), "the fixed tower stands: {}", String::from_utf8_lossy(&out.stdout));
 }
+
+#[test]
+fn a_table_on_a_slender_leg_is_rejected_for_buckling_in_the_schema() {
+    let table = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/shapes/table.obj").display().to_string();
+    let out = printready(&["check", "--json", "--size-mm", "64", &table]);
+    assert_eq!(out.status.code(), Some(1));
+    let json = stdout_json(&out);
+    assert_valid(&json);
+    let strength = &json["models"][0]["strength"];
+    let (deciding, buckling) = (&strength["deciding"], &strength["finite_elements"]["buckling"]);
+    assert_eq!((strength["approved"].as_bool(), deciding["by"].as_str()), (Some(false), Some("buckling")));
+    assert_eq!(
+        (&deciding["load_factor"], &deciding["position_mm"]),
+        (&buckling["load_factor"], &buckling["position_mm"])
+    );
+    assert!(deciding["load_factor"].as_f64().unwrap() < 1.0, "{deciding}");
+}

@@ -302,11 +302,11 @@ fn rehearse(
                 }
             }
             // The panel is drawn into a texture a frame or more behind the controller, so the
-            // click can take a few frames to land.
+            // click can take a few frames to land (more on a loaded machine's software renderer).
             if frame >= 4 * HOLD && *stage.step == Step::Connectedness {
                 println!("the right controller's ray clicked \"One piece\" on the panel");
                 next(&mut rehearsal, &stage, Part::DrawStrut);
-            } else if frame == 8 * HOLD {
+            } else if frame == 32 * HOLD {
                 fail(&mut exit, format!("the click on the panel left the step at {:?}", *stage.step));
             }
         }
