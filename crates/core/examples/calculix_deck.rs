@@ -1,6 +1,7 @@
 //! Meshes a model as the finite-element solve does, solves it, and writes the CalculiX decks of
 //! the same mesh (`mesh.inp` for the stresses, `buckle.inp` for the buckling factor) and
-//! printready's own results (`printready.json`) into a folder, for `benches/peer/calculix.py`. The model prints at its own size in millimetres.
+//! printready's own results (`printready.json`) into a folder, for `benches/peer/calculix.py`.
+//! The model prints at its own size in millimetres.
 //!
 //!     cargo run -p printready-core --example calculix_deck -- MODEL FOLDER [ELEMENT_MM] [CELL_MM]
 //!
