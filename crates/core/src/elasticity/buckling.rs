@@ -203,14 +203,13 @@ fn symmetric_eigen(a: Vec<Vec<f64>>) -> (Vec<f64>, Vec<Vec<f64>>) {
 
 /// Each element's geometric stiffness as its 8 × 8 scalar matrix (the same for each of the
 /// three directions): `h / 8 Σ ∇Nₐᵀ σ ∇N_b` over the Gauss points of a cube of side `h`.
-struct GeometricStiffness {
-    corners: Vec<[u32; 8]>,
-    fixed: Vec<bool>,
+struct GeometricStiffness<'a> {
+    mesh: &'a VoxelMesh,
     matrices: Vec<[[f64; 8]; 8]>,
 }
 
-impl GeometricStiffness {
-    fn new(mesh: &VoxelMesh, stresses: &[[[f64; 6]; 8]]) -> GeometricStiffness {
+impl<'a> GeometricStiffness<'a> {
+    fn new(mesh: &'a VoxelMesh, stresses: &[[[f64; 6]; 8]]) -> GeometricStiffness<'a> {
         let gradients = gauss_points().map(|p| shape_gradients(p).map(DVec3::from_array));
         let matrices = stresses
             .iter()
@@ -229,18 +228,18 @@ impl GeometricStiffness {
                 m
             })
             .collect();
-        GeometricStiffness { corners: mesh.corners.clone(), fixed: mesh.fixed.clone(), matrices }
+        GeometricStiffness { mesh, matrices }
     }
 
     /// `-K_G x`, zero at the fixed nodes.
     fn negated_times(&self, x: &[DVec3]) -> Vec<DVec3> {
         let mut out = vec![DVec3::ZERO; x.len()];
-        for (corners, m) in self.corners.iter().zip(&self.matrices) {
+        for (corners, m) in self.mesh.corners.iter().zip(&self.matrices) {
             for (a, &na) in corners.iter().enumerate() {
                 out[na as usize] -= corners.iter().zip(&m[a]).map(|(&nb, &g)| g * x[nb as usize]).sum::<DVec3>();
             }
         }
-        out.iter_mut().zip(&self.fixed).filter(|(_, fixed)| **fixed).for_each(|(v, _)| *v = DVec3::ZERO);
+        out.iter_mut().zip(&self.mesh.fixed).filter(|(_, fixed)| **fixed).for_each(|(v, _)| *v = DVec3::ZERO);
         out
     }
 }
