@@ -25,7 +25,8 @@ use printready::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirst
 use printready::steps::export::{ExportPrint, PrintExport};
 use printready::steps::gate::{GoTo, StartStep};
 use printready::steps::step::Step;
-use printready::steps::strength::analysis::StrengthAnalysis;
+use printready::steps::step::StepColours;
+use printready::steps::strength::analysis::{StrengthAnalysis, StrengthFirstLook};
 use printready::steps::strength::cross_section::{CrossSection, CutView};
 use printready::steps::suggestions::{NoSuggestions, SuggestionsAnalysis};
 use printready::text::lang::{Language, Texts};
@@ -527,6 +528,31 @@ fn a_cross_section_through_the_thin_post_shows_its_area_and_weakness() {
     // The 0.4 mm post of a model 70 mm tall printed 100 mm tall: 0.57 mm square, 0.33 mm2.
     assert!((section.area() - 0.327).abs() < 0.01, "{} mm2", section.area());
     assert!(view.safety_factor.is_some_and(|f| f < 1.0), "the post would break: {:?}", view.safety_factor);
+}
+
+#[test]
+fn the_strength_step_colours_by_the_finite_elements_once_they_judge_and_shows_them_on_the_cut() {
+    let cantilever = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/shapes/cantilever.obj");
+    let mut app = create_app(cantilever);
+    // Across the arm, halfway along the model's depth.
+    *app.world_mut().resource_mut::<CrossSection>() = CrossSection { shown: true, axis: 2, along: 0.5 };
+    run_until_idle(&mut app);
+    app.update();
+    let world = app.world();
+    let first = world.resource::<StrengthFirstLook>().current(1).expect("a first look");
+    let verdict = world.resource::<StrengthAnalysis>().current(1).expect("a verdict");
+    assert!(first.elements.is_none(), "the first look is the sections'");
+    assert!(verdict.elements.is_some(), "the solve judges the cantilever: {:?}", verdict.finite_elements);
+    let current = world.resource::<CurrentModel>();
+    let scale = current.model().print_scale(world.resource::<Profile>().0.target_size_mm);
+    let by_elements = verdict.triangle_safety_factors(current.model(), scale);
+    assert_ne!(by_elements, first.triangle_safety_factors(current.model(), scale));
+    let colours = world.resource::<StepColours>().current(Step::Strength, 1).expect("the step's colours");
+    assert_eq!(**colours, printready::palette::strength_colours(&by_elements), "coloured by the elements");
+    let view = world.resource::<CutView>();
+    assert!(!view.elements.squares.is_empty(), "the elements on the cut are drawn");
+    let lowest = view.elements.squares.iter().map(|(_, _, f)| *f).min_by(f64::total_cmp);
+    assert_eq!(view.safety_factor, lowest, "the cut holds as its weakest element");
 }
 
 #[test]

@@ -83,6 +83,7 @@ too_thin_near =
 breaks_at = It would break in a drop at { $axis } = { $offset_mm } mm, near { $place }: it holds only { $percent }% of the force.
 breaks_near = It would break in a drop near { $place }: it holds only { $percent }% of the force.
 buckles_near = It is too slender near { $place }: in a drop it would bend sideways and snap, it holds only { $percent }% of the force. Make it thicker or shorter.
+held_unjudged = Where it is held up from both sides, like a bridge's deck, it is not checked yet: that needs the full strength test.
 
 seems_pieces =
     { $pieces ->
@@ -91,6 +92,7 @@ seems_pieces =
     }
 seems_to_stand = It looks as if it stands; checking with its real weight…
 seems_to_fall = It looks as if it falls over; checking with its real weight…
+checking_strength = Checking it more closely…
 
 fix_it = Fix it
 looking_for_fixes = looking for fixes…

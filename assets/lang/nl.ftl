@@ -82,6 +82,7 @@ too_thin_near =
 breaks_at = Het breekt bij een val op { $axis } = { $offset_mm } mm, bij { $place }: het houdt maar { $percent }% van de kracht.
 breaks_near = Het breekt bij een val bij { $place }: het houdt maar { $percent }% van de kracht.
 buckles_near = Het is te dun en te lang bij { $place }: bij een val buigt het opzij en knakt het, het houdt maar { $percent }% van de kracht. Maak het dikker of korter.
+held_unjudged = Waar het van twee kanten gedragen wordt, zoals het dek van een brug, is het nog niet gecontroleerd: daarvoor is de volledige sterktetest nodig.
 
 seems_pieces =
     { $pieces ->
@@ -90,6 +91,7 @@ seems_pieces =
     }
 seems_to_stand = Het lijkt te blijven staan; even kijken met zijn echte gewicht…
 seems_to_fall = Het lijkt om te vallen; even kijken met zijn echte gewicht…
+checking_strength = Het wordt nog nauwkeuriger bekeken…
 
 fix_it = Repareer het
 looking_for_fixes = oplossingen zoeken…

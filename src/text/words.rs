@@ -128,10 +128,14 @@ pub fn strength(t: &Texts, s: &Strength, medium: Medium) -> String {
             _ => t.fill("breaks", &[percent]),
         });
     }
-    match (problems.is_empty(), deciding) {
+    let verdict = match (problems.is_empty(), deciding) {
         (false, _) => problems.join(" "),
         (true, Some(d)) => t.fill("strong", &[("factor", one_decimal(d.safety_factor()))]),
         (true, None) => t.get("strong_nothing_hangs"),
+    };
+    match &s.held_both_ways {
+        Some(held) if !held.judged_by_finite_elements => format!("{verdict} {}", t.get("held_unjudged")),
+        _ => verdict,
     }
 }
 
@@ -288,5 +292,21 @@ mod tests {
                 "Het is te dun en te lang: bij een val buigt het opzij en knakt het, het houdt maar {percent}% van de kracht."
             )
         );
+    }
+
+    #[test]
+    fn a_bridge_is_said_to_be_unchecked_where_it_is_held_from_both_sides_until_the_solve_judges_it() {
+        use printready_core::analysis::strength as analysis;
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/shapes/bridge.obj");
+        let model = load_path(&path, &ImportOptions::default()).unwrap().model;
+        let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+        let solid = Solid::build(&model, &profile);
+        let unchecked = "Where it is held up from both sides, like a bridge's deck, it is not checked yet: that needs \
+                         the full strength test.";
+        let first_look =
+            strength(&Texts::of(Language::En), &analysis::first_look(&model, &solid, &profile), Medium::Plain);
+        assert!(first_look.ends_with(unchecked), "{first_look}");
+        let solved = strength(&Texts::of(Language::En), &analysis::analyse(&model, &solid, &profile), Medium::Plain);
+        assert!(!solved.contains(unchecked), "{solved}");
     }
 }

@@ -11,7 +11,7 @@ use crate::steps::balance::analysis::BalanceAnalysis;
 use crate::steps::balance::simulation::Dropping;
 use crate::steps::connectedness::ConnectednessAnalysis;
 use crate::steps::step::StepColours;
-use crate::steps::strength::analysis::StrengthAnalysis;
+use crate::steps::strength::analysis::{StrengthAnalysis, StrengthFirstLook};
 use crate::steps::strength::cross_section::Slicing;
 use crate::steps::suggestions::SuggestionsAnalysis;
 use bevy::ecs::system::SystemParam;
@@ -30,6 +30,7 @@ pub struct BackgroundWork<'w> {
     connectedness: Res<'w, ConnectednessAnalysis>,
     balance: Res<'w, BalanceAnalysis>,
     dropping: Res<'w, Dropping>,
+    strength_first: Res<'w, StrengthFirstLook>,
     strength: Res<'w, StrengthAnalysis>,
     colours: Res<'w, StepColours>,
     suggestions: Res<'w, SuggestionsAnalysis>,
@@ -47,6 +48,7 @@ impl BackgroundWork<'_> {
             || self.connectedness.busy()
             || self.balance.busy()
             || self.dropping.busy()
+            || self.strength_first.busy()
             || self.strength.busy()
             || self.colours.busy()
             || self.suggestions.busy()

@@ -92,7 +92,7 @@ impl ModelReport {
                 let model = &loaded.model;
                 // What needs no solid is measured while the solid is built and analysed; the
                 // strength analysis's parts time themselves.
-                let ((facts, surface), (connectedness, balance, loads, elasticity)) = parallel::join(
+                let ((facts, surface), (connectedness, balance, cuts, elasticity)) = parallel::join(
                     || (ModelFacts::new(model, profile), strength::SurfaceMeasures::measure(model, profile)),
                     || {
                         let solid = stage("solid", || Solid::build(model, profile));
@@ -102,14 +102,14 @@ impl ModelReport {
                             || stage("connectedness", || connectedness::analyse(model, &solid, profile)),
                             || stage("print density", || solid.print_density().len()),
                         );
-                        let (balance, loads) = parallel::join(
+                        let (balance, cuts) = parallel::join(
                             || stage("balance", || balance::analyse(model, &solid, profile)),
                             || strength::section_loads(model, &solid, profile),
                         );
-                        (connectedness, balance, loads, strength::finite_elements(&solid, profile))
+                        (connectedness, balance, cuts, strength::finite_elements(&solid, profile))
                     },
                 );
-                let strength = strength::from_parts(model, profile, surface, loads, elasticity);
+                let strength = strength::from_parts(model, profile, surface, cuts, elasticity);
                 ModelReport {
                     file: file.to_owned(),
                     model: Some(facts),

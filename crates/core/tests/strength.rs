@@ -26,7 +26,7 @@ fn solid_profile(model: &Model) -> PrintProfile {
 
 fn loads(model: &Model, profile: &PrintProfile) -> Vec<SectionLoad> {
     let solid = Solid::build(model, profile);
-    let mut loads = strength::section_loads(model, &solid, profile);
+    let mut loads = strength::section_loads(model, &solid, profile).loads;
     loads.sort_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor));
     loads
 }
@@ -253,4 +253,50 @@ fn the_thin_post_is_coloured_red_and_the_base_is_not() {
     assert!(post.iter().any(|f| f.is_some_and(|f| f < 1.0)), "{post:?}");
     let base = of_part("base");
     assert!(base.iter().all(|f| f.is_none_or(|f| f >= 1.0)), "{base:?}");
+}
+
+fn shape(name: &str) -> Model {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/shapes").join(name);
+    load_path(&path, &ImportOptions::default()).unwrap().model
+}
+
+#[test]
+fn a_block_on_an_offset_block_holds_by_their_overlap_on_the_face_between_them() {
+    // Five 10 mm blocks, each 4 mm further along x: the second stands on the first over
+    // x = 4..10, an overlap of 6 x 10 mm, and carries the four blocks above, whose centre of mass
+    // is at x = 15, 8 mm beyond the overlap's centre.
+    let model = shape("tower.obj");
+    let profile = solid_profile(&model);
+    let loads = loads(&model, &profile);
+    let joint = &loads[0];
+    assert!(joint.cut.axis == 1 && (joint.cut.offset - 10.0).abs() < 1e-6, "the weakest section is {:?}", joint.cut);
+    assert!(close(joint.area_mm2, 60.0, 1e-9), "{} mm2", joint.area_mm2);
+    let weight = weight_n(4000.0, &profile);
+    // N/A + M c / I over the 6 mm overlap: I = 10 * 6^3 / 12, c = 3.
+    let expected = weight / 60.0 + weight * 8.0 * 3.0 / (10.0 * 216.0 / 12.0);
+    assert!(close(joint.stress_mpa, expected, 0.02), "{} MPa, beam formula {expected}", joint.stress_mpa);
+}
+
+#[test]
+fn a_bridges_deck_is_left_to_the_finite_elements_as_held_from_both_sides() {
+    let model = shape("bridge.obj");
+    let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+    let solid = Solid::build(&model, &profile);
+    let first_look = strength::first_look(&model, &solid, &profile);
+    let held = first_look.held_both_ways.as_ref().expect("the deck is held from both legs");
+    assert!(held.sections > 0 && !held.judged_by_finite_elements, "{held:?}");
+    // The deck spans x = 10..60 above the legs, 30 to 35 mm up; its cuts across x are 5 x 10 mm.
+    let deck = held.narrowest.iter().find(|s| s.axis == "x").expect("a cut across the deck");
+    assert!((10.0..=60.0).contains(&deck.offset_mm) && deck.position_mm[1] > 30.0, "{deck:?}");
+    assert!(close(deck.area_mm2, 50.0, 0.02), "{deck:?}");
+    let solved = strength::analyse(&model, &solid, &profile);
+    assert!(solved.held_both_ways.as_ref().is_some_and(|h| h.judged_by_finite_elements));
+}
+
+#[test]
+fn a_cantilever_holds_nothing_from_both_sides() {
+    let model = shape("cantilever.obj");
+    let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+    let report = strength::first_look(&model, &Solid::build(&model, &profile), &profile);
+    assert_eq!(report.held_both_ways, None);
 }

@@ -1,9 +1,11 @@
 //! The cross-section viewer: a plane through the model, chosen in the panel by its direction and a
-//! slider, drawn on the model in white with its area and how well the nearest cut the strength
-//! analysis checked (within two section spacings) holds its load. The model is cut in the
-//! background; the plane shown is the last one cut, and the latest asked for is cut next.
+//! slider, drawn on the model in white with its area and how well it holds its load: once the
+//! finite-element solve judges, by the elements the plane passes through, each drawn on the cut
+//! as a square green to red by its safety factor; before, by the nearest cut the sections checked
+//! (within two section spacings). The model is cut in the background; the plane shown is the last
+//! one cut, and the latest asked for is cut next.
 
-use super::analysis::StrengthAnalysis;
+use super::analysis::{StrengthAnalysis, StrengthFirstLook};
 use crate::model::background::{AnalysisThreads, Background};
 use crate::model::current::{CurrentModel, Profile};
 use crate::model::placement::ModelPlacement;
@@ -12,6 +14,7 @@ use crate::schedule::AppSystems;
 use bevy::gizmos::config::GizmoConfigStore;
 use bevy::math::DVec3;
 use bevy::prelude::*;
+use printready_core::analysis::strength::ElementSafety;
 use printready_core::volume::sections::{Cut, Section, Side, Slicer};
 use printready_core::{Model, PrintProfile};
 
@@ -39,17 +42,27 @@ impl Default for CrossSection {
 }
 
 /// The section at the plane, millimetres at print size, for the revision and the plane it was cut
-/// at, and the nearest checked cut's safety factor.
+/// at, the solve's elements on it, and how well it holds.
 #[derive(Resource, Default)]
 pub struct CutView {
     pub section: Option<(u64, Section)>,
     pub plane: Option<CrossSection>,
+    pub elements: ElementsOnCut,
+    /// The lowest safety factor of the elements on the cut, or of the nearest checked cut.
     pub safety_factor: Option<f64>,
+}
+
+/// The solve's quoted elements a cut passes through: each one's centre on the plane, millimetres
+/// at print size, and its colour by its safety factor.
+#[derive(Clone, Debug, Default)]
+pub struct ElementsOnCut {
+    pub side_mm: f64,
+    pub squares: Vec<(DVec3, palette::Srgb, f64)>,
 }
 
 /// The cut being made: on the async compute pool, so dragging the slider never waits for it. One
 /// runs at a time; the plane asked for last is cut next, and a cut of an older revision is dropped.
-pub type Slicing = Background<(CrossSection, Section)>;
+pub type Slicing = Background<(CrossSection, Section, ElementsOnCut)>;
 
 /// Where the plane cuts the model's axis, millimetres at print size, for a model of these bounds.
 fn plane_offset(model: &Model, (lo, hi): (DVec3, DVec3), profile: &PrintProfile, plane: CrossSection) -> f64 {
@@ -64,31 +77,58 @@ fn slice(model: &Model, bounds: (DVec3, DVec3), profile: &PrintProfile, plane: C
     Slicer::new(&positions, &model.solid_triangles()).section(cut)
 }
 
+/// The elements the plane at `offset` passes through, each a square on the plane.
+fn elements_on(elements: &ElementSafety, axis: usize, offset: f64) -> ElementsOnCut {
+    let on_plane = elements.on_plane(axis, offset);
+    let colours = palette::strength_colours(&on_plane.iter().map(|(_, f)| Some(*f)).collect::<Vec<_>>());
+    let squares = on_plane
+        .iter()
+        .zip(colours)
+        .map(|((place, factor), colour)| {
+            let mut centre = elements.centre(*place);
+            centre[axis] = offset;
+            (centre, colour, *factor)
+        })
+        .collect();
+    ElementsOnCut { side_mm: elements.side_mm, squares }
+}
+
 fn cut_model(
     plane: Res<CrossSection>,
     current: Option<Res<CurrentModel>>,
     (profile, threads): (Res<Profile>, Res<AnalysisThreads>),
-    strength: Res<StrengthAnalysis>,
+    (first_look, verdict): (Res<StrengthFirstLook>, Res<StrengthAnalysis>),
     (mut view, mut slicing): (ResMut<CutView>, ResMut<Slicing>),
-    mut asked: Local<Option<(u64, CrossSection)>>,
+    mut asked: Local<Option<(u64, CrossSection, bool)>>,
 ) {
     let Some(current) = current else { return };
     let revision = current.revision();
     if slicing.finish(Some(revision))
-        && let Some((cut_for, (cut_plane, section))) = slicing.result.take()
+        && let Some((cut_for, (cut_plane, section, elements))) = slicing.result.take()
     {
         view.section = Some((cut_for, section));
         view.plane = Some(cut_plane);
+        view.elements = elements;
     }
-    if plane.shown && *asked != Some((revision, *plane)) && !slicing.busy() {
-        *asked = Some((revision, *plane));
-        let (model, bounds, profile, wanted) = (current.shared(), current.bounds(), profile.0.clone(), *plane);
-        slicing.start(revision, *threads, move || (wanted, slice(&model, bounds, &profile, wanted)));
+    let strength = first_look.latest(&verdict, revision);
+    let solved = strength.and_then(|s| s.elements.clone());
+    // Cut again when the plane moves, and when the solve's elements arrive.
+    let wanted = (revision, *plane, solved.is_some());
+    if plane.shown && *asked != Some(wanted) && !slicing.busy() {
+        *asked = Some(wanted);
+        let (model, bounds, profile, plane) = (current.shared(), current.bounds(), profile.0.clone(), *plane);
+        slicing.start(revision, *threads, move || {
+            let section = slice(&model, bounds, &profile, plane);
+            let elements = solved.map(|e| elements_on(&e, plane.axis, section.cut.offset)).unwrap_or_default();
+            (plane, section, elements)
+        });
     }
     let Some(cut_plane) = view.plane else { return };
     let offset = plane_offset(current.model(), current.bounds(), &profile.0, cut_plane);
-    view.safety_factor = strength.current(revision).and_then(|s| {
-        s.loads
+    let on_elements = view.elements.squares.iter().map(|(_, _, f)| *f).min_by(f64::total_cmp);
+    view.safety_factor = on_elements.or_else(|| {
+        strength?
+            .loads
             .iter()
             .filter(|l| {
                 l.cut.axis == cut_plane.axis && (l.cut.offset - offset).abs() <= 2.0 * profile.0.section_spacing_mm
@@ -113,5 +153,13 @@ fn draw_cut(
     for contour in section.regions.iter().flat_map(|r| &r.contours) {
         let points = contour.iter().chain(contour.first()).map(|p| placement.print_point(section.point(*p)));
         gizmos.linestrip(points, palette::OUTLINE);
+    }
+    let mut normal = Vec3::ZERO;
+    normal[section.cut.axis] = 1.0;
+    let rotation = Quat::from_rotation_arc(Vec3::Z, normal);
+    let side = Vec2::splat(placement.print_length(view.elements.side_mm));
+    for (centre, colour, _) in &view.elements.squares {
+        let colour = Color::srgb(colour[0], colour[1], colour[2]);
+        gizmos.rect(Isometry3d::new(placement.print_point(*centre), rotation), side, colour);
     }
 }

@@ -16,7 +16,7 @@ use crate::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook,
 use crate::steps::export::{ExportPrint, PrintExport, print_name};
 use crate::steps::gate::{GoTo, Verdicts};
 use crate::steps::step::Step;
-use crate::steps::strength::analysis::StrengthAnalysis;
+use crate::steps::strength::analysis::{StrengthAnalysis, StrengthFirstLook};
 use crate::steps::strength::cross_section::{CrossSection, CutView};
 use crate::steps::suggestions::SuggestionsAnalysis;
 use crate::text::lang::{Texts, figure};
@@ -38,6 +38,7 @@ pub(super) struct Analyses<'w> {
     connectedness_first: Res<'w, ConnectednessFirstLook>,
     balance: Res<'w, BalanceAnalysis>,
     balance_first: Res<'w, BalanceFirstLook>,
+    strength_first: Res<'w, StrengthFirstLook>,
     strength: Res<'w, StrengthAnalysis>,
     suggestions: Res<'w, SuggestionsAnalysis>,
     cut: Res<'w, CutView>,
@@ -57,6 +58,10 @@ impl Analyses<'_> {
                 .balance_first
                 .current(revision)
                 .map(|b| t.get(if b.approved { "seems_to_stand" } else { "seems_to_fall" })),
+            Step::Strength => self
+                .strength_first
+                .current(revision)
+                .map(|s| format!("{} {}", words::strength(t, s, Medium::Coloured), t.get("checking_strength"))),
             _ => None,
         }
     }

@@ -11,7 +11,11 @@
 //! horizontal cut and along them otherwise, gives a safety factor. Regions that hold up the same
 //! piece (a table's legs) carry it together, as one section. After a first pass at the profile's
 //! spacing the search cuts every cell boundary around the weakest place, so a joint's root is not
-//! missed between planes.
+//! missed between planes, and every plane a face lies in, where the section is what the two
+//! sides share (a block on a wider one holds by their overlap, not by either's section). A region
+//! whose pieces on both sides reach the build plate (a bridge's deck) carries what the two sides'
+//! stiffness gives it, which cuts cannot tell: those are listed as left to the finite-element
+//! solve.
 //!
 //! The verdict: no thin region, and a safety factor of at least 1 everywhere.
 
@@ -26,8 +30,10 @@ use crate::timing;
 use crate::volume::sections::{Cut, Region, Section, Side, Slicer, in_plane_axes};
 use crate::volume::solid::Solid;
 use crate::volume::thickness;
+use foldhash::HashMap;
 use glam::{DVec2, DVec3};
 use serde::Serialize;
+use std::sync::Arc;
 
 const GRAVITY: f64 = 9.81;
 /// The weakest sections the report lists.
@@ -44,6 +50,9 @@ pub struct Strength {
     pub min_safety_factor: Option<f64>,
     /// Weakest first, each a different place.
     pub weakest_sections: Vec<WeakSection>,
+    /// The sections held up from both sides, which the cuts leave to the finite-element solve;
+    /// none where there are none.
+    pub held_both_ways: Option<HeldBothWays>,
     /// The finite-element solve; none where the solid has no element on the plate.
     pub finite_elements: Option<FiniteElements>,
     /// What the verdict goes by; none where nothing is loaded.
@@ -52,6 +61,70 @@ pub struct Strength {
     /// Every region that carries a load, internal frame: for the app's colours and section viewer.
     #[serde(skip)]
     pub loads: Vec<SectionLoad>,
+    /// The solve's elements where it judges, for the app's colours and section viewer.
+    #[serde(skip)]
+    pub elements: Option<Arc<ElementSafety>>,
+}
+
+/// The solve's quoted elements by their place on its grid, internal frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElementSafety {
+    /// The outer corner of element (0, 0, 0), and an element's side.
+    pub origin: DVec3,
+    pub side_mm: f64,
+    /// Each quoted element's lowest safety factor over its Gauss points, by its place.
+    pub safety: HashMap<[i64; 3], f64>,
+}
+
+impl ElementSafety {
+    fn of(result: &Elasticity) -> ElementSafety {
+        let mesh = &result.mesh;
+        let safety = (0..mesh.elements.len())
+            .filter(|&e| result.quoted[e])
+            .map(|e| (mesh.elements[e].map(i64::from), result.safety[e]))
+            .collect();
+        ElementSafety { origin: mesh.origin, side_mm: mesh.side_mm, safety }
+    }
+
+    /// The place on the grid of the element holding a point.
+    fn place(&self, p: DVec3) -> [i64; 3] {
+        ((p - self.origin) / self.side_mm).floor().to_array().map(|x| x as i64)
+    }
+
+    /// An element's centre.
+    pub fn centre(&self, place: [i64; 3]) -> DVec3 {
+        self.origin + (DVec3::from_array(place.map(|x| x as f64)) + 0.5) * self.side_mm
+    }
+
+    /// The lowest safety factor of the quoted elements within one element of a triangle (their
+    /// centres within that of its plane and of its bounds); none where none is.
+    pub fn near_triangle(&self, corners: [DVec3; 3]) -> Option<f64> {
+        let reach = DVec3::splat(self.side_mm);
+        let lo = corners[0].min(corners[1]).min(corners[2]) - reach;
+        let hi = corners[0].max(corners[1]).max(corners[2]) + reach;
+        let normal = (corners[1] - corners[0]).cross(corners[2] - corners[0]).normalize_or_zero();
+        let (first, last) = (self.place(lo), self.place(hi));
+        let mut lowest: Option<f64> = None;
+        for i in first[0]..=last[0] {
+            for j in first[1]..=last[1] {
+                for k in first[2]..=last[2] {
+                    let Some(&factor) = self.safety.get(&[i, j, k]) else { continue };
+                    let centre = self.centre([i, j, k]);
+                    if (centre - corners[0]).dot(normal).abs() <= self.side_mm && lowest.is_none_or(|l| factor < l) {
+                        lowest = Some(factor);
+                    }
+                }
+            }
+        }
+        lowest
+    }
+
+    /// The quoted elements a plane across `axis` at `offset` passes through: their places and
+    /// safety factors.
+    pub fn on_plane(&self, axis: usize, offset: f64) -> Vec<([i64; 3], f64)> {
+        let layer = ((offset - self.origin[axis]) / self.side_mm).floor() as i64;
+        self.safety.iter().filter(|(place, _)| place[axis] == layer).map(|(&place, &factor)| (place, factor)).collect()
+    }
 }
 
 /// A wall thinner than the minimum feature, the file's axes.
@@ -73,6 +146,28 @@ pub struct WeakSection {
     pub stress_mpa: f64,
     /// The hanging piece's weight times the drop factor.
     pub load_n: f64,
+}
+
+/// The sections held up from both sides ([`SectionCuts::held_both_ways`]) in the report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct HeldBothWays {
+    /// How many regions of the cuts are held so.
+    pub sections: usize,
+    /// The narrowest, each a different place.
+    pub narrowest: Vec<HeldSection>,
+    /// The finite-element solve judged the verdict, these sections with it; where it did not,
+    /// nothing checked them.
+    pub judged_by_finite_elements: bool,
+}
+
+/// A section held up from both sides: which plane, in the file's axes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct HeldSection {
+    pub axis: &'static str,
+    pub offset_mm: f64,
+    pub area_mm2: f64,
+    /// The region's centroid.
+    pub position_mm: [f64; 3],
 }
 
 /// The finite-element solve's result in the report ([`crate::elasticity`]).
@@ -144,6 +239,15 @@ impl Deciding {
             Deciding::Buckling(b) => b.load_factor,
         }
     }
+
+    /// Where: the section's centroid, the element's centre, or where the mode bends most.
+    pub fn position_mm(&self) -> [f64; 3] {
+        match self {
+            Deciding::FiniteElements(p) => p.position_mm,
+            Deciding::Sections(s) => s.position_mm,
+            Deciding::Buckling(b) => b.position_mm,
+        }
+    }
 }
 
 pub use crate::elasticity::mesh::MESHED_ENOUGH;
@@ -167,10 +271,19 @@ pub struct SectionLoad {
 }
 
 impl Strength {
-    /// For each triangle of `model` (printed `scale` mm per unit), the lowest safety factor of the
-    /// loaded cuts through it: those whose plane crosses the triangle near the cut region, within
-    /// twice the radius of a round region of its area. None where no cut carries a load.
+    /// For each triangle of `model` (printed `scale` mm per unit), the lowest safety factor near
+    /// it: of the solve's quoted elements within one element of it where the solve judges, else
+    /// of the loaded cuts through it (those whose plane crosses the triangle near the cut region,
+    /// within twice the radius of a round region of its area). None where nothing near is loaded
+    /// or quoted.
     pub fn triangle_safety_factors(&self, model: &Model, scale: f64) -> Vec<Option<f64>> {
+        if let Some(elements) = &self.elements {
+            return model
+                .triangles
+                .iter()
+                .map(|t| elements.near_triangle(t.vertices.map(|v| model.positions[v as usize] * scale)))
+                .collect();
+        }
         let mut by_axis: [Vec<&SectionLoad>; 3] = Default::default();
         for load in &self.loads {
             by_axis[load.cut.axis].push(load);
@@ -192,6 +305,17 @@ impl Strength {
                         let first = loads.partition_point(|l| l.cut.offset < lo[axis]);
                         let last = loads.partition_point(|l| l.cut.offset <= hi[axis]);
                         loads[first..last].iter().filter(move |l| {
+                            // A plane through a triangle's edge or corner (a joint on the face
+                            // it stands on) cuts it only where the triangle lies on the side that
+                            // hangs; one flat in the plane it does not cut.
+                            let offset = l.cut.offset;
+                            let through = match l.cut.side {
+                                Side::Above => lo[axis] <= offset && offset < hi[axis],
+                                Side::Below => lo[axis] < offset && offset <= hi[axis],
+                            };
+                            if !through {
+                                return false;
+                            }
                             let mut apart = centre - l.centroid_mm;
                             apart[axis] = 0.0;
                             apart.length() <= 2.0 * (l.area_mm2 / std::f64::consts::PI).sqrt() + size
@@ -226,18 +350,18 @@ impl SurfaceMeasures {
 /// Runs the strength analysis: the surface's measures and the sections' loads at once, then the
 /// finite-element solve.
 pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
-    let (surface, loads) = surface_and_loads(model, solid, profile);
-    from_parts(model, profile, surface, loads, finite_elements(solid, profile))
+    let (surface, cuts) = surface_and_cuts(model, solid, profile);
+    from_parts(model, profile, surface, cuts, finite_elements(solid, profile))
 }
 
 /// The fast first look: the surface's measures and the sections' loads, no finite elements (the
 /// suggestions try their fixes with it).
 pub fn first_look(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
-    let (surface, loads) = surface_and_loads(model, solid, profile);
-    from_parts(model, profile, surface, loads, None)
+    let (surface, cuts) = surface_and_cuts(model, solid, profile);
+    from_parts(model, profile, surface, cuts, None)
 }
 
-fn surface_and_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> (SurfaceMeasures, Vec<SectionLoad>) {
+fn surface_and_cuts(model: &Model, solid: &Solid, profile: &PrintProfile) -> (SurfaceMeasures, SectionCuts) {
     parallel::join(|| SurfaceMeasures::measure(model, profile), || section_loads(model, solid, profile))
 }
 
@@ -247,16 +371,17 @@ pub fn finite_elements(solid: &Solid, profile: &PrintProfile) -> Option<Elastici
     elasticity::analyse(solid, profile)
 }
 
-/// The strength report from the surface's measures, the loads of `section_loads` and the
+/// The strength report from the surface's measures, the cuts of `section_loads` and the
 /// finite-element solve where it ran.
 pub fn from_parts(
     model: &Model,
     profile: &PrintProfile,
     SurfaceMeasures { thesis, field }: SurfaceMeasures,
-    mut loads: Vec<SectionLoad>,
+    SectionCuts { mut loads, mut held_both_ways }: SectionCuts,
     elasticity: Option<Elasticity>,
 ) -> Strength {
     loads.sort_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor));
+    held_both_ways.sort_by(|a, b| a.area_mm2.total_cmp(&b.area_mm2));
 
     let to_file = |p: DVec3| round_point(model.up.to_file(p).to_array());
     let thin_regions: Vec<ThinSpot> = field
@@ -264,46 +389,86 @@ pub fn from_parts(
         .iter()
         .map(|r| ThinSpot { position_mm: to_file(r.position_mm), thickness_mm: round_to(r.thickness_mm, 1e-3) })
         .collect();
-    let mut weakest: Vec<&SectionLoad> = Vec::new();
-    for load in &loads {
-        let apart = |w: &&SectionLoad| {
-            w.cut.axis != load.cut.axis
-                || (w.centroid_mm - load.centroid_mm).length() > 2.0 * profile.section_spacing_mm
-        };
-        if weakest.len() < REPORTED_SECTIONS && weakest.iter().all(apart) {
-            weakest.push(load);
-        }
-    }
-    let weakest_sections = weakest.iter().map(|l| weak_section(l, model)).collect();
-    let min_safety_factor = loads.first().map(|l| round_significant(l.safety_factor));
-    let finite_elements = elasticity.as_ref().map(|e| finite_elements_report(e, model, profile));
-    let deciding = deciding(&loads, elasticity.as_ref(), finite_elements.as_ref(), model);
-    Strength {
-        approved: thin_regions.is_empty() && deciding.as_ref().is_none_or(|d| d.safety_factor() >= 1.0),
+    let weakest_sections = different_places(&loads, |l| (l.cut.axis, l.centroid_mm), profile)
+        .into_iter()
+        .map(|l| weak_section(l, model))
+        .collect();
+    let held_both_ways = (!held_both_ways.is_empty()).then(|| HeldBothWays {
+        sections: held_both_ways.len(),
+        narrowest: different_places(&held_both_ways, |h| (h.cut.axis, h.centroid_mm), profile)
+            .into_iter()
+            .map(|h| {
+                let (axis, offset_mm, position_mm) = in_file(h.cut, h.centroid_mm, model);
+                HeldSection { axis, offset_mm, area_mm2: round_to(h.area_mm2, 1e-3), position_mm }
+            })
+            .collect(),
+        judged_by_finite_elements: false,
+    });
+    let first_look = Strength {
+        approved: false,
         thesis,
         min_thickness_mm: field.min_thickness_mm().map(|t| round_to(t, 1e-3)),
         thin_regions,
-        min_safety_factor,
+        min_safety_factor: loads.first().map(|l| round_significant(l.safety_factor)),
         weakest_sections,
-        finite_elements,
-        deciding,
+        held_both_ways,
+        finite_elements: None,
+        deciding: None,
         drop_factor: profile.drop_factor,
         loads,
+        elements: None,
+    };
+    first_look.judged_by(elasticity, model, profile)
+}
+
+impl Strength {
+    /// This first look with the finite-element solve's result where it ran: what decides the
+    /// verdict, and the verdict, as [`analyse`] gives them, without cutting and measuring again.
+    pub fn judged_by(mut self, elasticity: Option<Elasticity>, model: &Model, profile: &PrintProfile) -> Strength {
+        self.finite_elements = elasticity.as_ref().map(|e| finite_elements_report(e, model, profile));
+        let judging = elasticity.as_ref().filter(|e| judges(e));
+        if let Some(held) = &mut self.held_both_ways {
+            held.judged_by_finite_elements = judging.is_some();
+        }
+        self.deciding = deciding(&self.loads, judging, self.finite_elements.as_ref(), model);
+        self.approved = self.thin_regions.is_empty() && self.deciding.as_ref().is_none_or(|d| d.safety_factor() >= 1.0);
+        self.elements = judging.map(|e| Arc::new(ElementSafety::of(e)));
+        self
     }
 }
 
+/// The first [`REPORTED_SECTIONS`] of `cuts` at different places: each on another axis than
+/// those taken or further than two section spacings from them.
+fn different_places<'a, T>(cuts: &'a [T], at: impl Fn(&T) -> (usize, DVec3), profile: &PrintProfile) -> Vec<&'a T> {
+    let mut taken: Vec<&T> = Vec::new();
+    for cut in cuts {
+        let (axis, centroid) = at(cut);
+        let apart = |t: &&T| {
+            let (other_axis, other) = at(t);
+            other_axis != axis || (other - centroid).length() > 2.0 * profile.section_spacing_mm
+        };
+        if taken.len() < REPORTED_SECTIONS && taken.iter().all(apart) {
+            taken.push(cut);
+        }
+    }
+    taken
+}
+
+/// Whether the solve judges: one that did not converge, quotes no element (everything within
+/// reach of a singular edge), or whose elements miss much of the solid (walls thinner than they
+/// are) judges nothing.
+fn judges(elasticity: &Elasticity) -> bool {
+    elasticity.converged() && elasticity.weakest().is_some() && elasticity.mesh.cells_kept >= MESHED_ENOUGH
+}
+
 /// The weakest of the solve's weakest place, its buckling and the sections it cannot resolve
-/// (all of them where it did not run, did not converge, quotes nothing or meshes too little of
-/// the solid); `loads` weakest first.
+/// (all of them where the solve does not judge); `loads` weakest first.
 fn deciding(
     loads: &[SectionLoad],
-    elasticity: Option<&Elasticity>,
+    solved: Option<&Elasticity>,
     report: Option<&FiniteElements>,
     model: &Model,
 ) -> Option<Deciding> {
-    // A solve that quotes no element (everything within reach of a singular edge), or whose
-    // elements miss much of the solid (walls thinner than they are), judges nothing.
-    let solved = elasticity.filter(|e| e.converged() && e.weakest().is_some() && e.mesh.cells_kept >= MESHED_ENOUGH);
     // Two elements across a square region.
     let resolved_mm2 = solved.map_or(f64::INFINITY, |e| (2.0 * e.mesh.side_mm).powi(2));
     let section = loads.iter().find(|l| l.area_mm2 < resolved_mm2);
@@ -358,33 +523,55 @@ fn finite_elements_report(result: &Elasticity, model: &Model, profile: &PrintPro
     }
 }
 
-fn weak_section(load: &SectionLoad, model: &Model) -> WeakSection {
-    // The cut's axis in the file: the up-axis turn is a rotation, so it is one file axis, maybe reversed.
+/// A cut's plane in the file's axes: its axis's name and offset, and a point on it (internal frame).
+fn in_file(cut: Cut, point: DVec3, model: &Model) -> (&'static str, f64, [f64; 3]) {
+    // The up-axis turn is a rotation, so the cut's axis is one file axis, maybe reversed.
     let mut normal = DVec3::ZERO;
-    normal[load.cut.axis] = 1.0;
+    normal[cut.axis] = 1.0;
     let file_normal = model.up.to_file(normal).to_array();
-    let axis = (0..3).find(|&a| file_normal[a] != 0.0).unwrap_or(load.cut.axis);
-    let position = model.up.to_file(load.centroid_mm);
+    let axis = (0..3).find(|&a| file_normal[a] != 0.0).unwrap_or(cut.axis);
+    let position = model.up.to_file(point);
+    (["x", "y", "z"][axis], round_to(position[axis], 1e-3), round_point(position.to_array()))
+}
+
+fn weak_section(load: &SectionLoad, model: &Model) -> WeakSection {
+    let (axis, offset_mm, position_mm) = in_file(load.cut, load.centroid_mm, model);
     WeakSection {
-        axis: ["x", "y", "z"][axis],
-        offset_mm: round_to(position[axis], 1e-3),
+        axis,
+        offset_mm,
         area_mm2: round_to(load.area_mm2, 1e-3),
         safety_factor: round_significant(load.safety_factor),
-        position_mm: round_point(position.to_array()),
+        position_mm,
         stress_mpa: round_significant(load.stress_mpa),
         load_n: round_significant(load.load_n),
     }
 }
 
-/// Every loaded region of the cuts along all three axes, looking both ways, refined around the
-/// weakest place of each axis and side.
-pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> Vec<SectionLoad> {
+/// What the cuts found: the regions that carry a hanging piece, and those held up from both sides.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SectionCuts {
+    pub loads: Vec<SectionLoad>,
+    /// Regions whose pieces on both sides reach the build plate, themselves clear of it (a
+    /// bridge's deck, a frame's corner): what each carries depends on how stiff the two sides
+    /// are, which a cut cannot tell, so the finite-element solve judges them.
+    pub held_both_ways: Vec<HeldRegion>,
+}
+
+/// A region of a cut held up from both sides, millimetres, internal frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HeldRegion {
+    pub cut: Cut,
+    pub area_mm2: f64,
+    pub centroid_mm: DVec3,
+}
+
+/// Every region of the cuts along all three axes, looking both ways, refined around the weakest
+/// place of each axis and side, and on every plane a face of the model lies in.
+pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> SectionCuts {
     let positions: Vec<DVec3> = model.positions.iter().map(|p| *p * solid.scale).collect();
     let triangles = model.solid_triangles();
     let step = ((profile.section_spacing_mm / solid.cell_mm).round() as usize).max(1);
     let slicer = timing::stage("sections", || Slicer::new(&positions, &triangles));
-    // The first pass's cuts, once per axis: looking the other way differs only where a vertex
-    // lies on the plane.
     let first_pass = timing::stage("sections", || first_pass_cuts(&slicer, solid, step));
     timing::stage("section loads", || {
         let grid = MassGrid::new(solid, profile, positions.iter().map(|p| p.y).fold(f64::INFINITY, f64::min));
@@ -392,35 +579,49 @@ pub fn section_loads(model: &Model, solid: &Solid, profile: &PrintProfile) -> Ve
     })
 }
 
-/// One axis's first pass: the cell boundaries cut, and their sections looking up and down.
-type FirstPass = (Vec<usize>, Vec<Section>, Vec<Section>);
+/// One axis's first pass: the cell boundaries cut, with their sections looking up and down, and
+/// the joints on the face planes, with the cell boundary nearest each.
+struct FirstPass {
+    ks: Vec<usize>,
+    above: Vec<Section>,
+    below: Vec<Section>,
+    joint_ks: Vec<usize>,
+    joints: Vec<Section>,
+}
 
 /// Where cell boundary `k` along `axis` lies, in millimetres.
 fn boundary(solid: &Solid, axis: usize, k: usize) -> f64 {
     solid.origin[axis] + k as f64 * solid.cell_mm
 }
 
-/// The first pass's cuts along each axis, every `step` cells, looking up (above) and down (below).
+/// The first pass's cuts along each axis: every `step` cells, looking up (above) and down
+/// (below), and the joints on every face plane. A joint's cells beyond it are those beyond the
+/// cell boundary nearest it.
 fn first_pass_cuts(slicer: &Slicer, solid: &Solid, step: usize) -> Vec<FirstPass> {
     parallel::map(&[0, 1, 2], |&axis| {
         let ks: Vec<usize> = (step / 2..solid.dims[axis]).step_by(step).filter(|&k| k > 0).collect();
         let offsets: Vec<f64> = ks.iter().map(|&k| boundary(solid, axis, k)).collect();
+        // Looking the other way differs only where a vertex lies on the plane.
         let above = slicer.sections(axis, &offsets, Side::Above);
-        let mut below: Vec<Section> = above
-            .iter()
-            .map(|s| Section { cut: Cut { side: Side::Below, ..s.cut }, regions: s.regions.clone() })
-            .collect();
+        let mut below: Vec<Section> = above.iter().map(|s| s.looking(Side::Below)).collect();
         let touching: Vec<usize> = (0..ks.len()).filter(|&i| slicer.touches_vertex(axis, offsets[i])).collect();
         let touching_offsets: Vec<f64> = touching.iter().map(|&i| offsets[i]).collect();
         for (i, section) in touching.into_iter().zip(slicer.sections(axis, &touching_offsets, Side::Below)) {
             below[i] = section;
         }
-        (ks, above, below)
+        let faces = slicer.face_planes(axis);
+        let joint_ks = faces
+            .iter()
+            .map(|&offset| {
+                (((offset - solid.origin[axis]) / solid.cell_mm).round() as usize).clamp(1, solid.dims[axis] - 1)
+            })
+            .collect();
+        FirstPass { ks, above, below, joint_ks, joints: slicer.joints(axis, &faces) }
     })
 }
 
-/// The loads on the first pass's cuts, and on every cell boundary around the weakest of each axis
-/// and side.
+/// The loads on the first pass's cuts, on every cell boundary around the weakest of each axis
+/// and side, and on the joints.
 fn loads_of_cuts(
     slicer: &Slicer,
     first_pass: &[FirstPass],
@@ -428,86 +629,126 @@ fn loads_of_cuts(
     solid: &Solid,
     profile: &PrintProfile,
     step: usize,
-) -> Vec<SectionLoad> {
+) -> SectionCuts {
     let runs = Runs::of(grid);
-    let tasks: Vec<(usize, Side)> = (0..3).flat_map(|axis| [(axis, Side::Above), (axis, Side::Below)]).collect();
-    parallel::map(&tasks, |&(axis, side)| {
-        let pieces = PiecesBeyond::sweep(&runs[axis], side);
-        let (ks, above, below) = &first_pass[axis];
-        let sections = if side == Side::Above { above } else { below };
-        let loads = |ks: &[usize], sections: &[Section]| -> Vec<(usize, SectionLoad)> {
-            ks.iter().zip(sections).flat_map(|(&k, section)| loads_on(section, k, &pieces, grid, profile)).collect()
-        };
-        let mut found = loads(ks, sections);
-        // Then every cell boundary around the weakest cut of the first pass.
-        if let Some(&(k, _)) = found.iter().min_by(|a, b| a.1.safety_factor.total_cmp(&b.1.safety_factor)) {
-            let around: Vec<usize> = (k.saturating_sub(step - 1).max(1)..(k + step).min(solid.dims[axis]))
-                .filter(|j| !ks.contains(j))
-                .collect();
-            let offsets: Vec<f64> = around.iter().map(|&k| boundary(solid, axis, k)).collect();
-            found.extend(loads(&around, &slicer.sections(axis, &offsets, side)));
-        }
-        found.into_iter().map(|(_, l)| l).collect::<Vec<_>>()
-    })
-    .into_iter()
-    .flatten()
-    .collect()
-}
-
-/// The loaded regions of one cut at cell boundary `k`: regions grouped by the piece they hold up,
-/// each group one section.
-fn loads_on(
-    section: &Section,
-    k: usize,
-    pieces: &PiecesBeyond,
-    grid: &MassGrid,
-    profile: &PrintProfile,
-) -> Vec<(usize, SectionLoad)> {
-    let cut = section.cut;
-    // The first layer of cells beyond the plane.
-    let layer = match cut.side {
-        Side::Above => k,
-        Side::Below => k - 1,
-    };
-    let mut groups: Vec<(u32, Vec<&Region>)> = Vec::new();
-    for region in &section.regions {
-        let Some(id) = pieces.piece_at(grid, layer, region) else { continue };
-        match groups.iter_mut().find(|(g, _)| *g == id) {
-            Some((_, members)) => members.push(region),
-            None => groups.push((id, vec![region])),
-        }
-    }
-    let strength = if cut.axis == 1 { profile.strength_between_layers_mpa } else { profile.strength_in_plane_mpa };
-    let mut out = Vec::new();
-    for (id, regions) in groups {
-        let piece = pieces.layers[layer][id as usize];
-        if piece.on_floor || piece.mass_g <= 0.0 {
-            continue; // the build plate holds it up, not this section
-        }
-        let load_n = piece.mass_g * 1e-3 * GRAVITY * profile.drop_factor;
-        let com = piece.moment / piece.mass_g;
-        let stress = Stress::new(&regions, cut, load_n, com);
-        for region in regions {
-            let stress_mpa = stress.largest_on(region);
-            if stress_mpa <= 0.0 {
-                continue; // the piece hangs straight over the region's centroid and pulls it evenly: nothing limits
+    let per_axis = parallel::map(&[0, 1, 2], |&axis| {
+        let (up, down) = parallel::join(
+            || PiecesBeyond::sweep(&runs[axis], Side::Above),
+            || PiecesBeyond::sweep(&runs[axis], Side::Below),
+        );
+        let pass = &first_pass[axis];
+        let looking = |side: Side| {
+            let (pieces, behind, sections) = match side {
+                Side::Above => (&up, &down, &pass.above),
+                Side::Below => (&down, &up, &pass.below),
+            };
+            let mut cuts = Cuts { pieces, behind, grid, profile, found: Vec::new(), held: Vec::new() };
+            for (&k, section) in pass.ks.iter().zip(sections) {
+                cuts.add(section, k);
             }
-            out.push((
-                k,
-                SectionLoad {
-                    cut,
-                    area_mm2: region.area,
-                    centroid_mm: section.point(region.centroid),
-                    hanging_mass_g: piece.mass_g,
-                    hanging_com_mm: com,
-                    load_n,
-                    stress_mpa,
-                    safety_factor: strength / stress_mpa,
-                },
-            ));
-        }
+            // Then every cell boundary around the weakest cut of the first pass.
+            let weakest = cuts.found.iter().min_by(|a, b| a.1.safety_factor.total_cmp(&b.1.safety_factor));
+            if let Some(&(k, _)) = weakest {
+                let around: Vec<usize> = (k.saturating_sub(step - 1).max(1)..(k + step).min(solid.dims[axis]))
+                    .filter(|j| !pass.ks.contains(j))
+                    .collect();
+                let offsets: Vec<f64> = around.iter().map(|&k| boundary(solid, axis, k)).collect();
+                for (&k, section) in around.iter().zip(&slicer.sections(axis, &offsets, side)) {
+                    cuts.add(section, k);
+                }
+            }
+            for (&k, joint) in pass.joint_ks.iter().zip(&pass.joints) {
+                cuts.add(&joint.looking(side), k);
+            }
+            (cuts.found, cuts.held)
+        };
+        parallel::join(|| looking(Side::Above), || looking(Side::Below))
+    });
+    let mut out = SectionCuts::default();
+    for ((found_up, held_up), (found_down, held_down)) in per_axis {
+        out.loads.extend(found_up.into_iter().chain(found_down).map(|(_, l)| l));
+        out.held_both_ways.extend(held_up.into_iter().chain(held_down));
     }
     out
+}
+
+/// The cuts of one axis looking one way, and what they found.
+struct Cuts<'a> {
+    /// The pieces beyond the cuts, and behind them (the sweep looking the other way).
+    pieces: &'a PiecesBeyond<'a>,
+    behind: &'a PiecesBeyond<'a>,
+    grid: &'a MassGrid<'a>,
+    profile: &'a PrintProfile,
+    /// Each loaded region with the cell boundary its cut is at.
+    found: Vec<(usize, SectionLoad)>,
+    held: Vec<HeldRegion>,
+}
+
+impl Cuts<'_> {
+    /// The regions of one cut at cell boundary `k`: those holding up a piece, grouped by the
+    /// piece (each group one section), and those held up from both sides (counted looking up
+    /// only, so each once).
+    fn add(&mut self, section: &Section, k: usize) {
+        let cut = section.cut;
+        // The first layer of cells beyond the plane, and the first behind it.
+        let (layer, behind) = match cut.side {
+            Side::Above => (k, k - 1),
+            Side::Below => (k - 1, k),
+        };
+        let mut groups: Vec<(u32, Vec<&Region>)> = Vec::new();
+        for region in &section.regions {
+            let Some(id) = self.pieces.piece_at(self.grid, layer, region) else { continue };
+            let piece = self.pieces.layers[layer][id as usize];
+            if piece.on_floor {
+                // The build plate holds it up, not this section: unless it holds up the other
+                // side too, from a region clear of the plate.
+                let held_behind = self
+                    .behind
+                    .piece_at(self.grid, behind, region)
+                    .is_some_and(|b| self.behind.layers[behind][b as usize].on_floor);
+                let clear = region.contours.iter().flatten().all(|&p| section.point(p).y > self.grid.floor_y);
+                if cut.side == Side::Above && held_behind && clear {
+                    let centroid_mm = section.point(region.centroid);
+                    self.held.push(HeldRegion { cut, area_mm2: region.area, centroid_mm });
+                }
+                continue;
+            }
+            match groups.iter_mut().find(|(g, _)| *g == id) {
+                Some((_, members)) => members.push(region),
+                None => groups.push((id, vec![region])),
+            }
+        }
+        let profile = self.profile;
+        let strength = if cut.axis == 1 { profile.strength_between_layers_mpa } else { profile.strength_in_plane_mpa };
+        for (id, regions) in groups {
+            let piece = self.pieces.layers[layer][id as usize];
+            if piece.mass_g <= 0.0 {
+                continue;
+            }
+            let load_n = piece.mass_g * 1e-3 * GRAVITY * profile.drop_factor;
+            let com = piece.moment / piece.mass_g;
+            let stress = Stress::new(&regions, cut, load_n, com);
+            for region in regions {
+                let stress_mpa = stress.largest_on(region);
+                if stress_mpa <= 0.0 {
+                    continue; // the piece hangs straight over the region's centroid and pulls it evenly: nothing limits
+                }
+                self.found.push((
+                    k,
+                    SectionLoad {
+                        cut,
+                        area_mm2: region.area,
+                        centroid_mm: section.point(region.centroid),
+                        hanging_mass_g: piece.mass_g,
+                        hanging_com_mm: com,
+                        load_n,
+                        stress_mpa,
+                        safety_factor: strength / stress_mpa,
+                    },
+                ));
+            }
+        }
+    }
 }
 
 /// The normal stress over a section carrying a downward load at a point: σ = N/A + a u + b w about

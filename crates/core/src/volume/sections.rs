@@ -24,7 +24,9 @@
 use foldhash::{HashMap, HashMapExt};
 use glam::{DVec2, DVec3};
 use i_overlay::core::fill_rule::FillRule;
+use i_overlay::core::overlay_rule::OverlayRule;
 use i_overlay::float::simplify::SimplifyShape;
+use i_overlay::float::single::SingleFloatOverlay;
 
 /// Which side of the plane a cut looks at: its section is that of the material just beyond the
 /// plane on that side, so a plane on the face between a cube and an arm sees the arm's root when
@@ -83,6 +85,11 @@ pub struct Section {
 impl Section {
     pub fn area(&self) -> f64 {
         self.regions.iter().map(|r| r.area).sum()
+    }
+
+    /// The same regions, the cut looking toward `side`.
+    pub fn looking(&self, side: Side) -> Section {
+        Section { cut: Cut { side, ..self.cut }, regions: self.regions.clone() }
     }
 
     /// A point in section coordinates, as a point in space on the plane.
@@ -154,6 +161,41 @@ impl<'a> Slicer<'a> {
             .iter()
             .zip(candidates)
             .map(|(&offset, triangles)| self.section_of(Cut { axis, offset, side }, triangles.into_iter()))
+            .collect()
+    }
+
+    /// The planes perpendicular to `axis` that faces lie in, each once, in order.
+    pub fn face_planes(&self, axis: usize) -> Vec<f64> {
+        let mut offsets: Vec<f64> = self
+            .triangles
+            .iter()
+            .map(|t| t.map(|v| self.positions[v as usize][axis]))
+            .filter(|h| h[0].max(h[1]).max(h[2]) - h[0].min(h[1]).min(h[2]) <= self.on_plane)
+            .map(|h| h[0])
+            .collect();
+        offsets.sort_by(f64::total_cmp);
+        offsets.dedup_by(|later, kept| *later - *kept <= self.on_plane);
+        offsets
+    }
+
+    /// Where the material on the two sides of each plane touches: the section looking up
+    /// intersected with the one looking down. On a face plane the two differ: a block standing
+    /// on a wider one has its own section just above the plane and the wider one's just below,
+    /// and they hold together only where those overlap. The sections are marked as looking up.
+    pub fn joints(&self, axis: usize, offsets: &[f64]) -> Vec<Section> {
+        let outlines = |s: &Section| -> Vec<Vec<[f64; 2]>> {
+            s.regions.iter().flat_map(|r| &r.contours).map(|c| c.iter().map(|p| p.to_array()).collect()).collect()
+        };
+        let below = self.sections(axis, offsets, Side::Below);
+        self.sections(axis, offsets, Side::Above)
+            .into_iter()
+            .zip(below)
+            .map(|(above, below)| {
+                let shapes = outlines(&above).overlay(&outlines(&below), OverlayRule::Intersect, FillRule::NonZero);
+                let regions =
+                    shapes.into_iter().filter_map(|shape| region(shape.into_iter().map(to_dvec2).collect())).collect();
+                Section { cut: above.cut, regions }
+            })
             .collect()
     }
 
