@@ -119,6 +119,27 @@ impl ElementSafety {
         lowest
     }
 
+    /// Whether the solve quotes an element on a cut's region: one whose centre lies within an
+    /// element of the plane and within `radius` of the region's centroid across it.
+    pub fn quotes_across(&self, cut: Cut, centroid: DVec3, radius: f64) -> bool {
+        let (mut lo, mut hi) = (centroid - DVec3::splat(radius), centroid + DVec3::splat(radius));
+        lo[cut.axis] = cut.offset - self.side_mm;
+        hi[cut.axis] = cut.offset + self.side_mm;
+        let (first, last) = (self.place(lo), self.place(hi));
+        (first[0]..=last[0]).any(|i| {
+            (first[1]..=last[1]).any(|j| {
+                (first[2]..=last[2]).any(|k| {
+                    self.safety.contains_key(&[i, j, k]) && {
+                        let centre = self.centre([i, j, k]);
+                        let mut across = centre - centroid;
+                        across[cut.axis] = 0.0;
+                        (centre[cut.axis] - cut.offset).abs() <= self.side_mm && across.length() <= radius
+                    }
+                })
+            })
+        })
+    }
+
     /// The quoted elements a plane across `axis` at `offset` passes through: their places and
     /// safety factors.
     pub fn on_plane(&self, axis: usize, offset: f64) -> Vec<([i64; 3], f64)> {
@@ -219,9 +240,10 @@ pub struct WeakPlace {
 }
 
 /// The weakest place the verdict goes by. The solve judges what its mesh resolves, and buckling
-/// where its mode settled; a section narrower than two elements across (a neck, a thin spike)
-/// the solve cannot see, so the sections judge those, and everything where the solve did not
-/// run, did not converge or holds less than [`MESHED_ENOUGH`] of the solid.
+/// where its mode settled; a section narrower than two elements across (a neck, a thin spike),
+/// or on which it quotes no element, the solve cannot see, so the sections judge those, and
+/// everything where the solve did not run, did not converge or holds less than
+/// [`MESHED_ENOUGH`] of the solid.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(tag = "by", rename_all = "snake_case")]
 pub enum Deciding {
@@ -430,9 +452,9 @@ impl Strength {
         if let Some(held) = &mut self.held_both_ways {
             held.judged_by_finite_elements = judging.is_some();
         }
-        self.deciding = deciding(&self.loads, judging, self.finite_elements.as_ref(), model);
-        self.approved = self.thin_regions.is_empty() && self.deciding.as_ref().is_none_or(|d| d.safety_factor() >= 1.0);
         self.elements = judging.map(|e| Arc::new(ElementSafety::of(e)));
+        self.deciding = deciding(&self.loads, self.elements.as_deref(), self.finite_elements.as_ref(), model);
+        self.approved = self.thin_regions.is_empty() && self.deciding.as_ref().is_none_or(|d| d.safety_factor() >= 1.0);
         self
     }
 }
@@ -461,17 +483,24 @@ fn judges(elasticity: &Elasticity) -> bool {
     elasticity.converged() && elasticity.weakest().is_some() && elasticity.mesh.cells_kept >= MESHED_ENOUGH
 }
 
-/// The weakest of the solve's weakest place, its buckling and the sections it cannot resolve
-/// (all of them where the solve does not judge); `loads` weakest first.
+/// The weakest of the solve's weakest place, its buckling and the sections it cannot see (all of
+/// them where the solve does not judge); `loads` weakest first.
 fn deciding(
     loads: &[SectionLoad],
-    solved: Option<&Elasticity>,
+    solved: Option<&ElementSafety>,
     report: Option<&FiniteElements>,
     model: &Model,
 ) -> Option<Deciding> {
-    // Two elements across a square region.
-    let resolved_mm2 = solved.map_or(f64::INFINITY, |e| (2.0 * e.mesh.side_mm).powi(2));
-    let section = loads.iter().find(|l| l.area_mm2 < resolved_mm2);
+    // A section the solve cannot see: narrower than two elements across a square region (a neck,
+    // a thin spike), or where it quotes no element (all of it within reach of a singular edge, as
+    // a short strut between two blocks is).
+    let unseen = |l: &SectionLoad| {
+        solved.is_none_or(|e| {
+            let radius = (l.area_mm2 / std::f64::consts::PI).sqrt();
+            l.area_mm2 < (2.0 * e.side_mm).powi(2) || !e.quotes_across(l.cut, l.centroid_mm, radius)
+        })
+    };
+    let section = loads.iter().find(|l| unseen(l));
     let report = solved.and(report);
     let place = report.and_then(|r| r.weakest_places.first());
     let breaking = match (section, place) {
