@@ -3,7 +3,6 @@
 mod common;
 
 use common::{blocks_obj, cuboid, load};
-use glam::DVec3;
 use printready_core::analysis::strength::{self, SectionLoad};
 use printready_core::analysis::thesis_weakness;
 use printready_core::io::import::{ImportOptions, load_bytes, load_path};
@@ -300,25 +299,4 @@ fn a_cantilever_holds_nothing_from_both_sides() {
     let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
     let report = strength::first_look(&model, &Solid::build(&model, &profile), &profile);
     assert_eq!(report.held_both_ways, None);
-}
-
-#[test]
-fn a_table_on_one_leg_loads_the_leg_straight_down_at_any_print_size() {
-    // The leg is in the middle of the top: the grid of cells, centred on the model, keeps the
-    // hanging piece's centre of mass over the leg's axis, so the leg carries no bending.
-    let model = shape("table.obj");
-    for target_size_mm in [100.0, 137.0] {
-        let profile = PrintProfile { target_size_mm, ..PrintProfile::default() };
-        let loads = loads(&model, &profile);
-        let leg_top = 60.0 * model.print_scale(target_size_mm);
-        let leg: Vec<&SectionLoad> =
-            loads.iter().filter(|l| l.cut.axis == 1 && l.cut.offset > 1.0 && l.cut.offset < leg_top - 1.0).collect();
-        assert!(!leg.is_empty());
-        for l in leg {
-            let sideways = (l.hanging_com_mm - l.centroid_mm) * DVec3::new(1.0, 0.0, 1.0);
-            assert!(sideways.length() < 1e-6, "{target_size_mm} mm: the top hangs {sideways} off the leg");
-            let axial = l.load_n / l.area_mm2;
-            assert!(close(l.stress_mpa, axial, 1e-6), "{} MPa against {axial} straight down", l.stress_mpa);
-        }
-    }
 }

@@ -50,13 +50,9 @@ impl Solid {
         let (lo, hi) = model.bounds();
         let (lo, hi) = (lo * scale, hi * scale);
         let cell_mm = cell_size(hi - lo, profile.solid_cell_mm, profile.max_solid_cells);
-        // At least one empty cell of margin on every side, so pieces never touch the grid's edge.
+        // One empty cell of margin on every side, so pieces never touch the grid's edge.
+        let origin = lo - DVec3::splat(cell_mm);
         let dims = ((hi - lo) / cell_mm).ceil().as_uvec3().to_array().map(|n| n as usize + 2);
-        // The bottom of the model on a cell boundary, as the first layer sits on the plate; across,
-        // the grid centred on the model, so a model symmetric about its middle fills symmetric
-        // cells and its centre of mass stays on the middle.
-        let margin = (DVec3::from_array(dims.map(|n| n as f64)) * cell_mm - (hi - lo)) / 2.0;
-        let origin = lo - DVec3::new(margin.x, cell_mm, margin.z);
         let mut solid = Solid {
             origin,
             cell_mm,
