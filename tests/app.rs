@@ -556,6 +556,30 @@ fn the_strength_step_colours_by_the_finite_elements_once_they_judge_and_shows_th
 }
 
 #[test]
+fn the_strength_verdict_and_the_fixes_wait_for_the_solve_while_the_first_look_is_shown() {
+    use bevy::ecs::system::RunSystemOnce;
+    use printready::steps::gate::Verdicts;
+    let mut app = create_app(asset("thin-post.obj"));
+    for _ in 0..2000 {
+        app.update();
+        if app.world().resource::<StrengthFirstLook>().current(1).is_some() {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let world = app.world_mut();
+    assert!(world.resource::<StrengthFirstLook>().current(1).is_some(), "the first look came");
+    // The solve starts when the first look is in, so it cannot be done in the same frame.
+    assert!(world.resource::<StrengthAnalysis>().current(1).is_none());
+    let verdict = world.run_system_once(|verdicts: Verdicts| verdicts.of(Step::Strength)).unwrap();
+    assert_eq!(verdict, None, "the step is still being analysed");
+    assert!(world.resource::<SuggestionsAnalysis>().current(1).is_none(), "no fixes before the verdict");
+    run_until_idle(&mut app);
+    let verdict = app.world_mut().run_system_once(|verdicts: Verdicts| verdicts.of(Step::Strength)).unwrap();
+    assert_eq!(verdict, Some(false), "the thin post is rejected");
+}
+
+#[test]
 fn results_that_need_no_solid_come_no_later_than_the_whole_analysis() {
     let mut app = create_app(asset("floating-roof.obj"));
     let (mut connected, mut balanced) = (false, false);
