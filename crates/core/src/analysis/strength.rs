@@ -96,6 +96,14 @@ impl ElementSafety {
         self.origin + (DVec3::from_array(place.map(|x| x as f64)) + 0.5) * self.side_mm
     }
 
+    /// The quoted elements of the grid places a box meets: their centres and safety factors.
+    fn in_box(&self, lo: DVec3, hi: DVec3) -> impl Iterator<Item = (DVec3, f64)> + '_ {
+        let (first, last) = (self.place(lo), self.place(hi));
+        (first[2]..=last[2])
+            .flat_map(move |k| (first[1]..=last[1]).flat_map(move |j| (first[0]..=last[0]).map(move |i| [i, j, k])))
+            .filter_map(|place| self.safety.get(&place).map(|&factor| (self.centre(place), factor)))
+    }
+
     /// The lowest safety factor of the quoted elements within one element of a triangle (their
     /// centres within that of its plane and of its bounds); none where none is.
     pub fn near_triangle(&self, corners: [DVec3; 3]) -> Option<f64> {
@@ -103,20 +111,10 @@ impl ElementSafety {
         let lo = corners[0].min(corners[1]).min(corners[2]) - reach;
         let hi = corners[0].max(corners[1]).max(corners[2]) + reach;
         let normal = (corners[1] - corners[0]).cross(corners[2] - corners[0]).normalize_or_zero();
-        let (first, last) = (self.place(lo), self.place(hi));
-        let mut lowest: Option<f64> = None;
-        for i in first[0]..=last[0] {
-            for j in first[1]..=last[1] {
-                for k in first[2]..=last[2] {
-                    let Some(&factor) = self.safety.get(&[i, j, k]) else { continue };
-                    let centre = self.centre([i, j, k]);
-                    if (centre - corners[0]).dot(normal).abs() <= self.side_mm && lowest.is_none_or(|l| factor < l) {
-                        lowest = Some(factor);
-                    }
-                }
-            }
-        }
-        lowest
+        self.in_box(lo, hi)
+            .filter(|(centre, _)| (*centre - corners[0]).dot(normal).abs() <= self.side_mm)
+            .map(|(_, factor)| factor)
+            .min_by(f64::total_cmp)
     }
 
     /// Whether the solve quotes an element on a cut's region: one whose centre lies within an
@@ -125,18 +123,10 @@ impl ElementSafety {
         let (mut lo, mut hi) = (centroid - DVec3::splat(radius), centroid + DVec3::splat(radius));
         lo[cut.axis] = cut.offset - self.side_mm;
         hi[cut.axis] = cut.offset + self.side_mm;
-        let (first, last) = (self.place(lo), self.place(hi));
-        (first[0]..=last[0]).any(|i| {
-            (first[1]..=last[1]).any(|j| {
-                (first[2]..=last[2]).any(|k| {
-                    self.safety.contains_key(&[i, j, k]) && {
-                        let centre = self.centre([i, j, k]);
-                        let mut across = centre - centroid;
-                        across[cut.axis] = 0.0;
-                        (centre[cut.axis] - cut.offset).abs() <= self.side_mm && across.length() <= radius
-                    }
-                })
-            })
+        self.in_box(lo, hi).any(|(centre, _)| {
+            let mut across = centre - centroid;
+            across[cut.axis] = 0.0;
+            (centre[cut.axis] - cut.offset).abs() <= self.side_mm && across.length() <= radius
         })
     }
 
@@ -731,12 +721,14 @@ impl Cuts<'_> {
             if piece.on_floor {
                 // The build plate holds it up, not this section: unless it holds up the other
                 // side too, from a region clear of the plate.
-                let held_behind = self
-                    .behind
-                    .piece_at(self.grid, behind, region)
-                    .is_some_and(|b| self.behind.layers[behind][b as usize].on_floor);
-                let clear = region.contours.iter().flatten().all(|&p| section.point(p).y > self.grid.floor_y);
-                if cut.side == Side::Above && held_behind && clear {
+                let held_both_ways = || {
+                    region.contours.iter().flatten().all(|&p| section.point(p).y > self.grid.floor_y)
+                        && self
+                            .behind
+                            .piece_at(self.grid, behind, region)
+                            .is_some_and(|b| self.behind.layers[behind][b as usize].on_floor)
+                };
+                if cut.side == Side::Above && held_both_ways() {
                     let centroid_mm = section.point(region.centroid);
                     self.held.push(HeldRegion { cut, area_mm2: region.area, centroid_mm });
                 }
