@@ -106,9 +106,9 @@ fn models_to_check(given: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
     Ok(files)
 }
 
-/// The stages of a check, in the order they run; the thesis's baseline and the thickness run
-/// beside the solid and the analyses of it, the print density beside connectedness, balance
-/// beside the sections, the finite elements after them.
+/// The stages of a check, in the order they start; the thesis's baseline and the thickness run
+/// beside the solid and the analyses of it, the print density and then the finite elements and
+/// buckling beside connectedness and then balance and the sections, balance beside the sections.
 const STAGES: [&str; 13] = [
     "read",
     "weld and clean",
@@ -137,8 +137,8 @@ fn timings_table(file: &str, total: Duration, stages: &[(&str, Duration)], peak_
         }
     }
     table
-        + "  (the thesis baseline and thickness run while the solid is built and analysed, the print density\n"
-        + "  beside connectedness, balance beside the sections)\n"
+        + "  (the thesis baseline and thickness run while the solid is built and analysed; the print density,\n"
+        + "  finite elements and buckling beside connectedness, balance and the sections)\n"
 }
 
 /// Starts the process's peak memory afresh, so the next reading is one model's (Linux).

@@ -92,21 +92,30 @@ impl ModelReport {
                 let model = &loaded.model;
                 // What needs no solid is measured while the solid is built and analysed; the
                 // strength analysis's parts time themselves.
-                let ((facts, surface), (connectedness, balance, cuts, elasticity)) = parallel::join(
+                let ((facts, surface), ((connectedness, balance, cuts), elasticity)) = parallel::join(
                     || (ModelFacts::new(model, profile), strength::SurfaceMeasures::measure(model, profile)),
                     || {
                         let solid = stage("solid", || Solid::build(model, profile));
-                        // The print density, which balance and the loads weigh the cells by, while
-                        // the pieces are found; then balance and the loads, which share nothing.
-                        let (connectedness, _) = parallel::join(
-                            || stage("connectedness", || connectedness::analyse(model, &solid, profile)),
-                            || stage("print density", || solid.print_density().len()),
-                        );
-                        let (balance, cuts) = parallel::join(
-                            || stage("balance", || balance::analyse(model, &solid, profile)),
-                            || strength::section_loads(model, &solid, profile),
-                        );
-                        (connectedness, balance, cuts, strength::finite_elements(&solid, profile))
+                        // The print density, which balance, the loads and the finite elements weigh
+                        // the cells by, and then the finite elements, while the pieces are found;
+                        // then balance and the loads, which share nothing.
+                        parallel::join(
+                            || {
+                                let connectedness =
+                                    stage("connectedness", || connectedness::analyse(model, &solid, profile));
+                                // Waits for the density (untimed) if it is still being worked out.
+                                solid.print_density();
+                                let (balance, cuts) = parallel::join(
+                                    || stage("balance", || balance::analyse(model, &solid, profile)),
+                                    || strength::section_loads(model, &solid, profile),
+                                );
+                                (connectedness, balance, cuts)
+                            },
+                            || {
+                                stage("print density", || solid.print_density().len());
+                                strength::finite_elements(&solid, profile)
+                            },
+                        )
                     },
                 );
                 let strength = strength::from_parts(model, profile, surface, cuts, elasticity);

@@ -119,14 +119,14 @@ struct Level {
     corners: Vec<[u32; 8]>,
     nodes: Vec<[u32; 3]>,
     fixed: Vec<bool>,
-    /// `around[n][c]` is the element whose corner `c` node `n` is, or `NONE`.
-    around: Vec<[u32; 8]>,
     stiffness: Stiffnesses,
-    /// Inside the mesh, where the eight elements around a node have the same matrix, its row of
-    /// the stiffness is 27 blocks (one for itself and each neighbour), half the work of going
-    /// through the eight elements.
+    /// A node's row of the stiffness is 27 blocks, one for itself and each neighbour, summed from
+    /// the elements around it: half the work of going through the eight elements. Nodes with the
+    /// same matrices around them (every inner node of the fine level, and each of the 255 ways
+    /// its surface can pass a node) share one.
     stencils: Vec<[DMat3; 27]>,
-    /// Each node's stencil, or `NONE`, and its 27 neighbours (x fastest, from -1 to 1).
+    /// Each node's stencil and its 27 neighbours (x fastest, from -1 to 1); a neighbour it has no
+    /// element with is itself, under a zero block.
     stencil_of: Vec<u32>,
     neighbours: Vec<[u32; 27]>,
     /// Each node's diagonal block, inverted (zero at a fixed node).
@@ -158,7 +158,6 @@ impl Level {
             corners,
             nodes,
             fixed,
-            around,
             stiffness,
             stencils,
             stencil_of,
@@ -213,15 +212,9 @@ impl Level {
         &self.stiffness.matrices[self.stiffness.of_element[element] as usize]
     }
 
-    /// Node `n`'s 3 × 3 block of the diagonal.
+    /// Node `n`'s 3 × 3 block of the diagonal: its stencil's middle.
     fn block(&self, n: usize) -> DMat3 {
-        let mut block = DMat3::ZERO;
-        for (c, &e) in self.around[n].iter().enumerate() {
-            if e != NONE {
-                block += corner_block(self.matrix(e as usize), c, c);
-            }
-        }
-        block
+        self.stencils[self.stencil_of[n] as usize][13]
     }
 
     /// `out = K x` at the free nodes, zero at the fixed.
@@ -233,22 +226,8 @@ impl Level {
                 if self.fixed[n] {
                     continue;
                 }
-                if let Some(blocks) = self.stencils.get(self.stencil_of[n] as usize) {
-                    *y = blocks.iter().zip(&self.neighbours[n]).map(|(b, &m)| *b * x[m as usize]).sum();
-                    continue;
-                }
-                for (c, &e) in self.around[n].iter().enumerate() {
-                    if e == NONE {
-                        continue;
-                    }
-                    let rows = &self.matrix(e as usize)[3 * c..3 * c + 3];
-                    for (m, &node) in self.corners[e as usize].iter().enumerate() {
-                        let v = x[node as usize];
-                        for (a, row) in rows.iter().enumerate() {
-                            y[a] += row[3 * m] * v.x + row[3 * m + 1] * v.y + row[3 * m + 2] * v.z;
-                        }
-                    }
-                }
+                let blocks = &self.stencils[self.stencil_of[n] as usize];
+                *y = blocks.iter().zip(&self.neighbours[n]).map(|(b, &m)| *b * x[m as usize]).sum();
             }
         };
         // Starting threads costs more than a small level's product.
@@ -281,8 +260,7 @@ fn corner_block(k: &Matrix, row: usize, column: usize) -> DMat3 {
     DMat3::from_cols_array_2d(&std::array::from_fn(|col| std::array::from_fn(|r| k[3 * row + r][3 * column + col])))
 }
 
-/// The stencils of a level's inner nodes: for each matrix that all eight elements around some
-/// node have, its 27 blocks; each node's stencil (or `NONE`); each node's neighbours.
+/// Each node's stencil (nodes with the same matrices around them share one) and neighbours.
 fn stencils(
     around: &[[u32; 8]],
     corners: &[[u32; 8]],
@@ -294,34 +272,31 @@ fn stencils(
         let (from, to) = (offset(c), offset(m));
         (0..3).rev().fold(0, |s, a| 3 * s + (to[a] + 1 - from[a]))
     };
-    let mut stencil_for: HashMap<u32, u32> = HashMap::new();
+    let mut stencil_for: HashMap<[u32; 8], u32> = HashMap::new();
     let mut stencils = Vec::new();
-    let mut stencil_of = vec![NONE; around.len()];
-    let mut neighbours = vec![[NONE; 27]; around.len()];
+    let mut stencil_of = Vec::with_capacity(around.len());
+    let mut neighbours = Vec::with_capacity(around.len());
     for (n, elements) in around.iter().enumerate() {
-        if elements.contains(&NONE) {
-            continue;
-        }
-        let id = stiffness.of_element[elements[0] as usize];
-        if elements.iter().any(|&e| stiffness.of_element[e as usize] != id) {
-            continue;
-        }
-        for (c, &e) in elements.iter().enumerate() {
+        let present = || elements.iter().enumerate().filter(|(_, e)| **e != NONE);
+        let mut slots = [n as u32; 27];
+        for (c, &e) in present() {
             for (m, &node) in corners[e as usize].iter().enumerate() {
-                neighbours[n][slot(c, m)] = node;
+                slots[slot(c, m)] = node;
             }
         }
-        stencil_of[n] = *stencil_for.entry(id).or_insert_with(|| {
-            let k = &stiffness.matrices[id as usize];
+        neighbours.push(slots);
+        let matrices = elements.map(|e| if e == NONE { NONE } else { stiffness.of_element[e as usize] });
+        stencil_of.push(*stencil_for.entry(matrices).or_insert_with(|| {
             let mut blocks = [DMat3::ZERO; 27];
-            for c in 0..8 {
+            for (c, &e) in present() {
+                let k = &stiffness.matrices[stiffness.of_element[e as usize] as usize];
                 for m in 0..8 {
                     blocks[slot(c, m)] += corner_block(k, c, m);
                 }
             }
             stencils.push(blocks);
             (stencils.len() - 1) as u32
-        });
+        }));
     }
     (stencils, stencil_of, neighbours)
 }
