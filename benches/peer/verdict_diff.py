@@ -28,6 +28,8 @@ FIGURES = [
     ("least safety", ("strength", "min_safety_factor")),
     ("thinnest mm", ("strength", "min_thickness_mm")),
     ("thesis weakness", ("strength", "thesis", "max_weakness")),
+    ("elements' least safety", ("strength", "finite_elements", "min_safety_factor")),
+    ("buckling load factor", ("strength", "finite_elements", "buckling", "load_factor")),
 ]
 
 

@@ -30,7 +30,8 @@
 use super::element::{Hexahedron, gauss_points, shape_gradients};
 use super::mesh::VoxelMesh;
 use super::principal::diagonalise;
-use super::solve::{Solver, dot};
+use super::solve::{Solver, dot, slot};
+use crate::parallel;
 use glam::{DMat3, DVec3};
 
 /// The lowest mode's residual, over the products it is the difference of, at which the search
@@ -61,7 +62,7 @@ pub fn buckling(
     stresses: &[[[f64; 6]; 8]],
     solver: &Solver,
 ) -> Option<Buckling> {
-    let geometric = GeometricStiffness::new(mesh, stresses);
+    let geometric = GeometricStiffness::new(mesh, stresses, solver);
     let nodes = mesh.nodes.len() as u64;
     let vector = |at: Vec<DVec3>| {
         let mut k = vec![DVec3::ZERO; at.len()];
@@ -75,7 +76,7 @@ pub fn buckling(
         let noise: Vec<DVec3> = (0..nodes).map(|n| DVec3::new(seed(n, 0), seed(n, 1), seed(n, 2))).collect();
         vector(solver.precondition(&noise))
     });
-    let (mut modes, mut mu, _) = rayleigh_ritz(orthonormal(starts.collect()), BLOCK);
+    let (mut modes, mut mu, _) = rayleigh_ritz(starts.collect(), BLOCK);
     let mut steps: Vec<Vector> = Vec::new();
     let mut iterations = 0;
     let mut converged = false;
@@ -94,7 +95,7 @@ pub fn buckling(
         let mut basis = modes;
         basis.extend(residuals.iter().map(|r| vector(solver.precondition(r))));
         basis.append(&mut steps);
-        (modes, mu, steps) = rayleigh_ritz(orthonormal(basis), kept);
+        (modes, mu, steps) = rayleigh_ritz(basis, kept);
     }
     let (mode, &mu) = (modes.into_iter().next()?, mu.first()?);
     if mu <= 0.0 {
@@ -117,74 +118,79 @@ struct Vector {
 
 impl Vector {
     /// The sum of `vectors` with these weights.
-    fn combination<'a>(vectors: impl Iterator<Item = &'a Vector>, weights: impl Iterator<Item = f64>) -> Vector {
-        let mut sum: Option<Vector> = None;
-        for (v, w) in vectors.zip(weights) {
-            match &mut sum {
-                None => sum = Some(Vector { at: scaled(&v.at, w), k: scaled(&v.k, w), b: scaled(&v.b, w) }),
-                Some(sum) => sum.add(w, v),
+    fn combination(vectors: &[Vector], weights: &[f64]) -> Vector {
+        let part = |of: fn(&Vector) -> &[DVec3]| {
+            let mut sum: Vec<DVec3> = of(&vectors[0]).iter().map(|x| weights[0] * *x).collect();
+            for (v, &w) in vectors.iter().zip(weights).skip(1) {
+                sum.iter_mut().zip(of(v)).for_each(|(s, x)| *s += w * *x);
             }
-        }
-        sum.expect("at least one vector")
+            sum
+        };
+        Vector { at: part(|v| &v.at), k: part(|v| &v.k), b: part(|v| &v.b) }
     }
-
-    /// `self += weight * other`.
-    fn add(&mut self, weight: f64, other: &Vector) {
-        for (mine, theirs) in [(&mut self.at, &other.at), (&mut self.k, &other.k), (&mut self.b, &other.b)] {
-            mine.iter_mut().zip(theirs).for_each(|(m, t)| *m += weight * *t);
-        }
-    }
-
-    fn scale(&mut self, factor: f64) {
-        for part in [&mut self.at, &mut self.k, &mut self.b] {
-            part.iter_mut().for_each(|v| *v *= factor);
-        }
-    }
-}
-
-fn scaled(v: &[DVec3], factor: f64) -> Vec<DVec3> {
-    v.iter().map(|x| *x * factor).collect()
 }
 
 fn norm(v: &[DVec3]) -> f64 {
     dot(v, v).sqrt()
 }
 
-/// The vectors made orthonormal in K by Gram-Schmidt, twice over (once loses orthogonality when
-/// a vector lies nearly in the span of those before it); a vector with nothing left is dropped.
-fn orthonormal(vectors: Vec<Vector>) -> Vec<Vector> {
-    let mut basis: Vec<Vector> = Vec::with_capacity(vectors.len());
-    for mut v in vectors {
-        let length = dot(&v.at, &v.k).sqrt();
-        for _ in 0..2 {
-            for u in &basis {
-                v.add(-dot(&v.at, &u.k), u);
-            }
-        }
-        let left = dot(&v.at, &v.k).max(0.0).sqrt();
-        if left > 1e-8 * length {
-            v.scale(1.0 / left);
-            basis.push(v);
-        }
-    }
-    basis
-}
-
-/// The Ritz vectors of `B x = μ K x` over a K-orthonormal basis: the [`BLOCK`] with the largest
-/// values, largest first, the values, and each vector's part from the basis's vectors after the
-/// first `kept` (its step, for the next iteration's basis).
+/// The Ritz vectors of `B x = μ K x` over the span of `basis`: the [`BLOCK`] with the largest
+/// values, largest first, K-orthonormal, the values, and each vector's part from the basis's
+/// vectors after the first `kept` (its step, for the next iteration's basis).
+///
+/// The small problem comes from the basis's Gram matrices in K and B rather than from a
+/// K-orthonormal basis, which takes a pass over the nodes for each vector's part along each
+/// other, twice, and for each of the vector's three parts. The K Gram
+/// matrix, scaled to a unit diagonal, is diagonalised and its directions of no length dropped (a
+/// step that has come to lie in the span of the others), which keeps the problem well posed where
+/// a Cholesky factor of it would fail.
 fn rayleigh_ritz(basis: Vec<Vector>, kept: usize) -> (Vec<Vector>, Vec<f64>, Vec<Vector>) {
     let n = basis.len();
-    let reduced: Vec<Vec<f64>> = (0..n)
-        .map(|i| (0..n).map(|j| 0.5 * (dot(&basis[i].at, &basis[j].b) + dot(&basis[j].at, &basis[i].b))).collect())
+    let (gram_k, gram_b) = gram_matrices(&basis);
+    let unit: Vec<f64> = (0..n).map(|i| 1.0 / gram_k[i][i].max(f64::MIN_POSITIVE).sqrt()).collect();
+    let scaled = |g: &[Vec<f64>]| -> Vec<Vec<f64>> {
+        (0..n).map(|i| (0..n).map(|j| g[i][j] * unit[i] * unit[j]).collect()).collect()
+    };
+    let (lengths, directions) = symmetric_eigen(scaled(&gram_k));
+    // Each kept direction of the basis, K-normalised: columns of `t`.
+    let kept_directions: Vec<usize> = (0..n).filter(|&d| lengths[d] > INDEPENDENT * lengths[0]).collect();
+    let t: Vec<Vec<f64>> =
+        (0..n).map(|i| kept_directions.iter().map(|&d| directions[i][d] / lengths[d].sqrt()).collect()).collect();
+    let gb = scaled(&gram_b);
+    let m = kept_directions.len();
+    let reduced: Vec<Vec<f64>> = (0..m)
+        .map(|a| {
+            (0..m).map(|b| (0..n).map(|i| t[i][a] * (0..n).map(|j| gb[i][j] * t[j][b]).sum::<f64>()).sum()).collect()
+        })
         .collect();
     let (values, vectors) = symmetric_eigen(reduced);
-    let wanted = BLOCK.min(n);
-    let ritz =
-        |j: usize, from: usize| Vector::combination(basis[from..].iter(), vectors[from..].iter().map(|row| row[j]));
+    let wanted = BLOCK.min(m);
+    // Ritz vector j's weight on basis vector i.
+    let weight = |i: usize, j: usize| unit[i] * (0..m).map(|a| t[i][a] * vectors[a][j]).sum::<f64>();
+    let ritz = |j: usize, from: usize| {
+        let weights: Vec<f64> = (from..n).map(|i| weight(i, j)).collect();
+        Vector::combination(&basis[from..], &weights)
+    };
     let modes = (0..wanted).map(|j| ritz(j, 0)).collect();
     let steps = if kept < n { (0..wanted).map(|j| ritz(j, kept)).collect() } else { Vec::new() };
     (modes, values[..wanted].to_vec(), steps)
+}
+
+/// Directions of the scaled K Gram matrix shorter than this, against its longest, are dropped:
+/// their vectors' parts outside the others are lost to rounding.
+const INDEPENDENT: f64 = 1e-12;
+
+/// `xᵢ · K xⱼ` and `xᵢ · B xⱼ` over the basis, symmetric.
+fn gram_matrices(basis: &[Vector]) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+    let n = basis.len();
+    let (mut k, mut b) = (vec![vec![0.0; n]; n], vec![vec![0.0; n]; n]);
+    for i in 0..n {
+        for j in i..n {
+            (k[i][j], b[i][j]) = (dot(&basis[i].at, &basis[j].k), dot(&basis[i].at, &basis[j].b));
+            (k[j][i], b[j][i]) = (k[i][j], b[i][j]);
+        }
+    }
+    (k, b)
 }
 
 /// The eigenvalues of a small symmetric matrix, largest first, and its eigenvectors as columns
@@ -201,45 +207,46 @@ fn symmetric_eigen(a: Vec<Vec<f64>>) -> (Vec<f64>, Vec<Vec<f64>>) {
     (values, vectors)
 }
 
-/// Each element's geometric stiffness as its 8 × 8 scalar matrix (the same for each of the
-/// three directions): `h / 8 Σ ∇Nₐᵀ σ ∇N_b` over the Gauss points of a cube of side `h`.
+/// The geometric stiffness, the same for each of the three directions: each node's row of it as
+/// 27 numbers, one for each neighbour, summed from each element's 8 × 8 scalar matrix
+/// `h / 8 Σ ∇Nₐᵀ σ ∇N_b` over the Gauss points of a cube of side `h`.
 struct GeometricStiffness<'a> {
-    mesh: &'a VoxelMesh,
-    matrices: Vec<[[f64; 8]; 8]>,
+    rows: Vec<[f64; 27]>,
+    neighbours: &'a [[u32; 27]],
+    fixed: &'a [bool],
 }
 
 impl<'a> GeometricStiffness<'a> {
-    fn new(mesh: &'a VoxelMesh, stresses: &[[[f64; 6]; 8]]) -> GeometricStiffness<'a> {
+    fn new(mesh: &'a VoxelMesh, stresses: &[[[f64; 6]; 8]], solver: &'a Solver) -> GeometricStiffness<'a> {
         let gradients = gauss_points().map(|p| shape_gradients(p).map(DVec3::from_array));
-        let matrices = stresses
-            .iter()
-            .map(|at_points| {
-                let mut m = [[0.0; 8]; 8];
-                for (point, &[xx, yy, zz, xy, yz, zx]) in at_points.iter().enumerate() {
-                    let sigma = DMat3::from_cols_array_2d(&[[xx, xy, zx], [xy, yy, yz], [zx, yz, zz]]);
-                    let g = &gradients[point];
-                    for a in 0..8 {
-                        let sigma_g = sigma * g[a];
-                        for b in 0..8 {
-                            m[a][b] += mesh.side_mm / 8.0 * sigma_g.dot(g[b]);
-                        }
+        let mut rows = vec![[0.0; 27]; mesh.nodes.len()];
+        for (at_points, corners) in stresses.iter().zip(&mesh.corners) {
+            for (point, &[xx, yy, zz, xy, yz, zx]) in at_points.iter().enumerate() {
+                let sigma = DMat3::from_cols_array_2d(&[[xx, xy, zx], [xy, yy, yz], [zx, yz, zz]]);
+                let g = &gradients[point];
+                for a in 0..8 {
+                    let sigma_g = sigma * g[a];
+                    let row = &mut rows[corners[a] as usize];
+                    for b in 0..8 {
+                        row[slot(a, b)] += mesh.side_mm / 8.0 * sigma_g.dot(g[b]);
                     }
                 }
-                m
-            })
-            .collect();
-        GeometricStiffness { mesh, matrices }
+            }
+        }
+        GeometricStiffness { rows, neighbours: solver.neighbours(), fixed: &mesh.fixed }
     }
 
     /// `-K_G x`, zero at the fixed nodes.
     fn negated_times(&self, x: &[DVec3]) -> Vec<DVec3> {
         let mut out = vec![DVec3::ZERO; x.len()];
-        for (corners, m) in self.mesh.corners.iter().zip(&self.matrices) {
-            for (a, &na) in corners.iter().enumerate() {
-                out[na as usize] -= corners.iter().zip(&m[a]).map(|(&nb, &g)| g * x[nb as usize]).sum::<DVec3>();
+        parallel::chunks(&mut out, |start, chunk| {
+            for (offset, y) in chunk.iter_mut().enumerate() {
+                let n = start + offset;
+                if !self.fixed[n] {
+                    *y = -self.rows[n].iter().zip(&self.neighbours[n]).map(|(&g, &m)| g * x[m as usize]).sum::<DVec3>();
+                }
             }
-        }
-        out.iter_mut().zip(&self.mesh.fixed).filter(|(_, fixed)| **fixed).for_each(|(v, _)| *v = DVec3::ZERO);
+        });
         out
     }
 }

@@ -8,13 +8,17 @@
 //! formed element by element (a fine element's corners lie in its parent's cube), so the coarse
 //! levels know exactly what the fine mesh holds, a wall of one element included. Smoothing is
 //! damped Jacobi on each node's 3 × 3 block; the coarsest level, a few hundred nodes, is solved
-//! exactly. Each core takes a run of nodes.
+//! exactly. Each core takes a run of nodes. The cycle works in single precision, four lanes of the
+//! processor's vector unit a block row (a preconditioner needs no more: conjugate gradients
+//! measure the residual and take their steps in double precision, so the solve's tolerance is
+//! the same), at a third of the double-precision product's instructions.
 
 use super::element::{CORNERS, DOFS, Hexahedron};
 use super::mesh::VoxelMesh;
 use crate::parallel;
 use foldhash::{HashMap, HashMapExt};
-use glam::{DMat3, DVec3};
+use glam::{DMat3, DVec3, Mat3A, Vec3A};
+use std::ops::{Add, Mul};
 
 /// Where conjugate gradients stopped.
 #[derive(Clone, Debug, PartialEq)]
@@ -65,6 +69,7 @@ impl Solver {
         let mut p = z.clone();
         let mut kp = vec![DVec3::ZERO; nodes];
         let mut rz = dot(&r, &z);
+        let mut last_r = r.clone();
         let mut iterations = 0;
         while residual > tolerance && iterations < max_iterations {
             self.stiffness_times(&p, &mut kp);
@@ -79,12 +84,21 @@ impl Solver {
                 break;
             }
             z = self.precondition(&r);
+            // Polak and Ribière's step (flexible conjugate gradients), which stays conjugate
+            // though the single-precision cycle is not exactly the same linear map each time.
             let next = dot(&r, &z);
-            let beta = next / rz;
+            let beta = (next - dot(&last_r, &z)) / rz;
             rz = next;
+            last_r.copy_from_slice(&r);
             p.iter_mut().zip(&z).for_each(|(p, z)| *p = *z + beta * *p);
         }
         Displacements { at_node: u, iterations, relative_residual: residual }
+    }
+
+    /// Each node's 27 neighbours, x fastest, from -1 to 1 along each axis; a neighbour it shares
+    /// no element with is itself.
+    pub fn neighbours(&self) -> &[[u32; 27]] {
+        &self.multigrid.levels[0].neighbours
     }
 
     /// `K x`, zero at the fixed nodes.
@@ -94,9 +108,9 @@ impl Solver {
 
     /// One multigrid V-cycle on `r`: an approximation of `K⁻¹ r`, zero at the fixed nodes.
     pub fn precondition(&self, r: &[DVec3]) -> Vec<DVec3> {
-        let mut z = self.multigrid.cycle(0, r);
-        z.iter_mut().zip(&self.fixed).filter(|(_, fixed)| **fixed).for_each(|(z, _)| *z = DVec3::ZERO);
-        z
+        let single: Vec<Vec3A> = r.iter().map(|r| r.as_vec3a()).collect();
+        let z = self.multigrid.cycle(0, &single);
+        z.iter().zip(&self.fixed).map(|(z, &fixed)| if fixed { DVec3::ZERO } else { z.as_dvec3() }).collect()
     }
 }
 
@@ -129,11 +143,13 @@ struct Level {
     /// element with is itself, under a zero block.
     stencil_of: Vec<u32>,
     neighbours: Vec<[u32; 27]>,
-    /// Each node's diagonal block, inverted (zero at a fixed node).
-    inverse_blocks: Vec<DMat3>,
+    /// The stencils in single precision, for the cycle.
+    single_stencils: Vec<[Mat3A; 27]>,
+    /// Each node's diagonal block, inverted (zero at a fixed node), single precision.
+    inverse_blocks: Vec<Mat3A>,
     /// The Jacobi sweeps' damping: 4 / 3 over the largest eigenvalue of D⁻¹ K, which damps the
     /// upper two thirds of the spectrum, what the coarser levels cannot see.
-    damping: f64,
+    damping: f32,
 }
 
 const NONE: u32 = u32::MAX;
@@ -153,6 +169,7 @@ impl Level {
             }
         }
         let (stencils, stencil_of, neighbours) = stencils(&around, &corners, &stiffness);
+        let single_stencils = stencils.iter().map(|blocks| blocks.map(|b| Mat3A::from(b.as_mat3()))).collect();
         let mut level = Level {
             places,
             corners,
@@ -162,6 +179,7 @@ impl Level {
             stencils,
             stencil_of,
             neighbours,
+            single_stencils,
             inverse_blocks: Vec::new(),
             damping: 0.0,
         };
@@ -173,8 +191,11 @@ impl Level {
                 level.fixed[n] = true;
             }
         }
-        level.inverse_blocks =
-            blocks.iter().zip(&level.fixed).map(|(b, &fixed)| if fixed { DMat3::ZERO } else { b.inverse() }).collect();
+        level.inverse_blocks = blocks
+            .iter()
+            .zip(&level.fixed)
+            .map(|(b, &fixed)| if fixed { Mat3A::ZERO } else { Mat3A::from(b.inverse().as_mat3()) })
+            .collect();
         // A level whose nodes are all held has nothing to smooth.
         let largest = level.largest_eigenvalue();
         level.damping = if largest > 0.0 { 4.0 / 3.0 / largest } else { 0.0 };
@@ -182,28 +203,28 @@ impl Level {
     }
 
     /// The largest eigenvalue of D⁻¹ K, by power iteration from a rough vector.
-    fn largest_eigenvalue(&self) -> f64 {
-        let mut x: Vec<DVec3> = (0..self.nodes.len())
+    fn largest_eigenvalue(&self) -> f32 {
+        let mut x: Vec<Vec3A> = (0..self.nodes.len())
             .map(|n| {
                 if self.fixed[n] {
-                    DVec3::ZERO
+                    Vec3A::ZERO
                 } else {
-                    DVec3::new(1.0, -0.7, 0.3) * if n % 2 == 0 { 1.0 } else { -1.0 }
+                    Vec3A::new(1.0, -0.7, 0.3) * if n % 2 == 0 { 1.0 } else { -1.0 }
                 }
             })
             .collect();
-        let mut kx = vec![DVec3::ZERO; x.len()];
+        let mut kx = vec![Vec3A::ZERO; x.len()];
         let mut estimate = 1.0;
         for _ in 0..POWER_ITERATIONS {
-            let length = x.iter().map(|v| v.length_squared()).sum::<f64>().sqrt();
+            let length = x.iter().map(|v| v.length_squared()).sum::<f32>().sqrt();
             if length == 0.0 {
                 break;
             }
-            self.apply(&x, &mut kx);
+            self.apply_single(&x, &mut kx);
             for n in 0..x.len() {
                 x[n] = self.inverse_blocks[n] * kx[n] / length;
             }
-            estimate = x.iter().map(|v| v.length_squared()).sum::<f64>().sqrt();
+            estimate = x.iter().map(|v| v.length_squared()).sum::<f32>().sqrt();
         }
         estimate
     }
@@ -219,15 +240,31 @@ impl Level {
 
     /// `out = K x` at the free nodes, zero at the fixed.
     fn apply(&self, x: &[DVec3], out: &mut [DVec3]) {
-        let rows = |start: usize, chunk: &mut [DVec3]| {
+        self.product(&self.stencils, x, out);
+    }
+
+    /// [`Level::apply`] in single precision.
+    fn apply_single(&self, x: &[Vec3A], out: &mut [Vec3A]) {
+        self.product(&self.single_stencils, x, out);
+    }
+
+    /// `out = K x` at the free nodes, zero at the fixed, by the stencils `blocks` (the level's, in
+    /// either precision).
+    fn product<M, V>(&self, blocks: &[[M; 27]], x: &[V], out: &mut [V])
+    where
+        M: Copy + Sync + Mul<V, Output = V>,
+        V: Copy + Send + Sync + Default + Add<Output = V>,
+    {
+        let rows = |start: usize, chunk: &mut [V]| {
             for (offset, y) in chunk.iter_mut().enumerate() {
                 let n = start + offset;
-                *y = DVec3::ZERO;
+                *y = V::default();
                 if self.fixed[n] {
                     continue;
                 }
-                let blocks = &self.stencils[self.stencil_of[n] as usize];
-                *y = blocks.iter().zip(&self.neighbours[n]).map(|(b, &m)| *b * x[m as usize]).sum();
+                let stencil = &blocks[self.stencil_of[n] as usize];
+                *y =
+                    stencil.iter().zip(&self.neighbours[n]).fold(V::default(), |sum, (b, &m)| sum + *b * x[m as usize]);
             }
         };
         // Starting threads costs more than a small level's product.
@@ -240,12 +277,12 @@ impl Level {
 
     /// `sweeps` damped Jacobi sweeps on `K x = b` from `x` (from zero when `from_zero`, which
     /// saves the first product).
-    fn smooth(&self, b: &[DVec3], x: &mut [DVec3], scratch: &mut [DVec3], sweeps: usize, from_zero: bool) {
+    fn smooth(&self, b: &[Vec3A], x: &mut [Vec3A], scratch: &mut [Vec3A], sweeps: usize, from_zero: bool) {
         for sweep in 0..sweeps {
             if from_zero && sweep == 0 {
-                scratch.fill(DVec3::ZERO);
+                scratch.fill(Vec3A::ZERO);
             } else {
-                self.apply(x, scratch);
+                self.apply_single(x, scratch);
             }
             for n in 0..x.len() {
                 x[n] += self.damping * (self.inverse_blocks[n] * (b[n] - scratch[n]));
@@ -260,18 +297,20 @@ fn corner_block(k: &Matrix, row: usize, column: usize) -> DMat3 {
     DMat3::from_cols_array_2d(&std::array::from_fn(|col| std::array::from_fn(|r| k[3 * row + r][3 * column + col])))
 }
 
+/// Where in a node's 27 neighbours (x fastest, from -1 to 1) corner `m` of an element lies
+/// whose corner `c` the node is.
+pub(super) fn slot(c: usize, m: usize) -> usize {
+    let offset = |c: usize| CORNERS[c].map(|x| usize::from(x > 0.0));
+    let (from, to) = (offset(c), offset(m));
+    (0..3).rev().fold(0, |s, a| 3 * s + (to[a] + 1 - from[a]))
+}
+
 /// Each node's stencil (nodes with the same matrices around them share one) and neighbours.
 fn stencils(
     around: &[[u32; 8]],
     corners: &[[u32; 8]],
     stiffness: &Stiffnesses,
 ) -> (Vec<[DMat3; 27]>, Vec<u32>, Vec<[u32; 27]>) {
-    let offset = |c: usize| CORNERS[c].map(|x| usize::from(x > 0.0));
-    // The slot of the neighbour at corner m of the element whose corner c the node is.
-    let slot = |c: usize, m: usize| {
-        let (from, to) = (offset(c), offset(m));
-        (0..3).rev().fold(0, |s, a| 3 * s + (to[a] + 1 - from[a]))
-    };
     let mut stencil_for: HashMap<[u32; 8], u32> = HashMap::new();
     let mut stencils = Vec::new();
     let mut stencil_of = Vec::with_capacity(around.len());
@@ -302,7 +341,7 @@ fn stencils(
 }
 
 /// From a level to the next coarser: each fine node's value from up to eight coarse nodes.
-struct Interpolation(Vec<[(u32, f64); 8]>);
+struct Interpolation(Vec<[(u32, f32); 8]>);
 
 /// The levels, finest first, the interpolations between them, and the coarsest level's factor.
 struct Multigrid {
@@ -340,18 +379,18 @@ impl Multigrid {
     }
 
     /// One V-cycle from level `l` on the residual `b`: the correction it proposes.
-    fn cycle(&self, l: usize, b: &[DVec3]) -> Vec<DVec3> {
+    fn cycle(&self, l: usize, b: &[Vec3A]) -> Vec<Vec3A> {
         if l + 1 == self.levels.len() {
             return self.coarsest.solve(b);
         }
         let level = &self.levels[l];
-        let mut x = vec![DVec3::ZERO; b.len()];
-        let mut scratch = vec![DVec3::ZERO; b.len()];
+        let mut x = vec![Vec3A::ZERO; b.len()];
+        let mut scratch = vec![Vec3A::ZERO; b.len()];
         let sweeps = if l == 0 { FINE_SWEEPS } else { COARSE_SWEEPS };
         level.smooth(b, &mut x, &mut scratch, sweeps, true);
-        level.apply(&x, &mut scratch);
+        level.apply_single(&x, &mut scratch);
         let interpolation = &self.interpolations[l];
-        let mut coarse_b = vec![DVec3::ZERO; self.levels[l + 1].nodes.len()];
+        let mut coarse_b = vec![Vec3A::ZERO; self.levels[l + 1].nodes.len()];
         for (n, weights) in interpolation.0.iter().enumerate() {
             let residual = b[n] - scratch[n];
             for &(c, w) in weights.iter().filter(|(_, w)| *w != 0.0) {
@@ -359,10 +398,10 @@ impl Multigrid {
             }
         }
         let coarse = &self.levels[l + 1];
-        coarse_b.iter_mut().zip(&coarse.fixed).filter(|(_, fixed)| **fixed).for_each(|(b, _)| *b = DVec3::ZERO);
+        coarse_b.iter_mut().zip(&coarse.fixed).filter(|(_, fixed)| **fixed).for_each(|(b, _)| *b = Vec3A::ZERO);
         let correction = self.cycle(l + 1, &coarse_b);
         for (n, weights) in interpolation.0.iter().enumerate() {
-            x[n] += weights.iter().map(|&(c, w)| w * correction[c as usize]).sum::<DVec3>();
+            x[n] += weights.iter().map(|&(c, w)| w * correction[c as usize]).sum::<Vec3A>();
         }
         level.smooth(b, &mut x, &mut scratch, sweeps, false);
         x
@@ -453,7 +492,7 @@ fn coarsen(fine: &Level, weights: &[[[f64; 8]; 8]; 8]) -> (Level, Interpolation)
             })
         })
         .collect();
-    let mut interpolation = vec![[(0u32, 0.0); 8]; fine.nodes.len()];
+    let mut interpolation = vec![[(0u32, 0.0f32); 8]; fine.nodes.len()];
     let mut done = vec![false; fine.nodes.len()];
     for (e, place) in fine.places.iter().enumerate() {
         let w = &weights[octant(*place)];
@@ -463,7 +502,7 @@ fn coarsen(fine: &Level, weights: &[[[f64; 8]; 8]; 8]) -> (Level, Interpolation)
                 continue;
             }
             done[n] = true;
-            interpolation[n] = std::array::from_fn(|coarse| (corners[parents[e]][coarse], w[f][coarse]));
+            interpolation[n] = std::array::from_fn(|coarse| (corners[parents[e]][coarse], w[f][coarse] as f32));
         }
     }
     let fixed = vec![false; nodes.len()];
@@ -553,12 +592,12 @@ impl DenseCholesky {
         DenseCholesky { first, size, factor: a, dropped }
     }
 
-    fn solve(&self, b: &[DVec3]) -> Vec<DVec3> {
+    fn solve(&self, b: &[Vec3A]) -> Vec<Vec3A> {
         let (n, l) = (self.size, &self.factor);
         let mut y = vec![0.0; n];
         for (node, &f) in self.first.iter().enumerate() {
             if f != NONE {
-                y[f as usize..f as usize + 3].copy_from_slice(&b[node].to_array());
+                y[f as usize..f as usize + 3].copy_from_slice(&b[node].as_dvec3().to_array());
             }
         }
         for i in 0..n {
@@ -577,7 +616,9 @@ impl DenseCholesky {
         }
         self.first
             .iter()
-            .map(|&f| if f == NONE { DVec3::ZERO } else { DVec3::from_slice(&y[f as usize..f as usize + 3]) })
+            .map(
+                |&f| if f == NONE { Vec3A::ZERO } else { DVec3::from_slice(&y[f as usize..f as usize + 3]).as_vec3a() },
+            )
             .collect()
     }
 }
@@ -632,13 +673,14 @@ mod tests {
         let v: Vec<DVec3> = (0..coarse.nodes.len())
             .map(|n| if coarse.fixed[n] { DVec3::ZERO } else { DVec3::new(n as f64 % 7.0, (n * n) as f64 % 5.0, 1.0) })
             .collect();
-        let fine_v: Vec<DVec3> = p.0.iter().map(|w| w.iter().map(|&(c, w)| w * v[c as usize]).sum::<DVec3>()).collect();
+        let fine_v: Vec<DVec3> =
+            p.0.iter().map(|w| w.iter().map(|&(c, w)| f64::from(w) * v[c as usize]).sum::<DVec3>()).collect();
         let mut kv = vec![DVec3::ZERO; fine.nodes.len()];
         fine.apply(&fine_v, &mut kv);
         let mut galerkin = vec![DVec3::ZERO; coarse.nodes.len()];
         for (n, w) in p.0.iter().enumerate() {
             for &(c, w) in w {
-                galerkin[c as usize] += w * kv[n];
+                galerkin[c as usize] += f64::from(w) * kv[n];
             }
         }
         let mut direct = vec![DVec3::ZERO; coarse.nodes.len()];
