@@ -93,7 +93,9 @@ pub fn buckling(
         // steps.
         let kept = modes.len();
         let mut basis = modes;
-        basis.extend(residuals.iter().map(|r| vector(solver.precondition(r))));
+        // Each mode's cycle and products on a core of its own: a cycle's coarse levels and its
+        // vector updates would leave the other idle.
+        basis.extend(parallel::map(&residuals, |r| parallel::with_threads(1, || vector(solver.precondition(r)))));
         basis.append(&mut steps);
         (modes, mu, steps) = rayleigh_ritz(basis, kept);
     }
@@ -171,8 +173,12 @@ fn rayleigh_ritz(basis: Vec<Vector>, kept: usize) -> (Vec<Vector>, Vec<f64>, Vec
         let weights: Vec<f64> = (from..n).map(|i| weight(i, j)).collect();
         Vector::combination(&basis[from..], &weights)
     };
-    let modes = (0..wanted).map(|j| ritz(j, 0)).collect();
-    let steps = if kept < n { (0..wanted).map(|j| ritz(j, kept)).collect() } else { Vec::new() };
+    let mut wanted_vectors: Vec<(usize, usize)> = (0..wanted).map(|j| (j, 0)).collect();
+    if kept < n {
+        wanted_vectors.extend((0..wanted).map(|j| (j, kept)));
+    }
+    let mut modes = parallel::map(&wanted_vectors, |&(j, from)| ritz(j, from));
+    let steps = modes.split_off(wanted);
     (modes, values[..wanted].to_vec(), steps)
 }
 

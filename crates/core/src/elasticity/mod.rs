@@ -35,6 +35,7 @@ pub mod mesh;
 pub mod principal;
 pub mod solve;
 
+use crate::parallel;
 use crate::profile::PrintProfile;
 use crate::timing;
 use crate::volume::solid::Solid;
@@ -135,21 +136,22 @@ pub fn analyse_mesh(mesh: VoxelMesh, profile: &PrintProfile) -> Elasticity {
         let force = nodal_forces(&mesh, profile);
         let solver = Solver::new(&mesh, &hexahedron);
         let solution = solver.displacements(&force, TOLERANCE, MAX_ITERATIONS);
-        let stresses: Vec<[[f64; 6]; 8]> = mesh
-            .corners
-            .iter()
-            .map(|corners| {
+        let mut stresses = vec![[[0.0; 6]; 8]; mesh.elements.len()];
+        parallel::chunks(&mut stresses, |start, chunk| {
+            for (corners, stress) in mesh.corners[start..].iter().zip(chunk) {
                 let mut u = [0.0; DOFS];
                 for (c, &n) in corners.iter().enumerate() {
                     u[3 * c..3 * c + 3].copy_from_slice(&solution.at_node[n as usize].to_array());
                 }
-                hexahedron.stresses(&u, mesh.side_mm)
-            })
-            .collect();
-        let safety = stresses
-            .iter()
-            .map(|points| points.iter().map(|s| safety_factor(*s, profile)).fold(f64::INFINITY, f64::min))
-            .collect();
+                *stress = hexahedron.stresses(&u, mesh.side_mm);
+            }
+        });
+        let mut safety = vec![0.0; mesh.elements.len()];
+        parallel::chunks(&mut safety, |start, chunk| {
+            for (points, safety) in stresses[start..].iter().zip(chunk) {
+                *safety = points.iter().map(|s| safety_factor(*s, profile)).fold(f64::INFINITY, f64::min);
+            }
+        });
         let quoted = quoted(&mesh);
         (solver, Elasticity { mesh, solution, stresses, safety, quoted, buckling: None })
     });

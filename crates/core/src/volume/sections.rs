@@ -103,6 +103,9 @@ impl Section {
     }
 }
 
+/// The most face planes along each axis that [`Slicer::face_planes`] gives.
+pub const MOST_FACE_PLANES: usize = 128;
+
 /// Cuts one triangle mesh (positions and outward-facing triangles, as indices) by planes.
 pub struct Slicer<'a> {
     positions: &'a [DVec3],
@@ -164,18 +167,35 @@ impl<'a> Slicer<'a> {
             .collect()
     }
 
-    /// The planes perpendicular to `axis` that faces lie in, each once, in order.
+    /// The planes perpendicular to `axis` that faces lie in, each once, in order: where more than
+    /// [`MOST_FACE_PLANES`] do, those with the most face area in them. A model of blocks has a few
+    /// dozen a side (the corpus at most 113, the ogre's); a scene of ten thousand prisms has two
+    /// for each, and cutting them all would take minutes.
     pub fn face_planes(&self, axis: usize) -> Vec<f64> {
-        let mut offsets: Vec<f64> = self
+        let mut planes: Vec<(f64, f64)> = self
             .triangles
             .iter()
-            .map(|t| t.map(|v| self.positions[v as usize][axis]))
-            .filter(|h| h[0].max(h[1]).max(h[2]) - h[0].min(h[1]).min(h[2]) <= self.on_plane)
-            .map(|h| h[0])
+            .map(|t| t.map(|v| self.positions[v as usize]))
+            .filter(|p| {
+                let h = p.map(|p| p[axis]);
+                h[0].max(h[1]).max(h[2]) - h[0].min(h[1]).min(h[2]) <= self.on_plane
+            })
+            .map(|[a, b, c]| (a[axis], 0.5 * (b - a).cross(c - a).length()))
             .collect();
-        offsets.sort_by(f64::total_cmp);
-        offsets.dedup_by(|later, kept| *later - *kept <= self.on_plane);
-        offsets
+        planes.sort_by(|a, b| a.0.total_cmp(&b.0));
+        planes.dedup_by(|later, kept| {
+            let same = later.0 - kept.0 <= self.on_plane;
+            if same {
+                kept.1 += later.1;
+            }
+            same
+        });
+        if planes.len() > MOST_FACE_PLANES {
+            planes.sort_by(|a, b| b.1.total_cmp(&a.1));
+            planes.truncate(MOST_FACE_PLANES);
+            planes.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        planes.into_iter().map(|(offset, _)| offset).collect()
     }
 
     /// Where the material on the two sides of each plane touches: the section looking up
@@ -358,6 +378,24 @@ mod tests {
         // Legs b along u and h along w: I_uw about the centroid is -b² h² / 72.
         let r = region(vec![vec![DVec2::ZERO, DVec2::new(3.0, 0.0), DVec2::new(0.0, 6.0)]]).unwrap();
         assert!((r.i_uw + 9.0 * 36.0 / 72.0).abs() < 1e-9, "{}", r.i_uw);
+    }
+
+    #[test]
+    fn past_the_most_face_planes_those_with_the_most_face_area_are_cut() {
+        // Flat squares one above another: 100 of side 1, then 100 of side 2.
+        let mut positions = Vec::new();
+        let mut triangles = Vec::new();
+        for i in 0..200u32 {
+            let (y, side) = (f64::from(i), if i < 100 { 1.0 } else { 2.0 });
+            let base = positions.len() as u32;
+            positions.extend([[0.0, 0.0], [side, 0.0], [side, side], [0.0, side]].map(|[x, z]| DVec3::new(x, y, z)));
+            triangles.extend([[base, base + 1, base + 2], [base, base + 2, base + 3]]);
+        }
+        let planes = Slicer::new(&positions, &triangles).face_planes(1);
+        assert_eq!(planes.len(), MOST_FACE_PLANES);
+        assert!(planes.windows(2).all(|w| w[0] < w[1]), "in order");
+        assert!((100..200).all(|y| planes.contains(&f64::from(y))), "every larger square's plane is cut");
+        assert!(Slicer::new(&positions, &triangles).face_planes(0).is_empty(), "no face is upright");
     }
 
     #[test]
