@@ -209,7 +209,7 @@ impl Plugin for AppPlugin {
             app.add_plugins((model::room::plugin, view::room::plugin, view::world_panel::plugin));
         }
         if self.picture {
-            app.insert_resource(view::panel::PictureOnly).insert_resource(steps::suggestions::NoSuggestions);
+            picture_only(app);
         }
         if self.simulate {
             app.insert_resource(steps::balance::simulation::DropWhenWeighed);
@@ -219,6 +219,14 @@ impl Plugin for AppPlugin {
                 .insert_resource(view::screenshot::NextShots(self.next_shots.iter().cloned().collect()));
         }
     }
+}
+
+/// The class report's picture (`--picture`): the model alone, no fixes worked out, and the analyses
+/// on every core, as no one is at the window to see a frame stutter.
+fn picture_only(app: &mut App) {
+    app.insert_resource(view::panel::PictureOnly)
+        .insert_resource(steps::suggestions::NoSuggestions)
+        .insert_resource(model::background::AnalysisThreads(printready_core::parallel::cores()));
 }
 
 /// Opens the window and runs until it is closed (or the screenshot is saved); the exit status.
@@ -237,6 +245,18 @@ pub fn exit_status(exit: AppExit) -> u8 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_picture_is_analysed_on_every_core() {
+        let mut app = App::new();
+        app.init_resource::<model::background::AnalysisThreads>();
+        assert_eq!(
+            app.world().resource::<model::background::AnalysisThreads>().0,
+            printready_core::parallel::cores().saturating_sub(1).max(1)
+        );
+        picture_only(&mut app);
+        assert_eq!(app.world().resource::<model::background::AnalysisThreads>().0, printready_core::parallel::cores());
+    }
 
     #[test]
     fn the_sample_is_found_beside_the_binary_or_written_from_the_built_in_copy() {
