@@ -108,11 +108,11 @@ impl VoxelMesh {
         let cells = solid.filled_cells() as f64;
         let size = |mesh: &VoxelMesh| mesh.elements.len() + mesh.loose_elements;
         let mut k = ((cells / budget.max(1) as f64).cbrt().floor() as usize).max(1);
-        let mut mesh = VoxelMesh::new(solid, k);
-        while size(&mesh) > budget {
+        // Counting the blocks takes a pass over the runs, building a mesh one over the cells.
+        while blocks_at_least_half_filled(solid, k) > budget {
             k += 1;
-            mesh = VoxelMesh::new(solid, k);
         }
+        let mesh = VoxelMesh::new(solid, k);
         if mesh.cells_kept < MESHED_ENOUGH {
             for smaller in (1..k).rev() {
                 let candidate = VoxelMesh::new(solid, smaller);
@@ -144,46 +144,78 @@ pub const MESHED_ENOUGH: f64 = 0.9;
 /// The blocks of `k` × `k` × `k` cells at least half filled, with the mean print density of their
 /// cells (an empty cell weighs nothing) and how many are filled, in grid order.
 fn blocks(solid: &Solid, k: usize) -> (Vec<[u32; 3]>, Vec<f64>, Vec<usize>) {
-    let runs = solid.runs();
     let density = solid.print_density();
+    let (mut found, mut weights, mut filled) = (Vec::new(), Vec::new(), Vec::new());
+    let mut cell = 0;
+    each_layer_of_blocks(
+        solid,
+        k,
+        |n, length, mass| {
+            mass[n] += density[cell..cell + length].iter().sum::<f64>();
+            cell += length;
+        },
+        |place, count, mass| {
+            found.push(place);
+            weights.push(mass / (k * k * k) as f64);
+            filled.push(count);
+        },
+    );
+    (found, weights, filled)
+}
+
+/// How many blocks of `k` × `k` × `k` cells are at least half filled.
+fn blocks_at_least_half_filled(solid: &Solid, k: usize) -> usize {
+    let mut blocks = 0;
+    each_layer_of_blocks(solid, k, |_, _, _| {}, |_, _, _| blocks += 1);
+    blocks
+}
+
+/// Walks the solid's runs a layer of blocks at a time (the rows come by z, then y), each run cut
+/// where it crosses from one block to the next: `segment(block, cells, masses)` for each piece of
+/// a run, in the cells' order, which may add to the layer's masses; then `block(place, filled
+/// cells, mass)` for each block at least half filled.
+fn each_layer_of_blocks(
+    solid: &Solid,
+    k: usize,
+    mut segment: impl FnMut(usize, usize, &mut [f64]),
+    mut block: impl FnMut([u32; 3], usize, f64),
+) {
     // Blocks start after the grid's empty margin, at the model's lowest corner, so that its faces
     // on whole elements from there are faces of elements.
     let [dx, dy, _] = solid.dims;
     let (bx, by) = ((dx - 1).div_ceil(k), (dy - 1).div_ceil(k));
-    // One layer of blocks at a time: the rows come by z, then y, and the densities in their order.
     let mut count = vec![0u32; bx * by];
     let mut mass = vec![0.0; bx * by];
-    let (mut found, mut weights, mut filled) = (Vec::new(), Vec::new(), Vec::new());
-    let (mut layer, mut cell) = (0, 0);
-    let block = |at: usize| (at - 1) / k;
+    let mut layer = 0;
+    let of = |at: usize| (at - 1) / k;
     let mut flush = |layer: usize, count: &mut [u32], mass: &mut [f64]| {
         for (n, c) in count.iter_mut().enumerate() {
             if 2 * *c as usize >= k * k * k {
-                found.push([(n % bx) as u32, (n / bx) as u32, layer as u32]);
-                weights.push(mass[n] / (k * k * k) as f64);
-                filled.push(*c as usize);
+                block([(n % bx) as u32, (n / bx) as u32, layer as u32], *c as usize, mass[n]);
             }
             *c = 0;
             mass[n] = 0.0;
         }
     };
-    for (j, z, _, row) in runs.each_row() {
+    for (j, z, _, row) in solid.runs().each_row() {
         if row.is_empty() {
             continue;
         }
-        if block(z) != layer {
+        if of(z) != layer {
             flush(layer, &mut count, &mut mass);
-            layer = block(z);
+            layer = of(z);
         }
         for &[s, e] in row {
-            for i in s as usize..e as usize {
-                let n = block(j) * bx + block(i);
-                count[n] += 1;
-                mass[n] += density[cell];
-                cell += 1;
+            let mut i = s as usize;
+            while i < e as usize {
+                // To the end of this block or of the run.
+                let end = (1 + (of(i) + 1) * k).min(e as usize);
+                let n = of(j) * bx + of(i);
+                count[n] += (end - i) as u32;
+                segment(n, end - i, &mut mass);
+                i = end;
             }
         }
     }
     flush(layer, &mut count, &mut mass);
-    (found, weights, filled)
 }

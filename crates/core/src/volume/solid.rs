@@ -534,12 +534,22 @@ fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<f64> {
         // Across the layer, each cell's squared distance in cells to the nearest empty cell centre
         // over the rows of z within reach (from the distances along x).
         let mut nearest_squared = vec![u16::MAX; dx];
+        let within_reach = k.saturating_sub(reach)..=(k + reach).min(dz - 1);
         for j in 0..dy {
             for &[s, e] in plane(j) {
                 let (s, e) = (s as usize, e as usize);
                 let nearest_squared = &mut nearest_squared[s..e];
                 nearest_squared.fill(u16::MAX);
-                for kk in k.saturating_sub(reach)..=(k + reach).min(dz - 1) {
+                // Where every row within reach is filled wherever this run is, each of their
+                // cells is at least as far from an empty one along x as this row's: the nearest
+                // is along this row (most of a bulky model's cells).
+                let covered = within_reach.clone().all(|kk| {
+                    let runs = runs.row(kk * dy + j).1;
+                    let at = runs.partition_point(|r| (r[1] as usize) <= s);
+                    runs.get(at).is_some_and(|r| r[0] as usize <= s && r[1] as usize >= e)
+                });
+                let rows = if covered { k..=k } else { within_reach.clone() };
+                for kk in rows {
                     let dk = kk.abs_diff(k) as u16;
                     let row_start = solid.index([0, j, kk]);
                     for (n, &a) in nearest_squared.iter_mut().zip(&along_x[row_start + s..row_start + e]) {
