@@ -100,6 +100,7 @@ fix_strut = Join piece { $number } to the rest with a { $length_mm } mm strut: {
 fix_pedestal = Put it on a { $height_mm } mm pedestal
 fix_flatten = Flatten the bottom { $percent }% into a foot
 fix_reinforce = Add a strut { $thickness_mm } mm thick through the weak place
+fix_stiffen = Add a strut { $thickness_mm } mm thick up the slender part
 fix_thicken = Make the thin wall { $by_mm } mm thicker
 
 piece_floating = it floats { $place } and is { $size_mm } mm across
@@ -120,6 +121,8 @@ why_pedestal = It would fall over: a { $height_mm } mm pedestal under the whole 
 why_flatten = It would fall over: flattening the bottom { $percent }% of its height gives it a foot to stand on.
 why_hold = It would break in a drop where it is thinnest across: a strut { $thickness_mm } mm thick and { $length_mm } mm long through it makes it hold.
 why_hold_more = It would break in a drop where it is thinnest across: a strut { $thickness_mm } mm thick and { $length_mm } mm long through it makes it stronger, though not yet strong enough.
+why_stiffen = It is too slender and would bend sideways and snap in a drop: a strut { $thickness_mm } mm thick and { $length_mm } mm long up it makes it hold.
+why_stiffen_more = It is too slender and would bend sideways and snap in a drop: a strut { $thickness_mm } mm thick and { $length_mm } mm long up it makes it stiffer, though not yet stiff enough.
 why_thicken = A wall is { $wall_mm } mm thin, too thin to print: making it { $by_mm } mm thicker makes it print.
 why_thicken_more = A wall is { $wall_mm } mm thin, too thin to print: making it { $by_mm } mm thicker helps, though some of it stays too thin.
 

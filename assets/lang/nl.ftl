@@ -99,6 +99,7 @@ fix_strut = Maak stuk { $number } aan de rest vast met een steun van { $length_m
 fix_pedestal = Zet het op een voetstuk van { $height_mm } mm
 fix_flatten = Maak de onderste { $percent }% plat als voet
 fix_reinforce = Zet een steun van { $thickness_mm } mm dik door de zwakke plek
+fix_stiffen = Zet een steun van { $thickness_mm } mm dik langs het dunne stuk
 fix_thicken = Maak de dunne wand { $by_mm } mm dikker
 
 piece_floating = het zweeft { $place } en is { $size_mm } mm groot
@@ -119,6 +120,8 @@ why_pedestal = Het zou omvallen: een voetstuk van { $height_mm } mm onder het he
 why_flatten = Het zou omvallen: de onderste { $percent }% van zijn hoogte plat maken geeft het een voet om op te staan.
 why_hold = Het zou breken bij een val waar het het dunst is: een steun van { $thickness_mm } mm dik en { $length_mm } mm lang erdoor houdt het heel.
 why_hold_more = Het zou breken bij een val waar het het dunst is: een steun van { $thickness_mm } mm dik en { $length_mm } mm lang erdoor maakt het sterker, maar nog niet sterk genoeg.
+why_stiffen = Het is te dun en te lang en zou bij een val opzij buigen en knakken: een steun van { $thickness_mm } mm dik en { $length_mm } mm lang erlangs houdt het heel.
+why_stiffen_more = Het is te dun en te lang en zou bij een val opzij buigen en knakken: een steun van { $thickness_mm } mm dik en { $length_mm } mm lang erlangs maakt het stijver, maar nog niet stijf genoeg.
 why_thicken = Een wand is { $wall_mm } mm dun, te dun om te printen: { $by_mm } mm dikker maken laat hem printen.
 why_thicken_more = Een wand is { $wall_mm } mm dun, te dun om te printen: { $by_mm } mm dikker maken helpt, maar een deel blijft te dun.
 

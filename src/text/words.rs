@@ -168,6 +168,9 @@ pub fn suggestion(t: &Texts, suggestion: &Suggestion, on: OnModel) -> String {
                 ("piece", piece(t, on, p).into()),
             ],
         ),
+        (Correction::AddStrut { radius, .. }, Aim::Stiffen { .. }) => {
+            t.fill("fix_stiffen", &[mm("thickness_mm", 2.0 * radius)])
+        }
         (Correction::AddStrut { radius, .. }, _) => t.fill("fix_reinforce", &[mm("thickness_mm", 2.0 * radius)]),
         (Correction::AddPedestal { height }, _) => t.fill("fix_pedestal", &[mm("height_mm", *height)]),
         (Correction::FlattenGround { fraction }, _) => t.fill("fix_flatten", &[percent(*fraction)]),
@@ -186,6 +189,10 @@ pub fn suggestion_why(t: &Texts, suggestion: &Suggestion, on: OnModel) -> String
         }
         (Correction::AddStrut { from, to, radius }, Aim::Hold { holds }) => t.fill(
             if holds { "why_hold" } else { "why_hold_more" },
+            &[mm("thickness_mm", 2.0 * radius), mm("length_mm", from.distance(*to))],
+        ),
+        (Correction::AddStrut { from, to, radius }, Aim::Stiffen { holds }) => t.fill(
+            if holds { "why_stiffen" } else { "why_stiffen_more" },
             &[mm("thickness_mm", 2.0 * radius), mm("length_mm", from.distance(*to))],
         ),
         (Correction::AddPedestal { height }, _) => t.fill("why_pedestal", &[mm("height_mm", *height)]),
@@ -292,6 +299,33 @@ mod tests {
                 "Het is te dun en te lang: bij een val buigt het opzij en knakt het, het houdt maar {percent}% van de kracht."
             )
         );
+    }
+
+    #[test]
+    fn a_strut_up_a_slender_leg_is_said_to_stiffen_it() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/shapes/table.obj");
+        let model = load_path(&path, &ImportOptions::default()).unwrap().model;
+        let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+        let on = OnModel { model: &model, bounds: model.bounds(), profile: &profile, pieces: &[] };
+        let per_mm = 1.0 / model.print_scale(profile.target_size_mm);
+        let strut = |holds| Suggestion {
+            reason: String::new(),
+            correction: Correction::AddStrut {
+                from: DVec3::new(20.0, 1.5, 20.0) * per_mm,
+                to: DVec3::new(20.0, 62.5, 20.0) * per_mm,
+                radius: 1.5 * per_mm,
+            },
+            concern: printready_core::edit::suggestions::Concern::Strength,
+            aim: Aim::Stiffen { holds },
+        };
+        let (en, nl) = (Texts::of(Language::En), Texts::of(Language::Nl));
+        assert_eq!(suggestion(&en, &strut(true), on), "Add a strut 3.0 mm thick up the slender part");
+        assert_eq!(
+            suggestion_why(&en, &strut(true), on),
+            "It is too slender and would bend sideways and snap in a drop: a strut 3.0 mm thick and 61.0 mm long up \
+             it makes it hold."
+        );
+        assert!(suggestion_why(&nl, &strut(false), on).ends_with("maakt het stijver, maar nog niet stijf genoeg."));
     }
 
     #[test]

@@ -1,15 +1,16 @@
 //! Every suggested fix improves the verdict it was made for: a strut joins a piece (one group
 //! fewer), a pedestal makes the model stand, a strut through the weakest place raises the lowest
-//! safety factor, thickening leaves fewer walls too thin (or the thinnest thicker): on the bundled
-//! test models and on the corpus (a corpus test: skipped with a message where it is absent, but
-//! not under CI), each printing the counts.
+//! safety factor, a strut up a slender member raises its buckling load, thickening leaves fewer
+//! walls too thin (or the thinnest thicker): on the bundled test models and on the corpus (a
+//! corpus test: skipped with a message where it is absent, but not under CI), each printing the
+//! counts.
 
 mod common;
 
 use common::corpus_dir;
 use printready_core::analysis::{balance, connectedness, strength};
 use printready_core::edit::corrections::{Correction, History};
-use printready_core::edit::suggestions::{Concern, suggest};
+use printready_core::edit::suggestions::{Aim, Concern, suggest};
 use printready_core::io::import::{ImportOptions, load_path};
 use printready_core::volume::solid::Solid;
 use printready_core::{Model, PrintProfile};
@@ -38,6 +39,12 @@ fn check(name: &str, model: &Model, profile: &PrintProfile, tally: &mut Tally) {
                 (s.thin_regions.len(), -s.thin_regions.iter().map(|r| r.thickness_mm).fold(f64::INFINITY, f64::min))
             };
             thin(&strength::analyse(&fixed, &solid, profile)) < thin(&s)
+        }
+        (Concern::Strength, _) if matches!(first.aim, Aim::Stiffen { .. }) => {
+            let buckling = |s: &strength::Strength| {
+                s.finite_elements.as_ref().and_then(|f| f.buckling.as_ref()).map_or(f64::INFINITY, |b| b.load_factor)
+            };
+            buckling(&strength::analyse(&fixed, &solid, profile)) > buckling(&s)
         }
         (Concern::Strength, _) => {
             let after = strength::analyse(&fixed, &solid, profile).min_safety_factor.unwrap_or(f64::INFINITY);

@@ -1,6 +1,7 @@
 //! Suggested fixes from the analyses, each a ready correction: the shortest strut that joins
-//! each separate piece to the main one, the lowest pedestal that makes the model stand, and a
-//! strut through the weakest section that makes the model survive a drop.
+//! each separate piece to the main one, the lowest pedestal that makes the model stand, a strut
+//! through the weakest section that makes the model survive a drop, and a strut up a member too
+//! slender to hold its load without buckling.
 
 use crate::analysis::balance::{self, Balance};
 use crate::analysis::connectedness::Connectedness;
@@ -8,6 +9,7 @@ use crate::analysis::strength::{self, Strength};
 use crate::edit::corrections::{Correction, History};
 use crate::mesh::model::Model;
 use crate::profile::PrintProfile;
+use crate::volume::sections::{Cut, Side, Slicer};
 use crate::volume::solid::Solid;
 use crate::volume::thickness;
 use glam::DVec3;
@@ -43,6 +45,8 @@ pub enum Aim {
     Stand,
     /// Strengthens the section that would break in a drop: enough that it holds, or only more.
     Hold { holds: bool },
+    /// Stiffens the member that would buckle in a drop: enough that it holds, or only more.
+    Stiffen { holds: bool },
     /// Thickens the thinnest wall, `from_mm` thick: enough that every wall prints, or only more.
     Thicken { from_mm: f64, prints: bool },
 }
@@ -71,7 +75,11 @@ pub fn suggest(
     }
     // One piece, perhaps held by a neck: the strut through the weakest place thickens the neck too.
     if out.is_empty() && connectedness.groups == 1 {
-        out.extend(reinforcement(model, strength, profile).or_else(|| thickening(model, strength, profile)));
+        out.extend(
+            reinforcement(model, strength, profile)
+                .or_else(|| stiffening(model, strength, profile))
+                .or_else(|| thickening(model, strength, profile)),
+        );
     }
     out
 }
@@ -175,45 +183,98 @@ fn struts(model: &Model, connectedness: &Connectedness, profile: &PrintProfile) 
 }
 
 /// A strut along the weakest cut's normal through its region, thick enough that a round section
-/// would hold half again the load, and long enough (4 mm each way, doubled up to the whole model)
-/// that no section of the model is left too weak: the shortest that does, or failing that the one
-/// that leaves the model strongest, if it is stronger than before.
+/// would hold half again the load, and long enough that no section of the model is left too weak
+/// ([`strut_through`]), if it leaves the model stronger than before.
 fn reinforcement(model: &Model, strength: &Strength, profile: &PrintProfile) -> Option<Suggestion> {
     let weakest = strength.loads.first().filter(|l| l.safety_factor < 1.0)?;
-    let scale = model.print_scale(profile.target_size_mm);
-    let mut normal = DVec3::ZERO;
-    normal[weakest.cut.axis] = 1.0;
     // A round section's stress falls with the cube of its radius.
     let equivalent_radius = (weakest.area_mm2 / std::f64::consts::PI).sqrt();
     let radius_mm = (equivalent_radius * (1.5 / weakest.safety_factor).cbrt()).max(STRUT_RADIUS_MM);
+    let (factor, correction, length_mm) =
+        strut_through(model, profile, weakest.cut.axis, weakest.centroid_mm, radius_mm, |trial| {
+            // The sections judge the trials: the solve's verdict waits for the fix to be made.
+            let result = strength::first_look(trial, &Solid::build(trial, profile), profile);
+            Some(result.min_safety_factor.unwrap_or(f64::INFINITY))
+        })?;
+    let reason = format!(
+        "it would break in a drop where it is thinnest across: a {:.1} mm thick strut {length_mm:.0} mm long through it makes it {}",
+        2.0 * radius_mm,
+        if factor >= 1.0 { "hold" } else { "stronger" }
+    );
+    let aim = Aim::Hold { holds: factor >= 1.0 };
+    (factor > weakest.safety_factor).then_some(Suggestion { reason, correction, concern: Concern::Strength, aim })
+}
+
+/// A strut up the member that would buckle in a drop, through the part of the upright section
+/// nearest where the first buckling mode bends most: as thick as a round member that holds half
+/// again its load (the buckling load grows with the fourth power of the radius), and long enough
+/// that it no longer buckles, each trial judged by the solve and the buckling search
+/// ([`strut_through`]), if it raises the buckling load.
+fn stiffening(model: &Model, strength: &Strength, profile: &PrintProfile) -> Option<Suggestion> {
+    let buckling =
+        strength.finite_elements.as_ref()?.buckling.as_ref().filter(|b| b.converged && b.load_factor < 1.0)?;
+    let scale = model.print_scale(profile.target_size_mm);
+    let at = model.up.to_internal(DVec3::from_array(buckling.position_mm));
+    let positions: Vec<DVec3> = model.positions.iter().map(|p| *p * scale).collect();
+    let triangles = model.solid_triangles();
+    let section = Slicer::new(&positions, &triangles).section(Cut { axis: 1, offset: at.y, side: Side::Above });
+    let member = section
+        .regions
+        .iter()
+        .min_by(|a, b| section.point(a.centroid).distance(at).total_cmp(&section.point(b.centroid).distance(at)))?;
+    let equivalent_radius = (member.area / std::f64::consts::PI).sqrt();
+    let radius_mm = (equivalent_radius * (1.5 / buckling.load_factor).powf(0.25)).max(STRUT_RADIUS_MM);
+    let (factor, correction, length_mm) =
+        strut_through(model, profile, 1, section.point(member.centroid), radius_mm, |trial| {
+            let result = strength::analyse(trial, &Solid::build(trial, profile), profile);
+            // A trial the solve cannot judge says nothing; one with nothing compressed holds.
+            let solved = result.finite_elements.filter(|f| f.converged)?;
+            Some(solved.buckling.filter(|b| b.converged).map_or(f64::INFINITY, |b| b.load_factor))
+        })?;
+    let reason = format!(
+        "it is too slender and would buckle in a drop: a {:.1} mm thick strut {length_mm:.0} mm long up it makes it {}",
+        2.0 * radius_mm,
+        if factor >= 1.0 { "hold" } else { "stiffer" }
+    );
+    let aim = Aim::Stiffen { holds: factor >= 1.0 };
+    (factor > buckling.load_factor).then_some(Suggestion { reason, correction, concern: Concern::Strength, aim })
+}
+
+/// Struts `radius_mm` thick along `axis` through `centre_mm` (print scale, internal frame),
+/// 4 mm each way, doubled up to the whole model, each added to a copy of the model and judged by
+/// `factor` (none: no verdict): the shortest whose factor reaches 1, or failing that the one with
+/// the highest; its factor, the correction and its length, mm.
+fn strut_through(
+    model: &Model,
+    profile: &PrintProfile,
+    axis: usize,
+    centre_mm: DVec3,
+    radius_mm: f64,
+    factor: impl Fn(&Model) -> Option<f64>,
+) -> Option<(f64, Correction, f64)> {
+    let scale = model.print_scale(profile.target_size_mm);
+    let mut normal = DVec3::ZERO;
+    normal[axis] = 1.0;
     let (lo, hi) = model.bounds();
-    let (lo, hi) = (lo[weakest.cut.axis] * scale, hi[weakest.cut.axis] * scale);
-    let centre = weakest.centroid_mm[weakest.cut.axis];
+    let (lo, hi) = (lo[axis] * scale, hi[axis] * scale);
+    let centre = centre_mm[axis];
     let extent = hi - lo;
-    let mut best: Option<(f64, Suggestion)> = None;
+    let mut best: Option<(f64, Correction, f64)> = None;
     let mut half = 4.0;
     loop {
         // The strut's ends sink a radius into what they meet: keep them inside the model, so it
         // never pokes out under the model's foot.
         let (from, to) = ((centre - half).max(lo + radius_mm), (centre + half).min(hi - radius_mm));
-        let end = |at: f64| (weakest.centroid_mm + normal * (at - centre)) / scale;
+        let end = |at: f64| (centre_mm + normal * (at - centre)) / scale;
         let correction = Correction::AddStrut { from: end(from), to: end(to), radius: radius_mm / scale };
         let mut trial = model.clone();
-        if History::default().apply(&mut trial, correction.clone()).is_ok() {
-            // The sections judge the trials: a solve each would take seconds.
-            let result = strength::first_look(&trial, &Solid::build(&trial, profile), profile);
-            let factor = result.min_safety_factor.unwrap_or(f64::INFINITY);
-            if best.as_ref().is_none_or(|(f, _)| factor > *f) {
-                let reason = format!(
-                    "it would break in a drop where it is thinnest across: a {:.1} mm thick strut {:.0} mm long through it makes it {}",
-                    2.0 * radius_mm,
-                    to - from,
-                    if factor >= 1.0 { "hold" } else { "stronger" }
-                );
-                let aim = Aim::Hold { holds: factor >= 1.0 };
-                best = Some((factor, Suggestion { reason, correction, concern: Concern::Strength, aim }));
+        if History::default().apply(&mut trial, correction.clone()).is_ok()
+            && let Some(f) = factor(&trial)
+        {
+            if best.as_ref().is_none_or(|(b, _, _)| f > *b) {
+                best = Some((f, correction, to - from));
             }
-            if factor >= 1.0 {
+            if f >= 1.0 {
                 break;
             }
         }
@@ -222,7 +283,7 @@ fn reinforcement(model: &Model, strength: &Strength, profile: &PrintProfile) -> 
         }
         half *= 2.0;
     }
-    best.filter(|(f, _)| *f > weakest.safety_factor).map(|(_, s)| s)
+    best
 }
 
 /// The least flattening of the model's foot, in steps of 5% of its height up to half of it, that
@@ -352,6 +413,36 @@ mod tests {
         let mut fixed = model.clone();
         History::default().apply(&mut fixed, flat.correction).unwrap();
         assert!(balance::analyse(&fixed, &Solid::build(&fixed, &profile), &profile).approved);
+    }
+
+    #[test]
+    fn a_table_whose_leg_buckles_gets_a_strut_up_the_leg_that_holds() {
+        // The playground's table: a 2 x 60 x 2 leg under a 40 x 4 x 40 top.
+        let model = boxes(&[
+            (DVec3::new(19.0, 0.0, 19.0), DVec3::new(2.0, 60.0, 2.0)),
+            (DVec3::new(0.0, 60.0, 0.0), DVec3::new(40.0, 4.0, 40.0)),
+        ]);
+        let profile = PrintProfile { target_size_mm: 64.0, ..PrintProfile::default() };
+        let buckling_load = |model: &Model| {
+            let strength = strength::analyse(model, &Solid::build(model, &profile), &profile);
+            (strength.finite_elements.as_ref().and_then(|f| f.buckling.as_ref()).map(|b| b.load_factor), strength)
+        };
+        let (before, strength) = buckling_load(&model);
+        assert!(before.is_some_and(|f| f < 1.0), "the leg buckles: {before:?}");
+        let fix = stiffening(&model, &strength, &profile).expect("a strut up the leg");
+        assert_eq!(fix.aim, Aim::Stiffen { holds: true }, "{}", fix.reason);
+        let Correction::AddStrut { from, to, radius } = fix.correction else { panic!("{fix:?}") };
+        // The thinnest strut a child can hold (a round leg that holds half again the load is
+        // thinner), upright, through the leg's middle.
+        assert!((radius - STRUT_RADIUS_MM).abs() < 1e-9, "{fix:?}");
+        assert!(
+            (from.x - 20.0).abs() < 0.5 && (from.z - 20.0).abs() < 0.5 && (to - from).normalize().y > 0.999,
+            "{fix:?}"
+        );
+        let mut fixed = model.clone();
+        History::default().apply(&mut fixed, fix.correction).unwrap();
+        let (after, _) = buckling_load(&fixed);
+        assert!(after.is_none_or(|f| f >= 1.0), "{after:?}: {}", fix.reason);
     }
 
     #[test]
