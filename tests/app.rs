@@ -26,7 +26,7 @@ use printready::steps::export::{ExportPrint, PrintExport};
 use printready::steps::gate::{GoTo, StartStep};
 use printready::steps::step::Step;
 use printready::steps::step::StepColours;
-use printready::steps::strength::analysis::{StrengthAnalysis, StrengthFirstLook};
+use printready::steps::strength::analysis::{SolveOnlyAtStrength, StrengthAnalysis, StrengthFirstLook};
 use printready::steps::strength::cross_section::{CrossSection, CutView};
 use printready::steps::suggestions::{NoSuggestions, SuggestionsAnalysis};
 use printready::text::lang::{Language, Texts};
@@ -577,6 +577,19 @@ fn the_strength_verdict_and_the_fixes_wait_for_the_solve_while_the_first_look_is
     run_until_idle(&mut app);
     let verdict = app.world_mut().run_system_once(|verdicts: Verdicts| verdicts.of(Step::Strength)).unwrap();
     assert_eq!(verdict, Some(false), "the thin post is rejected");
+}
+
+#[test]
+fn where_only_the_strength_step_shows_the_solve_it_runs_only_there() {
+    for (step, solved) in [(Step::Balance, false), (Step::Strength, true)] {
+        // The seesaw passes every check, so the step stays where it is put.
+        let mut app = create_app(printready::sample_model_path());
+        app.insert_resource(SolveOnlyAtStrength).insert_resource(step);
+        run_until_idle(&mut app);
+        let world = app.world();
+        assert!(world.resource::<StrengthFirstLook>().current(1).is_some(), "{step:?}: the first look came");
+        assert_eq!(world.resource::<StrengthAnalysis>().current(1).is_some(), solved, "{step:?}");
+    }
 }
 
 #[test]

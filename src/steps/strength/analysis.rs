@@ -19,6 +19,11 @@ use printready_core::analysis::strength::{self, Deciding, Strength};
 /// The verdict: the first look judged by the finite-element solve.
 pub type StrengthAnalysis = Background<Strength>;
 
+/// Only the strength step shows what the solve judges, and nothing else is shown (the class
+/// report's pictures): at any other step the solve is not run.
+#[derive(Resource)]
+pub struct SolveOnlyAtStrength;
+
 /// The sections' first look, shown while the solve runs.
 #[derive(Resource, Default, Deref, DerefMut)]
 pub struct StrengthFirstLook(Background<Strength>);
@@ -64,6 +69,7 @@ fn finish_first_look(
     (profile, threads): (Res<Profile>, Res<AnalysisThreads>),
     (mut first_look, mut verdict): (ResMut<StrengthFirstLook>, ResMut<StrengthAnalysis>),
     mut colours: ResMut<StepColours>,
+    (step, only_at_strength): (Res<Step>, Option<Res<SolveOnlyAtStrength>>),
 ) {
     let Some(current) = current else { return };
     if !first_look.finish(Some(current.revision())) {
@@ -71,6 +77,9 @@ fn finish_first_look(
     }
     let Some((revision, result)) = &first_look.result else { return };
     colour(&current, &profile, *threads, *revision, result, &mut colours);
+    if only_at_strength.is_some() && *step != Step::Strength {
+        return;
+    }
     let (model, profile, solid, first) = (current.shared(), profile.0.clone(), current.solid().clone(), result.clone());
     verdict.start(*revision, *threads, move || {
         let elasticity = strength::finite_elements(solid.get(&model, &profile), &profile);

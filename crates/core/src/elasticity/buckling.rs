@@ -142,10 +142,10 @@ fn norm(v: &[DVec3]) -> f64 {
 ///
 /// The small problem comes from the basis's Gram matrices in K and B rather than from a
 /// K-orthonormal basis, which takes a pass over the nodes for each vector's part along each
-/// other, twice, and for each of the vector's three parts. The K Gram
-/// matrix, scaled to a unit diagonal, is diagonalised and its directions of no length dropped (a
-/// step that has come to lie in the span of the others), which keeps the problem well posed where
-/// a Cholesky factor of it would fail.
+/// other, twice, and for each of the vector's three parts. The K Gram matrix, scaled to a unit
+/// diagonal, is diagonalised and its directions of no length dropped (a step that has come to lie
+/// in the span of the others), which keeps the problem well posed where a Cholesky factor of it
+/// would fail.
 fn rayleigh_ritz(basis: Vec<Vector>, kept: usize) -> (Vec<Vector>, Vec<f64>, Vec<Vector>) {
     let n = basis.len();
     let (gram_k, gram_b) = gram_matrices(&basis);
