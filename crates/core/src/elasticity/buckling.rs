@@ -4,9 +4,9 @@
 //! functions, the bubble modes left out of it as is usual) and `φ` the buckling mode.
 //!
 //! λ is `1 / μ` for the largest `μ` of `B φ = μ K φ` with `B = -K_G`, found by the locally
-//! optimal preconditioned conjugate gradient method (Knyazev 2001) on one vector, preconditioned
-//! by the static solve's multigrid cycle: each iteration costs one cycle and one product with each
-//! of `K` and `K_G`, about what a conjugate-gradient iteration of the static solve costs.
+//! optimal preconditioned conjugate gradient method (Knyazev 2001) on two vectors, each
+//! preconditioned by a W-cycle of the static solve's multigrid: each iteration costs, for each
+//! vector, one cycle and one product with each of `K` and `K_G`.
 //!
 //! ```
 //! use printready_core::elasticity;
@@ -30,7 +30,7 @@
 use super::element::{Hexahedron, gauss_points, shape_gradients};
 use super::mesh::VoxelMesh;
 use super::principal::diagonalise;
-use super::solve::{Solver, dot, slot};
+use super::solve::{Cycle, Solver, dot, slot};
 use crate::parallel;
 use glam::{DMat3, DVec3};
 
@@ -74,7 +74,7 @@ pub fn buckling(
     let starts = (0..BLOCK as u64).map(|m| {
         let seed = |n: u64, axis: u64| noise((m * nodes + n) * 3 + axis);
         let noise: Vec<DVec3> = (0..nodes).map(|n| DVec3::new(seed(n, 0), seed(n, 1), seed(n, 2))).collect();
-        vector(solver.precondition(&noise))
+        vector(solver.precondition(&noise, Cycle::W))
     });
     let (mut modes, mut mu, _) = rayleigh_ritz(starts.collect(), BLOCK);
     let mut steps: Vec<Vector> = Vec::new();
@@ -95,7 +95,9 @@ pub fn buckling(
         let mut basis = modes;
         // Each mode's cycle and products on a core of its own: a cycle's coarse levels and its
         // vector updates would leave the other idle.
-        basis.extend(parallel::map(&residuals, |r| parallel::with_threads(1, || vector(solver.precondition(r)))));
+        basis.extend(parallel::map(&residuals, |r| {
+            parallel::with_threads(1, || vector(solver.precondition(r, Cycle::W)))
+        }));
         basis.append(&mut steps);
         (modes, mu, steps) = rayleigh_ritz(basis, kept);
     }

@@ -20,6 +20,18 @@ use foldhash::{HashMap, HashMapExt};
 use glam::{DMat3, DVec3, Mat3A, Vec3A};
 use std::ops::{Add, Mul};
 
+/// How a multigrid cycle visits the coarse levels: once each on the way down and up (V), or
+/// twice from each level above (W: the coarse levels' work doubles at each level down, for fewer
+/// iterations). Conjugate gradients take the V: their iteration is one cycle and one product, and
+/// a W costs more than the iterations it saves. The buckling search takes the W: its iteration is
+/// two cycles, four products and a Rayleigh-Ritz step, and it needs a third fewer (on the bunny
+/// 21 against 33, on the sign 53 against 87).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cycle {
+    V,
+    W,
+}
+
 /// Where conjugate gradients stopped.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Displacements {
@@ -65,7 +77,7 @@ impl Solver {
         let mut r: Vec<DVec3> = (0..nodes).map(|n| if self.fixed[n] { DVec3::ZERO } else { force[n] }).collect();
         let load = dot(&r, &r).sqrt();
         let mut residual = if load > 0.0 { 1.0 } else { 0.0 };
-        let mut z = self.precondition(&r);
+        let mut z = self.precondition(&r, Cycle::V);
         let mut p = z.clone();
         let mut kp = vec![DVec3::ZERO; nodes];
         let mut rz = dot(&r, &z);
@@ -83,7 +95,7 @@ impl Solver {
             if residual <= tolerance {
                 break;
             }
-            z = self.precondition(&r);
+            z = self.precondition(&r, Cycle::V);
             // Polak and Ribière's step (flexible conjugate gradients), which stays conjugate
             // though the single-precision cycle is not exactly the same linear map each time.
             let next = dot(&r, &z);
@@ -106,10 +118,10 @@ impl Solver {
         self.multigrid.levels[0].apply(x, out);
     }
 
-    /// One multigrid V-cycle on `r`: an approximation of `K⁻¹ r`, zero at the fixed nodes.
-    pub fn precondition(&self, r: &[DVec3]) -> Vec<DVec3> {
+    /// One multigrid cycle on `r`: an approximation of `K⁻¹ r`, zero at the fixed nodes.
+    pub fn precondition(&self, r: &[DVec3], shape: Cycle) -> Vec<DVec3> {
         let single: Vec<Vec3A> = r.iter().map(|r| r.as_vec3a()).collect();
-        let z = self.multigrid.cycle(0, &single);
+        let z = self.multigrid.cycle(0, &single, shape);
         z.iter().zip(&self.fixed).map(|(z, &fixed)| if fixed { DVec3::ZERO } else { z.as_dvec3() }).collect()
     }
 }
@@ -378,8 +390,8 @@ impl Multigrid {
         Multigrid { levels, interpolations, coarsest }
     }
 
-    /// One V-cycle from level `l` on the residual `b`: the correction it proposes.
-    fn cycle(&self, l: usize, b: &[Vec3A]) -> Vec<Vec3A> {
+    /// One cycle from level `l` on the residual `b`: the correction it proposes.
+    fn cycle(&self, l: usize, b: &[Vec3A], shape: Cycle) -> Vec<Vec3A> {
         if l + 1 == self.levels.len() {
             return self.coarsest.solve(b);
         }
@@ -399,7 +411,20 @@ impl Multigrid {
         }
         let coarse = &self.levels[l + 1];
         coarse_b.iter_mut().zip(&coarse.fixed).filter(|(_, fixed)| **fixed).for_each(|(b, _)| *b = Vec3A::ZERO);
-        let correction = self.cycle(l + 1, &coarse_b);
+        let mut correction = self.cycle(l + 1, &coarse_b, shape);
+        // A W-cycle corrects the coarse level twice; once above the coarsest, which is exact.
+        if shape == Cycle::W && l + 2 < self.levels.len() {
+            let mut done = vec![Vec3A::ZERO; correction.len()];
+            coarse.apply_single(&correction, &mut done);
+            let rest: Vec<Vec3A> = coarse_b
+                .iter()
+                .zip(&done)
+                .zip(&coarse.fixed)
+                .map(|((b, done), &fixed)| if fixed { Vec3A::ZERO } else { *b - *done })
+                .collect();
+            let more = self.cycle(l + 1, &rest, shape);
+            correction.iter_mut().zip(more).for_each(|(c, more)| *c += more);
+        }
         for (n, weights) in interpolation.0.iter().enumerate() {
             x[n] += weights.iter().map(|&(c, w)| w * correction[c as usize]).sum::<Vec3A>();
         }
