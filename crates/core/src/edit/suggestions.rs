@@ -227,9 +227,12 @@ fn stiffening(model: &Model, strength: &Strength, profile: &PrintProfile) -> Opt
     let (factor, correction, length_mm) =
         strut_through(model, profile, 1, section.point(member.centroid), radius_mm, |trial| {
             let result = strength::analyse(trial, &Solid::build(trial, profile), profile);
-            // A trial the solve cannot judge says nothing; one with nothing compressed holds.
-            let solved = result.finite_elements.filter(|f| f.converged)?;
-            Some(solved.buckling.filter(|b| b.converged).map_or(f64::INFINITY, |b| b.load_factor))
+            // A trial the solve or the search cannot judge says nothing; one with nothing
+            // compressed holds.
+            match result.finite_elements.filter(|f| f.converged)?.buckling {
+                None => Some(f64::INFINITY),
+                Some(b) => b.converged.then_some(b.load_factor),
+            }
         })?;
     let reason = format!(
         "it is too slender and would buckle in a drop: a {:.1} mm thick strut {length_mm:.0} mm long up it makes it {}",
