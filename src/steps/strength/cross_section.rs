@@ -15,7 +15,7 @@ use bevy::gizmos::config::GizmoConfigStore;
 use bevy::math::DVec3;
 use bevy::prelude::*;
 use printready_core::analysis::strength::ElementSafety;
-use printready_core::volume::sections::{Cut, Section, Side, Slicer};
+use printready_core::volume::sections::{Cut, Section, Side, print_section};
 use printready_core::{Model, PrintProfile};
 
 pub(super) fn plugin(app: &mut App) {
@@ -71,10 +71,8 @@ fn plane_offset(model: &Model, (lo, hi): (DVec3, DVec3), profile: &PrintProfile,
 }
 
 fn slice(model: &Model, bounds: (DVec3, DVec3), profile: &PrintProfile, plane: CrossSection) -> Section {
-    let scale = model.print_scale(profile.target_size_mm);
-    let positions: Vec<_> = model.positions.iter().map(|p| *p * scale).collect();
     let cut = Cut { axis: plane.axis, offset: plane_offset(model, bounds, profile, plane), side: Side::Above };
-    Slicer::new(&positions, &model.solid_triangles()).section(cut)
+    print_section(model, model.print_scale(profile.target_size_mm), cut)
 }
 
 /// The elements the plane at `offset` passes through, each a square on the plane.

@@ -9,7 +9,7 @@ use crate::analysis::strength::{self, Strength};
 use crate::edit::corrections::{Correction, History};
 use crate::mesh::model::Model;
 use crate::profile::PrintProfile;
-use crate::volume::sections::{Cut, Side, Slicer};
+use crate::volume::sections::{Cut, Side, print_section};
 use crate::volume::solid::Solid;
 use crate::volume::thickness;
 use glam::DVec3;
@@ -215,9 +215,7 @@ fn stiffening(model: &Model, strength: &Strength, profile: &PrintProfile) -> Opt
         strength.finite_elements.as_ref()?.buckling.as_ref().filter(|b| b.converged && b.load_factor < 1.0)?;
     let scale = model.print_scale(profile.target_size_mm);
     let at = model.up.to_internal(DVec3::from_array(buckling.position_mm));
-    let positions: Vec<DVec3> = model.positions.iter().map(|p| *p * scale).collect();
-    let triangles = model.solid_triangles();
-    let section = Slicer::new(&positions, &triangles).section(Cut { axis: 1, offset: at.y, side: Side::Above });
+    let section = print_section(model, scale, Cut { axis: 1, offset: at.y, side: Side::Above });
     let member = section
         .regions
         .iter()

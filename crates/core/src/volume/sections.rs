@@ -21,6 +21,7 @@
 //! assert!((section.regions[0].area - 1.0).abs() < 1e-12);
 //! ```
 
+use crate::mesh::model::Model;
 use foldhash::{HashMap, HashMapExt};
 use glam::{DVec2, DVec3};
 use i_overlay::core::fill_rule::FillRule;
@@ -101,6 +102,13 @@ impl Section {
         out[w] = p.y;
         DVec3::from_array(out)
     }
+}
+
+/// The section of `model`'s solid surface by one plane, at print scale (`scale` millimetres a
+/// model unit), the cut in millimetres: one cut where no slicer is kept.
+pub fn print_section(model: &Model, scale: f64, cut: Cut) -> Section {
+    let positions: Vec<DVec3> = model.positions.iter().map(|p| *p * scale).collect();
+    Slicer::new(&positions, &model.solid_triangles()).section(cut)
 }
 
 /// The most face planes along each axis that [`Slicer::face_planes`] gives.
