@@ -221,13 +221,13 @@ impl Plugin for AppPlugin {
     }
 }
 
-/// The class report's picture (`--picture`): the model alone, no fixes worked out, the solve only
-/// where its colours are shown, and the analyses on every core, as no one is at the window to see
-/// a frame stutter.
+/// The class report's picture (`--picture`): the model alone, drawn once it is analysed, no fixes
+/// worked out, only the analysis of the step shown, and that on every core, as no one is at the
+/// window to see a frame stutter.
 fn picture_only(app: &mut App) {
-    app.insert_resource(view::panel::PictureOnly)
+    app.add_plugins(view::picture::plugin)
         .insert_resource(steps::suggestions::NoSuggestions)
-        .insert_resource(steps::strength::analysis::SolveOnlyAtStrength)
+        .insert_resource(steps::step::OnlyTheStepShown)
         .insert_resource(model::background::AnalysisThreads(printready_core::parallel::cores()));
 }
 

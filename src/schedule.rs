@@ -1,5 +1,6 @@
 //! The order of a frame's work, declared once: devices and panels ask for changes, the model is
-//! opened or corrected, analyses start on what changed and take their results, then it is shown.
+//! opened or corrected, the step follows (a model just opened starts at its step), analyses start
+//! on what changed and take their results, then it is shown.
 
 use bevy::prelude::*;
 
@@ -7,10 +8,14 @@ use bevy::prelude::*;
 pub enum AppSystems {
     Input,
     Change,
+    Step,
     Analyse,
     Show,
 }
 
 pub(super) fn plugin(app: &mut App) {
-    app.configure_sets(Update, (AppSystems::Input, AppSystems::Change, AppSystems::Analyse, AppSystems::Show).chain());
+    app.configure_sets(
+        Update,
+        (AppSystems::Input, AppSystems::Change, AppSystems::Step, AppSystems::Analyse, AppSystems::Show).chain(),
+    );
 }

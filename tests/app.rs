@@ -24,9 +24,9 @@ use printready::steps::balance::simulation::{self, Fall, Simulate, Start};
 use printready::steps::connectedness::{ConnectednessAnalysis, ConnectednessFirstLook, PointedPiece, piece_marks};
 use printready::steps::export::{ExportPrint, PrintExport};
 use printready::steps::gate::{GoTo, StartStep};
-use printready::steps::step::Step;
 use printready::steps::step::StepColours;
-use printready::steps::strength::analysis::{SolveOnlyAtStrength, StrengthAnalysis, StrengthFirstLook};
+use printready::steps::step::{OnlyTheStepShown, Step};
+use printready::steps::strength::analysis::{StrengthAnalysis, StrengthFirstLook};
 use printready::steps::strength::cross_section::{CrossSection, CutView};
 use printready::steps::suggestions::{NoSuggestions, SuggestionsAnalysis};
 use printready::text::lang::{Language, Texts};
@@ -372,6 +372,24 @@ fn another_model_starts_at_the_import_or_at_the_start_step_asked_for() {
 }
 
 #[test]
+fn a_model_opened_at_a_start_step_is_analysed_there_though_the_one_before_was_sent_back() {
+    // The class report's next picture: the model before is rejected at connectedness, so the gate
+    // holds the app there until the next model opens at its step.
+    let mut app = create_app(asset("loose-pieces.obj"));
+    app.insert_resource(OnlyTheStepShown).insert_resource(Step::Connectedness);
+    run_until_idle(&mut app);
+    app.insert_resource(Step::Strength).insert_resource(StartStep(Step::Strength));
+    app.world_mut().write_message(OpenModel(asset("slide.obj")));
+    run_until_idle(&mut app);
+    let revision = app.world().resource::<CurrentModel>().revision();
+    assert_eq!(*app.world().resource::<Step>(), Step::Strength);
+    assert!(
+        app.world().resource::<StrengthFirstLook>().current(revision).is_some(),
+        "the strength step's analysis ran"
+    );
+}
+
+#[test]
 fn a_rejected_model_opened_at_the_export_step_is_taken_to_the_check_it_fails() {
     let mut app = create_app(asset("floating-roof.obj"));
     app.insert_resource(Step::Export);
@@ -580,15 +598,23 @@ fn the_strength_verdict_and_the_fixes_wait_for_the_solve_while_the_first_look_is
 }
 
 #[test]
-fn where_only_the_strength_step_shows_the_solve_it_runs_only_there() {
-    for (step, solved) in [(Step::Balance, false), (Step::Strength, true)] {
+fn where_only_the_step_shown_is_analysed_no_other_analysis_runs() {
+    for shown in Step::ALL {
         // The seesaw passes every check, so the step stays where it is put.
         let mut app = create_app(printready::sample_model_path());
-        app.insert_resource(SolveOnlyAtStrength).insert_resource(step);
+        app.insert_resource(OnlyTheStepShown).insert_resource(shown);
         run_until_idle(&mut app);
         let world = app.world();
-        assert!(world.resource::<StrengthFirstLook>().current(1).is_some(), "{step:?}: the first look came");
-        assert_eq!(world.resource::<StrengthAnalysis>().current(1).is_some(), solved, "{step:?}");
+        let analysed = [
+            (Step::Connectedness, world.resource::<ConnectednessAnalysis>().current(1).is_some()),
+            (Step::Balance, world.resource::<BalanceAnalysis>().current(1).is_some()),
+            (Step::Strength, world.resource::<StrengthFirstLook>().current(1).is_some()),
+            (Step::Strength, world.resource::<StrengthAnalysis>().current(1).is_some()),
+        ];
+        for (step, done) in analysed {
+            assert_eq!(done, step == shown, "{step:?}'s analysis with {shown:?} shown");
+        }
+        assert_eq!(*world.resource::<Step>(), shown, "the step shown stays");
     }
 }
 

@@ -4,7 +4,7 @@
 //! ringed in yellow, and each loose piece is ringed and numbered (the number its fix names),
 //! however small it is; the piece whose fix is pointed at is picked out with an arrow.
 
-use super::step::{Step, StepColours};
+use super::step::{Step, StepColours, analysed_at};
 use crate::model::background::{AnalysisThreads, Background};
 use crate::model::current::{CurrentModel, ModelChanged, Profile};
 use crate::model::placement::ModelPlacement;
@@ -30,7 +30,12 @@ pub(super) fn plugin(app: &mut App) {
         .init_resource::<PointedPiece>()
         .add_systems(
             Update,
-            (start_analysis.run_if(on_message::<ModelChanged>), finish_analysis).chain().in_set(AppSystems::Analyse),
+            (
+                start_analysis.run_if(on_message::<ModelChanged>.and_then(analysed_at(Step::Connectedness))),
+                finish_analysis,
+            )
+                .chain()
+                .in_set(AppSystems::Analyse),
         )
         .add_systems(
             Update,

@@ -17,7 +17,7 @@ use std::path::PathBuf;
 pub(super) fn plugin(app: &mut App) {
     app.add_message::<GoTo>()
         .init_resource::<StartStep>()
-        .add_systems(Update, (start_over, go_to_step, follow_verdicts).chain().in_set(AppSystems::Change));
+        .add_systems(Update, (start_over, go_to_step, follow_verdicts).chain().in_set(AppSystems::Step));
 }
 
 /// Asks to go to a step: granted when every step before it approves the current model.

@@ -69,6 +69,16 @@ impl std::str::FromStr for Step {
     }
 }
 
+/// Only the step shown is analysed (the class report's pictures, one step each: the steps before
+/// it approve the model, as the report found, and the steps after it are not shown).
+#[derive(Resource)]
+pub struct OnlyTheStepShown;
+
+/// A run condition: `step`'s analysis runs, unless another step alone is shown.
+pub fn analysed_at(step: Step) -> impl FnMut(Option<Res<OnlyTheStepShown>>, Res<Step>) -> bool + Clone {
+    move |only_shown, shown| only_shown.is_none() || *shown == step
+}
+
 /// The colours each step's analysis gives the model's triangles, worked out in the background (one
 /// a triangle: for a million, more than a frame's work), with the revision they are for; at a step
 /// without them the model shows its own colours.

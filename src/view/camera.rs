@@ -120,12 +120,17 @@ fn spawn_light(mut commands: Commands) {
 /// shows the table as someone beside the child would see it).
 fn frame_model(workspace: Res<Workspace>, mut opened: MessageReader<ModelOpened>, mut cameras: Query<&mut ViewCamera>) {
     let Some(ModelOpened { size, .. }) = opened.read().last() else { return };
-    let size = size.max(Vec3::splat(1e-3));
     let Workspace(place) = *workspace;
     for mut view in &mut cameras {
-        let target = place.transform_point(Vec3::new(0.0, size.y / 2.0, 0.0));
-        *view = ViewCamera { target, distance: size.length() * 1.6 * place.scale.x, ..*view };
+        let target = place.transform_point(Vec3::new(0.0, size.y.max(1e-3) / 2.0, 0.0));
+        *view = ViewCamera { target, distance: framing_distance(*size, &workspace), ..*view };
     }
+}
+
+/// How far from its middle the camera sees a model of `size` (in metres, as shown) when it is
+/// opened: all of it, in the workspace's scale.
+pub fn framing_distance(size: Vec3, workspace: &Workspace) -> f32 {
+    size.max(Vec3::splat(1e-3)).length() * 1.6 * workspace.0.scale.x
 }
 
 fn orbit_with_mouse(

@@ -1,6 +1,7 @@
 //! The views layer: the model painted in its step's colours and the grab that moves it (both run
 //! in the headless tests), then what needs a window: the camera and the plate, the panels, the
-//! world panel in the headset, the simulator's window and the `--screenshot` mode.
+//! world panel in the headset, the simulator's window, the `--screenshot` mode and the class
+//! report's pictures.
 
 pub mod background_work;
 pub mod camera;
@@ -9,6 +10,7 @@ pub mod grab;
 pub mod inspector;
 pub mod paint;
 pub mod panel;
+pub mod picture;
 pub mod room;
 pub mod screenshot;
 pub mod simulator;

@@ -5,7 +5,7 @@
 use crate::model::library::Library;
 use crate::model::mesh::{build_mesh, model_material};
 use crate::steps::kept::KeepBesideModels;
-use crate::view::panel::PictureOnly;
+use crate::view::picture::PictureOnly;
 use bevy::camera::RenderTarget;
 use bevy::camera::visibility::RenderLayers;
 use bevy::prelude::*;

@@ -4,6 +4,7 @@
 use crate::model::background::{AnalysisThreads, Background};
 use crate::model::current::{CurrentModel, ModelChanged, Profile};
 use crate::schedule::AppSystems;
+use crate::steps::step::{Step, analysed_at};
 use bevy::prelude::*;
 use printready_core::analysis::balance::{self, Balance, FirstLook};
 
@@ -13,7 +14,9 @@ pub type BalanceFirstLook = Background<FirstLook>;
 pub(super) fn plugin(app: &mut App) {
     app.init_resource::<BalanceAnalysis>().init_resource::<BalanceFirstLook>().add_systems(
         Update,
-        (start_analysis.run_if(on_message::<ModelChanged>), finish_analysis).chain().in_set(AppSystems::Analyse),
+        (start_analysis.run_if(on_message::<ModelChanged>.and_then(analysed_at(Step::Balance))), finish_analysis)
+            .chain()
+            .in_set(AppSystems::Analyse),
     );
 }
 

@@ -11,18 +11,13 @@ use crate::model::current::{CurrentModel, ModelChanged, Profile};
 use crate::model::placement::ModelPlacement;
 use crate::palette;
 use crate::schedule::AppSystems;
-use crate::steps::step::{Step, StepColours};
+use crate::steps::step::{Step, StepColours, analysed_at};
 use bevy::gizmos::config::GizmoConfigStore;
 use bevy::prelude::*;
 use printready_core::analysis::strength::{self, Deciding, Strength};
 
 /// The verdict: the first look judged by the finite-element solve.
 pub type StrengthAnalysis = Background<Strength>;
-
-/// Only the strength step shows what the solve judges, and nothing else is shown (the class
-/// report's pictures): at any other step the solve is not run.
-#[derive(Resource)]
-pub struct SolveOnlyAtStrength;
 
 /// The sections' first look, shown while the solve runs.
 #[derive(Resource, Default, Deref, DerefMut)]
@@ -40,7 +35,11 @@ pub(super) fn plugin(app: &mut App) {
         .init_resource::<StrengthAnalysis>()
         .add_systems(
             Update,
-            (start_first_look.run_if(on_message::<ModelChanged>), finish_first_look, finish_solve)
+            (
+                start_first_look.run_if(on_message::<ModelChanged>.and_then(analysed_at(Step::Strength))),
+                finish_first_look,
+                finish_solve,
+            )
                 .chain()
                 .in_set(AppSystems::Analyse),
         )
@@ -69,7 +68,6 @@ fn finish_first_look(
     (profile, threads): (Res<Profile>, Res<AnalysisThreads>),
     (mut first_look, mut verdict): (ResMut<StrengthFirstLook>, ResMut<StrengthAnalysis>),
     mut colours: ResMut<StepColours>,
-    (step, only_at_strength): (Res<Step>, Option<Res<SolveOnlyAtStrength>>),
 ) {
     let Some(current) = current else { return };
     if !first_look.finish(Some(current.revision())) {
@@ -77,9 +75,6 @@ fn finish_first_look(
     }
     let Some((revision, result)) = &first_look.result else { return };
     colour(&current, &profile, *threads, *revision, result, &mut colours);
-    if only_at_strength.is_some() && *step != Step::Strength {
-        return;
-    }
     let (model, profile, solid, first) = (current.shared(), profile.0.clone(), current.solid().clone(), result.clone());
     verdict.start(*revision, *threads, move || {
         let elasticity = strength::finite_elements(solid.get(&model, &profile), &profile);

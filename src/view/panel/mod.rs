@@ -7,6 +7,7 @@ mod restore;
 mod steps;
 mod widgets;
 
+use crate::view::picture::PictureOnly;
 use bevy::prelude::*;
 use bevy_egui::EguiPrimaryContextPass;
 
@@ -25,7 +26,3 @@ pub fn plugin(app: &mut App) {
 /// Whether the Models window is open at the start (it is folded otherwise).
 #[derive(Resource, Default, Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ModelsWindowOpen(pub bool);
-
-/// The model alone, no panels: a picture for the class report.
-#[derive(Resource)]
-pub struct PictureOnly;

@@ -1,0 +1,58 @@
+//! The class report's pictures (`--picture`): the model alone in a small window, no panels. No one
+//! watches the window between pictures, so it draws nothing while the model is analysed: under
+//! software rendering the frames would take the cores the analyses need. A picture shown at
+//! thumbnail size is drawn without multisampling, and with one shadow map reaching just past the
+//! model where the screen has a cascade of four.
+
+use super::background_work::BackgroundWork;
+use super::camera::{ViewCamera, framing_distance};
+use crate::model::current::ModelOpened;
+use crate::model::placement::Workspace;
+use crate::schedule::AppSystems;
+use bevy::light::{CascadeShadowConfig, CascadeShadowConfigBuilder, DirectionalLightShadowMap};
+use bevy::prelude::*;
+
+/// The model alone, no panels: a picture for the class report.
+#[derive(Resource)]
+pub struct PictureOnly;
+
+/// The shadow map's side, in texels, for a 480 by 360 picture.
+const SHADOW_MAP_SIZE: usize = 1024;
+
+pub fn plugin(app: &mut App) {
+    app.insert_resource(PictureOnly)
+        .insert_resource(DirectionalLightShadowMap { size: SHADOW_MAP_SIZE })
+        .add_systems(Update, (no_multisampling, shadows_to_the_model, draw_only_when_idle).in_set(AppSystems::Show));
+}
+
+fn no_multisampling(mut commands: Commands, cameras: Query<Entity, Added<ViewCamera>>) {
+    for camera in &cameras {
+        commands.entity(camera).insert(Msaa::Off);
+    }
+}
+
+/// One shadow map, from the camera to the far side of the model just opened (a metre at least:
+/// the map starts a tenth of one from the camera).
+fn shadows_to_the_model(
+    mut commands: Commands,
+    mut opened: MessageReader<ModelOpened>,
+    workspace: Res<Workspace>,
+    lights: Query<Entity, With<DirectionalLight>>,
+) {
+    let Some(ModelOpened { size, .. }) = opened.read().last() else { return };
+    let reach = (framing_distance(*size, &workspace) * 2.0).max(1.0);
+    for light in &lights {
+        commands.entity(light).insert(one_shadow_cascade(reach));
+    }
+}
+
+fn one_shadow_cascade(reach_m: f32) -> CascadeShadowConfig {
+    CascadeShadowConfigBuilder { num_cascades: 1, maximum_distance: reach_m, ..default() }.build()
+}
+
+fn draw_only_when_idle(running: BackgroundWork, mut cameras: Query<&mut Camera, With<ViewCamera>>) {
+    let idle = !running.any();
+    for mut camera in &mut cameras {
+        camera.is_active = idle;
+    }
+}
