@@ -1,6 +1,6 @@
-//! The screenshot: `printready --screenshot FILE.png [MODEL]` renders the model, waits for
-//! the analyses and the suggested fixes to finish, saves one frame and exits, so what a user sees can be checked without a
-//! person at the screen. In the demo (`--demo`) the frame is the first balance test's, mid-fall.
+//! The screenshot: `printready --screenshot FILE.png [MODEL]` renders the model, waits for the
+//! analyses and the suggested fixes to finish and the renderer to compile what draws them, saves
+//! one frame and exits, so what a user sees can be checked without a person at the screen. In the demo (`--demo`) the frame is the first balance test's, mid-fall.
 //! With more shots queued (`--pictures`, the class report's), each next model is opened at its
 //! step once the frame before is saved, and the app exits after the last.
 
@@ -12,17 +12,19 @@ use crate::steps::balance::simulation::{DropWhenWeighed, Fall};
 use crate::steps::gate::StartStep;
 use crate::steps::step::Step;
 use bevy::prelude::*;
+use bevy::render::render_resource::PipelineCache;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
+use bevy::render::{Render, RenderApp, RenderSystems};
 use std::collections::VecDeque;
 use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Frames to render, once no analysis is running, before the picture is taken: the window, meshes
-/// and shadows settle first.
-const SETTLE_FRAMES: u32 = 20;
-
-/// The same for each next shot in the launch: the window has settled, only the new model's mesh
-/// and shadows are drawn afresh (a frame takes 0.1 s under software rendering).
-const NEXT_SETTLE_FRAMES: u32 = 5;
+/// Frames to render, once no work is running and no pipeline is being compiled, before the
+/// picture is taken. A frame is rendered while the next is made, so the third is the first sure to
+/// know whether drawing the first waited for a pipeline (a frame takes 0.06 s under software
+/// rendering).
+const SETTLE_FRAMES: u32 = 3;
 
 /// How long the demo's model has been let go when its picture is taken: in the air or toppling.
 const MID_FALL_S: f32 = 0.4;
@@ -73,36 +75,45 @@ impl Shot {
 #[derive(Resource, Clone, Debug, Default)]
 pub struct NextShots(pub VecDeque<Shot>);
 
-/// Frames rendered since the analyses last ran, counted afresh for each shot, and how many the
-/// shot waits for.
-#[derive(Resource)]
-struct SettledFrames {
-    rendered: u32,
-    needed: u32,
-}
+/// Frames rendered since work last ran, counted afresh for each shot.
+#[derive(Resource, Default)]
+struct SettledFrames(u32);
 
-impl Default for SettledFrames {
-    fn default() -> Self {
-        SettledFrames { rendered: 0, needed: SETTLE_FRAMES }
+/// Whether the renderer was compiling a pipeline when it last drew: what needs it (a model's mesh,
+/// a mark drawn the first time) is left out of the frame until it is ready.
+#[derive(Resource, Clone, Default)]
+struct Compiling(Arc<AtomicBool>);
+
+impl Compiling {
+    fn now(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
     }
 }
 
 pub(super) fn plugin(app: &mut App) {
+    let compiling = Compiling::default();
     app.init_resource::<SettledFrames>()
+        .insert_resource(compiling.clone())
         .add_systems(Update, take_screenshot.run_if(resource_exists::<ScreenshotRequest>).in_set(AppSystems::Show));
+    if let Some(render) = app.get_sub_app_mut(RenderApp) {
+        render.insert_resource(compiling).add_systems(Render, note_compiling.in_set(RenderSystems::Cleanup));
+    }
+}
+
+fn note_compiling(pipelines: Res<PipelineCache>, compiling: Res<Compiling>) {
+    compiling.0.store(pipelines.waiting_pipelines().next().is_some(), Ordering::Relaxed);
 }
 
 fn take_screenshot(
     mut commands: Commands,
     request: Res<ScreenshotRequest>,
-    running: BackgroundWork,
+    (running, compiling): (BackgroundWork, Res<Compiling>),
     fall: Option<Res<Fall>>,
     drop_asked: Option<Res<DropWhenWeighed>>,
     demo: Option<Res<Demo>>,
     mut settled: ResMut<SettledFrames>,
 ) {
-    let needed = settled.needed;
-    let frames = &mut settled.rendered;
+    let frames = &mut settled.0;
     if demo.is_some() {
         if fall.is_some_and(|f| f.elapsed_s >= MID_FALL_S && f.rest_seconds().is_none()) && *frames == 0 {
             *frames = 1;
@@ -113,12 +124,12 @@ fn take_screenshot(
     // Suggestions start once the analyses are in, so a frame between them resets the count.
     // A model let go (`--simulate`) is shown where it comes to rest.
     let falling = drop_asked.is_some() || fall.is_some_and(|f| f.rest_seconds().is_none());
-    if running.any() || falling {
+    if running.any() || falling || compiling.now() {
         *frames = 0;
         return;
     }
     *frames += 1;
-    if *frames == needed {
+    if *frames == SETTLE_FRAMES {
         save_screenshot(&mut commands, &request);
     }
 }
@@ -145,7 +156,7 @@ fn next_shot(
             commands.insert_resource(shot.step);
             commands.insert_resource(StartStep(shot.step));
             open.write(OpenModel(shot.model));
-            *settled = SettledFrames { rendered: 0, needed: NEXT_SETTLE_FRAMES };
+            *settled = SettledFrames(0);
         }
         None => {
             exit.write(AppExit::Success);
@@ -156,6 +167,22 @@ fn next_shot(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_picture_is_taken_the_third_frame_after_the_last_pipeline_is_compiled() {
+        let mut app = crate::headless_app(None);
+        app.add_plugins(plugin).insert_resource(ScreenshotRequest("unsaved.png".into()));
+        let compiling = app.world().resource::<Compiling>().clone();
+        let mut shots = |app: &mut App, frames: u32| {
+            (0..frames).for_each(|_| app.update());
+            app.world_mut().query::<&Screenshot>().iter(app.world()).count()
+        };
+        compiling.0.store(true, Ordering::Relaxed);
+        assert_eq!(shots(&mut app, 10), 0, "nothing taken while a pipeline compiles");
+        compiling.0.store(false, Ordering::Relaxed);
+        assert_eq!(shots(&mut app, SETTLE_FRAMES - 1), 0);
+        assert_eq!(shots(&mut app, 1), 1);
+    }
 
     #[test]
     fn a_list_of_shots_reads_back_what_was_written() {
