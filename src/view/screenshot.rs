@@ -173,7 +173,7 @@ mod tests {
         let mut app = crate::headless_app(None);
         app.add_plugins(plugin).insert_resource(ScreenshotRequest("unsaved.png".into()));
         let compiling = app.world().resource::<Compiling>().clone();
-        let mut shots = |app: &mut App, frames: u32| {
+        let shots = |app: &mut App, frames: u32| {
             (0..frames).for_each(|_| app.update());
             app.world_mut().query::<&Screenshot>().iter(app.world()).count()
         };
