@@ -1,8 +1,9 @@
 //! The screenshot: `printready --screenshot FILE.png [MODEL]` renders the model, waits for the
 //! analyses and the suggested fixes to finish and the renderer to compile what draws them, saves
-//! one frame and exits, so what a user sees can be checked without a person at the screen. In the demo (`--demo`) the frame is the first balance test's, mid-fall.
-//! With more shots queued (`--pictures`, the class report's), each next model is opened at its
-//! step once the frame before is saved, and the app exits after the last.
+//! one frame and exits, so what a user sees can be checked without a person at the screen. In the
+//! demo (`--demo`) the frame is the first balance test's, mid-fall. With more shots queued
+//! (`--pictures`, the class report's), each next model is opened at its step once the frame
+//! before is saved, and the app exits after the last.
 
 use super::background_work::BackgroundWork;
 use super::demo::Demo;
