@@ -39,6 +39,13 @@ pub struct ViewCamera {
     pitch: f32,
 }
 
+/// The view before a model is opened (each model opened is framed from it).
+impl Default for ViewCamera {
+    fn default() -> Self {
+        ViewCamera { target: Vec3::new(0.0, 0.03, 0.0), distance: 0.25, yaw: 0.51, pitch: 0.36 }
+    }
+}
+
 /// The side of a grid square on the plate: 10 mm, so a child can measure the print.
 pub const GRID_M: f32 = 0.01;
 
@@ -99,7 +106,7 @@ fn spawn_camera_and_plate(
         InWorkspace,
     ));
     commands.spawn((
-        ViewCamera { target: Vec3::new(0.0, 0.03, 0.0), distance: 0.25, yaw: 0.51, pitch: 0.36 },
+        ViewCamera::default(),
         Camera3d::default(),
         // The simulator's legend is drawn over this camera's picture.
         IsDefaultUiCamera,

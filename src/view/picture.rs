@@ -11,6 +11,7 @@ use crate::model::placement::Workspace;
 use crate::schedule::AppSystems;
 use bevy::light::{CascadeShadowConfig, CascadeShadowConfigBuilder, DirectionalLightShadowMap};
 use bevy::prelude::*;
+use bevy::render::view::screenshot::Capturing;
 
 /// The model alone, no panels: a picture for the class report.
 #[derive(Resource)]
@@ -50,9 +51,36 @@ fn one_shadow_cascade(reach_m: f32) -> CascadeShadowConfig {
     CascadeShadowConfigBuilder { num_cascades: 1, maximum_distance: reach_m, ..default() }.build()
 }
 
-fn draw_only_when_idle(running: BackgroundWork, mut cameras: Query<&mut Camera, With<ViewCamera>>) {
-    let idle = !running.any();
+/// Draws once the model is analysed and painted, until the renderer has the frame a picture is
+/// taken of: the frames until it is saved need not be drawn.
+fn draw_only_when_idle(
+    running: BackgroundWork,
+    capturing: Query<(), With<Capturing>>,
+    mut cameras: Query<&mut Camera, With<ViewCamera>>,
+) {
+    let drawn = !running.any() && capturing.is_empty();
     for mut camera in &mut cameras {
-        camera.is_active = idle;
+        camera.is_active = drawn;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_view_is_not_drawn_while_a_picture_of_it_is_being_captured() {
+        let mut app = crate::headless_app(None);
+        app.add_plugins(plugin);
+        let camera = app.world_mut().spawn((ViewCamera::default(), Camera::default())).id();
+        let drawn = |app: &mut App| {
+            app.update();
+            app.world().get::<Camera>(camera).unwrap().is_active
+        };
+        assert!(drawn(&mut app), "nothing runs: drawn");
+        let capture = app.world_mut().spawn(Capturing).id();
+        assert!(!drawn(&mut app), "the frame is captured: not drawn");
+        app.world_mut().despawn(capture);
+        assert!(drawn(&mut app), "saved: drawn again");
     }
 }
