@@ -1,6 +1,7 @@
 //! The class report's pictures (`--picture`): the model alone in a small window, no panels. No one
-//! watches the window between pictures, so it draws nothing while the model is analysed: under
-//! software rendering the frames would take the cores the analyses need. A picture shown at
+//! watches the window between pictures, so it draws nothing while the model is analysed, nor
+//! while the frame a picture is taken of is captured: under software rendering those frames would
+//! take the cores the analyses need. A picture shown at
 //! thumbnail size is drawn without multisampling, and with one shadow map reaching just past the
 //! model where the screen has a cascade of four.
 
