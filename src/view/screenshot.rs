@@ -76,9 +76,18 @@ impl Shot {
 #[derive(Resource, Clone, Debug, Default)]
 pub struct NextShots(pub VecDeque<Shot>);
 
-/// Frames rendered since work last ran, counted afresh for each shot.
+/// The most frames a picture waits for pipelines to compile (a few dozen at the start under
+/// software rendering): one that never compiles leaves its part out of the picture rather than
+/// holding every picture back.
+const MOST_COMPILING_FRAMES: u32 = 300;
+
+/// Frames rendered since work last ran, and frames a pipeline was compiling, counted afresh for
+/// each shot.
 #[derive(Resource, Default)]
-struct SettledFrames(u32);
+struct SettledFrames {
+    rendered: u32,
+    compiling: u32,
+}
 
 /// Whether the renderer was compiling a pipeline when it last drew: what needs it (a model's mesh,
 /// a mark drawn the first time) is left out of the frame until it is ready.
@@ -114,10 +123,9 @@ fn take_screenshot(
     demo: Option<Res<Demo>>,
     mut settled: ResMut<SettledFrames>,
 ) {
-    let frames = &mut settled.0;
     if demo.is_some() {
-        if fall.is_some_and(|f| f.elapsed_s >= MID_FALL_S && f.rest_seconds().is_none()) && *frames == 0 {
-            *frames = 1;
+        if fall.is_some_and(|f| f.elapsed_s >= MID_FALL_S && f.rest_seconds().is_none()) && settled.rendered == 0 {
+            settled.rendered = 1;
             save_screenshot(&mut commands, &request);
         }
         return;
@@ -125,7 +133,17 @@ fn take_screenshot(
     // Suggestions start once the analyses are in, so a frame between them resets the count.
     // A model let go (`--simulate`) is shown where it comes to rest.
     let falling = drop_asked.is_some() || fall.is_some_and(|f| f.rest_seconds().is_none());
-    if running.any() || falling || compiling.now() {
+    let compiling = compiling.now() && {
+        settled.compiling += 1;
+        if settled.compiling == MOST_COMPILING_FRAMES {
+            warn!(
+                "a pipeline is still compiling after {MOST_COMPILING_FRAMES} frames: the picture is taken without it"
+            );
+        }
+        settled.compiling < MOST_COMPILING_FRAMES
+    };
+    let frames = &mut settled.rendered;
+    if running.any() || falling || compiling {
         *frames = 0;
         return;
     }
@@ -157,7 +175,7 @@ fn next_shot(
             commands.insert_resource(shot.step);
             commands.insert_resource(StartStep(shot.step));
             open.write(OpenModel(shot.model));
-            *settled = SettledFrames(0);
+            *settled = SettledFrames::default();
         }
         None => {
             exit.write(AppExit::Success);
@@ -169,20 +187,34 @@ fn next_shot(
 mod tests {
     use super::*;
 
-    #[test]
-    fn the_picture_is_taken_the_third_frame_after_the_last_pipeline_is_compiled() {
+    /// An app that takes a picture, with whether the renderer is compiling a pipeline.
+    fn picture_app(compiling: bool) -> App {
         let mut app = crate::headless_app(None);
         app.add_plugins(plugin).insert_resource(ScreenshotRequest("unsaved.png".into()));
-        let compiling = app.world().resource::<Compiling>().clone();
-        let shots = |app: &mut App, frames: u32| {
-            (0..frames).for_each(|_| app.update());
-            app.world_mut().query::<&Screenshot>().iter(app.world()).count()
-        };
-        compiling.0.store(true, Ordering::Relaxed);
-        assert_eq!(shots(&mut app, 10), 0, "nothing taken while a pipeline compiles");
-        compiling.0.store(false, Ordering::Relaxed);
-        assert_eq!(shots(&mut app, SETTLE_FRAMES - 1), 0);
-        assert_eq!(shots(&mut app, 1), 1);
+        app.world().resource::<Compiling>().0.store(compiling, Ordering::Relaxed);
+        app
+    }
+
+    /// The pictures asked for after `frames` more frames.
+    fn shots_after(app: &mut App, frames: u32) -> usize {
+        (0..frames).for_each(|_| app.update());
+        app.world_mut().query::<&Screenshot>().iter(app.world()).count()
+    }
+
+    #[test]
+    fn the_picture_is_taken_the_third_frame_after_the_last_pipeline_is_compiled() {
+        let mut app = picture_app(true);
+        assert_eq!(shots_after(&mut app, 10), 0, "nothing taken while a pipeline compiles");
+        app.world().resource::<Compiling>().0.store(false, Ordering::Relaxed);
+        assert_eq!(shots_after(&mut app, SETTLE_FRAMES - 1), 0);
+        assert_eq!(shots_after(&mut app, 1), 1);
+    }
+
+    #[test]
+    fn a_pipeline_that_never_compiles_holds_the_picture_back_only_so_long() {
+        let mut app = picture_app(true);
+        assert_eq!(shots_after(&mut app, MOST_COMPILING_FRAMES + SETTLE_FRAMES - 2), 0);
+        assert_eq!(shots_after(&mut app, 1), 1);
     }
 
     #[test]
