@@ -133,22 +133,21 @@ fn take_screenshot(
     // Suggestions start once the analyses are in, so a frame between them resets the count.
     // A model let go (`--simulate`) is shown where it comes to rest.
     let falling = drop_asked.is_some() || fall.is_some_and(|f| f.rest_seconds().is_none());
-    let compiling = compiling.now() && {
+    if compiling.now() {
         settled.compiling += 1;
         if settled.compiling == MOST_COMPILING_FRAMES {
             warn!(
                 "a pipeline is still compiling after {MOST_COMPILING_FRAMES} frames: the picture is taken without it"
             );
         }
-        settled.compiling < MOST_COMPILING_FRAMES
-    };
-    let frames = &mut settled.rendered;
-    if running.any() || falling || compiling {
-        *frames = 0;
+    }
+    let waiting_for_pipelines = compiling.now() && settled.compiling < MOST_COMPILING_FRAMES;
+    if running.any() || falling || waiting_for_pipelines {
+        settled.rendered = 0;
         return;
     }
-    *frames += 1;
-    if *frames == SETTLE_FRAMES {
+    settled.rendered += 1;
+    if settled.rendered == SETTLE_FRAMES {
         save_screenshot(&mut commands, &request);
     }
 }
