@@ -132,6 +132,19 @@ fn as_printed_mass_of_a_40_mm_cube_matches_the_hand_computation() {
     assert!(close(b.com_print_mm, [20.0; 3], 1e-6));
 }
 
+#[test]
+fn a_cube_whose_faces_fall_between_the_cells_weighs_and_balances_where_it_is() {
+    // 40.3 mm across, a quarter of a 0.4 mm cell past a hundred cells: the cells whose centres are
+    // in it reach 0.1 mm past three of its faces. Weighed as whole cells it came out 0.6 % heavy,
+    // its centre of mass 0.05 mm off the middle each way.
+    let (model, profile) = load(&[cuboid([0.; 3], [40.3; 3])]);
+    let b = balance::analyse(&model, &Solid::build(&model, &profile), &profile);
+    let inner = (40.3 - 1.8) * (40.3 - 1.8) * (40.3 - 1.2);
+    let by_hand = ((40.3f64.powi(3) - inner) + 0.2 * inner) * 1.24e-3;
+    assert!((b.mass_g - by_hand).abs() / by_hand < 0.002, "{} g vs {by_hand} g", b.mass_g);
+    assert!(close(b.com_print_mm, [20.15; 3], 0.005), "{:?}", b.com_print_mm);
+}
+
 fn corpus() -> Option<PathBuf> {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
     if dir.join("expected.json").is_file() {

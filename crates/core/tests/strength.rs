@@ -300,3 +300,30 @@ fn a_cantilever_holds_nothing_from_both_sides() {
     let report = strength::first_look(&model, &Solid::build(&model, &profile), &profile);
     assert_eq!(report.held_both_ways, None);
 }
+
+#[test]
+fn a_table_on_one_leg_loads_the_leg_straight_down_at_any_print_size() {
+    // The leg is under the middle of the top. The cells' shares of the model, and walls measured
+    // from the surface, keep the hanging piece's centre of mass over the leg's axis wherever the
+    // grid's cells fall: printed solid to the last digits, with infill within 0.01 mm (cells
+    // partly in the wall weigh at their centres), the leg bent by at most 3 % of its load. Measured
+    // from the cells it was 0.05 mm off, and bent by 19 % at 100 mm.
+    let model = shape("table.obj");
+    for target_size_mm in [100.0, 137.0, 151.3] {
+        for (infill, off_axis_mm, bending) in [(1.0, 1e-4, 1e-4), (0.15, 0.01, 0.03)] {
+            let profile = PrintProfile { target_size_mm, infill, ..PrintProfile::default() };
+            let loads = loads(&model, &profile);
+            let leg_top = 60.0 * model.print_scale(target_size_mm);
+            let leg: Vec<&SectionLoad> =
+                loads.iter().filter(|l| l.cut.axis == 1 && l.cut.offset > 1.0 && l.cut.offset < leg_top - 1.0).collect();
+            assert!(!leg.is_empty());
+            for l in leg {
+                let sideways = (l.hanging_com_mm - l.centroid_mm) * glam::DVec3::new(1.0, 0.0, 1.0);
+                let at = format!("{target_size_mm} mm, infill {infill}, cut at {:.2} mm", l.cut.offset);
+                assert!(sideways.length() < off_axis_mm, "{at}: the top hangs {sideways} off the leg");
+                let axial = l.load_n / l.area_mm2;
+                assert!(close(l.stress_mpa, axial, bending), "{at}: {} MPa against {axial} straight down", l.stress_mpa);
+            }
+        }
+    }
+}

@@ -274,38 +274,21 @@ fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
 }
 
 /// The mass (kg) of the solid's cells as printed, their centre of mass (mm; `reference` when they
-/// weigh nothing) and the inertia tensor about it (kg m^2), internal frame: each cell a point mass
-/// plus its own small cube's inertia. One pass over the cells, a run along x at a time (its cells
-/// share y and z), summing about `reference` (a point near the centre, so the sums lose no
-/// precision).
+/// weigh nothing) and the inertia tensor about it (kg m^2), internal frame: each cell's share of
+/// the model a point mass, plus a small cube's inertia. One pass over the cells, summing about
+/// `reference` (a point near the centre, so the sums lose no precision).
 fn mass_properties(solid: &Solid, kg_per_mm3: f64, reference: DVec3) -> (f64, DVec3, DMat3) {
     let kg_per_cell = solid.cell_mm.powi(3) * kg_per_mm3;
     let density = solid.print_density();
     let (mut mass, mut first, mut second) = (0.0, DVec3::ZERO, DMat3::ZERO);
-    let mut next = 0;
-    for (j, k, _, runs) in solid.runs().each_row() {
-        for &[s, e] in runs {
-            // The run's mass m, and its sums of m x and m x^2, x metres from the reference.
-            let (mut m, mut mx, mut mxx) = (0.0, 0.0, 0.0);
-            for i in s..e {
-                let cell_mass = density[next] * kg_per_cell;
-                next += 1;
-                let x = (solid.centre([i as usize, j, k]).x - reference.x) / 1000.0;
-                m += cell_mass;
-                mx += cell_mass * x;
-                mxx += cell_mass * x * x;
-            }
-            let centre = (solid.centre([s as usize, j, k]) - reference) / 1000.0;
-            let (y, z) = (centre.y, centre.z);
-            mass += m;
-            first += DVec3::new(mx, m * y, m * z);
-            second += DMat3::from_cols(
-                DVec3::new(mxx, mx * y, mx * z),
-                DVec3::new(mx * y, m * y * y, m * y * z),
-                DVec3::new(mx * z, m * y * z, m * z * z),
-            );
-        }
-    }
+    solid.each_share(|number, _, fraction, centre| {
+        let m = density[number] * fraction * kg_per_cell;
+        // Metres from the reference.
+        let r = (centre - reference) / 1000.0;
+        mass += m;
+        first += m * r;
+        second += m * DMat3::from_cols(r * r.x, r * r.y, r * r.z);
+    });
     if mass <= 0.0 {
         return (0.0, reference, DMat3::ZERO);
     }

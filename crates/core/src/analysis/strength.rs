@@ -847,23 +847,13 @@ impl<'a> MassGrid<'a> {
         }
     }
 
-    /// What a filled cell weighs, by its place in the grid and its number in index order.
-    fn piece(&self, cell: [usize; 3], number: usize) -> Piece {
-        let (centre, mass_g) = (self.solid.centre(cell), self.density[number] * self.grams_per_cell);
-        Piece { mass_g, moment: centre * mass_g, on_floor: centre.y < self.floor_y }
-    }
-
-    /// Every filled cell with its place and what it weighs, in index order, run along x by run.
+    /// Every filled cell with its place and what it weighs (its share of the model as printed),
+    /// in index order.
     fn each_cell(&self, mut visit: impl FnMut([usize; 3], Piece)) {
-        let mut number = 0;
-        for (j, k, _, row) in self.solid.runs().each_row() {
-            for &[s, e] in row {
-                for i in s as usize..e as usize {
-                    visit([i, j, k], self.piece([i, j, k], number));
-                    number += 1;
-                }
-            }
-        }
+        self.solid.each_share(|number, cell, fraction, centre| {
+            let mass_g = self.density[number] * fraction * self.grams_per_cell;
+            visit(cell, Piece { mass_g, moment: centre * mass_g, on_floor: self.solid.centre(cell).y < self.floor_y });
+        });
     }
 }
 
@@ -913,14 +903,24 @@ impl Runs {
         [across_x, across_y, across_z]
     }
 
-    /// The runs of the layers across x: the cells of each column along y, rows along z. The
-    /// cells come in index order (z, then y, then x), so each layer's runs come by row, then
-    /// start.
+    /// The runs of the layers across x: the cells of each column along y, rows along z.
     fn across_x(grid: &MassGrid) -> Runs {
-        let mut layers: Vec<Vec<Run>> = vec![Vec::new(); grid.solid.dims[0]];
-        grid.each_cell(|[i, j, k], piece| {
-            let (row, along) = (k as u32, j as u32);
-            let layer = &mut layers[i];
+        Runs::across(grid, [0, 1, 2])
+    }
+
+    /// The runs of the layers across z: the solid's runs along x, rows along y.
+    fn across_z(grid: &MassGrid) -> Runs {
+        Runs::across(grid, [2, 0, 1])
+    }
+
+    /// The runs of the layers across `axis`, along `run_axis`, rows along `row_axis`, each weighed
+    /// cell by cell. The cells come in index order (z, then y, then x), so with rows along the
+    /// slower axis each layer's runs come by row, then start.
+    fn across(grid: &MassGrid, [axis, run_axis, row_axis]: [usize; 3]) -> Runs {
+        let mut layers: Vec<Vec<Run>> = vec![Vec::new(); grid.solid.dims[axis]];
+        grid.each_cell(|cell, piece| {
+            let (row, along) = (cell[row_axis] as u32, cell[run_axis] as u32);
+            let layer = &mut layers[cell[axis]];
             match layer.last_mut() {
                 Some(run) if run.row == row && run.end == along => {
                     run.end += 1;
@@ -934,28 +934,7 @@ impl Runs {
             *end += layer.len();
             Some(*end)
         }));
-        Runs { axis: 0, run_axis: 1, row_axis: 2, layer_start, runs: layers.concat() }
-    }
-
-    /// The runs of the layers across z: the solid's runs along x, rows along y, each weighed cell
-    /// by cell.
-    fn across_z(grid: &MassGrid) -> Runs {
-        let solid = grid.solid;
-        let mut runs = Vec::with_capacity(solid.runs().runs().len());
-        let mut layer_start = vec![0; solid.dims[2] + 1];
-        let mut number = 0;
-        for (j, k, _, row) in solid.runs().each_row() {
-            for &[s, e] in row {
-                let mut piece = Piece::default();
-                for i in s as usize..e as usize {
-                    piece.add(grid.piece([i, j, k], number));
-                    number += 1;
-                }
-                runs.push(Run { row: j as u32, start: s, end: e, piece });
-            }
-            layer_start[k + 1] = runs.len();
-        }
-        Runs { axis: 2, run_axis: 0, row_axis: 1, layer_start, runs }
+        Runs { axis, run_axis, row_axis, layer_start, runs: layers.concat() }
     }
 
     /// The runs along x of layers across z, regrouped as the runs of the `layers` layers across

@@ -10,6 +10,8 @@ use crate::mesh::model::Model;
 use crate::mesh::topology::{EdgeTable, closed_shells, shells};
 use crate::profile::PrintProfile;
 use crate::spatial::union_find::UnionFind;
+use crate::volume::coverage::Shares;
+use crate::volume::density;
 use crate::volume::runs::RowRuns;
 use glam::{DVec2, DVec3};
 use std::sync::OnceLock;
@@ -38,6 +40,8 @@ pub struct Solid {
     print_density: OnceLock<Vec<f64>>,
     /// Computed by the first analysis that needs it (connectedness and balance both do).
     runs: OnceLock<RowRuns>,
+    /// How much of the model the cells on its sides stand for.
+    shares: Shares,
 }
 
 /// A cell's integer position in the grid.
@@ -65,6 +69,7 @@ impl Solid {
             profile: profile.clone(),
             print_density: OnceLock::new(),
             runs: OnceLock::new(),
+            shares: Shares::default(),
         };
         solid.fill(model);
         solid
@@ -124,12 +129,31 @@ impl Solid {
     ///
     /// [`runs`]: Solid::runs
     pub fn print_density(&self) -> &[f64] {
-        self.print_density.get_or_init(|| print_density(self, &self.profile))
+        self.print_density.get_or_init(|| density::print_density(self, &self.shares, &self.profile))
     }
 
     /// The filled cells as runs along x.
     pub fn runs(&self) -> &RowRuns {
         self.runs.get_or_init(|| RowRuns::of(self))
+    }
+
+    /// Every filled cell in index order, with its number in that order, and its share of the
+    /// model (see [`coverage`]): what fraction of a cell's volume it is, and its centre in
+    /// millimetres.
+    ///
+    /// [`coverage`]: crate::volume::coverage
+    pub fn each_share(&self, mut visit: impl FnMut(usize, Cell, f64, DVec3)) {
+        let mut shares = self.shares.in_order(0);
+        let mut number = 0;
+        for (j, k, _, row) in self.runs().each_row() {
+            for &[s, e] in row {
+                for i in s as usize..e as usize {
+                    let share = shares.share(number);
+                    visit(number, [i, j, k], share.fraction(), self.centre([i, j, k]) + share.offset() * self.cell_mm);
+                    number += 1;
+                }
+            }
+        }
     }
 
     fn fill(&mut self, model: &Model) {
@@ -141,9 +165,9 @@ impl Solid {
         let closed = closed_shells(&table, &shell_of, shell_count);
         let is_open = |t: usize| !closed[shell_of[t] as usize];
 
-        // Cell centres are nudged up by an irrational fraction of a cell before they are compared
-        // with crossings, so a face exactly through a row of centres fills on one side only.
-        let nudge = 5f64.sqrt() * 1e-6 * self.cell_mm;
+        // Cells are tested at their test points, so a face exactly through a row of centres fills
+        // on one side only.
+        let nudge = self.test_offset().y;
         let columns = self.dims[0] * self.dims[2];
         let mut crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
         let mut open_crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
@@ -151,14 +175,16 @@ impl Solid {
         self.all_shells_closed = (0..indices.len()).all(|t| !is_open(t));
         for (t, tri) in triangles.iter().enumerate() {
             let list = if is_open(t) { &mut open_crossings } else { &mut crossings };
-            self.rasterise(tri, |column, y, sign| list[column].push((y, sign)));
+            self.rasterise(1, tri, |column, y, sign| list[column].push((y, sign)));
         }
         let cap = caps(&table, &indices, &triangles, is_open);
         for tri in &cap {
-            self.rasterise(tri, |column, y, sign| cap_crossings[column].push((y, sign)));
+            self.rasterise(1, tri, |column, y, sign| cap_crossings[column].push((y, sign)));
         }
         self.fill_closed(&mut crossings, nudge);
         self.fill_open(cap, &mut open_crossings, &mut cap_crossings, nudge);
+        let shares = Shares::of(self, &triangles);
+        self.shares = shares;
     }
 
     /// Fills each column by the nonzero winding rule over the closed shells' crossings, counting
@@ -248,43 +274,51 @@ impl Solid {
         first..end.max(first)
     }
 
-    /// Calls `cross(column, y, sign)` for each column whose vertical ray crosses the triangle:
-    /// sign +1 where the ray enters an outward shell (the face looks down), -1 where it leaves.
-    fn rasterise(&self, [a, b, c]: &[DVec3; 3], mut cross: impl FnMut(usize, f64, i32)) {
-        let flat = |p: DVec3| DVec2::new(p.x, p.z);
+    /// Where each cell is tested for being inside the model, off its centre by irrational
+    /// fractions of a cell along x, y and z, so no test lies exactly on the axis-aligned faces,
+    /// edges and corners Blocks models are full of.
+    pub(crate) fn test_offset(&self) -> DVec3 {
+        DVec3::new(std::f64::consts::SQRT_2, 5f64.sqrt(), 3f64.sqrt()) * 1e-6 * self.cell_mm
+    }
+
+    /// Calls `cross(ray, t, sign)` for each ray along `axis` through the cells' test points that
+    /// crosses the triangle, `t` along the axis where it does: sign +1 where the ray enters an
+    /// outward shell (the face looks back along the axis), -1 where it leaves. A ray is numbered
+    /// by the cells it passes, the lower of the other two axes fastest: a column along y is
+    /// `k * dims[0] + i`, a row along x `k * dims[1] + j` (as the runs number rows).
+    pub(crate) fn rasterise(&self, axis: usize, [a, b, c]: &[DVec3; 3], mut cross: impl FnMut(usize, f64, i32)) {
+        let (u, v) = match axis {
+            0 => (1, 2),
+            1 => (0, 2),
+            _ => (0, 1),
+        };
+        let flat = |p: DVec3| DVec2::new(p[u], p[v]);
         let (pa, pb, pc) = (flat(*a), flat(*b), flat(*c));
         let area = (pb - pa).perp_dot(pc - pa);
         if area.abs() < 1e-18 {
-            return; // vertical: the rays run along it
+            return; // along the axis: the rays run along it
         }
-        // Ray positions are nudged off the cell centres by irrational fractions of a cell, so no
-        // ray runs exactly through the axis-aligned edges and corners Blocks models are full of.
-        let nudge = DVec2::new(std::f64::consts::SQRT_2, 3f64.sqrt()) * 1e-6 * self.cell_mm;
-        // The columns whose rays lie within [lo, hi] along one axis.
-        let column_range = |lo: f64, hi: f64, axis: usize| {
-            let o = if axis == 0 { self.origin.x + nudge.x } else { self.origin.z + nudge.y };
+        let offset = self.test_offset();
+        let test_point = |n: usize, w: usize| self.origin[w] + (n as f64 + 0.5) * self.cell_mm + offset[w];
+        // The rays whose test points lie within [lo, hi] along axis `w`.
+        let ray_range = |lo: f64, hi: f64, w: usize| {
+            let o = self.origin[w] + offset[w];
             let first = ((lo - o) / self.cell_mm - 0.5).ceil().max(0.0) as usize;
-            let end = (((hi - o) / self.cell_mm - 0.5).floor() + 1.0).clamp(0.0, self.dims[axis] as f64) as usize;
+            let end = (((hi - o) / self.cell_mm - 0.5).floor() + 1.0).clamp(0.0, self.dims[w] as f64) as usize;
             first..end.max(first)
         };
         let (lo, hi) = (pa.min(pb).min(pc), pa.max(pb).max(pc));
-        let xs = column_range(lo.x, hi.x, 0);
-        let zs = column_range(lo.y, hi.y, 2);
-        let sign = if area > 0.0 { 1 } else { -1 };
-        for k in zs {
-            for i in xs.clone() {
-                let p = DVec2::new(
-                    self.origin.x + (i as f64 + 0.5) * self.cell_mm + nudge.x,
-                    self.origin.z + (k as f64 + 0.5) * self.cell_mm + nudge.y,
-                );
+        let sign = if (*b - *a).cross(*c - *a)[axis] < 0.0 { 1 } else { -1 };
+        for iv in ray_range(lo.y, hi.y, v) {
+            for iu in ray_range(lo.x, hi.x, u) {
+                let p = DVec2::new(test_point(iu, u), test_point(iv, v));
                 let wa = (pc - pb).perp_dot(p - pb) / area;
                 let wb = (pa - pc).perp_dot(p - pc) / area;
                 let wc = 1.0 - wa - wb;
                 if wa < 0.0 || wb < 0.0 || wc < 0.0 {
                     continue;
                 }
-                let y = wa * a.y + wb * b.y + wc * c.y;
-                cross(k * self.dims[0] + i, y, sign);
+                cross(iv * self.dims[u] + iu, wa * a[axis] + wb * b[axis] + wc * c[axis], sign);
             }
         }
     }
@@ -482,98 +516,6 @@ pub fn winding_number(triangles: &[[DVec3; 3]], p: DVec3) -> f64 {
     total / (4.0 * std::f64::consts::PI)
 }
 
-/// How much of each filled cell the printer fills, 0..1, in index order: walls (perimeters x line
-/// width, measured across each layer) and top and bottom skins (layers x layer height, measured up
-/// and down) are solid, the rest is infill. A cell partly in the wall counts by the part that is.
-fn print_density(solid: &Solid, profile: &PrintProfile) -> Vec<f64> {
-    let c = solid.cell_mm;
-    let wall = f64::from(profile.perimeters) * profile.line_width_mm;
-    let skin = f64::from(profile.top_bottom_layers) * profile.layer_height_mm;
-    let runs = solid.runs();
-    let [dx, dy, dz] = solid.dims;
-    let reach = (wall / c).ceil() as usize + 1;
-    let vertical_reach = (skin / c).ceil() as usize + 1;
-    // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
-    let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
-    // Along x, each cell's distance in cells to the nearest empty cell of its row (0 when empty,
-    // capped past the reach). The grid's margin is empty, so a run never wraps onto the next row.
-    let far = (reach + 1) as u8;
-    let mut along_x = vec![0u8; solid.cell_count()];
-    for (j, k, _, row) in runs.each_row() {
-        let row_start = solid.index([0, j, k]);
-        for &[s, e] in row {
-            for i in s..e {
-                along_x[row_start + i as usize] = (i - s + 1).min(e - i).min(u32::from(far)) as u8;
-            }
-        }
-    }
-    let along_x = &along_x;
-    // A plane of z at a time, on the cores, each giving its cells in index order.
-    let planes: Vec<usize> = (0..dz).collect();
-    crate::parallel::map(&planes, |&k| {
-        let plane = |j: usize| runs.row(k * dy + j).1;
-        // Along y, each cell's distance in cells to the nearest empty cell of its column, capped
-        // past the vertical reach: counted from below, then from above.
-        let capped = (vertical_reach + 1) as u8;
-        let mut along_y = vec![0u8; dx * dy];
-        for j in 1..dy {
-            for &[s, e] in plane(j) {
-                for n in j * dx + s as usize..j * dx + e as usize {
-                    along_y[n] = (along_y[n - dx] + 1).min(capped);
-                }
-            }
-        }
-        for j in (0..dy - 1).rev() {
-            for &[s, e] in plane(j) {
-                for n in j * dx + s as usize..j * dx + e as usize {
-                    along_y[n] = along_y[n].min(along_y[n + dx] + 1);
-                }
-            }
-        }
-        let mut out = Vec::new();
-        // Across the layer, each cell's squared distance in cells to the nearest empty cell centre
-        // over the rows of z within reach (from the distances along x).
-        let mut nearest_squared = vec![u16::MAX; dx];
-        let within_reach = k.saturating_sub(reach)..=(k + reach).min(dz - 1);
-        for j in 0..dy {
-            for &[s, e] in plane(j) {
-                let (s, e) = (s as usize, e as usize);
-                let nearest_squared = &mut nearest_squared[s..e];
-                nearest_squared.fill(u16::MAX);
-                // Where every row within reach is filled wherever this run is, each of their
-                // cells is at least as far from an empty one along x as this row's: the nearest
-                // is along this row (most of a bulky model's cells).
-                let covered = within_reach.clone().all(|kk| {
-                    let runs = runs.row(kk * dy + j).1;
-                    let at = runs.partition_point(|r| (r[1] as usize) <= s);
-                    runs.get(at).is_some_and(|r| r[0] as usize <= s && r[1] as usize >= e)
-                });
-                let rows = if covered { k..=k } else { within_reach.clone() };
-                for kk in rows {
-                    let dk = kk.abs_diff(k) as u16;
-                    let row_start = solid.index([0, j, kk]);
-                    for (n, &a) in nearest_squared.iter_mut().zip(&along_x[row_start + s..row_start + e]) {
-                        let a = u16::from(a);
-                        *n = (*n).min(if a < u16::from(far) { a * a + dk * dk } else { u16::MAX });
-                    }
-                }
-                out.extend(nearest_squared.iter().zip(&along_y[j * dx + s..j * dx + e]).map(|(&n, &v)| {
-                    if n == u16::MAX && v >= capped {
-                        return profile.infill; // no wall or skin reaches it
-                    }
-                    // The surface lies half a cell short of the nearest empty cell's centre.
-                    let nearest = if n == u16::MAX { f64::INFINITY } else { f64::from(n).sqrt() * c };
-                    let vertical = if v < capped { f64::from(v) * c } else { f64::INFINITY };
-                    let shell = part(nearest - c / 2.0, wall).max(part(vertical - c / 2.0, skin));
-                    shell + (1.0 - shell) * profile.infill
-                }));
-            }
-        }
-        out
-    })
-    .concat()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -625,18 +567,40 @@ mod tests {
     }
 
     #[test]
-    fn print_density_is_walls_and_skins_from_the_nearest_empty_cells() {
+    fn print_density_is_walls_and_skins_measured_from_the_surface() {
         // Two cubes overlapping along a vertical edge: inner corners across x and z at once, and a
-        // step in y.
-        let raw = merge(vec![raw_cube(DVec3::ZERO, 10.0), raw_cube(DVec3::new(5.0, 2.0, 5.0), 10.0)]);
+        // step in y. At 100 mm their faces fall between the cells' faces.
+        let boxes = [(DVec3::ZERO, 10.0), (DVec3::new(5.0, 2.0, 5.0), 10.0)];
+        let raw = merge(boxes.iter().map(|&(corner, size)| raw_cube(corner, size)).collect());
         let profile = PrintProfile { infill: 0.2, ..profile(0.5) };
         let solid = Solid::build(&Model::from_raw(raw, UpAxis::Y).unwrap(), &profile);
         let c = solid.cell_mm;
         let (wall, skin) = (2.0 * profile.line_width_mm, 4.0 * profile.layer_height_mm);
-        let (reach, vertical_reach) = ((wall / c).ceil() as isize + 1, (skin / c).ceil() as isize + 1);
-        // Cells past the grid's edge are not there to be empty.
-        let inside = |cell: [isize; 3]| (0..3).all(|a| cell[a] >= 0 && (cell[a] as usize) < solid.dims[a]);
-        let empty = |cell: [isize; 3]| inside(cell) && !solid.is_filled(cell.map(|x| x as usize));
+        let reach = (wall / c).ceil() as isize + 1;
+        // How far a point is from the union's surface along `axis`, both ways: the nearest end of
+        // the union of the boxes' spans on the line through it.
+        let to_surface = |p: DVec3, axis: usize| {
+            let mut spans: Vec<(f64, f64)> = boxes
+                .iter()
+                .map(|&(corner, size)| (corner * solid.scale, (corner + size) * solid.scale))
+                .filter(|(lo, hi)| (0..3).all(|a| a == axis || (lo[a] < p[a] && p[a] < hi[a])))
+                .map(|(lo, hi)| (lo[axis], hi[axis]))
+                .collect();
+            spans.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let (mut start, mut end) = (f64::NAN, f64::NAN);
+            for (lo, hi) in spans {
+                if lo <= end {
+                    end = end.max(hi);
+                } else if lo <= p[axis] {
+                    (start, end) = (lo, hi);
+                }
+            }
+            (p[axis] - start).min(end - p[axis])
+        };
+        let filled = |[i, j, k]: [isize; 3]| {
+            (0..3).all(|a| (0..solid.dims[a] as isize).contains(&[i, j, k][a]))
+                && solid.is_filled([i, j, k].map(|x| x as usize))
+        };
         let part = |distance: f64, depth: f64| ((depth - (distance - c / 2.0)) / c).clamp(0.0, 1.0);
         let mut cells = Vec::new();
         for n in 0..solid.cell_count() {
@@ -648,19 +612,19 @@ mod tests {
         assert_eq!(density.len(), cells.len());
         let mut kinds = [0; 3];
         for ([i, j, k], &got) in cells.into_iter().zip(density) {
-            let mut nearest = f64::INFINITY;
-            for di in -reach..=reach {
-                for dk in -reach..=reach {
-                    if empty([i + di, j, k + dk]) {
-                        nearest = nearest.min(((di * di + dk * dk) as f64).sqrt() * c);
-                    }
+            let centre = solid.centre([i, j, k].map(|x| x as usize));
+            // Across the layer: along x on the rows of the cells within reach, along z on its own.
+            let mut nearest = to_surface(centre, 2);
+            for dk in -reach..=reach {
+                if filled([i, j, k + dk]) {
+                    let along = to_surface(centre + DVec3::Z * dk as f64 * c, 0);
+                    nearest = nearest.min((along * along + (dk as f64 * c).powi(2)).sqrt());
                 }
             }
-            let vertical = (1..=vertical_reach)
-                .find(|&d| empty([i, j + d, k]) || empty([i, j - d, k]))
-                .map_or(f64::INFINITY, |d| d as f64 * c);
-            let shell = part(nearest - c / 2.0, wall).max(part(vertical - c / 2.0, skin));
-            assert_eq!(got, shell + (1.0 - shell) * profile.infill, "{:?}", [i, j, k]);
+            let shell = part(nearest, wall).max(part(to_surface(centre, 1), skin));
+            let expected = shell + (1.0 - shell) * profile.infill;
+            // Distances are kept to 1/256 of a cell.
+            assert!((got - expected).abs() < 4e-3, "{:?}: {got}, not {expected}", [i, j, k]);
             kinds[if shell == 0.0 {
                 0
             } else if shell == 1.0 {

@@ -1,0 +1,187 @@
+//! How far the model reaches into the cells on the solid's sides: each such cell's share of the
+//! model, so that the cells weigh a member where the member is, not where its cells are.
+//!
+//! The grid fills a cell whose centre is inside the model, so a member's cells can stand up to half
+//! a cell off each of its sides, and a symmetric member's centre of mass moves with them: a post
+//! under the middle of a table's top was loaded off its axis, and bent where nothing bends it.
+//! Rays along each axis through the points the grid tests find where the surface crosses between a
+//! cell on a side and the empty cell beyond it, and the side cell's share reaches that far: short
+//! of its face, or past it into the empty cell. A share is a box, so a cell on a corner has the
+//! product of its reaches.
+//!
+//! ```
+//! use glam::DVec3;
+//! use printready_core::mesh::{axes::UpAxis, model::{Model, RawMesh}};
+//! use printready_core::profile::PrintProfile;
+//! use printready_core::volume::solid::Solid;
+//!
+//! // A cube 10.3 mm across: the cells whose centres are in it reach 0.1 mm past one face.
+//! let corner = |i: u32| 10.3 * DVec3::new((i & 1) as f64, (i >> 1 & 1) as f64, (i >> 2 & 1) as f64);
+//! let positions = (0..8).map(corner).collect();
+//! let quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+//! let triangles = quads.iter().flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]]).collect();
+//! let cube = Model::from_raw(RawMesh { positions, triangles, ..RawMesh::default() }, UpAxis::Y).unwrap();
+//! let solid = Solid::build(&cube, &PrintProfile { target_size_mm: 10.3, ..PrintProfile::default() });
+//! let cell_volume = solid.cell_mm.powi(3);
+//! assert!((solid.volume_mm3() - 10.4f64.powi(3)).abs() < 1e-6, "26 cells of 0.4 mm across");
+//!
+//! let (mut volume, mut moment) = (0.0, DVec3::ZERO);
+//! solid.each_share(|_, _, fraction, centre| {
+//!     volume += fraction * cell_volume;
+//!     moment += fraction * cell_volume * centre;
+//! });
+//! assert!((volume - 10.3f64.powi(3)).abs() < 1e-3);
+//! assert!((moment / volume - DVec3::splat(5.15)).length() < 1e-6);
+//! ```
+
+use super::solid::{Cell, Solid};
+use glam::DVec3;
+
+/// A filled cell's share of the model: the box it stands for, from `low` to `high` along each
+/// axis, in cells from its centre.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Share {
+    low: [f32; 3],
+    high: [f32; 3],
+}
+
+impl Share {
+    /// A cell inside the solid stands for itself.
+    const WHOLE: Share = Share { low: [-0.5; 3], high: [0.5; 3] };
+
+    /// Its volume, as a fraction of a cell's.
+    pub fn fraction(&self) -> f64 {
+        (0..3).map(|a| f64::from(self.high[a] - self.low[a])).product()
+    }
+
+    /// How far it reaches back along `axis` from the cell's centre, in cells.
+    pub fn below(&self, axis: usize) -> f64 {
+        -f64::from(self.low[axis])
+    }
+
+    /// How far it reaches on along `axis` from the cell's centre, in cells.
+    pub fn above(&self, axis: usize) -> f64 {
+        f64::from(self.high[axis])
+    }
+
+    /// Its centre, in cells from the cell's centre.
+    pub fn offset(&self) -> DVec3 {
+        DVec3::from_array(std::array::from_fn(|a| f64::from(self.low[a] + self.high[a]) / 2.0))
+    }
+}
+
+/// The shares of the cells on the solid's sides that are not whole, by the cells' numbers in
+/// index order (the order of the solid's runs).
+#[derive(Clone, Debug, Default)]
+pub struct Shares {
+    sides: Vec<(u32, Share)>,
+}
+
+impl Shares {
+    /// The shares of the filled cells of `solid`, whose surface is `triangles` (at print scale).
+    pub fn of(solid: &Solid, triangles: &[[DVec3; 3]]) -> Shares {
+        let crossings = crate::parallel::map(&[0, 1, 2], |&axis| Crossings::along(solid, axis, triangles));
+        let test_offset = solid.test_offset();
+        let empty = |cell: Cell, axis: usize, place: usize| {
+            let mut neighbour = cell;
+            neighbour[axis] = place;
+            !solid.is_filled(neighbour)
+        };
+        let mut sides = Vec::new();
+        let mut number = 0u32;
+        for (j, k, _, row) in solid.runs().each_row() {
+            for &[s, e] in row {
+                for i in s as usize..e as usize {
+                    let cell = [i, j, k];
+                    let mut share = Share::WHOLE;
+                    for (axis, crossings) in crossings.iter().enumerate() {
+                        let place = cell[axis];
+                        // The cell's test point along the axis, and the surface's crossings of its ray.
+                        let tested = solid.centre(cell)[axis] + test_offset[axis];
+                        let on_ray = crossings.on(ray(solid, axis, cell));
+                        let reach = |at: f64| ((at - solid.centre(cell)[axis]) / solid.cell_mm) as f32;
+                        // The grid's margin is empty, so a filled cell has neighbours both ways.
+                        if empty(cell, axis, place - 1) {
+                            // The first crossing past the empty cell's test point is where the model begins.
+                            let first = on_ray.partition_point(|&at| at <= tested - solid.cell_mm);
+                            if let Some(&at) = on_ray.get(first).filter(|&&at| at <= tested) {
+                                share.low[axis] = reach(at);
+                            }
+                        }
+                        if empty(cell, axis, place + 1) {
+                            let last = on_ray.partition_point(|&at| at < tested + solid.cell_mm);
+                            if let Some(&at) = last.checked_sub(1).map(|n| &on_ray[n]).filter(|&&at| at >= tested) {
+                                share.high[axis] = reach(at);
+                            }
+                        }
+                    }
+                    if share != Share::WHOLE {
+                        sides.push((number, share));
+                    }
+                    number += 1;
+                }
+            }
+        }
+        Shares { sides }
+    }
+
+    /// The shares one cell at a time, for cells taken in index order from the one numbered
+    /// `first`.
+    pub fn in_order(&self, first: usize) -> InOrder<'_> {
+        InOrder { sides: &self.sides, next: self.sides.partition_point(|&(n, _)| (n as usize) < first) }
+    }
+}
+
+/// The shares of cells taken in index order.
+pub struct InOrder<'a> {
+    sides: &'a [(u32, Share)],
+    next: usize,
+}
+
+impl InOrder<'_> {
+    /// The share of the filled cell numbered `number`, numbers rising from call to call.
+    pub fn share(&mut self, number: usize) -> Share {
+        while self.sides.get(self.next).is_some_and(|&(n, _)| (n as usize) < number) {
+            self.next += 1;
+        }
+        match self.sides.get(self.next) {
+            Some(&(n, share)) if n as usize == number => share,
+            _ => Share::WHOLE,
+        }
+    }
+}
+
+/// The number of the ray along `axis` through `cell`, as [`Solid::rasterise`] numbers them.
+fn ray(solid: &Solid, axis: usize, [i, j, k]: Cell) -> usize {
+    match axis {
+        0 => k * solid.dims[1] + j,
+        1 => k * solid.dims[0] + i,
+        _ => j * solid.dims[0] + i,
+    }
+}
+
+/// Where the surface crosses each ray along one axis, by ray, in order along it.
+struct Crossings {
+    /// Ray `r`'s crossings are `at[ray_start[r]..ray_start[r + 1]]`.
+    ray_start: Vec<usize>,
+    at: Vec<f64>,
+}
+
+impl Crossings {
+    fn along(solid: &Solid, axis: usize, triangles: &[[DVec3; 3]]) -> Crossings {
+        let mut hits: Vec<(u32, f64)> = Vec::new();
+        for triangle in triangles {
+            solid.rasterise(axis, triangle, |ray, at, _| hits.push((ray as u32, at)));
+        }
+        hits.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        let rays = solid.cell_count() / solid.dims[axis];
+        let mut ray_start = vec![0; rays + 1];
+        hits.iter().for_each(|&(ray, _)| ray_start[ray as usize + 1] += 1);
+        (0..rays).for_each(|r| ray_start[r + 1] += ray_start[r]);
+        Crossings { ray_start, at: hits.into_iter().map(|(_, at)| at).collect() }
+    }
+
+    fn on(&self, ray: usize) -> &[f64] {
+        &self.at[self.ray_start[ray]..self.ray_start[ray + 1]]
+    }
+}

@@ -1,0 +1,181 @@
+//! How much of each filled cell the printer fills: walls and skins solid, infill inside.
+//!
+//! Walls are measured from where the surface is, not from where the cells end: the distances are
+//! to where the surface crosses the rays through the cells' test points, the ends of the cells'
+//! shares of the model (see [`coverage`](super::coverage)). Measured from the cells, a member's
+//! walls and infill would sit up to half a cell off its sides, and its centre of mass with them.
+
+use super::coverage::Shares;
+use super::solid::Solid;
+use crate::profile::PrintProfile;
+
+/// Distances are kept in cells to 1/256 of a cell, two bytes a cell of the grid; 0 is an empty
+/// cell (a filled one is at least one unit from the surface).
+const UNITS: f64 = 256.0;
+
+/// How much of each filled cell the printer fills, 0..1, in index order: walls (perimeters x line
+/// width, measured across each layer) and top and bottom skins (layers x layer height, measured up
+/// and down) are solid, the rest is infill. A cell partly in the wall counts by the part that is.
+///
+/// Across a layer, a cell's distance to the surface is to the nearest crossing of the rays along x
+/// through the cells of its layer within reach, or of its own ray along z; up and down, of its own
+/// ray along y.
+pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfile) -> Vec<f64> {
+    let c = solid.cell_mm;
+    let wall = f64::from(profile.perimeters) * profile.line_width_mm;
+    let skin = f64::from(profile.top_bottom_layers) * profile.layer_height_mm;
+    let runs = solid.runs();
+    let [dx, dy, dz] = solid.dims;
+    let reach = (wall / c).ceil() as usize + 1;
+    let vertical_reach = (skin / c).ceil() as usize + 1;
+    // Distances capped past the reach, where no wall or skin reaches.
+    let (far, vertical_far) = ((reach + 1).min(255), (vertical_reach + 1).min(255));
+    let capped = |cells: f64, cap: usize| ((cells * UNITS).round() as u16).clamp(1, (cap as f64 * UNITS) as u16);
+    let step = |units: u16, cap: usize| (units + UNITS as u16).min((cap as f64 * UNITS) as u16);
+    // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
+    let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
+
+    // Along x, each cell's distance to the surface along its row, from its run's ends. Along z,
+    // along its column: counted up from the cells with none before them (their shares' reach
+    // back), then down from those with none after them. The grid's margin is empty, so every
+    // filled cell has neighbours both ways. And the number of each plane's first cell.
+    let plane = dx * dy;
+    let mut along_x = vec![0u16; solid.cell_count()];
+    let mut along_z = vec![0u16; solid.cell_count()];
+    let mut z_ends: Vec<u16> = Vec::new();
+    let mut plane_first = vec![0; dz + 1];
+    let mut shares_in_order = shares.in_order(0);
+    let mut number = 0;
+    for (j, k, _, row) in runs.each_row() {
+        let row_start = solid.index([0, j, k]);
+        for &[s, e] in row {
+            let (s, e) = (s as usize, e as usize);
+            let (mut start, mut end) = (0.0, 0.0);
+            for i in s..e {
+                let (n, share) = (row_start + i, shares_in_order.share(number));
+                number += 1;
+                if i == s {
+                    start = share.below(0);
+                }
+                if i + 1 == e {
+                    end = share.above(0);
+                }
+                along_z[n] =
+                    if solid.is_filled([i, j, k - 1]) { step(along_z[n - plane], far) } else { capped(share.below(2), far) };
+                if !solid.is_filled([i, j, k + 1]) {
+                    z_ends.push(capped(share.above(2), far));
+                }
+            }
+            for i in s..e {
+                along_x[row_start + i] = capped(((i - s) as f64 + start).min((e - 1 - i) as f64 + end), far);
+            }
+        }
+        plane_first[k + 1] = number;
+    }
+    for r in (0..runs.rows()).rev() {
+        let (j, k) = (r % dy, r / dy);
+        let row_start = solid.index([0, j, k]);
+        for &[s, e] in runs.row(r).1.iter().rev() {
+            for i in (s as usize..e as usize).rev() {
+                let n = row_start + i;
+                let beyond =
+                    if solid.is_filled([i, j, k + 1]) { step(along_z[n + plane], far) } else { z_ends.pop().unwrap_or(0) };
+                along_z[n] = along_z[n].min(beyond);
+            }
+        }
+    }
+    let (along_x, along_z, far_units) = (&along_x, &along_z, (far as f64 * UNITS) as u16);
+
+    // A plane of z at a time, on the cores, each giving its cells in index order.
+    let planes: Vec<usize> = (0..dz).collect();
+    crate::parallel::map(&planes, |&k| {
+        let plane_rows = |j: usize| runs.row(k * dy + j).1;
+        // Along y, each cell's distance to the surface along its column, counted up from below,
+        // then down from above.
+        let vertical_far_units = (vertical_far as f64 * UNITS) as u16;
+        let mut along_y = vec![0u16; dx * dy];
+        let mut tops = vec![0u16; dx * dy];
+        let mut shares_in_order = shares.in_order(plane_first[k]);
+        let mut number = plane_first[k];
+        for j in 0..dy {
+            for &[s, e] in plane_rows(j) {
+                for i in s as usize..e as usize {
+                    let (n, share) = (j * dx + i, shares_in_order.share(number));
+                    number += 1;
+                    along_y[n] = if solid.is_filled([i, j - 1, k]) {
+                        step(along_y[n - dx], vertical_far)
+                    } else {
+                        capped(share.below(1), vertical_far)
+                    };
+                    if !solid.is_filled([i, j + 1, k]) {
+                        tops[n] = capped(share.above(1), vertical_far);
+                    }
+                }
+            }
+        }
+        for j in (0..dy).rev() {
+            for &[s, e] in plane_rows(j) {
+                for i in s as usize..e as usize {
+                    let n = j * dx + i;
+                    let beyond = if solid.is_filled([i, j + 1, k]) { step(along_y[n + dx], vertical_far) } else { tops[n] };
+                    along_y[n] = along_y[n].min(beyond);
+                }
+            }
+        }
+        let mut out = Vec::new();
+        // Across the layer, each cell's squared distance in cells to the surface.
+        let mut nearest_squared = vec![f64::INFINITY; dx];
+        let within_reach = k.saturating_sub(reach)..=(k + reach).min(dz - 1);
+        for j in 0..dy {
+            let row_start = |kk: usize| solid.index([0, j, kk]);
+            for &[s, e] in plane_rows(j) {
+                let (s, e) = (s as usize, e as usize);
+                // The nearest crossings of the rays along x of `rows`, for the cells `cells`.
+                let over_rows = |nearest_squared: &mut [f64], rows: std::ops::RangeInclusive<usize>, cells: std::ops::Range<usize>| {
+                    for kk in rows {
+                        let dk = kk.abs_diff(k) as f64;
+                        let along = &along_x[row_start(kk) + cells.start..row_start(kk) + cells.end];
+                        for (n, &a) in nearest_squared[cells.clone()].iter_mut().zip(along) {
+                            if a != 0 && a < far_units {
+                                let a = f64::from(a) / UNITS;
+                                *n = n.min(a * a + dk * dk);
+                            }
+                        }
+                    }
+                };
+                nearest_squared[s..e].fill(f64::INFINITY);
+                // Where every row within reach is filled wherever this run is, a cell at least
+                // `far` from its ends is at least as far from the surface in every direction,
+                // past the wall (most of a bulky model's cells): only the ends need the rows.
+                let covered = within_reach.clone().all(|kk| {
+                    let runs = runs.row(kk * dy + j).1;
+                    let at = runs.partition_point(|r| (r[1] as usize) <= s);
+                    runs.get(at).is_some_and(|r| r[0] as usize <= s && r[1] as usize >= e)
+                });
+                if covered && e - s > 2 * far {
+                    over_rows(&mut nearest_squared, k..=k, s..e);
+                    over_rows(&mut nearest_squared, within_reach.clone(), s..s + far);
+                    over_rows(&mut nearest_squared, within_reach.clone(), e - far..e);
+                } else {
+                    over_rows(&mut nearest_squared, within_reach.clone(), s..e);
+                }
+                for (n, &z) in nearest_squared[s..e].iter_mut().zip(&along_z[row_start(k) + s..row_start(k) + e]) {
+                    if z < far_units {
+                        let z = f64::from(z) / UNITS;
+                        *n = n.min(z * z);
+                    }
+                }
+                out.extend(nearest_squared[s..e].iter().zip(&along_y[j * dx + s..j * dx + e]).map(|(&n, &v)| {
+                    if n == f64::INFINITY && v >= vertical_far_units {
+                        return profile.infill; // no wall or skin reaches it
+                    }
+                    let vertical = if v < vertical_far_units { f64::from(v) / UNITS * c } else { f64::INFINITY };
+                    let shell = part(n.sqrt() * c, wall).max(part(vertical, skin));
+                    shell + (1.0 - shell) * profile.infill
+                }));
+            }
+        }
+        out
+    })
+    .concat()
+}
