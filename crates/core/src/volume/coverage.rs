@@ -7,7 +7,10 @@
 //! Rays along each axis through the points the grid tests find where the surface crosses between a
 //! cell on a side and the empty cell beyond it, and the side cell's share reaches that far: short
 //! of its face, or past it into the empty cell. A share is a box, so a cell on a corner has the
-//! product of its reaches.
+//! product of its reaches. A reach past the face or short of it counts by how squarely the surface
+//! faces the axis there (its unit normal's part along the axis, squared): a sloping surface is
+//! crossed by the rays of two or three axes, and would otherwise be counted by each (a 50 mm
+//! sphere, printed solid, weighed 0.19 % too much so, and weighs 0.03 % too much with the facing).
 //!
 //! ```
 //! use glam::DVec3;
@@ -37,21 +40,32 @@
 use super::solid::{Cell, Solid};
 use glam::DVec3;
 
-/// A filled cell's share of the model: the box it stands for, from `low` to `high` along each
-/// axis, in cells from its centre.
+/// A filled cell's share of the model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Share {
+    /// Where the surface crosses the cell's ray along each axis back from its centre and on from
+    /// it, in cells from the centre: half a cell where the cell is not on a side that way.
     low: [f32; 3],
     high: [f32; 3],
+    /// How squarely the surface faces the axis there: 1 where the cell is not on a side that way.
+    low_facing: [f32; 3],
+    high_facing: [f32; 3],
 }
 
 impl Share {
     /// A cell inside the solid stands for itself.
-    const WHOLE: Share = Share { low: [-0.5; 3], high: [0.5; 3] };
+    const WHOLE: Share = Share { low: [-0.5; 3], high: [0.5; 3], low_facing: [1.0; 3], high_facing: [1.0; 3] };
+
+    /// The box it stands for along `axis`, in cells from the cell's centre: its reaches past the
+    /// cell's faces (or short of them) by how squarely the surface faces the axis.
+    fn extent(&self, axis: usize) -> [f64; 2] {
+        let (low, high) = (f64::from(self.low[axis]), f64::from(self.high[axis]));
+        [-0.5 + f64::from(self.low_facing[axis]) * (low + 0.5), 0.5 + f64::from(self.high_facing[axis]) * (high - 0.5)]
+    }
 
     /// Its volume, as a fraction of a cell's.
     pub fn fraction(&self) -> f64 {
-        (0..3).map(|a| f64::from(self.high[a] - self.low[a])).product()
+        (0..3).map(|a| self.extent(a)).map(|[low, high]| high - low).product()
     }
 
     /// How far it reaches back along `axis` from the cell's centre, in cells.
@@ -66,7 +80,7 @@ impl Share {
 
     /// Its centre, in cells from the cell's centre.
     pub fn offset(&self) -> DVec3 {
-        DVec3::from_array(std::array::from_fn(|a| f64::from(self.low[a] + self.high[a]) / 2.0))
+        DVec3::from_array(std::array::from_fn(|a| self.extent(a)).map(|[low, high]| (low + high) / 2.0))
     }
 }
 
@@ -98,20 +112,20 @@ impl Shares {
                         let place = cell[axis];
                         // The cell's test point along the axis, and the surface's crossings of its ray.
                         let tested = solid.centre(cell)[axis] + test_offset[axis];
-                        let on_ray = crossings.on(ray(solid, axis, cell));
+                        let (on_ray, facing) = crossings.on(ray(solid, axis, cell));
                         let reach = |at: f64| ((at - solid.centre(cell)[axis]) / solid.cell_mm) as f32;
                         // The grid's margin is empty, so a filled cell has neighbours both ways.
                         if empty(cell, axis, place - 1) {
                             // The first crossing past the empty cell's test point is where the model begins.
                             let first = on_ray.partition_point(|&at| at <= tested - solid.cell_mm);
                             if let Some(&at) = on_ray.get(first).filter(|&&at| at <= tested) {
-                                share.low[axis] = reach(at);
+                                (share.low[axis], share.low_facing[axis]) = (reach(at), facing[first]);
                             }
                         }
                         if empty(cell, axis, place + 1) {
-                            let last = on_ray.partition_point(|&at| at < tested + solid.cell_mm);
-                            if let Some(&at) = last.checked_sub(1).map(|n| &on_ray[n]).filter(|&&at| at >= tested) {
-                                share.high[axis] = reach(at);
+                            let last = on_ray.partition_point(|&at| at < tested + solid.cell_mm).checked_sub(1);
+                            if let Some(last) = last.filter(|&n| on_ray[n] >= tested) {
+                                (share.high[axis], share.high_facing[axis]) = (reach(on_ray[last]), facing[last]);
                             }
                         }
                     }
@@ -160,28 +174,38 @@ fn ray(solid: &Solid, axis: usize, [i, j, k]: Cell) -> usize {
     }
 }
 
-/// Where the surface crosses each ray along one axis, by ray, in order along it.
+/// Where the surface crosses each ray along one axis, by ray, in order along it, and how squarely
+/// it faces the axis there.
 struct Crossings {
     /// Ray `r`'s crossings are `at[ray_start[r]..ray_start[r + 1]]`.
     ray_start: Vec<usize>,
     at: Vec<f64>,
+    facing: Vec<f32>,
 }
 
 impl Crossings {
     fn along(solid: &Solid, axis: usize, triangles: &[[DVec3; 3]]) -> Crossings {
-        let mut hits: Vec<(u32, f64)> = Vec::new();
+        let mut hits: Vec<(u32, f64, f32)> = Vec::new();
         for triangle in triangles {
-            solid.rasterise(axis, triangle, |ray, at, _| hits.push((ray as u32, at)));
+            let normal = (triangle[1] - triangle[0]).cross(triangle[2] - triangle[0]).normalize_or_zero();
+            let facing = (normal[axis] * normal[axis]) as f32;
+            solid.rasterise(axis, triangle, |ray, at, _| hits.push((ray as u32, at, facing)));
         }
         hits.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
         let rays = solid.cell_count() / solid.dims[axis];
         let mut ray_start = vec![0; rays + 1];
-        hits.iter().for_each(|&(ray, _)| ray_start[ray as usize + 1] += 1);
+        hits.iter().for_each(|&(ray, _, _)| ray_start[ray as usize + 1] += 1);
         (0..rays).for_each(|r| ray_start[r + 1] += ray_start[r]);
-        Crossings { ray_start, at: hits.into_iter().map(|(_, at)| at).collect() }
+        Crossings {
+            ray_start,
+            at: hits.iter().map(|&(_, at, _)| at).collect(),
+            facing: hits.iter().map(|&(_, _, facing)| facing).collect(),
+        }
     }
 
-    fn on(&self, ray: usize) -> &[f64] {
-        &self.at[self.ray_start[ray]..self.ray_start[ray + 1]]
+    /// The crossings of ray `ray`, and how squarely the surface faces the axis at each.
+    fn on(&self, ray: usize) -> (&[f64], &[f32]) {
+        let range = self.ray_start[ray]..self.ray_start[ray + 1];
+        (&self.at[range.clone()], &self.facing[range])
     }
 }
