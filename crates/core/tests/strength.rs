@@ -314,15 +314,21 @@ fn a_table_on_one_leg_loads_the_leg_straight_down_at_any_print_size() {
             let profile = PrintProfile { target_size_mm, infill, ..PrintProfile::default() };
             let loads = loads(&model, &profile);
             let leg_top = 60.0 * model.print_scale(target_size_mm);
-            let leg: Vec<&SectionLoad> =
-                loads.iter().filter(|l| l.cut.axis == 1 && l.cut.offset > 1.0 && l.cut.offset < leg_top - 1.0).collect();
+            let leg: Vec<&SectionLoad> = loads
+                .iter()
+                .filter(|l| l.cut.axis == 1 && l.cut.offset > 1.0 && l.cut.offset < leg_top - 1.0)
+                .collect();
             assert!(!leg.is_empty());
             for l in leg {
                 let sideways = (l.hanging_com_mm - l.centroid_mm) * glam::DVec3::new(1.0, 0.0, 1.0);
                 let at = format!("{target_size_mm} mm, infill {infill}, cut at {:.2} mm", l.cut.offset);
                 assert!(sideways.length() < off_axis_mm, "{at}: the top hangs {sideways} off the leg");
                 let axial = l.load_n / l.area_mm2;
-                assert!(close(l.stress_mpa, axial, bending), "{at}: {} MPa against {axial} straight down", l.stress_mpa);
+                assert!(
+                    close(l.stress_mpa, axial, bending),
+                    "{at}: {} MPa against {axial} straight down",
+                    l.stress_mpa
+                );
             }
         }
     }

@@ -109,20 +109,28 @@ impl Shares {
                     let cell = [i, j, k];
                     let mut share = Share::WHOLE;
                     for (axis, crossings) in crossings.iter().enumerate() {
-                        let place = cell[axis];
+                        // The grid's margin is empty, so a filled cell has neighbours both ways;
+                        // along x, the run's ends are the cells with an empty one beside them.
+                        let (before, after) = match axis {
+                            0 => (i == s as usize, i + 1 == e as usize),
+                            _ => (empty(cell, axis, cell[axis] - 1), empty(cell, axis, cell[axis] + 1)),
+                        };
+                        if !before && !after {
+                            continue;
+                        }
                         // The cell's test point along the axis, and the surface's crossings of its ray.
-                        let tested = solid.centre(cell)[axis] + test_offset[axis];
+                        let centre = solid.centre(cell)[axis];
+                        let tested = centre + test_offset[axis];
                         let (on_ray, facing) = crossings.on(ray(solid, axis, cell));
-                        let reach = |at: f64| ((at - solid.centre(cell)[axis]) / solid.cell_mm) as f32;
-                        // The grid's margin is empty, so a filled cell has neighbours both ways.
-                        if empty(cell, axis, place - 1) {
+                        let reach = |at: f64| ((at - centre) / solid.cell_mm) as f32;
+                        if before {
                             // The first crossing past the empty cell's test point is where the model begins.
                             let first = on_ray.partition_point(|&at| at <= tested - solid.cell_mm);
-                            if let Some(&at) = on_ray.get(first).filter(|&&at| at <= tested) {
-                                (share.low[axis], share.low_facing[axis]) = (reach(at), facing[first]);
+                            if on_ray.get(first).is_some_and(|&at| at <= tested) {
+                                (share.low[axis], share.low_facing[axis]) = (reach(on_ray[first]), facing[first]);
                             }
                         }
-                        if empty(cell, axis, place + 1) {
+                        if after {
                             let last = on_ray.partition_point(|&at| at < tested + solid.cell_mm).checked_sub(1);
                             if let Some(last) = last.filter(|&n| on_ray[n] >= tested) {
                                 (share.high[axis], share.high_facing[axis]) = (reach(on_ray[last]), facing[last]);
@@ -153,15 +161,18 @@ pub struct InOrder<'a> {
 }
 
 impl InOrder<'_> {
-    /// The share of the filled cell numbered `number`, numbers rising from call to call.
-    pub fn share(&mut self, number: usize) -> Share {
+    /// The share of the filled cell numbered `number`, numbers rising from call to call: none
+    /// where the cell stands for itself.
+    pub fn side(&mut self, number: usize) -> Option<Share> {
         while self.sides.get(self.next).is_some_and(|&(n, _)| (n as usize) < number) {
             self.next += 1;
         }
-        match self.sides.get(self.next) {
-            Some(&(n, share)) if n as usize == number => share,
-            _ => Share::WHOLE,
-        }
+        self.sides.get(self.next).filter(|&&(n, _)| n as usize == number).map(|&(_, share)| share)
+    }
+
+    /// The share of the filled cell numbered `number`, numbers rising from call to call.
+    pub fn share(&mut self, number: usize) -> Share {
+        self.side(number).unwrap_or(Share::WHOLE)
     }
 }
 

@@ -30,7 +30,7 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
     let vertical_reach = (skin / c).ceil() as usize + 1;
     // Distances capped past the reach, where no wall or skin reaches.
     let (far, vertical_far) = ((reach + 1).min(255), (vertical_reach + 1).min(255));
-    let capped = |cells: f64, cap: usize| ((cells * UNITS).round() as u16).clamp(1, (cap as f64 * UNITS) as u16);
+    let capped = |cells: f64, cap: usize| ((cells * UNITS + 0.5) as u16).clamp(1, (cap as f64 * UNITS) as u16);
     let step = |units: u16, cap: usize| (units + UNITS as u16).min((cap as f64 * UNITS) as u16);
     // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
     let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
@@ -60,8 +60,11 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
                 if i + 1 == e {
                     end = share.above(0);
                 }
-                along_z[n] =
-                    if solid.is_filled([i, j, k - 1]) { step(along_z[n - plane], far) } else { capped(share.below(2), far) };
+                along_z[n] = if solid.is_filled([i, j, k - 1]) {
+                    step(along_z[n - plane], far)
+                } else {
+                    capped(share.below(2), far)
+                };
                 if !solid.is_filled([i, j, k + 1]) {
                     z_ends.push(capped(share.above(2), far));
                 }
@@ -78,8 +81,11 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
         for &[s, e] in runs.row(r).1.iter().rev() {
             for i in (s as usize..e as usize).rev() {
                 let n = row_start + i;
-                let beyond =
-                    if solid.is_filled([i, j, k + 1]) { step(along_z[n + plane], far) } else { z_ends.pop().unwrap_or(0) };
+                let beyond = if solid.is_filled([i, j, k + 1]) {
+                    step(along_z[n + plane], far)
+                } else {
+                    z_ends.pop().unwrap_or(0)
+                };
                 along_z[n] = along_z[n].min(beyond);
             }
         }
@@ -117,7 +123,8 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
             for &[s, e] in plane_rows(j) {
                 for i in s as usize..e as usize {
                     let n = j * dx + i;
-                    let beyond = if solid.is_filled([i, j + 1, k]) { step(along_y[n + dx], vertical_far) } else { tops[n] };
+                    let beyond =
+                        if solid.is_filled([i, j + 1, k]) { step(along_y[n + dx], vertical_far) } else { tops[n] };
                     along_y[n] = along_y[n].min(beyond);
                 }
             }
@@ -131,7 +138,9 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
             for &[s, e] in plane_rows(j) {
                 let (s, e) = (s as usize, e as usize);
                 // The nearest crossings of the rays along x of `rows`, for the cells `cells`.
-                let over_rows = |nearest_squared: &mut [f64], rows: std::ops::RangeInclusive<usize>, cells: std::ops::Range<usize>| {
+                let over_rows = |nearest_squared: &mut [f64],
+                                 rows: std::ops::RangeInclusive<usize>,
+                                 cells: std::ops::Range<usize>| {
                     for kk in rows {
                         let dk = kk.abs_diff(k) as f64;
                         let along = &along_x[row_start(kk) + cells.start..row_start(kk) + cells.end];

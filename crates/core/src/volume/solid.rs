@@ -75,6 +75,7 @@ impl Solid {
         solid
     }
 
+    #[inline]
     pub fn index(&self, [i, j, k]: Cell) -> usize {
         (k * self.dims[1] + j) * self.dims[0] + i
     }
@@ -89,6 +90,7 @@ impl Solid {
         [i, j, index / (self.dims[0] * self.dims[1])]
     }
 
+    #[inline]
     pub fn is_filled(&self, cell: Cell) -> bool {
         let n = self.index(cell);
         self.filled[n / 64] >> (n % 64) & 1 == 1
@@ -100,6 +102,7 @@ impl Solid {
     }
 
     /// The centre of a cell in millimetres, internal frame.
+    #[inline]
     pub fn centre(&self, [i, j, k]: Cell) -> DVec3 {
         self.origin + (DVec3::new(i as f64, j as f64, k as f64) + 0.5) * self.cell_mm
     }
@@ -148,8 +151,13 @@ impl Solid {
         for (j, k, _, row) in self.runs().each_row() {
             for &[s, e] in row {
                 for i in s as usize..e as usize {
-                    let share = shares.share(number);
-                    visit(number, [i, j, k], share.fraction(), self.centre([i, j, k]) + share.offset() * self.cell_mm);
+                    let centre = self.centre([i, j, k]);
+                    match shares.side(number) {
+                        Some(share) => {
+                            visit(number, [i, j, k], share.fraction(), centre + share.offset() * self.cell_mm)
+                        }
+                        None => visit(number, [i, j, k], 1.0, centre),
+                    }
                     number += 1;
                 }
             }
