@@ -63,6 +63,31 @@ impl Share {
         [-0.5 + f64::from(self.low_facing[axis]) * (low + 0.5), 0.5 + f64::from(self.high_facing[axis]) * (high - 0.5)]
     }
 
+    /// Reaches from the cell, which has an empty neighbour along `axis` (the one after it, or
+    /// before), to where the surface crosses its ray between them, if it does.
+    fn reach_to_surface(&mut self, solid: &Solid, crossings: &Crossings, cell: Cell, axis: usize, after: bool) {
+        let centre = solid.centre(cell)[axis];
+        let tested = centre + solid.test_offset()[axis];
+        let on_ray = crossings.on(ray(solid, axis, cell));
+        let at = if after {
+            // The last crossing short of the empty cell's test point is where the model ends.
+            let last = on_ray.partition_point(|c| c.0 < tested + solid.cell_mm).checked_sub(1);
+            last.map(|n| on_ray[n]).filter(|c| c.0 >= tested)
+        } else {
+            // The first crossing past the empty cell's test point is where the model begins.
+            let first = on_ray.partition_point(|c| c.0 <= tested - solid.cell_mm);
+            on_ray.get(first).copied().filter(|c| c.0 <= tested)
+        };
+        if let Some((at, facing)) = at {
+            let reach = ((at - centre) / solid.cell_mm) as f32;
+            if after {
+                (self.high[axis], self.high_facing[axis]) = (reach, facing);
+            } else {
+                (self.low[axis], self.low_facing[axis]) = (reach, facing);
+            }
+        }
+    }
+
     /// Its volume, as a fraction of a cell's.
     pub fn fraction(&self) -> f64 {
         (0..3).map(|a| self.extent(a)).map(|[low, high]| high - low).product()
@@ -95,54 +120,45 @@ impl Shares {
     /// The shares of the filled cells of `solid`, whose surface is `triangles` (at print scale).
     pub fn of(solid: &Solid, triangles: &[[DVec3; 3]]) -> Shares {
         let crossings = crate::parallel::map(&[0, 1, 2], |&axis| Crossings::along(solid, axis, triangles));
-        let test_offset = solid.test_offset();
-        let empty = |cell: Cell, axis: usize, place: usize| {
-            let mut neighbour = cell;
-            neighbour[axis] = place;
-            !solid.is_filled(neighbour)
-        };
+        let runs = solid.runs();
         let mut sides = Vec::new();
-        let mut number = 0u32;
-        for (j, k, _, row) in solid.runs().each_row() {
+        // The row's cells with an empty neighbour: (place along x, axis, whether it is the one after).
+        let mut exposed: Vec<(u32, usize, bool)> = Vec::new();
+        let mut row_first = 0;
+        for (j, k, _, row) in runs.each_row() {
+            if row.is_empty() {
+                continue;
+            }
+            exposed.clear();
             for &[s, e] in row {
-                for i in s as usize..e as usize {
-                    let cell = [i, j, k];
-                    let mut share = Share::WHOLE;
-                    for (axis, crossings) in crossings.iter().enumerate() {
-                        // The grid's margin is empty, so a filled cell has neighbours both ways;
-                        // along x, the run's ends are the cells with an empty one beside them.
-                        let (before, after) = match axis {
-                            0 => (i == s as usize, i + 1 == e as usize),
-                            _ => (empty(cell, axis, cell[axis] - 1), empty(cell, axis, cell[axis] + 1)),
-                        };
-                        if !before && !after {
-                            continue;
-                        }
-                        // The cell's test point along the axis, and the surface's crossings of its ray.
-                        let centre = solid.centre(cell)[axis];
-                        let tested = centre + test_offset[axis];
-                        let (on_ray, facing) = crossings.on(ray(solid, axis, cell));
-                        let reach = |at: f64| ((at - centre) / solid.cell_mm) as f32;
-                        if before {
-                            // The first crossing past the empty cell's test point is where the model begins.
-                            let first = on_ray.partition_point(|&at| at <= tested - solid.cell_mm);
-                            if on_ray.get(first).is_some_and(|&at| at <= tested) {
-                                (share.low[axis], share.low_facing[axis]) = (reach(on_ray[first]), facing[first]);
-                            }
-                        }
-                        if after {
-                            let last = on_ray.partition_point(|&at| at < tested + solid.cell_mm).checked_sub(1);
-                            if let Some(last) = last.filter(|&n| on_ray[n] >= tested) {
-                                (share.high[axis], share.high_facing[axis]) = (reach(on_ray[last]), facing[last]);
-                            }
-                        }
-                    }
-                    if share != Share::WHOLE {
-                        sides.push((number, share));
-                    }
-                    number += 1;
+                exposed.extend([(s, 0, false), (e - 1, 0, true)]);
+            }
+            // The grid's margin is empty, so a filled row has neighbouring rows every way.
+            for (axis, after, nj, nk) in
+                [(1, false, j - 1, k), (1, true, j + 1, k), (2, false, j, k - 1), (2, true, j, k + 1)]
+            {
+                let neighbour = runs.row_index(nj as isize, nk as isize).map_or(&[][..], |n| runs.row(n).1);
+                uncovered(row, neighbour, |i| exposed.push((i, axis, after)));
+            }
+            exposed.sort_unstable();
+            // Each exposed cell's number: its run's first number and its place in the run.
+            let (mut run, mut run_first) = (0, row_first);
+            for group in exposed.chunk_by(|a, b| a.0 == b.0) {
+                let i = group[0].0;
+                while row[run][1] <= i {
+                    run_first += (row[run][1] - row[run][0]) as usize;
+                    run += 1;
+                }
+                let cell = [i as usize, j, k];
+                let mut share = Share::WHOLE;
+                for &(_, axis, after) in group {
+                    share.reach_to_surface(solid, &crossings[axis], cell, axis, after);
+                }
+                if share != Share::WHOLE {
+                    sides.push(((run_first + (i - row[run][0]) as usize) as u32, share));
                 }
             }
+            row_first += row.iter().map(|[s, e]| (e - s) as usize).sum::<usize>();
         }
         Shares { sides }
     }
@@ -190,33 +206,61 @@ fn ray(solid: &Solid, axis: usize, [i, j, k]: Cell) -> usize {
 struct Crossings {
     /// Ray `r`'s crossings are `at[ray_start[r]..ray_start[r + 1]]`.
     ray_start: Vec<usize>,
-    at: Vec<f64>,
-    facing: Vec<f32>,
+    at: Vec<(f64, f32)>,
 }
 
 impl Crossings {
     fn along(solid: &Solid, axis: usize, triangles: &[[DVec3; 3]]) -> Crossings {
-        let mut hits: Vec<(u32, f64, f32)> = Vec::new();
+        // Counted by ray, then placed by ray (the triangles rasterised twice take less time and
+        // memory than sorting all the crossings), then each ray's few sorted along it.
+        let rays = solid.cell_count() / solid.dims[axis];
+        let mut ray_start = vec![0; rays + 1];
+        for triangle in triangles {
+            solid.rasterise(axis, triangle, |ray, _, _| ray_start[ray + 1] += 1);
+        }
+        (0..rays).for_each(|r| ray_start[r + 1] += ray_start[r]);
+        let mut next = ray_start.clone();
+        let mut at = vec![(0.0, 0.0); ray_start[rays]];
         for triangle in triangles {
             let normal = (triangle[1] - triangle[0]).cross(triangle[2] - triangle[0]).normalize_or_zero();
             let facing = (normal[axis] * normal[axis]) as f32;
-            solid.rasterise(axis, triangle, |ray, at, _| hits.push((ray as u32, at, facing)));
+            solid.rasterise(axis, triangle, |ray, crossing, _| {
+                at[next[ray]] = (crossing, facing);
+                next[ray] += 1;
+            });
         }
-        hits.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
-        let rays = solid.cell_count() / solid.dims[axis];
-        let mut ray_start = vec![0; rays + 1];
-        hits.iter().for_each(|&(ray, _, _)| ray_start[ray as usize + 1] += 1);
-        (0..rays).for_each(|r| ray_start[r + 1] += ray_start[r]);
-        Crossings {
-            ray_start,
-            at: hits.iter().map(|&(_, at, _)| at).collect(),
-            facing: hits.iter().map(|&(_, _, facing)| facing).collect(),
+        for r in 0..rays {
+            at[ray_start[r]..ray_start[r + 1]].sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
         }
+        Crossings { ray_start, at }
     }
 
     /// The crossings of ray `ray`, and how squarely the surface faces the axis at each.
-    fn on(&self, ray: usize) -> (&[f64], &[f32]) {
-        let range = self.ray_start[ray]..self.ray_start[ray + 1];
-        (&self.at[range.clone()], &self.facing[range])
+    fn on(&self, ray: usize) -> &[(f64, f32)] {
+        &self.at[self.ray_start[ray]..self.ray_start[ray + 1]]
+    }
+}
+
+/// Calls `visit(i)` for each cell of `row`'s runs that `other`'s runs (a neighbouring row's) do
+/// not hold.
+fn uncovered(row: &[[u32; 2]], other: &[[u32; 2]], mut visit: impl FnMut(u32)) {
+    let mut o = 0;
+    for &[s, e] in row {
+        let mut i = s;
+        while i < e {
+            while o < other.len() && other[o][1] <= i {
+                o += 1;
+            }
+            let stop = match other.get(o) {
+                Some(&[os, oe]) if os <= i => {
+                    i = oe.min(e);
+                    continue;
+                }
+                Some(&[os, _]) => os.min(e),
+                None => e,
+            };
+            (i..stop).for_each(&mut visit);
+            i = stop;
+        }
     }
 }
