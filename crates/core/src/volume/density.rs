@@ -31,7 +31,7 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
     // Distances capped past the reach, where no wall or skin reaches.
     let (far, vertical_far) = ((reach + 1).min(255), (vertical_reach + 1).min(255));
     let capped = |cells: f64, cap: usize| ((cells * UNITS + 0.5) as u16).clamp(1, (cap as f64 * UNITS) as u16);
-    let step = |units: u16, cap: usize| (units + UNITS as u16).min((cap as f64 * UNITS) as u16);
+    let step = |units: u16, cap: usize| units.saturating_add(UNITS as u16).min((cap as f64 * UNITS) as u16);
     // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
     let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
 
