@@ -84,9 +84,12 @@ fn check_lang_nl_says_the_summaries_in_dutch_with_the_singular_for_one_and_decim
     let balance = text.lines().find(|l| l.starts_with("  evenwicht: Het valt om bij een tikje: ")).expect(&text);
     let degrees = balance.split(" graden kantelen is al genoeg.").next().unwrap().rsplit(' ').next().unwrap();
     assert!(degrees.contains(',') && degrees.replace(',', ".").parse::<f64>().is_ok(), "{balance}");
-    // Over one of its long sides on the build plate (y 0,0); the frame is symmetric, so which
-    // one is a tie.
-    assert!(balance.contains(" Het kantelt over de rand van (") && balance.contains("; 0,0; "), "{balance}");
+    // Over one of its long sides on the build plate: the frame is symmetric, so which one is a tie.
+    let long_sides = ["(0,0; 0,0; 0,0) mm tot (51,4; 0,0; 0,0) mm.", "(51,4; 0,0; 5,1) mm tot (0,0; 0,0; 5,1) mm."];
+    assert!(
+        long_sides.iter().any(|side| balance.contains(&format!(" Het kantelt over de rand van {side}"))),
+        "{balance}"
+    );
     assert!(balance.ends_with(" Nodig is een kanteling van minstens 5,0 graden."), "{balance}");
     // The same check in English, and the JSON document the same in either language.
     let english = String::from_utf8_lossy(
