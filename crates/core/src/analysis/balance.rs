@@ -11,7 +11,7 @@
 use crate::mesh::model::Model;
 use crate::numbers::{round_point, round_to};
 use crate::profile::PrintProfile;
-use crate::volume::solid::Solid;
+use crate::volume::solid::{Solid, Stretch};
 use glam::{DMat3, DVec2, DVec3};
 use serde::Serialize;
 
@@ -275,19 +275,40 @@ fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
 
 /// The mass (kg) of the solid's cells as printed, their centre of mass (mm; `reference` when they
 /// weigh nothing) and the inertia tensor about it (kg m^2), internal frame: each cell's share of
-/// the model a point mass, plus a small cube's inertia. One pass over the cells, summing about
-/// `reference` (a point near the centre, so the sums lose no precision).
+/// the model a point mass, plus a small cube's inertia. One pass over the cells, a stretch along x
+/// at a time, summing about `reference` (a point near the centre, so the sums lose no precision).
 fn mass_properties(solid: &Solid, kg_per_mm3: f64, reference: DVec3) -> (f64, DVec3, DMat3) {
     let kg_per_cell = solid.cell_mm.powi(3) * kg_per_mm3;
     let density = solid.print_density();
     let (mut mass, mut first, mut second) = (0.0, DVec3::ZERO, DMat3::ZERO);
-    solid.each_share(|number, _, fraction, centre| {
-        let m = density[number] * fraction * kg_per_cell;
-        // Metres from the reference.
-        let r = (centre - reference) / 1000.0;
+    // Adds mass m at r (metres from the reference); for a stretch of cells along x, m at r's y
+    // and z, with mx and mxx the sums of m x and m x^2 over its cells.
+    let mut add = |m: f64, mx: f64, mxx: f64, r: DVec3| {
+        let (y, z) = (r.y, r.z);
         mass += m;
-        first += m * r;
-        second += m * DMat3::from_cols(r * r.x, r * r.y, r * r.z);
+        first += DVec3::new(mx, m * y, m * z);
+        second += DMat3::from_cols(
+            DVec3::new(mxx, mx * y, mx * z),
+            DVec3::new(mx * y, m * y * y, m * y * z),
+            DVec3::new(mx * z, m * y * z, m * z * z),
+        );
+    };
+    let metres_from_reference = |centre: DVec3| (centre - reference) / 1000.0;
+    solid.each_stretch(|stretch| match stretch {
+        Stretch::Whole { first_cell: [s, j, k], first_number, length } => {
+            let (mut m, mut mx, mut mxx) = (0.0, 0.0, 0.0);
+            for (i, &d) in (s..).zip(&density[first_number..first_number + length]) {
+                let (cell_mass, x) = (d * kg_per_cell, metres_from_reference(solid.centre([i, j, k])).x);
+                m += cell_mass;
+                mx += cell_mass * x;
+                mxx += cell_mass * x * x;
+            }
+            add(m, mx, mxx, metres_from_reference(solid.centre([s, j, k])));
+        }
+        Stretch::Side { number, fraction, centre, .. } => {
+            let (m, r) = (density[number] * fraction * kg_per_cell, metres_from_reference(centre));
+            add(m, m * r.x, m * r.x * r.x, r);
+        }
     });
     if mass <= 0.0 {
         return (0.0, reference, DMat3::ZERO);

@@ -28,7 +28,7 @@ use crate::profile::PrintProfile;
 use crate::spatial::union_find::UnionFind;
 use crate::timing;
 use crate::volume::sections::{Cut, Region, Section, Side, Slicer, in_plane_axes};
-use crate::volume::solid::Solid;
+use crate::volume::solid::{Solid, Stretch};
 use crate::volume::thickness;
 use foldhash::HashMap;
 use glam::{DVec2, DVec3};
@@ -852,8 +852,35 @@ impl<'a> MassGrid<'a> {
     fn each_cell(&self, mut visit: impl FnMut([usize; 3], Piece)) {
         self.solid.each_share(|number, cell, fraction, centre| {
             let mass_g = self.density[number] * fraction * self.grams_per_cell;
-            visit(cell, Piece { mass_g, moment: centre * mass_g, on_floor: self.solid.centre(cell).y < self.floor_y });
+            visit(cell, Piece { mass_g, moment: centre * mass_g, on_floor: self.on_floor(cell) });
         });
+    }
+
+    /// The filled cells in index order as stretches along x, each with its first cell, its length
+    /// and what its cells weigh together.
+    fn each_stretch(&self, mut visit: impl FnMut([usize; 3], usize, Piece)) {
+        self.solid.each_stretch(|stretch| match stretch {
+            Stretch::Whole { first_cell: [s, j, k], first_number, length } => {
+                let (mut mass_g, mut moment_x) = (0.0, 0.0);
+                for (i, &d) in (s..).zip(&self.density[first_number..first_number + length]) {
+                    let cell_g = d * self.grams_per_cell;
+                    mass_g += cell_g;
+                    moment_x += cell_g * self.solid.centre([i, j, k]).x;
+                }
+                let centre = self.solid.centre([s, j, k]);
+                let moment = DVec3::new(moment_x, centre.y * mass_g, centre.z * mass_g);
+                visit([s, j, k], length, Piece { mass_g, moment, on_floor: self.on_floor([s, j, k]) });
+            }
+            Stretch::Side { number, cell, fraction, centre } => {
+                let mass_g = self.density[number] * fraction * self.grams_per_cell;
+                visit(cell, 1, Piece { mass_g, moment: centre * mass_g, on_floor: self.on_floor(cell) });
+            }
+        });
+    }
+
+    /// Whether a cell stands on the build plate.
+    fn on_floor(&self, cell: [usize; 3]) -> bool {
+        self.solid.centre(cell).y < self.floor_y
     }
 }
 
@@ -914,21 +941,28 @@ impl Runs {
     }
 
     /// The runs of the layers across `axis`, along `run_axis`, rows along `row_axis`, each weighed
-    /// cell by cell. The cells come in index order (z, then y, then x), so with rows along the
+    /// by its cells' shares. The cells come in index order (z, then y, then x), so with rows along the
     /// slower axis each layer's runs come by row, then start.
     fn across(grid: &MassGrid, [axis, run_axis, row_axis]: [usize; 3]) -> Runs {
         let mut layers: Vec<Vec<Run>> = vec![Vec::new(); grid.solid.dims[axis]];
-        grid.each_cell(|cell, piece| {
-            let (row, along) = (cell[row_axis] as u32, cell[run_axis] as u32);
+        // Adds `length` cells from `cell` on along the run axis, weighing `piece` together.
+        let mut add = |cell: [usize; 3], length: usize, piece: Piece| {
+            let (row, along, length) = (cell[row_axis] as u32, cell[run_axis] as u32, length as u32);
             let layer = &mut layers[cell[axis]];
             match layer.last_mut() {
                 Some(run) if run.row == row && run.end == along => {
-                    run.end += 1;
+                    run.end += length;
                     run.piece.add(piece);
                 }
-                _ => layer.push(Run { row, start: along, end: along + 1, piece }),
+                _ => layer.push(Run { row, start: along, end: along + length, piece }),
             }
-        });
+        };
+        // Runs along x take the solid's stretches whole; others cross them, a cell at a time.
+        if run_axis == 0 {
+            grid.each_stretch(add);
+        } else {
+            grid.each_cell(|cell, piece| add(cell, 1, piece));
+        }
         let mut layer_start = vec![0];
         layer_start.extend(layers.iter().scan(0, |end, layer| {
             *end += layer.len();

@@ -186,6 +186,13 @@ impl InOrder<'_> {
         self.sides.get(self.next).filter(|&&(n, _)| n as usize == number).map(|&(_, share)| share)
     }
 
+    /// The next cell on a side not whole, if its number is below `end`: its number and share.
+    pub fn next_below(&mut self, end: usize) -> Option<(usize, Share)> {
+        let &(number, share) = self.sides.get(self.next).filter(|&&(n, _)| (n as usize) < end)?;
+        self.next += 1;
+        Some((number as usize, share))
+    }
+
     /// The share of the filled cell numbered `number`, numbers rising from call to call.
     pub fn share(&mut self, number: usize) -> Share {
         self.side(number).unwrap_or(Share::WHOLE)

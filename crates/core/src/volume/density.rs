@@ -31,6 +31,7 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
     // Distances capped past the reach, where no wall or skin reaches.
     let (far, vertical_far) = ((reach + 1).min(255), (vertical_reach + 1).min(255));
     let capped = |cells: f64, cap: usize| ((cells * UNITS + 0.5) as u16).clamp(1, (cap as f64 * UNITS) as u16);
+    let far_units = (far as f64 * UNITS) as u16;
     let step = |units: u16, cap: usize| units.saturating_add(UNITS as u16).min((cap as f64 * UNITS) as u16);
     // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
     let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
@@ -50,27 +51,31 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
         let row_start = solid.index([0, j, k]);
         for &[s, e] in row {
             let (s, e) = (s as usize, e as usize);
-            let (mut start, mut end) = (0.0, 0.0);
+            let (mut start, mut end) = (0, 0);
             for i in s..e {
-                let (n, share) = (row_start + i, shares_in_order.share(number));
-                number += 1;
+                let n = row_start + i;
+                // Only a cell on a side needs its share: the cells of its run and of its column
+                // beyond it are a whole number of cells further.
+                let mut looked_up = None;
+                let mut share = || *looked_up.get_or_insert_with(|| shares_in_order.share(number));
                 if i == s {
-                    start = share.below(0);
+                    start = capped(share().below(0), far);
                 }
                 if i + 1 == e {
-                    end = share.above(0);
+                    end = capped(share().above(0), far);
                 }
-                along_z[n] = if solid.is_filled([i, j, k - 1]) {
-                    step(along_z[n - plane], far)
-                } else {
-                    capped(share.below(2), far)
-                };
+                // An empty cell's distance is 0, and a filled one's at least 1.
+                let before = along_z[n - plane];
+                along_z[n] = if before != 0 { step(before, far) } else { capped(share().below(2), far) };
                 if !solid.is_filled([i, j, k + 1]) {
-                    z_ends.push(capped(share.above(2), far));
+                    z_ends.push(capped(share().above(2), far));
                 }
+                number += 1;
             }
+            let from = |end: u16, cells: usize| usize::from(end) + cells * UNITS as usize;
             for i in s..e {
-                along_x[row_start + i] = capped(((i - s) as f64 + start).min((e - 1 - i) as f64 + end), far);
+                along_x[row_start + i] =
+                    from(start, i - s).min(from(end, e - 1 - i)).min(usize::from(far_units)) as u16;
             }
         }
         plane_first[k + 1] = number;
@@ -81,16 +86,13 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
         for &[s, e] in runs.row(r).1.iter().rev() {
             for i in (s as usize..e as usize).rev() {
                 let n = row_start + i;
-                let beyond = if solid.is_filled([i, j, k + 1]) {
-                    step(along_z[n + plane], far)
-                } else {
-                    z_ends.pop().unwrap_or(0)
-                };
+                let after = along_z[n + plane];
+                let beyond = if after != 0 { step(after, far) } else { z_ends.pop().unwrap_or(0) };
                 along_z[n] = along_z[n].min(beyond);
             }
         }
     }
-    let (along_x, along_z, far_units) = (&along_x, &along_z, (far as f64 * UNITS) as u16);
+    let (along_x, along_z) = (&along_x, &along_z);
 
     // A plane of z at a time, on the cores, each giving its cells in index order.
     let planes: Vec<usize> = (0..dz).collect();
@@ -106,16 +108,16 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
         for j in 0..dy {
             for &[s, e] in plane_rows(j) {
                 for i in s as usize..e as usize {
-                    let (n, share) = (j * dx + i, shares_in_order.share(number));
-                    number += 1;
-                    along_y[n] = if solid.is_filled([i, j - 1, k]) {
-                        step(along_y[n - dx], vertical_far)
-                    } else {
-                        capped(share.below(1), vertical_far)
-                    };
+                    let n = j * dx + i;
+                    let mut looked_up = None;
+                    let mut share = || *looked_up.get_or_insert_with(|| shares_in_order.share(number));
+                    let below = along_y[n - dx];
+                    along_y[n] =
+                        if below != 0 { step(below, vertical_far) } else { capped(share().below(1), vertical_far) };
                     if !solid.is_filled([i, j + 1, k]) {
-                        tops[n] = capped(share.above(1), vertical_far);
+                        tops[n] = capped(share().above(1), vertical_far);
                     }
+                    number += 1;
                 }
             }
         }
@@ -123,13 +125,13 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
             for &[s, e] in plane_rows(j) {
                 for i in s as usize..e as usize {
                     let n = j * dx + i;
-                    let beyond =
-                        if solid.is_filled([i, j + 1, k]) { step(along_y[n + dx], vertical_far) } else { tops[n] };
+                    let above = along_y[n + dx];
+                    let beyond = if above != 0 { step(above, vertical_far) } else { tops[n] };
                     along_y[n] = along_y[n].min(beyond);
                 }
             }
         }
-        let mut out = Vec::new();
+        let mut out = Vec::with_capacity(plane_first[k + 1] - plane_first[k]);
         // Across the layer, each cell's squared distance in cells to the surface.
         let mut nearest_squared = vec![f64::INFINITY; dx];
         let within_reach = k.saturating_sub(reach)..=(k + reach).min(dz - 1);

@@ -47,6 +47,17 @@ pub struct Solid {
 /// A cell's integer position in the grid.
 pub type Cell = [usize; 3];
 
+/// Filled cells along x, as [`Solid::each_stretch`] gives them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Stretch {
+    /// `length` cells from `first_cell` on along x, numbered on from `first_number`, each standing
+    /// for itself: all of its volume, centred on its centre.
+    Whole { first_cell: Cell, first_number: usize, length: usize },
+    /// A cell on the solid's side, standing for `fraction` of a cell's volume centred at `centre`
+    /// (millimetres).
+    Side { number: usize, cell: Cell, fraction: f64, centre: DVec3 },
+}
+
 impl Solid {
     /// Builds the solid of `model` at the profile's target size.
     pub fn build(model: &Model, profile: &PrintProfile) -> Solid {
@@ -146,19 +157,39 @@ impl Solid {
     ///
     /// [`coverage`]: crate::volume::coverage
     pub fn each_share(&self, mut visit: impl FnMut(usize, Cell, f64, DVec3)) {
+        self.each_stretch(|stretch| match stretch {
+            Stretch::Whole { first_cell: [s, j, k], first_number, length } => {
+                for (number, i) in (first_number..first_number + length).zip(s..) {
+                    visit(number, [i, j, k], 1.0, self.centre([i, j, k]));
+                }
+            }
+            Stretch::Side { number, cell, fraction, centre } => visit(number, cell, fraction, centre),
+        });
+    }
+
+    /// The filled cells in index order, as stretches along x of cells that stand for themselves
+    /// and single cells on the solid's sides with their shares: what [`each_share`] gives cell by
+    /// cell, for sums that take a stretch's cells at once.
+    ///
+    /// [`each_share`]: Solid::each_share
+    pub fn each_stretch(&self, mut visit: impl FnMut(Stretch)) {
         let mut shares = self.shares.in_order(0);
         let mut number = 0;
         for (j, k, _, row) in self.runs().each_row() {
             for &[s, e] in row {
-                for i in s as usize..e as usize {
-                    let centre = self.centre([i, j, k]);
-                    match shares.side(number) {
-                        Some(share) => {
-                            visit(number, [i, j, k], share.fraction(), centre + share.offset() * self.cell_mm)
-                        }
-                        None => visit(number, [i, j, k], 1.0, centre),
+                let (mut i, run_end) = (s as usize, number + (e - s) as usize);
+                while number < run_end {
+                    let (side_number, share) = shares.next_below(run_end).unzip();
+                    let whole = side_number.unwrap_or(run_end) - number;
+                    if whole > 0 {
+                        visit(Stretch::Whole { first_cell: [i, j, k], first_number: number, length: whole });
+                        (i, number) = (i + whole, number + whole);
                     }
-                    number += 1;
+                    if let Some(share) = share {
+                        let centre = self.centre([i, j, k]) + share.offset() * self.cell_mm;
+                        visit(Stretch::Side { number, cell: [i, j, k], fraction: share.fraction(), centre });
+                        (i, number) = (i + 1, number + 1);
+                    }
                 }
             }
         }
