@@ -850,9 +850,17 @@ impl<'a> MassGrid<'a> {
     /// Every filled cell with its place and what it weighs (its share of the model as printed),
     /// in index order.
     fn each_cell(&self, mut visit: impl FnMut([usize; 3], Piece)) {
-        self.solid.each_share(|number, cell, fraction, centre| {
-            let mass_g = self.density[number] * fraction * self.grams_per_cell;
-            visit(cell, Piece { mass_g, moment: centre * mass_g, on_floor: self.on_floor(cell) });
+        self.solid.each_stretch(|stretch| match stretch {
+            Stretch::Whole { first_cell: [s, j, k], first_number, length } => {
+                let on_floor = self.on_floor([s, j, k]);
+                for (i, &d) in (s..).zip(&self.density[first_number..first_number + length]) {
+                    let mass_g = d * self.grams_per_cell;
+                    visit([i, j, k], Piece { mass_g, moment: self.solid.centre([i, j, k]) * mass_g, on_floor });
+                }
+            }
+            Stretch::Side { number, cell, fraction, centre } => {
+                visit(cell, self.side_piece(number, cell, fraction, centre))
+            }
         });
     }
 
@@ -872,10 +880,16 @@ impl<'a> MassGrid<'a> {
                 visit([s, j, k], length, Piece { mass_g, moment, on_floor: self.on_floor([s, j, k]) });
             }
             Stretch::Side { number, cell, fraction, centre } => {
-                let mass_g = self.density[number] * fraction * self.grams_per_cell;
-                visit(cell, 1, Piece { mass_g, moment: centre * mass_g, on_floor: self.on_floor(cell) });
+                visit(cell, 1, self.side_piece(number, cell, fraction, centre))
             }
         });
+    }
+
+    /// What a cell on the solid's side weighs: its share of the model, `fraction` of the cell
+    /// centred at `centre`.
+    fn side_piece(&self, number: usize, cell: [usize; 3], fraction: f64, centre: DVec3) -> Piece {
+        let mass_g = self.density[number] * fraction * self.grams_per_cell;
+        Piece { mass_g, moment: centre * mass_g, on_floor: self.on_floor(cell) }
     }
 
     /// Whether a cell stands on the build plate.

@@ -16,7 +16,7 @@
 //! use glam::DVec3;
 //! use printready_core::mesh::{axes::UpAxis, model::{Model, RawMesh}};
 //! use printready_core::profile::PrintProfile;
-//! use printready_core::volume::solid::Solid;
+//! use printready_core::volume::solid::{Solid, Stretch};
 //!
 //! // A cube 10.3 mm across: the cells whose centres are in it reach 0.1 mm past one face.
 //! let corner = |i: u32| 10.3 * DVec3::new((i & 1) as f64, (i >> 1 & 1) as f64, (i >> 2 & 1) as f64);
@@ -29,9 +29,15 @@
 //! assert!((solid.volume_mm3() - 10.4f64.powi(3)).abs() < 1e-6, "26 cells of 0.4 mm across");
 //!
 //! let (mut volume, mut moment) = (0.0, DVec3::ZERO);
-//! solid.each_share(|_, _, fraction, centre| {
+//! let mut add = |fraction: f64, centre: DVec3| {
 //!     volume += fraction * cell_volume;
 //!     moment += fraction * cell_volume * centre;
+//! };
+//! solid.each_stretch(|stretch| match stretch {
+//!     Stretch::Whole { first_cell: [s, j, k], length, .. } => {
+//!         (s..s + length).for_each(|i| add(1.0, solid.centre([i, j, k])));
+//!     }
+//!     Stretch::Side { fraction, centre, .. } => add(fraction, centre),
 //! });
 //! assert!((volume - 10.3f64.powi(3)).abs() < 1e-3);
 //! assert!((moment / volume - DVec3::splat(5.15)).length() < 1e-6);
@@ -117,9 +123,13 @@ pub struct Shares {
 }
 
 impl Shares {
-    /// The shares of the filled cells of `solid`, whose surface is `triangles` (at print scale).
-    pub fn of(solid: &Solid, triangles: &[[DVec3; 3]]) -> Shares {
-        let crossings = crate::parallel::map(&[0, 1, 2], |&axis| Crossings::along(solid, axis, triangles));
+    /// The shares of the filled cells of `solid`, whose surface is `triangles` (at print scale)
+    /// and crosses its columns along y at `along_y` (as the fill found them).
+    pub(super) fn of(solid: &Solid, triangles: &[[DVec3; 3]], along_y: Crossings) -> Shares {
+        let [along_x, along_z] = crate::parallel::map(&[0, 2], |&axis| Crossings::along(solid, axis, triangles))
+            .try_into()
+            .unwrap_or_else(|_| unreachable!("two axes"));
+        let crossings = [along_x, along_y, along_z];
         let runs = solid.runs();
         let mut sides = Vec::new();
         // The row's cells with an empty neighbour: (place along x, axis, whether it is the one after).
@@ -177,15 +187,6 @@ pub struct InOrder<'a> {
 }
 
 impl InOrder<'_> {
-    /// The share of the filled cell numbered `number`, numbers rising from call to call: none
-    /// where the cell stands for itself.
-    pub fn side(&mut self, number: usize) -> Option<Share> {
-        while self.sides.get(self.next).is_some_and(|&(n, _)| (n as usize) < number) {
-            self.next += 1;
-        }
-        self.sides.get(self.next).filter(|&&(n, _)| n as usize == number).map(|&(_, share)| share)
-    }
-
     /// The next cell on a side not whole, if its number is below `end`: its number and share.
     pub fn next_below(&mut self, end: usize) -> Option<(usize, Share)> {
         let &(number, share) = self.sides.get(self.next).filter(|&&(n, _)| (n as usize) < end)?;
@@ -195,7 +196,10 @@ impl InOrder<'_> {
 
     /// The share of the filled cell numbered `number`, numbers rising from call to call.
     pub fn share(&mut self, number: usize) -> Share {
-        self.side(number).unwrap_or(Share::WHOLE)
+        while self.sides.get(self.next).is_some_and(|&(n, _)| (n as usize) < number) {
+            self.next += 1;
+        }
+        self.sides.get(self.next).filter(|&&(n, _)| n as usize == number).map_or(Share::WHOLE, |&(_, share)| share)
     }
 }
 
@@ -208,9 +212,19 @@ fn ray(solid: &Solid, axis: usize, [i, j, k]: Cell) -> usize {
     }
 }
 
+/// Where the surface crosses a ray along an axis, whether it enters the model there (+1) or leaves
+/// (-1), and how squarely it faces the axis.
+pub(super) type SurfaceCrossing = (f64, i32, f32);
+
+/// How squarely `triangle` faces `axis`: its unit normal's part along the axis, squared.
+pub(super) fn facing(triangle: &[DVec3; 3], axis: usize) -> f32 {
+    let normal = (triangle[1] - triangle[0]).cross(triangle[2] - triangle[0]).normalize_or_zero();
+    (normal[axis] * normal[axis]) as f32
+}
+
 /// Where the surface crosses each ray along one axis, by ray, in order along it, and how squarely
 /// it faces the axis there.
-struct Crossings {
+pub(super) struct Crossings {
     /// Ray `r`'s crossings are `at[ray_start[r]..ray_start[r + 1]]`.
     ray_start: Vec<usize>,
     at: Vec<(f64, f32)>,
@@ -229,8 +243,7 @@ impl Crossings {
         let mut next = ray_start.clone();
         let mut at = vec![(0.0, 0.0); ray_start[rays]];
         for triangle in triangles {
-            let normal = (triangle[1] - triangle[0]).cross(triangle[2] - triangle[0]).normalize_or_zero();
-            let facing = (normal[axis] * normal[axis]) as f32;
+            let facing = facing(triangle, axis);
             solid.rasterise(axis, triangle, |ray, crossing, _| {
                 at[next[ray]] = (crossing, facing);
                 next[ray] += 1;
@@ -238,6 +251,21 @@ impl Crossings {
         }
         for r in 0..rays {
             at[ray_start[r]..ray_start[r + 1]].sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        Crossings { ray_start, at }
+    }
+
+    /// The crossings of each ray from two lists by ray (the fill's, of the closed shells and of
+    /// the open ones).
+    pub(super) fn merged(a: &[Vec<SurfaceCrossing>], b: &[Vec<SurfaceCrossing>]) -> Crossings {
+        let mut ray_start = Vec::with_capacity(a.len() + 1);
+        let mut at = Vec::with_capacity(a.iter().chain(b).map(Vec::len).sum());
+        ray_start.push(0);
+        for (a, b) in a.iter().zip(b) {
+            let first = at.len();
+            at.extend(a.iter().chain(b).map(|&(t, _, facing)| (t, facing)));
+            at[first..].sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+            ray_start.push(at.len());
         }
         Crossings { ray_start, at }
     }

@@ -10,7 +10,7 @@ use crate::mesh::model::Model;
 use crate::mesh::topology::{EdgeTable, closed_shells, shells};
 use crate::profile::PrintProfile;
 use crate::spatial::union_find::UnionFind;
-use crate::volume::coverage::Shares;
+use crate::volume::coverage::{self, Crossings, Shares, SurfaceCrossing};
 use crate::volume::density;
 use crate::volume::runs::RowRuns;
 use glam::{DVec2, DVec3};
@@ -151,27 +151,12 @@ impl Solid {
         self.runs.get_or_init(|| RowRuns::of(self))
     }
 
-    /// Every filled cell in index order, with its number in that order, and its share of the
-    /// model (see [`coverage`]): what fraction of a cell's volume it is, and its centre in
-    /// millimetres.
+    /// The filled cells in index order, with their shares of the model (see [`coverage`]): as
+    /// stretches along x of cells that stand for themselves, and single cells on the solid's sides
+    /// with the fraction of a cell's volume each stands for and its centre, so that sums take a
+    /// stretch's cells at once.
     ///
     /// [`coverage`]: crate::volume::coverage
-    pub fn each_share(&self, mut visit: impl FnMut(usize, Cell, f64, DVec3)) {
-        self.each_stretch(|stretch| match stretch {
-            Stretch::Whole { first_cell: [s, j, k], first_number, length } => {
-                for (number, i) in (first_number..first_number + length).zip(s..) {
-                    visit(number, [i, j, k], 1.0, self.centre([i, j, k]));
-                }
-            }
-            Stretch::Side { number, cell, fraction, centre } => visit(number, cell, fraction, centre),
-        });
-    }
-
-    /// The filled cells in index order, as stretches along x of cells that stand for themselves
-    /// and single cells on the solid's sides with their shares: what [`each_share`] gives cell by
-    /// cell, for sums that take a stretch's cells at once.
-    ///
-    /// [`each_share`]: Solid::each_share
     pub fn each_stretch(&self, mut visit: impl FnMut(Stretch)) {
         let mut shares = self.shares.in_order(0);
         let mut number = 0;
@@ -208,13 +193,15 @@ impl Solid {
         // on one side only.
         let nudge = self.test_offset().y;
         let columns = self.dims[0] * self.dims[2];
-        let mut crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
-        let mut open_crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
+        // The surface's crossings, with how squarely it faces the column there (for the shares).
+        let mut crossings: Vec<Vec<SurfaceCrossing>> = vec![Vec::new(); columns];
+        let mut open_crossings: Vec<Vec<SurfaceCrossing>> = vec![Vec::new(); columns];
         let mut cap_crossings: Vec<Vec<(f64, i32)>> = vec![Vec::new(); columns];
         self.all_shells_closed = (0..indices.len()).all(|t| !is_open(t));
         for (t, tri) in triangles.iter().enumerate() {
             let list = if is_open(t) { &mut open_crossings } else { &mut crossings };
-            self.rasterise(1, tri, |column, y, sign| list[column].push((y, sign)));
+            let facing = coverage::facing(tri, 1);
+            self.rasterise(1, tri, |column, y, sign| list[column].push((y, sign, facing)));
         }
         let cap = caps(&table, &indices, &triangles, is_open);
         for tri in &cap {
@@ -222,13 +209,13 @@ impl Solid {
         }
         self.fill_closed(&mut crossings, nudge);
         self.fill_open(cap, &mut open_crossings, &mut cap_crossings, nudge);
-        let shares = Shares::of(self, &triangles);
-        self.shares = shares;
+        let along_y = Crossings::merged(&crossings, &open_crossings);
+        self.shares = Shares::of(self, &triangles, along_y);
     }
 
     /// Fills each column by the nonzero winding rule over the closed shells' crossings, counting
     /// where shells overlap.
-    fn fill_closed(&mut self, crossings: &mut [Vec<(f64, i32)>], nudge: f64) {
+    fn fill_closed(&mut self, crossings: &mut [Vec<SurfaceCrossing>], nudge: f64) {
         for (column, list) in crossings.iter_mut().enumerate() {
             if list.is_empty() {
                 continue;
@@ -263,14 +250,13 @@ impl Solid {
     fn fill_open(
         &mut self,
         caps: Vec<[DVec3; 3]>,
-        open_crossings: &mut [Vec<(f64, i32)>],
+        open_crossings: &mut [Vec<SurfaceCrossing>],
         cap_crossings: &mut [Vec<(f64, i32)>],
         nudge: f64,
     ) {
         let caps = WindingClusters::new(caps);
-        let by_height = |a: &(f64, i32), b: &(f64, i32)| a.0.total_cmp(&b.0);
-        open_crossings.iter_mut().for_each(|list| list.sort_by(by_height));
-        cap_crossings.iter_mut().for_each(|list| list.sort_by(by_height));
+        open_crossings.iter_mut().for_each(|list| list.sort_by(|a, b| a.0.total_cmp(&b.0)));
+        cap_crossings.iter_mut().for_each(|list| list.sort_by(|a, b| a.0.total_cmp(&b.0)));
         let columns: Vec<usize> = (0..open_crossings.len()).filter(|&c| open_crossings[c].len() >= 2).collect();
         let solid = &*self;
         let stretches_inside = |&column: &usize| {
