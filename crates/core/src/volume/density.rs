@@ -58,11 +58,13 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
                 // beyond it are a whole number of cells further.
                 let mut looked_up = None;
                 let mut share = || *looked_up.get_or_insert_with(|| shares_in_order.share(number));
+                // In units, not yet capped: a cell a whole number of cells on is that far exactly.
+                let units = |cells: f64| (cells * UNITS + 0.5) as usize;
                 if i == s {
-                    start = capped(share().below(0), far);
+                    start = units(share().below(0));
                 }
                 if i + 1 == e {
-                    end = capped(share().above(0), far);
+                    end = units(share().above(0));
                 }
                 // An empty cell's distance is 0, and a filled one's at least 1.
                 let before = along_z[n - plane];
@@ -72,10 +74,10 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
                 }
                 number += 1;
             }
-            let from = |end: u16, cells: usize| usize::from(end) + cells * UNITS as usize;
+            let from = |end: usize, cells: usize| end + cells * UNITS as usize;
             for i in s..e {
                 along_x[row_start + i] =
-                    from(start, i - s).min(from(end, e - 1 - i)).min(usize::from(far_units)) as u16;
+                    from(start, i - s).min(from(end, e - 1 - i)).clamp(1, usize::from(far_units)) as u16;
             }
         }
         plane_first[k + 1] = number;
