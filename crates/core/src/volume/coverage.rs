@@ -173,10 +173,15 @@ impl Shares {
         Shares { sides }
     }
 
-    /// The shares one cell at a time, for cells taken in index order from the one numbered
-    /// `first`.
-    pub fn in_order(&self, first: usize) -> InOrder<'_> {
-        InOrder { sides: &self.sides, next: self.sides.partition_point(|&(n, _)| (n as usize) < first) }
+    /// The share of the filled cell numbered `number`.
+    pub fn share(&self, number: usize) -> Share {
+        let at = self.sides.partition_point(|&(n, _)| (n as usize) < number);
+        self.sides.get(at).filter(|&&(n, _)| n as usize == number).map_or(Share::WHOLE, |&(_, share)| share)
+    }
+
+    /// The shares one cell at a time, for cells taken in index order.
+    pub fn in_order(&self) -> InOrder<'_> {
+        InOrder { sides: &self.sides, next: 0 }
     }
 }
 
@@ -192,14 +197,6 @@ impl InOrder<'_> {
         let &(number, share) = self.sides.get(self.next).filter(|&&(n, _)| (n as usize) < end)?;
         self.next += 1;
         Some((number as usize, share))
-    }
-
-    /// The share of the filled cell numbered `number`, numbers rising from call to call.
-    pub fn share(&mut self, number: usize) -> Share {
-        while self.sides.get(self.next).is_some_and(|&(n, _)| (n as usize) < number) {
-            self.next += 1;
-        }
-        self.sides.get(self.next).filter(|&&(n, _)| n as usize == number).map_or(Share::WHOLE, |&(_, share)| share)
     }
 }
 

@@ -6,6 +6,7 @@
 //! walls and infill would sit up to half a cell off its sides, and its centre of mass with them.
 
 use super::coverage::Shares;
+use super::runs::RowRuns;
 use super::solid::Solid;
 use crate::profile::PrintProfile;
 
@@ -36,109 +37,88 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
     // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
     let part = |distance_to_surface: f64, depth: f64| ((depth - (distance_to_surface - c / 2.0)) / c).clamp(0.0, 1.0);
 
-    // Along x, each cell's distance to the surface along its row, from its run's ends. Along z,
-    // along its column: counted up from the cells with none before them (their shares' reach
-    // back), then down from those with none after them. The grid's margin is empty, so every
-    // filled cell has neighbours both ways. And the number of each plane's first cell.
-    let plane = dx * dy;
-    let mut along_x = vec![0u16; solid.cell_count()];
-    let mut along_z = vec![0u16; solid.cell_count()];
-    let mut z_ends: Vec<u16> = Vec::new();
-    let mut plane_first = vec![0; dz + 1];
-    let mut shares_in_order = shares.in_order(0);
-    let mut number = 0;
-    for (j, k, _, row) in runs.each_row() {
-        let row_start = solid.index([0, j, k]);
-        for &[s, e] in row {
-            let (s, e) = (s as usize, e as usize);
-            let (mut start, mut end) = (0, 0);
-            for i in s..e {
-                let n = row_start + i;
-                // Only a cell on a side needs its share: the cells of its run and of its column
-                // beyond it are a whole number of cells further.
-                let mut looked_up = None;
-                let mut share = || *looked_up.get_or_insert_with(|| shares_in_order.share(number));
+    // The number of each row's first cell: a cell on a side finds its share by it.
+    let mut row_first = Vec::with_capacity(runs.rows() + 1);
+    row_first.push(0);
+    for (_, _, _, row) in runs.each_row() {
+        row_first.push(row_first[row_first.len() - 1] + row.iter().map(|[s, e]| (e - s) as usize).sum::<usize>());
+    }
+    // Counted on from a neighbour's distance where the neighbour is filled (an empty cell's is 0,
+    // a filled one's at least 1), or from the cell's own share's reach to the surface.
+    let from_neighbour = |neighbour: u16, cap: usize, reach: &dyn Fn() -> f64| {
+        if neighbour != 0 { step(neighbour, cap) } else { capped(reach(), cap) }
+    };
+    let planes: Vec<usize> = (0..dz).collect();
+    // Along x, each cell's distance to the surface along its row, from its run's ends: a plane of
+    // z at a time, on the cores, `dx * dy` cells each.
+    let along_x: Vec<Vec<u16>> = crate::parallel::map(&planes, |&k| {
+        let mut along = vec![0u16; dx * dy];
+        for j in 0..dy {
+            let r = k * dy + j;
+            let mut number = row_first[r];
+            for &[s, e] in runs.row(r).1 {
+                let (s, e) = (s as usize, e as usize);
                 // In units, not yet capped: a cell a whole number of cells on is that far exactly.
                 let units = |cells: f64| (cells * UNITS + 0.5) as usize;
-                if i == s {
-                    start = units(share().below(0));
+                let start = units(shares.share(number).below(0));
+                let end = units(shares.share(number + e - s - 1).above(0));
+                let from = |end: usize, cells: usize| end + cells * UNITS as usize;
+                for i in s..e {
+                    along[j * dx + i] =
+                        from(start, i - s).min(from(end, e - 1 - i)).clamp(1, usize::from(far_units)) as u16;
                 }
-                if i + 1 == e {
-                    end = units(share().above(0));
-                }
-                // An empty cell's distance is 0, and a filled one's at least 1.
-                let before = along_z[n - plane];
-                along_z[n] = if before != 0 { step(before, far) } else { capped(share().below(2), far) };
-                if !solid.is_filled([i, j, k + 1]) {
-                    z_ends.push(capped(share().above(2), far));
-                }
-                number += 1;
-            }
-            let from = |end: usize, cells: usize| end + cells * UNITS as usize;
-            for i in s..e {
-                along_x[row_start + i] =
-                    from(start, i - s).min(from(end, e - 1 - i)).clamp(1, usize::from(far_units)) as u16;
+                number += e - s;
             }
         }
-        plane_first[k + 1] = number;
-    }
-    for r in (0..runs.rows()).rev() {
-        let (j, k) = (r % dy, r / dy);
-        let row_start = solid.index([0, j, k]);
-        for &[s, e] in runs.row(r).1.iter().rev() {
-            for i in (s as usize..e as usize).rev() {
-                let n = row_start + i;
-                let after = along_z[n + plane];
-                let beyond = if after != 0 { step(after, far) } else { z_ends.pop().unwrap_or(0) };
-                along_z[n] = along_z[n].min(beyond);
-            }
+        along
+    });
+    // Along z, each cell's distance to the surface along its column, counted up from below, then
+    // down from above: a plane of y at a time, on the cores, `dx * dz` cells each. The grid's
+    // margin is empty, so every filled cell has neighbours both ways.
+    let rows_of_y: Vec<usize> = (0..dy).collect();
+    let along_z: Vec<Vec<u16>> = crate::parallel::map(&rows_of_y, |&j| {
+        let mut along = vec![0u16; dx * dz];
+        for k in 0..dz {
+            each_cell_of_row(runs, &row_first, k * dy + j, |i, number| {
+                let n = k * dx + i;
+                along[n] = from_neighbour(along[n - dx], far, &|| shares.share(number).below(2));
+            });
         }
-    }
+        for k in (0..dz).rev() {
+            each_cell_of_row(runs, &row_first, k * dy + j, |i, number| {
+                let n = k * dx + i;
+                along[n] = along[n].min(from_neighbour(along[n + dx], far, &|| shares.share(number).above(2)));
+            });
+        }
+        along
+    });
     let (along_x, along_z) = (&along_x, &along_z);
 
     // A plane of z at a time, on the cores, each giving its cells in index order.
-    let planes: Vec<usize> = (0..dz).collect();
     crate::parallel::map(&planes, |&k| {
         let plane_rows = |j: usize| runs.row(k * dy + j).1;
         // Along y, each cell's distance to the surface along its column, counted up from below,
         // then down from above.
         let vertical_far_units = (vertical_far as f64 * UNITS) as u16;
         let mut along_y = vec![0u16; dx * dy];
-        let mut tops = vec![0u16; dx * dy];
-        let mut shares_in_order = shares.in_order(plane_first[k]);
-        let mut number = plane_first[k];
         for j in 0..dy {
-            for &[s, e] in plane_rows(j) {
-                for i in s as usize..e as usize {
-                    let n = j * dx + i;
-                    let mut looked_up = None;
-                    let mut share = || *looked_up.get_or_insert_with(|| shares_in_order.share(number));
-                    let below = along_y[n - dx];
-                    along_y[n] =
-                        if below != 0 { step(below, vertical_far) } else { capped(share().below(1), vertical_far) };
-                    if !solid.is_filled([i, j + 1, k]) {
-                        tops[n] = capped(share().above(1), vertical_far);
-                    }
-                    number += 1;
-                }
-            }
+            each_cell_of_row(runs, &row_first, k * dy + j, |i, number| {
+                let n = j * dx + i;
+                along_y[n] = from_neighbour(along_y[n - dx], vertical_far, &|| shares.share(number).below(1));
+            });
         }
         for j in (0..dy).rev() {
-            for &[s, e] in plane_rows(j) {
-                for i in s as usize..e as usize {
-                    let n = j * dx + i;
-                    let above = along_y[n + dx];
-                    let beyond = if above != 0 { step(above, vertical_far) } else { tops[n] };
-                    along_y[n] = along_y[n].min(beyond);
-                }
-            }
+            each_cell_of_row(runs, &row_first, k * dy + j, |i, number| {
+                let n = j * dx + i;
+                let beyond = from_neighbour(along_y[n + dx], vertical_far, &|| shares.share(number).above(1));
+                along_y[n] = along_y[n].min(beyond);
+            });
         }
-        let mut out = Vec::with_capacity(plane_first[k + 1] - plane_first[k]);
+        let mut out = Vec::with_capacity(row_first[(k + 1) * dy] - row_first[k * dy]);
         // Across the layer, each cell's squared distance in cells to the surface.
         let mut nearest_squared = vec![f64::INFINITY; dx];
         let within_reach = k.saturating_sub(reach)..=(k + reach).min(dz - 1);
         for j in 0..dy {
-            let row_start = |kk: usize| solid.index([0, j, kk]);
             for &[s, e] in plane_rows(j) {
                 let (s, e) = (s as usize, e as usize);
                 // The nearest crossings of the rays along x of `rows`, for the cells `cells`.
@@ -147,7 +127,7 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
                                  cells: std::ops::Range<usize>| {
                     for kk in rows {
                         let dk = kk.abs_diff(k) as f64;
-                        let along = &along_x[row_start(kk) + cells.start..row_start(kk) + cells.end];
+                        let along = &along_x[kk][j * dx + cells.start..j * dx + cells.end];
                         for (n, &a) in nearest_squared[cells.clone()].iter_mut().zip(along) {
                             if a != 0 && a < far_units {
                                 let a = f64::from(a) / UNITS;
@@ -172,7 +152,7 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
                 } else {
                     over_rows(&mut nearest_squared, within_reach.clone(), s..e);
                 }
-                for (n, &z) in nearest_squared[s..e].iter_mut().zip(&along_z[row_start(k) + s..row_start(k) + e]) {
+                for (n, &z) in nearest_squared[s..e].iter_mut().zip(&along_z[j][k * dx + s..k * dx + e]) {
                     if z < far_units {
                         let z = f64::from(z) / UNITS;
                         *n = n.min(z * z);
@@ -191,4 +171,14 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
         out
     })
     .concat()
+}
+
+/// Calls `visit(i, number)` for each filled cell of row `r`, in order: its place along x and its
+/// number, on from `row_first[r]`.
+fn each_cell_of_row(runs: &RowRuns, row_first: &[usize], r: usize, mut visit: impl FnMut(usize, usize)) {
+    let mut number = row_first[r];
+    for &[s, e] in runs.row(r).1 {
+        (s as usize..e as usize).for_each(|i| visit(i, number + i - s as usize));
+        number += (e - s) as usize;
+    }
 }

@@ -158,7 +158,7 @@ impl Solid {
     ///
     /// [`coverage`]: crate::volume::coverage
     pub fn each_stretch(&self, mut visit: impl FnMut(Stretch)) {
-        let mut shares = self.shares.in_order(0);
+        let mut shares = self.shares.in_order();
         let mut number = 0;
         for (j, k, _, row) in self.runs().each_row() {
             for &[s, e] in row {
