@@ -72,48 +72,38 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
         }
         along
     });
-    // Along z, each cell's distance to the surface along its column, counted up from below, then
-    // down from above: a plane of y at a time, on the cores, `dx * dz` cells each. The grid's
-    // margin is empty, so every filled cell has neighbours both ways.
-    let rows_of_y: Vec<usize> = (0..dy).collect();
-    let along_z: Vec<Vec<u16>> = crate::parallel::map(&rows_of_y, |&j| {
-        let mut along = vec![0u16; dx * dz];
-        for k in 0..dz {
-            each_cell_of_row(runs, &row_first, k * dy + j, |i, number| {
-                let n = k * dx + i;
-                along[n] = from_neighbour(along[n - dx], far, &|| shares.share(number).below(2));
+    // Each filled cell's distance to the surface along the columns of one plane of the grid,
+    // along `axis` (y or z): counted up from below, then down from above. The plane's `lines`
+    // rows of cells along x are the solid's rows `row_of(line)`, and a line's neighbours are the
+    // lines before and after it. The grid's margin is empty, so every filled cell has neighbours
+    // both ways.
+    let along_columns = |lines: usize, row_of: &dyn Fn(usize) -> usize, axis: usize, cap: usize| {
+        let mut along = vec![0u16; dx * lines];
+        for line in 0..lines {
+            each_cell_of_row(runs, &row_first, row_of(line), |i, number| {
+                let n = line * dx + i;
+                along[n] = from_neighbour(along[n - dx], cap, &|| shares.share(number).below(axis));
             });
         }
-        for k in (0..dz).rev() {
-            each_cell_of_row(runs, &row_first, k * dy + j, |i, number| {
-                let n = k * dx + i;
-                along[n] = along[n].min(from_neighbour(along[n + dx], far, &|| shares.share(number).above(2)));
+        for line in (0..lines).rev() {
+            each_cell_of_row(runs, &row_first, row_of(line), |i, number| {
+                let n = line * dx + i;
+                along[n] = along[n].min(from_neighbour(along[n + dx], cap, &|| shares.share(number).above(axis)));
             });
         }
         along
-    });
+    };
+    // Along z, a plane of y at a time, on the cores, `dx * dz` cells each.
+    let rows_of_y: Vec<usize> = (0..dy).collect();
+    let along_z: Vec<Vec<u16>> = crate::parallel::map(&rows_of_y, |&j| along_columns(dz, &|k| k * dy + j, 2, far));
     let (along_x, along_z) = (&along_x, &along_z);
 
     // A plane of z at a time, on the cores, each giving its cells in index order.
     crate::parallel::map(&planes, |&k| {
         let plane_rows = |j: usize| runs.row(k * dy + j).1;
-        // Along y, each cell's distance to the surface along its column, counted up from below,
-        // then down from above.
+        // Along y, the plane's own columns.
+        let along_y = along_columns(dy, &|j| k * dy + j, 1, vertical_far);
         let vertical_far_units = (vertical_far as f64 * UNITS) as u16;
-        let mut along_y = vec![0u16; dx * dy];
-        for j in 0..dy {
-            each_cell_of_row(runs, &row_first, k * dy + j, |i, number| {
-                let n = j * dx + i;
-                along_y[n] = from_neighbour(along_y[n - dx], vertical_far, &|| shares.share(number).below(1));
-            });
-        }
-        for j in (0..dy).rev() {
-            each_cell_of_row(runs, &row_first, k * dy + j, |i, number| {
-                let n = j * dx + i;
-                let beyond = from_neighbour(along_y[n + dx], vertical_far, &|| shares.share(number).above(1));
-                along_y[n] = along_y[n].min(beyond);
-            });
-        }
         let mut out = Vec::with_capacity(row_first[(k + 1) * dy] - row_first[k * dy]);
         // Across the layer, each cell's squared distance in cells to the surface.
         let mut nearest_squared = vec![f64::INFINITY; dx];
