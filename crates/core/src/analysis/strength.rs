@@ -955,8 +955,8 @@ impl Runs {
     }
 
     /// The runs of the layers across `axis`, along `run_axis`, rows along `row_axis`, each weighed
-    /// by its cells' shares. The cells come in index order (z, then y, then x), so with rows along the
-    /// slower axis each layer's runs come by row, then start.
+    /// by its cells' shares. The cells come in index order (z, then y, then x), so with rows along
+    /// the slower axis each layer's runs come by row, then start.
     fn across(grid: &MassGrid, [axis, run_axis, row_axis]: [usize; 3]) -> Runs {
         let mut layers: Vec<Vec<Run>> = vec![Vec::new(); grid.solid.dims[axis]];
         // Adds `length` cells from `cell` on along the run axis, weighing `piece` together.
