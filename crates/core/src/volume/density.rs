@@ -31,7 +31,10 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
     let vertical_reach = (skin / c).ceil() as usize + 1;
     // Distances capped past the reach, where no wall or skin reaches.
     let (far, vertical_far) = ((reach + 1).min(255), (vertical_reach + 1).min(255));
-    let capped = |cells: f64, cap: usize| ((cells * UNITS + 0.5) as u16).clamp(1, (cap as f64 * UNITS) as u16);
+    // A distance in cells in units, rounded; then capped, and at least one unit for a filled cell.
+    let units = |cells: f64| (cells * UNITS + 0.5) as usize;
+    let capped_units = |units: usize, cap: usize| units.clamp(1, (cap as f64 * UNITS) as usize) as u16;
+    let capped = |cells: f64, cap: usize| capped_units(units(cells), cap);
     let far_units = (far as f64 * UNITS) as u16;
     let step = |units: u16, cap: usize| units.saturating_add(UNITS as u16).min((cap as f64 * UNITS) as u16);
     // The part of a cell, whose centre is this far from the surface, that lies within `depth` of it.
@@ -58,14 +61,13 @@ pub(super) fn print_density(solid: &Solid, shares: &Shares, profile: &PrintProfi
             let mut number = row_first[r];
             for &[s, e] in runs.row(r).1 {
                 let (s, e) = (s as usize, e as usize);
-                // In units, not yet capped: a cell a whole number of cells on is that far exactly.
-                let units = |cells: f64| (cells * UNITS + 0.5) as usize;
+                // The ends in units, capped only after the whole cells on from them are added: a
+                // cell a whole number of cells on is that far exactly.
                 let start = units(shares.share(number).below(0));
                 let end = units(shares.share(number + e - s - 1).above(0));
                 let from = |end: usize, cells: usize| end + cells * UNITS as usize;
                 for i in s..e {
-                    along[j * dx + i] =
-                        from(start, i - s).min(from(end, e - 1 - i)).clamp(1, usize::from(far_units)) as u16;
+                    along[j * dx + i] = capped_units(from(start, i - s).min(from(end, e - 1 - i)), far);
                 }
                 number += e - s;
             }
