@@ -242,3 +242,30 @@ fn a_thin_sheet_the_budget_would_draw_thicker_gets_finer_elements_and_buckles_at
         other => panic!("decided by {other:?}"),
     }
 }
+
+/// A sheet 100 mm square and 1.2 mm (three cells) thick with a 24 mm cube on it, printed solid:
+/// within 1,400 elements the mesh (2.8 mm) loses the sheet, half of the solid, and no finer mesh
+/// within twice the budget draws the sheet as thin as it is (the 1.2 mm one that does has 14,489
+/// elements), so the solve takes the coarsest finer mesh that holds enough (2.4 mm): a sheet drawn
+/// too thick is judged, where a sheet left out would not be.
+#[test]
+fn where_no_mesh_within_twice_the_budget_stands_for_the_solid_the_coarsest_that_holds_enough_is_taken() {
+    let (model, profile) =
+        load(&[cuboid([0.0, 0.0, 0.0], [100.0, 100.0, 1.2]), cuboid([0.0, 0.0, 0.0], [24.0, 24.0, 24.0])]);
+    let profile = PrintProfile { infill: 1.0, ..profile };
+    let solid = Solid::build(&model, &profile);
+    let budget = 1_400;
+    let within_budget = VoxelMesh::new(&solid, 7);
+    assert!(within_budget.elements.len() <= budget && !within_budget.holds_enough(), "{}", within_budget.cells_kept);
+    let drawn_as_it_is = VoxelMesh::new(&solid, 3);
+    assert!(drawn_as_it_is.stands_for_the_solid() && drawn_as_it_is.elements.len() > 2 * budget);
+
+    let mesh = VoxelMesh::within(&solid, budget);
+    assert_eq!(mesh.cells_per_side, 6);
+    assert!(
+        mesh.holds_enough() && !mesh.stands_for_the_solid(),
+        "{} held, {} drawn",
+        mesh.cells_kept,
+        mesh.cells_drawn
+    );
+}
