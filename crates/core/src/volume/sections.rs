@@ -22,12 +22,14 @@
 //! ```
 
 use crate::mesh::model::Model;
-use foldhash::{HashMap, HashMapExt};
+use crate::spatial::union_find::UnionFind;
+use foldhash::{HashMap, HashMapExt, HashSet};
 use glam::{DVec2, DVec3};
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::core::overlay_rule::OverlayRule;
 use i_overlay::float::simplify::SimplifyShape;
 use i_overlay::float::single::SingleFloatOverlay;
+use std::sync::OnceLock;
 
 /// Which side of the plane a cut looks at: its section is that of the material just beyond the
 /// plane on that side, so a plane on the face between a cube and an arm sees the arm's root when
@@ -123,6 +125,9 @@ pub struct Slicer<'a> {
     on_plane: f64,
     /// The vertices' coordinates along each axis, sorted.
     sorted: [Vec<f64>; 3],
+    /// Each vertex's piece of the mesh (the vertices joined by its triangles' edges), worked out
+    /// for the first joints.
+    pieces: OnceLock<Vec<u32>>,
 }
 
 /// A point where the plane crosses a mesh edge, named by the edge's vertices (lower first).
@@ -145,7 +150,7 @@ impl<'a> Slicer<'a> {
             along.sort_by(f64::total_cmp);
             along
         });
-        Slicer { positions, triangles, on_plane, sorted }
+        Slicer { positions, triangles, on_plane, sorted, pieces: OnceLock::new() }
     }
 
     /// The section of the mesh by one plane, testing every triangle.
@@ -156,6 +161,16 @@ impl<'a> Slicer<'a> {
     /// Sections by many planes perpendicular to one axis: each triangle is handed only to the
     /// planes between its lowest and highest corner.
     pub fn sections(&self, axis: usize, offsets: &[f64], side: Side) -> Vec<Section> {
+        offsets
+            .iter()
+            .zip(self.candidates(axis, offsets))
+            .map(|(&offset, triangles)| self.section_of(Cut { axis, offset, side }, triangles.into_iter()))
+            .collect()
+    }
+
+    /// The triangles each plane perpendicular to `axis` may cut: those between whose lowest and
+    /// highest corner it lies.
+    fn candidates(&self, axis: usize, offsets: &[f64]) -> Vec<Vec<usize>> {
         let mut order: Vec<usize> = (0..offsets.len()).collect();
         order.sort_by(|&a, &b| offsets[a].total_cmp(&offsets[b]));
         let sorted: Vec<f64> = order.iter().map(|&k| offsets[k]).collect();
@@ -168,11 +183,7 @@ impl<'a> Slicer<'a> {
                 candidates[order[k]].push(t);
             }
         }
-        offsets
-            .iter()
-            .zip(candidates)
-            .map(|(&offset, triangles)| self.section_of(Cut { axis, offset, side }, triangles.into_iter()))
-            .collect()
+        candidates
     }
 
     /// The planes perpendicular to `axis` that faces lie in, each once, in order: where more than
@@ -210,21 +221,51 @@ impl<'a> Slicer<'a> {
     /// intersected with the one looking down. On a face plane the two differ: a block standing
     /// on a wider one has its own section just above the plane and the wider one's just below,
     /// and they hold together only where those overlap. The sections are marked as looking up.
+    ///
+    /// They differ only in the pieces of the mesh with a vertex on the plane. Every other piece
+    /// cuts the same both ways, and as a closed shell facing out it adds its own region to the
+    /// section's, so the joint is the union of those pieces' section with the intersection of
+    /// the touching pieces' two (`(C ∪ X) ∩ (C ∪ Y) = C ∪ (X ∩ Y)`): one large overlay, not
+    /// three. The planes are cut on the cores.
     pub fn joints(&self, axis: usize, offsets: &[f64]) -> Vec<Section> {
-        let outlines = |s: &Section| -> Vec<Vec<[f64; 2]>> {
-            s.regions.iter().flat_map(|r| &r.contours).map(|c| c.iter().map(|p| p.to_array()).collect()).collect()
-        };
-        let below = self.sections(axis, offsets, Side::Below);
-        self.sections(axis, offsets, Side::Above)
-            .into_iter()
-            .zip(below)
-            .map(|(above, below)| {
-                let shapes = outlines(&above).overlay(&outlines(&below), OverlayRule::Intersect, FillRule::NonZero);
-                let regions =
-                    shapes.into_iter().filter_map(|shape| region(shape.into_iter().map(to_dvec2).collect())).collect();
-                Section { cut: above.cut, regions }
-            })
-            .collect()
+        let pieces = self.pieces.get_or_init(|| self.vertex_pieces());
+        let planes: Vec<(f64, Vec<usize>)> = offsets.iter().copied().zip(self.candidates(axis, offsets)).collect();
+        crate::parallel::map(&planes, |(offset, triangles)| {
+            let cut = Cut { axis, offset: *offset, side: Side::Above };
+            let on_plane = |v: u32| (self.positions[v as usize][axis] - offset).abs() <= self.on_plane;
+            let touching: HashSet<u32> = triangles
+                .iter()
+                .flat_map(|&t| self.triangles[t])
+                .filter(|&v| on_plane(v))
+                .map(|v| pieces[v as usize])
+                .collect();
+            let (near, apart): (Vec<usize>, Vec<usize>) =
+                triangles.iter().partition(|&&t| touching.contains(&pieces[self.triangles[t][0] as usize]));
+            let both_ways = self.outlines(cut, apart.into_iter());
+            let shapes = if near.is_empty() {
+                both_ways.simplify_shape(FillRule::NonZero)
+            } else {
+                let up = self.outlines(cut, near.iter().copied());
+                let down = self.outlines(Cut { side: Side::Below, ..cut }, near.into_iter());
+                let touching_both: Vec<Vec<[f64; 2]>> =
+                    up.overlay(&down, OverlayRule::Intersect, FillRule::NonZero).into_iter().flatten().collect();
+                both_ways.overlay(&touching_both, OverlayRule::Union, FillRule::NonZero)
+            };
+            let regions =
+                shapes.into_iter().filter_map(|shape| region(shape.into_iter().map(to_dvec2).collect())).collect();
+            Section { cut, regions }
+        })
+    }
+
+    /// Each vertex's piece of the mesh, numbered from 0.
+    fn vertex_pieces(&self) -> Vec<u32> {
+        let mut sets = UnionFind::new(self.positions.len());
+        for &[a, b, c] in self.triangles {
+            sets.union(a as usize, b as usize);
+            sets.union(a as usize, c as usize);
+        }
+        let (pieces, _) = sets.numbered(0..self.positions.len());
+        pieces.into_iter().map(|p| p as u32).collect()
     }
 
     fn section_of(&self, cut: Cut, triangles: impl Iterator<Item = usize>) -> Section {
@@ -404,6 +445,60 @@ mod tests {
         assert!(planes.windows(2).all(|w| w[0] < w[1]), "in order");
         assert!((100..200).all(|y| planes.contains(&f64::from(y))), "every larger square's plane is cut");
         assert!(Slicer::new(&positions, &triangles).face_planes(0).is_empty(), "no face is upright");
+    }
+
+    /// Boxes from their lowest corner and size, each its twelve triangles facing out.
+    fn boxes(list: &[([i32; 3], [i32; 3])]) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+        let (mut positions, mut triangles) = (Vec::new(), Vec::new());
+        for &(lo, size) in list {
+            let base = positions.len() as u32;
+            positions.extend(
+                (0..8).map(|i| DVec3::from_array([0, 1, 2].map(|a| f64::from(lo[a] + size[a] * ((i >> a) & 1))))),
+            );
+            let cube = [[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4]];
+            let more = [[2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]];
+            triangles.extend(cube.iter().chain(&more).map(|t: &[u32; 3]| t.map(|c| base + c)));
+        }
+        (positions, triangles)
+    }
+
+    /// Area and polar second moment of a section's regions.
+    fn measures(regions: &[Region]) -> (f64, f64) {
+        regions.iter().fold((0.0, 0.0), |(a, i), r| {
+            let d = r.centroid.length_squared() * r.area;
+            (a + r.area, i + r.i_uu + r.i_ww + d)
+        })
+    }
+
+    proptest::proptest! {
+        /// The joint, made from the touching pieces alone, is the whole section looking up
+        /// intersected with the whole section looking down.
+        #[test]
+        fn a_joint_is_where_the_sections_looking_up_and_down_overlap(
+            list in proptest::collection::vec(
+                (proptest::array::uniform3(0i32..4), proptest::array::uniform3(1i32..4)), 1..6)
+        ) {
+            let (positions, triangles) = boxes(&list);
+            let slicer = Slicer::new(&positions, &triangles);
+            let outlines = |s: &Section| -> Vec<Vec<[f64; 2]>> {
+                s.regions.iter().flat_map(|r| &r.contours).map(|c| c.iter().map(|p| p.to_array()).collect()).collect()
+            };
+            for axis in 0..3 {
+                let planes = slicer.face_planes(axis);
+                let above = slicer.sections(axis, &planes, Side::Above);
+                let below = slicer.sections(axis, &planes, Side::Below);
+                for ((joint, above), below) in slicer.joints(axis, &planes).iter().zip(&above).zip(&below) {
+                    let overlap: Vec<Region> = outlines(above)
+                        .overlay(&outlines(below), OverlayRule::Intersect, FillRule::NonZero)
+                        .into_iter()
+                        .filter_map(|shape| region(shape.into_iter().map(to_dvec2).collect()))
+                        .collect();
+                    let ((area, moment), (expected_area, expected_moment)) = (measures(&joint.regions), measures(&overlap));
+                    proptest::prop_assert!((area - expected_area).abs() < 1e-9, "{:?}: {area} against {expected_area}", joint.cut);
+                    proptest::prop_assert!((moment - expected_moment).abs() < 1e-7 * expected_moment.max(1.0));
+                }
+            }
+        }
     }
 
     #[test]
