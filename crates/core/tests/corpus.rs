@@ -133,6 +133,13 @@ fn every_corpus_model_gets_a_sound_strength_report() {
                 assert!(places.iter().all(|f| f.is_finite() && *f > 0.0), "{name}: {places:?}");
                 assert!(places.windows(2).all(|w| w[0] <= w[1]), "{name}: {places:?}");
                 assert_eq!(fe.min_safety_factor, places.first().copied(), "{name}");
+                // Every cell the elements hold is drawn, and an element draws its empty cells too.
+                assert!(
+                    fe.solid_drawn >= fe.solid_meshed,
+                    "{name}: {} drawn, {} held",
+                    fe.solid_drawn,
+                    fe.solid_meshed
+                );
                 if fe.converged && fe.solid_meshed >= MESHED_ENOUGH {
                     assert!(deciding.is_none_or(|d| places.first().is_none_or(|&f| d <= f)), "{name}: {deciding:?}");
                 } else {

@@ -191,6 +191,10 @@ pub struct FiniteElements {
     /// The share of the solid the elements hold (walls thinner than half an element are lost);
     /// under [`MESHED_ENOUGH`] the solve does not judge.
     pub solid_meshed: f64,
+    /// The elements' cells over the solid's filled cells: a wall thinner than an element is drawn
+    /// a whole element thick, and past 1 / [`MESHED_ENOUGH`] the solve overstates how stiff the
+    /// thin walls are.
+    pub solid_drawn: f64,
     pub iterations: usize,
     /// The residual fell to the solve's tolerance; where it did not, the verdict is the sections'.
     pub converged: bool,
@@ -528,6 +532,7 @@ fn finite_elements_report(result: &Elasticity, model: &Model, profile: &PrintPro
         elements: result.mesh.elements.len(),
         loose_elements: result.mesh.loose_elements,
         solid_meshed: round_to(result.mesh.cells_kept, 1e-3),
+        solid_drawn: round_to(result.mesh.cells_drawn, 1e-3),
         iterations: result.solution.iterations,
         converged: result.converged(),
         quoted_from_singular_mm: elasticity::QUOTED_FROM_SINGULAR_MM,
