@@ -447,7 +447,23 @@ mod tests {
         assert!(Slicer::new(&positions, &triangles).face_planes(0).is_empty(), "no face is upright");
     }
 
-    /// Boxes from their lowest corner and size, each its twelve triangles facing out.
+    /// A box's twelve triangles facing out, its corners numbered x + 2 y + 4 z.
+    const CUBE: [[u32; 3]; 12] = [
+        [0, 2, 1],
+        [1, 2, 3],
+        [4, 5, 6],
+        [5, 7, 6],
+        [0, 1, 4],
+        [1, 5, 4],
+        [2, 6, 3],
+        [3, 6, 7],
+        [0, 4, 2],
+        [2, 4, 6],
+        [1, 3, 5],
+        [3, 7, 5],
+    ];
+
+    /// Boxes from their lowest corner and size.
     fn boxes(list: &[([i32; 3], [i32; 3])]) -> (Vec<DVec3>, Vec<[u32; 3]>) {
         let (mut positions, mut triangles) = (Vec::new(), Vec::new());
         for &(lo, size) in list {
@@ -455,9 +471,7 @@ mod tests {
             positions.extend(
                 (0..8).map(|i| DVec3::from_array([0, 1, 2].map(|a| f64::from(lo[a] + size[a] * ((i >> a) & 1))))),
             );
-            let cube = [[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4]];
-            let more = [[2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]];
-            triangles.extend(cube.iter().chain(&more).map(|t: &[u32; 3]| t.map(|c| base + c)));
+            triangles.extend(CUBE.map(|t| t.map(|c| base + c)));
         }
         (positions, triangles)
     }
