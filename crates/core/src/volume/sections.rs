@@ -241,19 +241,15 @@ impl<'a> Slicer<'a> {
                 .collect();
             let (near, apart): (Vec<usize>, Vec<usize>) =
                 triangles.iter().partition(|&&t| touching.contains(&pieces[self.triangles[t][0] as usize]));
+            if near.is_empty() {
+                return self.section_of(cut, apart.into_iter());
+            }
             let both_ways = self.outlines(cut, apart.into_iter());
-            let shapes = if near.is_empty() {
-                both_ways.simplify_shape(FillRule::NonZero)
-            } else {
-                let up = self.outlines(cut, near.iter().copied());
-                let down = self.outlines(Cut { side: Side::Below, ..cut }, near.into_iter());
-                let touching_both: Vec<Vec<[f64; 2]>> =
-                    up.overlay(&down, OverlayRule::Intersect, FillRule::NonZero).into_iter().flatten().collect();
-                both_ways.overlay(&touching_both, OverlayRule::Union, FillRule::NonZero)
-            };
-            let regions =
-                shapes.into_iter().filter_map(|shape| region(shape.into_iter().map(to_dvec2).collect())).collect();
-            Section { cut, regions }
+            let up = self.outlines(cut, near.iter().copied());
+            let down = self.outlines(Cut { side: Side::Below, ..cut }, near.into_iter());
+            let touching_both: Vec<Vec<[f64; 2]>> =
+                up.overlay(&down, OverlayRule::Intersect, FillRule::NonZero).into_iter().flatten().collect();
+            Section { cut, regions: regions(both_ways.overlay(&touching_both, OverlayRule::Union, FillRule::NonZero)) }
         })
     }
 
@@ -269,11 +265,7 @@ impl<'a> Slicer<'a> {
     }
 
     fn section_of(&self, cut: Cut, triangles: impl Iterator<Item = usize>) -> Section {
-        let contours = self.outlines(cut, triangles);
-        let shapes = contours.simplify_shape(FillRule::NonZero);
-        let regions =
-            shapes.into_iter().filter_map(|shape| region(shape.into_iter().map(to_dvec2).collect())).collect();
-        Section { cut, regions }
+        Section { cut, regions: regions(self.outlines(cut, triangles).simplify_shape(FillRule::NonZero)) }
     }
 
     /// Whether a vertex lies above the plane moved a hair toward the side the cut looks at.
@@ -364,8 +356,13 @@ fn right_turn(heading: DVec2, next: DVec2) -> f64 {
     -heading.perp_dot(next).atan2(heading.dot(next))
 }
 
-fn to_dvec2(contour: Vec<[f64; 2]>) -> Vec<DVec2> {
-    contour.into_iter().map(DVec2::from).collect()
+/// The regions of the shapes an overlay gives (each an outline and its holes); those of no area
+/// left out.
+fn regions(shapes: Vec<Vec<Vec<[f64; 2]>>>) -> Vec<Region> {
+    shapes
+        .into_iter()
+        .filter_map(|shape| region(shape.into_iter().map(|c| c.into_iter().map(DVec2::from).collect()).collect()))
+        .collect()
 }
 
 /// Area, centroid and second moments of a polygon with holes (any orientation of the outline;
@@ -502,11 +499,7 @@ mod tests {
                 let above = slicer.sections(axis, &planes, Side::Above);
                 let below = slicer.sections(axis, &planes, Side::Below);
                 for ((joint, above), below) in slicer.joints(axis, &planes).iter().zip(&above).zip(&below) {
-                    let overlap: Vec<Region> = outlines(above)
-                        .overlay(&outlines(below), OverlayRule::Intersect, FillRule::NonZero)
-                        .into_iter()
-                        .filter_map(|shape| region(shape.into_iter().map(to_dvec2).collect()))
-                        .collect();
+                    let overlap = regions(outlines(above).overlay(&outlines(below), OverlayRule::Intersect, FillRule::NonZero));
                     let ((area, moment), (expected_area, expected_moment)) = (measures(&joint.regions), measures(&overlap));
                     proptest::prop_assert!((area - expected_area).abs() < 1e-9, "{:?}: {area} against {expected_area}", joint.cut);
                     proptest::prop_assert!((moment - expected_moment).abs() < 1e-7 * expected_moment.max(1.0));
