@@ -2,10 +2,11 @@
 calculix-ccx) on the same voxel mesh of the playground shapes in assets/shapes/. The core's
 example `calculix_deck` meshes a shape, solves it and writes the CalculiX deck of the same mesh
 (C3D8I elements, PLA, each element's as-printed weight times the drop factor, the base held);
-ccx solves the deck; this script reads ccx's Gauss-point stresses, applies the safety rule
+ccx solves the deck; this script reads ccx's Gauss-point stresses, extrapolates them to each
+element's corners (trilinearly, as ccx does for its nodal output), applies the safety rule
 independently (numpy's eigenvectors; each principal stress against the strength between layers
 where its direction is nearer the vertical, along them otherwise) over the elements printready
-quotes (1.5 mm from singular edges), and compares the weakest quoted safety factor (within 5 %)
+quotes (their corners 1.5 mm from singular edges), and compares the weakest quoted safety factor (within 5 %)
 and its place (within 2 mm). It also has ccx find the first buckling factors of the same load
 (`*BUCKLE`, six modes: asked for one, its Lanczos iteration can miss the lowest) and compares the
 lowest with printready's (within 5 % where it is under 100, where buckling can decide a verdict;
@@ -41,6 +42,10 @@ PLACE_TOLERANCE_MM = 2.0
 # CalculiX numbers the Gauss points with x fastest, then y, then z; printready in its corners'
 # order, whose third and fourth (and seventh and eighth) are swapped against that.
 CCX_POINT_OF_OURS = [0, 1, 3, 2, 4, 5, 7, 6]
+CORNERS = np.array([[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1], [-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]])
+# Row c: the weights of the eight Gauss points (at ±1/√3, in the corners' order) in the trilinear
+# field through them, at corner c.
+TO_CORNERS = np.prod(1 + np.sqrt(3) * CORNERS[:, None, :] * CORNERS[None, :, :], axis=2) / 8
 
 
 def deck_binary():
@@ -115,7 +120,7 @@ def compare(binary, shape, element_mm):
         worst_stress_gap = max(worst_stress_gap, gap / scale)
         if element["quoted"]:
             strengths = ours["strength_in_plane_mpa"], ours["strength_between_layers_mpa"]
-            factors[e] = min(safety(p, *strengths) for p in points)
+            factors[e] = min(safety(corner, *strengths) for corner in TO_CORNERS @ np.array(points))
     weakest = min(factors.values())
     # A symmetric shape has its weakest place more than once: the nearest of them.
     places = [elements[e]["centre_mm"] for e, f in factors.items() if f <= weakest * (1 + 1e-6)]

@@ -72,7 +72,7 @@ pub struct ElementSafety {
     /// The outer corner of element (0, 0, 0), and an element's side.
     pub origin: DVec3,
     pub side_mm: f64,
-    /// Each quoted element's lowest safety factor over its Gauss points, by its place.
+    /// Each quoted element's lowest safety factor over its corners, by its place.
     pub safety: HashMap<[i64; 3], f64>,
 }
 
@@ -198,7 +198,7 @@ pub struct FiniteElements {
     pub iterations: usize,
     /// The residual fell to the solve's tolerance; where it did not, the verdict is the sections'.
     pub converged: bool,
-    /// Stresses are quoted at Gauss points at least this far from re-entrant edges and the
+    /// Stresses are quoted at elements' corners at least this far from re-entrant edges and the
     /// clamped base's rim, where elasticity's stress has no finite value.
     pub quoted_from_singular_mm: f64,
     /// Over the quoted elements; none where nothing is loaded.

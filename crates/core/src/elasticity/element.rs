@@ -70,7 +70,9 @@ pub struct Hexahedron {
     pub stiffness: [[f64; DOFS]; DOFS],
     /// At each Gauss point, strain from the corners' displacements with the bubble modes that
     /// those displacements leave at rest (the condensation's own recovery).
-    strain: [[[f64; DOFS]; 6]; 8],
+    strain: [Recovery; 8],
+    /// The same at each corner.
+    strain_at_corners: [Recovery; 8],
     pub elasticity: [[f64; 6]; 6],
 }
 
@@ -83,7 +85,6 @@ impl Hexahedron {
         let mut kuu = [[0.0; DOFS]; DOFS];
         let mut kua = [[0.0; MODES]; DOFS];
         let mut kaa = [[0.0; MODES]; MODES];
-        let mut b_parts = Vec::with_capacity(8);
         for p in &points {
             let (bu, ba) = (corner_strain(*p), bubble_strain(*p));
             let (dbu, dba) = (times(&elasticity, &bu), times(&elasticity, &ba));
@@ -100,7 +101,6 @@ impl Hexahedron {
                     kaa[r][c] += det * (0..6).map(|s| ba[s][r] * dba[s][c]).sum::<f64>();
                 }
             }
-            b_parts.push((bu, ba));
         }
         // The bubble amplitudes that corner displacements u leave at rest: a = -Kaa⁻¹ Kau u.
         let factor = Cholesky::new(kaa);
@@ -115,27 +115,45 @@ impl Hexahedron {
                 stiffness[r][c] += (0..MODES).map(|m| kua[r][m] * rest[m][c]).sum::<f64>();
             }
         }
-        let strain = std::array::from_fn(|p| {
-            let (bu, ba) = &b_parts[p];
+        let recovery = |p: [f64; 3]| -> Recovery {
+            let (bu, ba) = (corner_strain(p), bubble_strain(p));
             std::array::from_fn(|s| {
                 std::array::from_fn(|c| bu[s][c] + (0..MODES).map(|m| ba[s][m] * rest[m][c]).sum::<f64>())
             })
-        });
-        Hexahedron { stiffness, strain, elasticity }
+        };
+        Hexahedron { stiffness, strain: points.map(recovery), strain_at_corners: CORNERS.map(recovery), elasticity }
     }
 
     /// The strains at the eight Gauss points (ordered as [`CORNERS`], each at ±1/√3) of a cube of
     /// side `side` whose corners move by `u`.
     pub fn strains(&self, u: &[f64; DOFS], side: f64) -> [[f64; 6]; 8] {
-        std::array::from_fn(|p| {
-            std::array::from_fn(|s| self.strain[p][s].iter().zip(u).map(|(b, u)| b * u).sum::<f64>() / side)
-        })
+        recover(&self.strain, u, side)
     }
 
     /// The stresses at the eight Gauss points, MPa.
     pub fn stresses(&self, u: &[f64; DOFS], side: f64) -> [[f64; 6]; 8] {
-        self.strains(u, side).map(|e| std::array::from_fn(|s| (0..6).map(|t| self.elasticity[s][t] * e[t]).sum()))
+        self.strains(u, side).map(|e| self.stress(e))
     }
+
+    /// The stresses at the eight corners, MPa: the element's own stress field (each component at
+    /// most trilinear, so the same as extrapolating the Gauss points' values), whose extremes in
+    /// the element lie there. Where a wall bends, its faces carry the most; at the Gauss points of
+    /// one element through it the stress is 1/√3 of theirs.
+    pub fn corner_stresses(&self, u: &[f64; DOFS], side: f64) -> [[f64; 6]; 8] {
+        recover(&self.strain_at_corners, u, side).map(|e| self.stress(e))
+    }
+
+    fn stress(&self, strain: [f64; 6]) -> [f64; 6] {
+        std::array::from_fn(|s| (0..6).map(|t| self.elasticity[s][t] * strain[t]).sum())
+    }
+}
+
+/// Strain (6 components) from the corners' displacements at one point of the unit cube.
+type Recovery = [[f64; DOFS]; 6];
+
+/// The strains at each of `points` of a cube of side `side` whose corners move by `u`.
+fn recover(points: &[Recovery; 8], u: &[f64; DOFS], side: f64) -> [[f64; 6]; 8] {
+    points.each_ref().map(|b| std::array::from_fn(|s| b[s].iter().zip(u).map(|(b, u)| b * u).sum::<f64>() / side))
 }
 
 /// The Gauss points in natural coordinates, in the corners' order, each at ±1/√3.
@@ -277,6 +295,23 @@ mod tests {
             let y = CORNERS[p][1] * g;
             assert!((strain[0] + y).abs() < 1e-12, "εxx {} at y {y}", strain[0]);
             assert!(strain[3..].iter().all(|s| s.abs() < 1e-12), "shear {strain:?}");
+        }
+    }
+
+    /// The same cube's stress at its corners is the beam's at its faces, σxx = -E y at y = ±1/2,
+    /// the rest nothing: √3 times what its Gauss points carry.
+    #[test]
+    fn one_cube_bent_carries_the_beams_stress_at_its_faces() {
+        let nu = PLA.poisson_ratio;
+        let cube = Hexahedron::new(&PLA);
+        let u = field(|[x, y, z]| {
+            let (x, y, z) = (x - 0.5, y - 0.5, z - 0.5);
+            [-x * y, (x * x + nu * (y * y - z * z)) / 2.0, nu * y * z]
+        });
+        for (p, stress) in cube.corner_stresses(&u, 1.0).iter().enumerate() {
+            let beam = -PLA.youngs_modulus_mpa * CORNERS[p][1] / 2.0;
+            assert!((stress[0] - beam).abs() < 1e-9, "σxx {} at corner {p}, beam {beam}", stress[0]);
+            assert!(stress[1..].iter().all(|s| s.abs() < 1e-9), "{stress:?}");
         }
     }
 }

@@ -4,12 +4,14 @@
 //! held by the build plate, solved by conjugate gradients with a multigrid preconditioner
 //! ([`solve`]).
 //!
-//! Each element's stress is taken at its eight Gauss points; at each, the principal stresses
-//! against the strength between layers where the principal direction is nearer the vertical and
-//! along them otherwise give a safety factor, and the element's is the lowest. A re-entrant edge
-//! and the rim of the clamped base are singular in elasticity (the stress there grows without end
-//! as the mesh is refined), so, as engineers quote such results, only elements whose Gauss points are
-//! all at least [`QUOTED_FROM_SINGULAR_MM`] from every such edge are quoted.
+//! Each element's stress is taken at its eight corners, where its own stress field is largest (a
+//! wall bent across one element carries at its Gauss points only 1/√3 of its faces' stress); at
+//! each, the principal stresses against the strength between layers where the principal direction
+//! is nearer the vertical and along them otherwise give a safety factor. A re-entrant edge and the
+//! rim of the clamped base are singular in elasticity (the stress there grows without end as the
+//! mesh is refined), so, as engineers quote such results, only elements whose corners are all at
+//! least [`QUOTED_FROM_SINGULAR_MM`] from every such edge are quoted; an element's safety factor is
+//! the lowest of its corners'.
 //!
 //! ```
 //! use printready_core::elasticity;
@@ -46,7 +48,7 @@ use glam::DVec3;
 use mesh::VoxelMesh;
 use solve::{Displacements, Solver};
 
-/// How far from a singular edge an element's Gauss points must be for its stress to be quoted.
+/// How far from a singular edge an element's corners must be for its stress to be quoted.
 pub const QUOTED_FROM_SINGULAR_MM: f64 = 1.5;
 /// Conjugate gradients stop when the residual force is this fraction of the load (the safety
 /// factors then agree with a converged solve to about seven figures), or after so many
@@ -62,9 +64,12 @@ const GRAVITY: f64 = 9.81;
 pub struct Elasticity {
     pub mesh: VoxelMesh,
     pub solution: Displacements,
-    /// Each element's stresses at its Gauss points, MPa, xx, yy, zz, xy, yz, zx, internal frame.
+    /// Each element's stresses at its Gauss points, MPa, xx, yy, zz, xy, yz, zx, internal frame
+    /// (what the geometric stiffness integrates).
     pub stresses: Vec<[[f64; 6]; 8]>,
-    /// Each element's lowest safety factor over its Gauss points.
+    /// The same at its corners, in [`element::CORNERS`]' order.
+    pub corner_stresses: Vec<[[f64; 6]; 8]>,
+    /// Each element's lowest safety factor over its corners.
     pub safety: Vec<f64>,
     /// Whether each element is far enough from singular edges to be quoted.
     pub quoted: Vec<bool>,
@@ -106,14 +111,19 @@ impl Elasticity {
         places
     }
 
-    /// The principal stress that element `e` is nearest breaking by, over its Gauss points.
+    /// The principal stress that element `e` is nearest breaking by, over its corners.
     pub fn governing(&self, e: usize, profile: &PrintProfile) -> Governing {
-        self.stresses[e]
-            .iter()
-            .map(|s| governing(*s, profile))
-            .min_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor))
-            .expect("eight Gauss points")
+        governing_at_corners(&self.corner_stresses[e], profile)
     }
+}
+
+/// The principal stress nearest breaking over an element's corners.
+fn governing_at_corners(stresses: &[[f64; 6]; 8], profile: &PrintProfile) -> Governing {
+    stresses
+        .iter()
+        .map(|s| governing(*s, profile))
+        .min_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor))
+        .expect("eight corners")
 }
 
 /// The material of the profile.
@@ -136,24 +146,25 @@ pub fn analyse_mesh(mesh: VoxelMesh, profile: &PrintProfile) -> Elasticity {
         let force = nodal_forces(&mesh, profile);
         let solver = Solver::new(&mesh, &hexahedron);
         let solution = solver.displacements(&force, TOLERANCE, MAX_ITERATIONS);
-        let mut stresses = vec![[[0.0; 6]; 8]; mesh.elements.len()];
+        let mut stresses = vec![([[0.0; 6]; 8], [[0.0; 6]; 8]); mesh.elements.len()];
         parallel::chunks(&mut stresses, |start, chunk| {
             for (corners, stress) in mesh.corners[start..].iter().zip(chunk) {
                 let mut u = [0.0; DOFS];
                 for (c, &n) in corners.iter().enumerate() {
                     u[3 * c..3 * c + 3].copy_from_slice(&solution.at_node[n as usize].to_array());
                 }
-                *stress = hexahedron.stresses(&u, mesh.side_mm);
+                *stress = (hexahedron.stresses(&u, mesh.side_mm), hexahedron.corner_stresses(&u, mesh.side_mm));
             }
         });
+        let (stresses, corner_stresses): (Vec<_>, Vec<_>) = stresses.into_iter().unzip();
         let mut safety = vec![0.0; mesh.elements.len()];
         parallel::chunks(&mut safety, |start, chunk| {
-            for (points, safety) in stresses[start..].iter().zip(chunk) {
-                *safety = points.iter().map(|s| safety_factor(*s, profile)).fold(f64::INFINITY, f64::min);
+            for (at_corners, safety) in corner_stresses[start..].iter().zip(chunk) {
+                *safety = governing_at_corners(at_corners, profile).safety_factor;
             }
         });
         let quoted = quoted(&mesh);
-        (solver, Elasticity { mesh, solution, stresses, safety, quoted, buckling: None })
+        (solver, Elasticity { mesh, solution, stresses, corner_stresses, safety, quoted, buckling: None })
     });
     if result.converged() {
         result.buckling =
@@ -176,13 +187,6 @@ pub fn nodal_forces(mesh: &VoxelMesh, profile: &PrintProfile) -> Vec<DVec3> {
 /// Solid PLA's weight times the drop factor, N per mm³.
 pub fn body_force_n_mm3(profile: &PrintProfile) -> f64 {
     profile.density_g_cm3 * 1e-6 * GRAVITY * profile.drop_factor
-}
-
-/// The safety factor of a stress state: each principal stress, tension or compression, against the
-/// strength between layers where its direction is nearer the vertical (y) and along them
-/// otherwise.
-pub fn safety_factor(stress: [f64; 6], profile: &PrintProfile) -> f64 {
-    governing(stress, profile).safety_factor
 }
 
 /// The principal stress that a stress state is nearest breaking by.
@@ -214,9 +218,9 @@ pub fn governing(stress: [f64; 6], profile: &PrintProfile) -> Governing {
 /// An edge of the grid of corners: its lower end and the axis it runs along.
 type Edge = ([u32; 3], usize);
 
-/// Whether each element's Gauss points are all at least [`QUOTED_FROM_SINGULAR_MM`] from every
-/// singular edge: a re-entrant edge (three of the four elements around it there, or two across a diagonal)
-/// or the clamped base's rim (an edge of the base with an element on one side only).
+/// Whether each element's corners are all at least [`QUOTED_FROM_SINGULAR_MM`] from every
+/// singular edge: a re-entrant edge (three of the four elements around it there, or two across a
+/// diagonal) or the clamped base's rim (an edge of the base with an element on one side only).
 fn quoted(mesh: &VoxelMesh) -> Vec<bool> {
     let at: HashSet<[u32; 3]> = mesh.elements.iter().copied().collect();
     let floor = mesh.elements.iter().map(|e| e[1]).min().unwrap_or(0);
@@ -250,12 +254,10 @@ fn quoted(mesh: &VoxelMesh) -> Vec<bool> {
             }
         }
     }
-    // Every element whose centre is within reach of a singular edge (in element sides).
+    // Every element with a corner within reach of a singular edge (in element sides).
     let index: HashMap<[u32; 3], usize> = mesh.elements.iter().enumerate().map(|(e, &at)| (at, e)).collect();
     let reach = QUOTED_FROM_SINGULAR_MM / mesh.side_mm;
     let span = reach.ceil() as u32 + 1;
-    // A Gauss point's distance from its element's centre along each axis, in element sides.
-    const GAUSS_OFFSET: f64 = 0.5 / 1.732_050_807_568_877_2;
     let mut quoted = vec![true; mesh.elements.len()];
     for (start, axis) in singular {
         let edge_start = DVec3::from_array(start.map(f64::from));
@@ -266,7 +268,7 @@ fn quoted(mesh: &VoxelMesh) -> Vec<bool> {
                     let Some(&e) = index.get(&[x, y, z]) else { continue };
                     let centre = DVec3::new(f64::from(x), f64::from(y), f64::from(z)) + 0.5;
                     let near = element::CORNERS.iter().any(|c| {
-                        let point = centre + DVec3::from_array(*c) * GAUSS_OFFSET;
+                        let point = centre + DVec3::from_array(*c) * 0.5;
                         // The edge's nearest point: it is one element long.
                         let mut nearest = edge_start;
                         nearest[axis] += (point[axis] - edge_start[axis]).clamp(0.0, 1.0);
