@@ -95,44 +95,48 @@ fn a_cantilever_arm_meets_beam_theory_away_from_its_root() {
     assert_eq!(compared, 40 * 10 * 2 * 4);
 }
 
-/// A thin arm, 2 x 2 mm, reaching 60 mm from the top of a 10 x 30 x 10 post, its axis at y = 29:
-/// one element of 2 mm through its depth, or two of 1 mm. The stress at the elements' corners on
-/// its top and bottom faces is the beam's there, sigma_zz = M (±1) / I with M = w (60 - s)² / 2
-/// at the element's middle s (an element bends at one curvature along its length), within 3 %
-/// from s = 10 to 35 mm (nearer the free end the shear's share of it grows); at the Gauss points
-/// of the one element deep it is 1/√3 of that, which quoting them would miss.
+/// A thin arm 2 mm deep, 2 or 10 mm wide (a beam, a wall), reaching 60 mm from the top of a
+/// 10 x 30 x 10 post, its axis at y = 29: one element of 2 mm through its depth, or two of 1 mm.
+/// The stress at the elements' corners on its top and bottom faces is the beam's there,
+/// sigma_zz = M (±1) / I with M = w (60 - s)² / 2 at the element's middle s (an element bends at
+/// one curvature along its length), within 3 % from s = 10 to 30 mm (nearer the free end the
+/// shear's share of it grows); at the Gauss points of the one element deep it is 1/√3 of that,
+/// which quoting them would miss.
 #[test]
 fn a_thin_arm_one_element_deep_carries_beam_theorys_stress_at_its_faces() {
-    let (model, profile) =
-        load(&[cuboid([0.0, 0.0, 0.0], [10.0, 30.0, 10.0]), cuboid([4.0, 28.0, 10.0], [2.0, 2.0, 60.0])]);
-    let profile = PrintProfile { infill: 1.0, solid_cell_mm: 0.5, ..profile };
-    let solid = Solid::build(&model, &profile);
-    let w = body_force_n_mm3(&profile) * 4.0;
-    let inertia = 16.0 / 12.0;
-    for cells in [4, 2] {
-        let result = elasticity::analyse_mesh(VoxelMesh::new(&solid, cells), &profile);
-        assert!(result.converged(), "residual {}", result.solution.relative_residual);
-        let mesh = &result.mesh;
-        let mut compared = 0;
-        for e in 0..mesh.elements.len() {
-            for (c, corner) in CORNERS.iter().enumerate() {
-                let at = mesh.centre(e) + glam::DVec3::from_array(*corner) * mesh.side_mm / 2.0;
-                let (s, y) = (mesh.centre(e).z - 10.0, at.y - 29.0);
-                if !(10.0..=35.0).contains(&s) || y.abs() < 0.99 {
-                    continue;
+    for width in [2.0, 10.0] {
+        let arm = cuboid([5.0 - width / 2.0, 28.0, 10.0], [width, 2.0, 60.0]);
+        let (model, profile) = load(&[cuboid([0.0, 0.0, 0.0], [10.0, 30.0, 10.0]), arm]);
+        let profile = PrintProfile { infill: 1.0, solid_cell_mm: 0.5, ..profile };
+        let solid = Solid::build(&model, &profile);
+        let w = body_force_n_mm3(&profile) * width * 2.0;
+        let inertia = width * 8.0 / 12.0;
+        for cells in [4, 2] {
+            let result = elasticity::analyse_mesh(VoxelMesh::new(&solid, cells), &profile);
+            assert!(result.converged(), "residual {}", result.solution.relative_residual);
+            let mesh = &result.mesh;
+            let mut compared = 0;
+            for e in 0..mesh.elements.len() {
+                for (c, corner) in CORNERS.iter().enumerate() {
+                    let at = mesh.centre(e) + glam::DVec3::from_array(*corner) * mesh.side_mm / 2.0;
+                    let (s, y) = (mesh.centre(e).z - 10.0, at.y - 29.0);
+                    if !(10.0..=30.0).contains(&s) || y.abs() < 0.99 {
+                        continue;
+                    }
+                    let beam = w * (60.0 - s).powi(2) / 2.0 * y / inertia;
+                    let stress = result.corner_stresses[e][c][2];
+                    assert!((stress - beam).abs() <= 0.03 * beam.abs(), "{stress} MPa at {at}, beam theory {beam}");
+                    if cells == 4 {
+                        let gauss = result.stresses[e][c][2];
+                        assert!((gauss - beam / 3f64.sqrt()).abs() <= 0.03 * beam.abs(), "{gauss} MPa at a Gauss point");
+                    }
+                    compared += 1;
                 }
-                let beam = w * (60.0 - s).powi(2) / 2.0 * y / inertia;
-                let stress = result.corner_stresses[e][c][2];
-                assert!((stress - beam).abs() <= 0.03 * beam.abs(), "{stress} MPa at {at}, beam theory {beam}");
-                if cells == 4 {
-                    let gauss = result.stresses[e][c][2];
-                    assert!((gauss - beam / 3f64.sqrt()).abs() <= 0.03 * beam.abs(), "{gauss} MPa at a Gauss point");
-                }
-                compared += 1;
             }
+            // The elements whose middles are from 10 to 30 mm along, four corners on each face.
+            let (along, across) = if cells == 4 { (10.0, width / 2.0) } else { (20.0, width) };
+            assert_eq!(compared as f64, along * across * 2.0 * 4.0, "{width} mm wide, {cells} cells");
         }
-        // The elements whose middles are from 10 to 35 mm along, four corners on each face.
-        assert_eq!(compared, if cells == 4 { 13 * 2 * 4 } else { 25 * 2 * 2 * 4 }, "{cells}");
     }
 }
 
