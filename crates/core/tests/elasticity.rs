@@ -128,7 +128,10 @@ fn a_thin_arm_one_element_deep_carries_beam_theorys_stress_at_its_faces() {
                     assert!((stress - beam).abs() <= 0.03 * beam.abs(), "{stress} MPa at {at}, beam theory {beam}");
                     if cells == 4 {
                         let gauss = result.stresses[e][c][2];
-                        assert!((gauss - beam / 3f64.sqrt()).abs() <= 0.03 * beam.abs(), "{gauss} MPa at a Gauss point");
+                        assert!(
+                            (gauss - beam / 3f64.sqrt()).abs() <= 0.03 * beam.abs(),
+                            "{gauss} MPa at a Gauss point"
+                        );
                     }
                     compared += 1;
                 }
