@@ -107,7 +107,8 @@ pub fn strength(t: &Texts, s: &Strength, medium: Medium) -> String {
     }
     let deciding = s.deciding.as_ref();
     if let Some(d) = deciding.filter(|d| d.safety_factor() < 1.0) {
-        let percent = ("percent", figure(d.safety_factor() * 100.0, 0));
+        // What it holds, rounded down: a print that holds 99.7 % of the force does not hold 100 %.
+        let percent = ("percent", figure((d.safety_factor() * 100.0).floor(), 0));
         problems.push(match (medium, d) {
             (Medium::Plain, Deciding::Sections(weak)) => t.fill(
                 "breaks_at",
@@ -282,7 +283,7 @@ mod tests {
         let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
         let s = printready_core::analysis::strength::analyse(&model, &Solid::build(&model, &profile), &profile);
         let Some(Deciding::Buckling(b)) = &s.deciding else { panic!("decided by {:?}", s.deciding) };
-        let percent = (b.load_factor * 100.0).round();
+        let percent = (b.load_factor * 100.0).floor();
         let said = |language, medium| strength(&Texts::of(language), &s, medium);
         let plain = said(Language::En, Medium::Plain);
         assert!(plain.starts_with("It is too slender near "), "{plain}");
@@ -299,6 +300,13 @@ mod tests {
                 "Het is te dun en te lang: bij een val buigt het opzij en knakt het, het houdt maar {percent}% van de kracht."
             )
         );
+        // Just short of the force, it holds 99 %, not a rounded 100 %.
+        let mut nearly = s.clone();
+        if let Some(Deciding::Buckling(b)) = &mut nearly.deciding {
+            b.load_factor = 0.997;
+        }
+        let said = strength(&Texts::of(Language::En), &nearly, Medium::Coloured);
+        assert!(said.ends_with("it holds only 99% of the force."), "{said}");
     }
 
     #[test]

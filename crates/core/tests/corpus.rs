@@ -125,7 +125,7 @@ fn every_corpus_model_gets_a_sound_strength_report() {
         assert_eq!(report.min_safety_factor, factors.first().copied(), "{name}");
         assert!(report.thesis.max_weakness.is_finite(), "{name}");
         // Where the solve converged on a mesh that holds the solid, the verdict goes by it or by a
-        // weaker section too narrow for its mesh; elsewhere by the sections.
+        // weaker section too narrow or too thin for its mesh; elsewhere by the sections.
         let deciding = report.deciding.as_ref().map(|d| d.safety_factor());
         match report.finite_elements.as_ref() {
             Some(fe) => {

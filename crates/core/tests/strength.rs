@@ -333,3 +333,31 @@ fn a_table_on_one_leg_loads_the_leg_straight_down_at_any_print_size() {
         }
     }
 }
+
+/// A shelf: a 100 x 100 plate 1.2 mm thick on a 10 mm block, a 32 mm cube on each corner. The
+/// cubes take the element budget, so the plate gets elements of 2.4 mm and is drawn twice as
+/// thick as it is, with a quarter of its bending stress at its faces: the solve finds it safe.
+/// Its cuts through the plate are thinner than two elements, so the sections judge them, and the
+/// weakest breaks: the model is coloured by them where they cut it.
+#[test]
+fn a_plate_thinner_than_two_elements_is_judged_by_its_sections() {
+    let corner = |x: f64, z: f64| cuboid([x, 11.2, z], [32.0; 3]);
+    let (model, profile) = load(&[
+        cuboid([45.0, 0.0, 45.0], [10.0, 10.0, 10.0]),
+        cuboid([0.0, 10.0, 0.0], [100.0, 1.2, 100.0]),
+        corner(0.0, 0.0),
+        corner(68.0, 0.0),
+        corner(0.0, 68.0),
+        corner(68.0, 68.0),
+    ]);
+    let report = strength::analyse(&model, &Solid::build(&model, &profile), &profile);
+    let solved = report.finite_elements.as_ref().expect("the solve ran");
+    assert!(solved.converged && (solved.element_mm - 2.4).abs() < 1e-9, "{solved:?}");
+    assert!(solved.min_safety_factor.is_some_and(|f| f > 1.0), "{solved:?}");
+    let Some(strength::Deciding::Sections(section)) = &report.deciding else { panic!("{:?}", report.deciding) };
+    assert!(section.safety_factor < 1.0 && (10.0..=11.2).contains(&section.position_mm[1]), "{section:?}");
+    assert!(!report.approved);
+    let colours = report.triangle_safety_factors(&model, profile.target_size_mm / model.opened_extent);
+    let lowest = colours.iter().flatten().copied().min_by(f64::total_cmp);
+    assert_eq!(lowest, Some(report.loads[0].safety_factor), "the weakest cut colours what it cuts");
+}

@@ -117,9 +117,22 @@ impl ElementSafety {
             .min_by(f64::total_cmp)
     }
 
+    /// Whether the solve sees a loaded region: not where it is narrower than two elements across
+    /// a square region (a neck, a thin spike), thinner than two elements where it bends (a plate,
+    /// a thin wall, which the mesh draws a whole element or two thick), or where the solve quotes
+    /// no element on it (all of it within reach of a singular edge, as a short strut between two
+    /// blocks is).
+    pub fn sees(&self, load: &SectionLoad) -> bool {
+        let radius = (load.area_mm2 / std::f64::consts::PI).sqrt();
+        let two_elements = 2.0 * self.side_mm;
+        load.area_mm2 >= two_elements.powi(2)
+            && load.thickness_mm >= two_elements
+            && self.quotes_across(load.cut, load.centroid_mm, radius)
+    }
+
     /// Whether the solve quotes an element on a cut's region: one whose centre lies within an
     /// element of the plane and within `radius` of the region's centroid across it.
-    pub fn quotes_across(&self, cut: Cut, centroid: DVec3, radius: f64) -> bool {
+    fn quotes_across(&self, cut: Cut, centroid: DVec3, radius: f64) -> bool {
         let (mut lo, mut hi) = (centroid - DVec3::splat(radius), centroid + DVec3::splat(radius));
         lo[cut.axis] = cut.offset - self.side_mm;
         hi[cut.axis] = cut.offset + self.side_mm;
@@ -276,6 +289,8 @@ pub const PLACES_APART_MM: f64 = 10.0;
 pub struct SectionLoad {
     pub cut: Cut,
     pub area_mm2: f64,
+    /// Across the direction it bends most easily in ([`Region::bending_thickness`]).
+    pub thickness_mm: f64,
     pub centroid_mm: DVec3,
     /// Mass of the hanging piece, grams, and its centre of mass.
     pub hanging_mass_g: f64,
@@ -288,60 +303,76 @@ pub struct SectionLoad {
 
 impl Strength {
     /// For each triangle of `model` (printed `scale` mm per unit), the lowest safety factor near
-    /// it: of the solve's quoted elements within one element of it where the solve judges, else
-    /// of the loaded cuts through it (those whose plane crosses the triangle near the cut region,
-    /// within twice the radius of a round region of its area). None where nothing near is loaded
-    /// or quoted.
+    /// it: of the solve's quoted elements within one element of it where the solve judges, and
+    /// of the loaded cuts through it that the solve does not see (all of them where it does not
+    /// judge: those whose plane crosses the triangle near the cut region, within twice the radius
+    /// of a round region of its area), as the verdict weighs them. None where nothing near is
+    /// loaded or quoted.
     pub fn triangle_safety_factors(&self, model: &Model, scale: f64) -> Vec<Option<f64>> {
-        if let Some(elements) = &self.elements {
-            return model
-                .triangles
-                .iter()
-                .map(|t| elements.near_triangle(t.vertices.map(|v| model.positions[v as usize] * scale)))
-                .collect();
-        }
-        let mut by_axis: [Vec<&SectionLoad>; 3] = Default::default();
-        for load in &self.loads {
-            by_axis[load.cut.axis].push(load);
-        }
-        for loads in &mut by_axis {
-            loads.sort_by(|a, b| a.cut.offset.total_cmp(&b.cut.offset));
-        }
+        let unseen = self.loads.iter().filter(|l| self.elements.as_ref().is_none_or(|e| !e.sees(l)));
+        let by_sections = sections_through_triangles(unseen, model, scale);
+        let Some(elements) = &self.elements else { return by_sections };
         model
             .triangles
             .iter()
-            .map(|t| {
-                let corners = t.vertices.map(|v| model.positions[v as usize] * scale);
-                let (lo, hi) = (corners[0].min(corners[1]).min(corners[2]), corners[0].max(corners[1]).max(corners[2]));
-                let centre = (corners[0] + corners[1] + corners[2]) / 3.0;
-                let size = (hi - lo).length();
-                (0..3)
-                    .flat_map(|axis| {
-                        let loads = &by_axis[axis];
-                        let first = loads.partition_point(|l| l.cut.offset < lo[axis]);
-                        let last = loads.partition_point(|l| l.cut.offset <= hi[axis]);
-                        loads[first..last].iter().filter(move |l| {
-                            // A plane through a triangle's edge or corner (a joint on the face
-                            // it stands on) cuts it only where the triangle lies on the side that
-                            // hangs; one flat in the plane it does not cut.
-                            let offset = l.cut.offset;
-                            let through = match l.cut.side {
-                                Side::Above => lo[axis] <= offset && offset < hi[axis],
-                                Side::Below => lo[axis] < offset && offset <= hi[axis],
-                            };
-                            if !through {
-                                return false;
-                            }
-                            let mut apart = centre - l.centroid_mm;
-                            apart[axis] = 0.0;
-                            apart.length() <= 2.0 * (l.area_mm2 / std::f64::consts::PI).sqrt() + size
-                        })
-                    })
-                    .map(|l| l.safety_factor)
-                    .min_by(f64::total_cmp)
+            .zip(by_sections)
+            .map(|(t, section)| {
+                let near = elements.near_triangle(t.vertices.map(|v| model.positions[v as usize] * scale));
+                near.into_iter().chain(section).min_by(f64::total_cmp)
             })
             .collect()
     }
+}
+
+/// For each triangle of `model` (printed `scale` mm per unit), the lowest safety factor of
+/// `loads` whose plane crosses it near the cut region (within twice the radius of a round region
+/// of the load's area).
+fn sections_through_triangles<'a>(
+    loads: impl Iterator<Item = &'a SectionLoad>,
+    model: &Model,
+    scale: f64,
+) -> Vec<Option<f64>> {
+    let mut by_axis: [Vec<&SectionLoad>; 3] = Default::default();
+    for load in loads {
+        by_axis[load.cut.axis].push(load);
+    }
+    for loads in &mut by_axis {
+        loads.sort_by(|a, b| a.cut.offset.total_cmp(&b.cut.offset));
+    }
+    model
+        .triangles
+        .iter()
+        .map(|t| {
+            let corners = t.vertices.map(|v| model.positions[v as usize] * scale);
+            let (lo, hi) = (corners[0].min(corners[1]).min(corners[2]), corners[0].max(corners[1]).max(corners[2]));
+            let centre = (corners[0] + corners[1] + corners[2]) / 3.0;
+            let size = (hi - lo).length();
+            (0..3)
+                .flat_map(|axis| {
+                    let loads = &by_axis[axis];
+                    let first = loads.partition_point(|l| l.cut.offset < lo[axis]);
+                    let last = loads.partition_point(|l| l.cut.offset <= hi[axis]);
+                    loads[first..last].iter().filter(move |l| {
+                        // A plane through a triangle's edge or corner (a joint on the face
+                        // it stands on) cuts it only where the triangle lies on the side that
+                        // hangs; one flat in the plane it does not cut.
+                        let offset = l.cut.offset;
+                        let through = match l.cut.side {
+                            Side::Above => lo[axis] <= offset && offset < hi[axis],
+                            Side::Below => lo[axis] < offset && offset <= hi[axis],
+                        };
+                        if !through {
+                            return false;
+                        }
+                        let mut apart = centre - l.centroid_mm;
+                        apart[axis] = 0.0;
+                        apart.length() <= 2.0 * (l.area_mm2 / std::f64::consts::PI).sqrt() + size
+                    })
+                })
+                .map(|l| l.safety_factor)
+                .min_by(f64::total_cmp)
+        })
+        .collect()
 }
 
 /// What the strength analysis measures on the surface alone, with no solid: the thesis's baseline
@@ -485,16 +516,7 @@ fn deciding(
     report: Option<&FiniteElements>,
     model: &Model,
 ) -> Option<Deciding> {
-    // A section the solve cannot see: narrower than two elements across a square region (a neck,
-    // a thin spike), or where it quotes no element (all of it within reach of a singular edge, as
-    // a short strut between two blocks is).
-    let unseen = |l: &SectionLoad| {
-        solved.is_none_or(|e| {
-            let radius = (l.area_mm2 / std::f64::consts::PI).sqrt();
-            l.area_mm2 < (2.0 * e.side_mm).powi(2) || !e.quotes_across(l.cut, l.centroid_mm, radius)
-        })
-    };
-    let section = loads.iter().find(|l| unseen(l));
+    let section = loads.iter().find(|l| solved.is_none_or(|e| !e.sees(l)));
     let report = solved.and(report);
     let place = report.and_then(|r| r.weakest_places.first());
     let breaking = match (section, place) {
@@ -764,6 +786,7 @@ impl Cuts<'_> {
                     SectionLoad {
                         cut,
                         area_mm2: region.area,
+                        thickness_mm: region.bending_thickness(),
                         centroid_mm: section.point(region.centroid),
                         hanging_mass_g: piece.mass_g,
                         hanging_com_mm: com,

@@ -79,6 +79,33 @@ pub struct Region {
     pub i_uw: f64,
 }
 
+impl Region {
+    /// How thick the region is across the direction it bends most easily in: the side of the
+    /// rectangle with its area and least second moment (`√(12 I_min / A)`), a square's side, a
+    /// strip's thickness, 0.87 of a disc's diameter.
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use printready_core::volume::sections::Region;
+    ///
+    /// // A strip 40 mm long and 2 mm thick.
+    /// let (l, t) = (40.0_f64, 2.0_f64);
+    /// let strip = Region {
+    ///     contours: Vec::new(),
+    ///     area: l * t,
+    ///     centroid: DVec2::ZERO,
+    ///     i_uu: t * l.powi(3) / 12.0,
+    ///     i_ww: l * t.powi(3) / 12.0,
+    ///     i_uw: 0.0,
+    /// };
+    /// assert!((strip.bending_thickness() - t).abs() < 1e-12);
+    /// ```
+    pub fn bending_thickness(&self) -> f64 {
+        let (mean, half_gap) = ((self.i_uu + self.i_ww) / 2.0, ((self.i_uu - self.i_ww) / 2.0).hypot(self.i_uw));
+        (12.0 * (mean - half_gap).max(0.0) / self.area).sqrt()
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Section {
     pub cut: Cut,
