@@ -279,36 +279,33 @@ mod tests {
         }
     }
 
-    /// A cube bent about z (u = -x y, v = x² / 2 + ν (y² - z²) / 2 ... the pure bending field
-    /// of a beam along x) is strained exactly as the beam: εxx = -y at every Gauss point, no shear.
+    /// The unit cube bent about z: u = -x y, v = x² / 2 + ν (y² - z²) / 2, w = ν y z about its
+    /// centre, the pure bending field of a beam along x.
+    fn bent() -> [f64; DOFS] {
+        let nu = PLA.poisson_ratio;
+        field(|[x, y, z]| {
+            let (x, y, z) = (x - 0.5, y - 0.5, z - 0.5);
+            [-x * y, (x * x + nu * (y * y - z * z)) / 2.0, nu * y * z]
+        })
+    }
+
+    /// The bent cube is strained exactly as the beam: εxx = -y at every Gauss point, no shear.
     /// The plain trilinear cube would show shear there, the locking the bubble modes remove.
     #[test]
     fn one_cube_bends_without_shear() {
-        let nu = PLA.poisson_ratio;
-        let cube = Hexahedron::new(&PLA);
-        let u = field(|[x, y, z]| {
-            let (x, y, z) = (x - 0.5, y - 0.5, z - 0.5);
-            [-x * y, (x * x + nu * (y * y - z * z)) / 2.0, nu * y * z]
-        });
         let g = 0.5 / 3f64.sqrt();
-        for (p, strain) in cube.strains(&u, 1.0).iter().enumerate() {
+        for (p, strain) in Hexahedron::new(&PLA).strains(&bent(), 1.0).iter().enumerate() {
             let y = CORNERS[p][1] * g;
             assert!((strain[0] + y).abs() < 1e-12, "εxx {} at y {y}", strain[0]);
             assert!(strain[3..].iter().all(|s| s.abs() < 1e-12), "shear {strain:?}");
         }
     }
 
-    /// The same cube's stress at its corners is the beam's at its faces, σxx = -E y at y = ±1/2,
+    /// The bent cube's stress at its corners is the beam's at its faces, σxx = -E y at y = ±1/2,
     /// the rest nothing: √3 times what its Gauss points carry.
     #[test]
     fn one_cube_bent_carries_the_beams_stress_at_its_faces() {
-        let nu = PLA.poisson_ratio;
-        let cube = Hexahedron::new(&PLA);
-        let u = field(|[x, y, z]| {
-            let (x, y, z) = (x - 0.5, y - 0.5, z - 0.5);
-            [-x * y, (x * x + nu * (y * y - z * z)) / 2.0, nu * y * z]
-        });
-        for (p, stress) in cube.corner_stresses(&u, 1.0).iter().enumerate() {
+        for (p, stress) in Hexahedron::new(&PLA).corner_stresses(&bent(), 1.0).iter().enumerate() {
             let beam = -PLA.youngs_modulus_mpa * CORNERS[p][1] / 2.0;
             assert!((stress[0] - beam).abs() < 1e-9, "σxx {} at corner {p}, beam {beam}", stress[0]);
             assert!(stress[1..].iter().all(|s| s.abs() < 1e-9), "{stress:?}");
