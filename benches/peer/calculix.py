@@ -6,8 +6,8 @@ ccx solves the deck; this script reads ccx's Gauss-point stresses, extrapolates 
 element's corners (trilinearly, as ccx does for its nodal output), applies the safety rule
 independently (numpy's eigenvectors; each principal stress against the strength between layers
 where its direction is nearer the vertical, along them otherwise) over the elements printready
-quotes (their corners 1.5 mm from singular edges), and compares the weakest quoted safety factor (within 5 %)
-and its place (within 2 mm). It also has ccx find the first buckling factors of the same load
+quotes (their corners 1.5 mm from singular edges), and compares the weakest quoted safety
+factor (within 5 %) and its place (within 2 mm). It also has ccx find the first buckling factors of the same load
 (`*BUCKLE`, six modes: asked for one, its Lanczos iteration can miss the lowest) and compares the
 lowest with printready's (within 5 % where it is under 100, where buckling can decide a verdict;
 printed above). Exits 1 when a shape is outside any of these.
