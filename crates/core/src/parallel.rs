@@ -1,6 +1,7 @@
 //! Work spread over the machine's cores with scoped threads, as many as the caller hands over.
 
 use std::cell::Cell;
+use std::sync::OnceLock;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 thread_local! {
@@ -8,9 +9,11 @@ thread_local! {
     static THREADS: Cell<usize> = const { Cell::new(0) };
 }
 
-/// The cores of this machine.
+/// The cores of this machine, asked once: the standard library reads the scheduler's affinity
+/// and the control group's quota each time, and a solve spreads hundreds of products.
 pub fn cores() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
+    static CORES: OnceLock<usize> = OnceLock::new();
+    *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
 /// Runs `work` with every spread of work in it (and in the threads those start) on at most

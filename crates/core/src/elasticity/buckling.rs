@@ -35,9 +35,9 @@ use crate::parallel;
 use glam::{DMat3, DVec3};
 
 /// The lowest mode's residual, over the products it is the difference of, at which the search
-/// stops (the load factor is then within 0.1 % of CalculiX's on the playground shapes), or after
-/// so many iterations.
-const TOLERANCE: f64 = 1e-3;
+/// stops, or after so many iterations. The load factor's error goes as the residual's square: on
+/// the corpus it is then within 0.15 % of a search to 1e-3, for a quarter fewer iterations.
+const TOLERANCE: f64 = 1e-2;
 const MAX_ITERATIONS: usize = 200;
 /// Modes sought at once: a symmetric print's first mode comes as a pair (a square leg bends either
 /// way), and two converge in fewer iterations than one (the plate shape at 100 mm: 29 against 51).

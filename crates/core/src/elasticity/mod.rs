@@ -50,12 +50,12 @@ use solve::{Displacements, Solver};
 
 /// How far from a singular edge an element's corners must be for its stress to be quoted.
 pub const QUOTED_FROM_SINGULAR_MM: f64 = 1.5;
-/// Conjugate gradients stop when the residual force is this fraction of the load (the safety
-/// factors then agree with a converged solve to about seven figures), or after so many
-/// iterations: the multigrid cycle brings the playground shapes there in 15 to 35, most of the
-/// corpus's models in under 100, thin shells (a tube, a round tray) in several hundred, where the
-/// solve gives up and the sections decide.
-const TOLERANCE: f64 = 1e-6;
+/// Conjugate gradients stop when the residual force is this fraction of the load, or after so
+/// many iterations. On the corpus the weakest safety factor is then within 2e-5 of a solve to
+/// 1e-6, at the same element (but for a tie between mirror elements), for a fifth fewer
+/// iterations: a median of 13, most models under 100, thin shells (a tube, a round tray) several
+/// hundred, where the solve gives up and the sections decide.
+const TOLERANCE: f64 = 1e-4;
 const MAX_ITERATIONS: usize = 400;
 const GRAVITY: f64 = 9.81;
 

@@ -280,8 +280,15 @@ impl Level {
                     continue;
                 }
                 let stencil = &blocks[self.stencil_of[n] as usize];
-                *y =
-                    stencil.iter().zip(&self.neighbours[n]).fold(V::default(), |sum, (b, &m)| sum + *b * x[m as usize]);
+                let neighbours = &self.neighbours[n];
+                // Three sums side by side: one would wait on each addition before the next.
+                let mut sums = [V::default(); 3];
+                for i in 0..9 {
+                    for (j, sum) in sums.iter_mut().enumerate() {
+                        *sum = *sum + stencil[3 * i + j] * x[neighbours[3 * i + j] as usize];
+                    }
+                }
+                *y = sums[0] + sums[1] + sums[2];
             }
         };
         // Starting threads costs more than a small level's product.
