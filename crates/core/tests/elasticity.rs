@@ -7,7 +7,7 @@ use common::{corpus_dir, cuboid, load};
 use printready_core::analysis::balance;
 use printready_core::elasticity::element::CORNERS;
 use printready_core::elasticity::mesh::{MESHED_ENOUGH, VoxelMesh};
-use printready_core::elasticity::{self, QUOTED_FROM_SINGULAR_MM, body_force_n_mm3};
+use printready_core::elasticity::{self, QUOTED_FROM_SINGULAR_MM, Tolerances, body_force_n_mm3};
 use printready_core::io::import::{ImportOptions, load_path};
 use printready_core::volume::solid::Solid;
 use printready_core::{Model, PrintProfile};
@@ -322,4 +322,32 @@ fn where_no_mesh_within_twice_the_budget_stands_for_the_solid_the_coarsest_that_
         mesh.cells_kept,
         mesh.cells_drawn
     );
+}
+
+/// The check's tolerances (the solve's residual 1e-4 of the load, the buckling search's 1e-2,
+/// chosen on the corpus) against tighter ones (1e-6 and 1e-3), on the playground shape that
+/// converges slowest (the plate) and the two whose buckling the peer script judges (the table and
+/// the post): the weakest place's safety factor within 2e-5, the place one as weak in the tighter
+/// solve (the plate's mirror elements tie), the judged buckling factors within 0.15 %. (The
+/// plate's first mode, at the singular edges under it, which no mesh settles, moves 0.7 %: 653.5
+/// against 649.0.)
+#[test]
+fn the_checks_tolerances_give_the_weakest_place_and_buckling_factor_that_tighter_ones_give() {
+    for (name, buckling_judged) in [("plate", false), ("table", true), ("post", true)] {
+        let model = shape(name);
+        let profile = solid_profile(&model);
+        let mesh = VoxelMesh::new(&Solid::build(&model, &profile), 2);
+        let check = elasticity::analyse_mesh(mesh.clone(), &profile);
+        let tight = elasticity::analyse_mesh_to(mesh, &profile, Tolerances { solve: 1e-6, buckling: 1e-3 });
+        assert!(check.converged() && tight.solution.iterations > check.solution.iterations, "{name}");
+        let (ours, tighter) = (check.min_safety_factor().unwrap(), tight.min_safety_factor().unwrap());
+        assert!((ours - tighter).abs() <= 2e-5 * tighter, "{name}: safety {ours} against {tighter}");
+        let there = tight.safety[check.weakest().unwrap()];
+        assert!((there - tighter).abs() <= 2e-5 * tighter, "{name}: {there} at the weakest place, not {tighter}");
+        let (ours, tighter) = (check.buckling.unwrap().load_factor, tight.buckling.unwrap().load_factor);
+        assert!(
+            !buckling_judged || (ours - tighter).abs() <= 1.5e-3 * tighter,
+            "{name}: buckling {ours} against {tighter}"
+        );
+    }
 }

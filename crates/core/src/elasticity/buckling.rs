@@ -37,7 +37,7 @@ use glam::{DMat3, DVec3};
 /// The lowest mode's residual, over the products it is the difference of, at which the search
 /// stops, or after so many iterations. The load factor's error goes as the residual's square: on
 /// the corpus it is then within 0.15 % of a search to 1e-3, for a quarter fewer iterations.
-const TOLERANCE: f64 = 1e-2;
+pub(super) const TOLERANCE: f64 = 1e-2;
 const MAX_ITERATIONS: usize = 200;
 /// Modes sought at once: a symmetric print's first mode comes as a pair (a square leg bends either
 /// way), and two converge in fewer iterations than one (the plate shape at 100 mm: 29 against 51).
@@ -55,12 +55,14 @@ pub struct Buckling {
 }
 
 /// The first buckling mode under `stresses` (each element's, at its Gauss points, from the drop
-/// load); none where nothing is compressed enough to buckle at any load.
+/// load), searched until its residual is `tolerance` (the check's: [`super::Tolerances`]); none where
+/// nothing is compressed enough to buckle at any load.
 pub fn buckling(
     mesh: &VoxelMesh,
     hexahedron: &Hexahedron,
     stresses: &[[[f64; 6]; 8]],
     solver: &Solver,
+    tolerance: f64,
 ) -> Option<Buckling> {
     let geometric = GeometricStiffness::new(mesh, stresses, solver);
     let nodes = mesh.nodes.len() as u64;
@@ -84,7 +86,7 @@ pub fn buckling(
         let residuals: Vec<Vec<DVec3>> =
             modes.iter().zip(&mu).map(|(x, &mu)| x.b.iter().zip(&x.k).map(|(b, k)| *b - mu * *k).collect()).collect();
         let scale = norm(&modes[0].b) + mu[0].abs() * norm(&modes[0].k);
-        if norm(&residuals[0]) <= TOLERANCE * scale {
+        if norm(&residuals[0]) <= tolerance * scale {
             converged = true;
             break;
         }

@@ -79,6 +79,7 @@ pub struct Elasticity {
 }
 
 impl Elasticity {
+    /// Whether the solve reached the check's tolerance.
     pub fn converged(&self) -> bool {
         self.solution.relative_residual <= TOLERANCE
     }
@@ -138,14 +139,36 @@ pub fn analyse(solid: &Solid, profile: &PrintProfile) -> Option<Elasticity> {
     (!mesh.elements.is_empty()).then(|| analyse_mesh(mesh, profile))
 }
 
+/// Where the solve and the buckling search stop: the check's (the default), or tighter ones to
+/// hold them against.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerances {
+    /// The residual force over the load.
+    pub solve: f64,
+    /// The lowest mode's residual over the products it is the difference of.
+    pub buckling: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Tolerances { solve: TOLERANCE, buckling: buckling::TOLERANCE }
+    }
+}
+
 /// Solves the given mesh of a solid built for `profile`, then finds its first buckling mode
 /// where the solve converged.
 pub fn analyse_mesh(mesh: VoxelMesh, profile: &PrintProfile) -> Elasticity {
+    analyse_mesh_to(mesh, profile, Tolerances::default())
+}
+
+/// [`analyse_mesh`], stopping at `tolerances`; the buckling search runs where the solve reached the
+/// check's tolerance.
+pub fn analyse_mesh_to(mesh: VoxelMesh, profile: &PrintProfile, tolerances: Tolerances) -> Elasticity {
     let hexahedron = Hexahedron::new(&material(profile));
     let (solver, mut result) = timing::stage("finite elements", || {
         let force = nodal_forces(&mesh, profile);
         let solver = Solver::new(&mesh, &hexahedron);
-        let solution = solver.displacements(&force, TOLERANCE, MAX_ITERATIONS);
+        let solution = solver.displacements(&force, tolerances.solve, MAX_ITERATIONS);
         let mut stresses = vec![([[0.0; 6]; 8], [[0.0; 6]; 8]); mesh.elements.len()];
         parallel::chunks(&mut stresses, |start, chunk| {
             for (corners, stress) in mesh.corners[start..].iter().zip(chunk) {
@@ -167,8 +190,9 @@ pub fn analyse_mesh(mesh: VoxelMesh, profile: &PrintProfile) -> Elasticity {
         (solver, Elasticity { mesh, solution, stresses, corner_stresses, safety, quoted, buckling: None })
     });
     if result.converged() {
-        result.buckling =
-            timing::stage("buckling", || buckling::buckling(&result.mesh, &hexahedron, &result.stresses, &solver));
+        result.buckling = timing::stage("buckling", || {
+            buckling::buckling(&result.mesh, &hexahedron, &result.stresses, &solver, tolerances.buckling)
+        });
     }
     result
 }
