@@ -7,10 +7,10 @@ element's corners (trilinearly, as ccx does for its nodal output), applies the s
 independently (numpy's eigenvectors; each principal stress against the strength between layers
 where its direction is nearer the vertical, along them otherwise) over the elements printready
 quotes (their corners 1.5 mm from singular edges), and compares the weakest quoted safety
-factor (within 5 %) and its place (within 2 mm). It also has ccx find the first buckling factors of the same load
-(`*BUCKLE`, six modes: asked for one, its Lanczos iteration can miss the lowest) and compares the
-lowest with printready's (within 5 % where it is under 100, where buckling can decide a verdict;
-printed above). Exits 1 when a shape is outside any of these.
+factor (within 5 %) and its place (within 2 mm). It also has ccx find the first buckling factors
+of the same load (`*BUCKLE`, six modes: asked for one, its Lanczos iteration can miss the lowest)
+and compares the lowest with printready's (within 5 % where it is under 100, where buckling can
+decide a verdict; printed above). Exits 1 when a shape is outside any of these.
 
     cargo build -p printready-core --example calculix_deck
     python3 benches/peer/calculix.py [--shapes cantilever,bridge,...] [--element-mm 1]

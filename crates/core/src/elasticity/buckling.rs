@@ -55,8 +55,8 @@ pub struct Buckling {
 }
 
 /// The first buckling mode under `stresses` (each element's, at its Gauss points, from the drop
-/// load), searched until its residual is `tolerance` (the check's: [`super::Tolerances`]); none where
-/// nothing is compressed enough to buckle at any load.
+/// load), searched until its residual is `tolerance` (the check's: [`super::Tolerances`]); none
+/// where nothing is compressed enough to buckle at any load.
 pub fn buckling(
     mesh: &VoxelMesh,
     hexahedron: &Hexahedron,
