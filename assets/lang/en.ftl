@@ -84,6 +84,7 @@ breaks_at = It would break in a drop at { $axis } = { $offset_mm } mm, near { $p
 breaks_near = It would break in a drop near { $place }: it holds only { $percent }% of the force.
 buckles_near = It is too slender near { $place }: in a drop it would bend sideways and snap, it holds only { $percent }% of the force. Make it thicker or shorter.
 held_unjudged = Where it is held up from both sides, like a bridge's deck, it is not checked yet: that needs the full strength test.
+held_too_thin = Where it is held up from both sides, like a bridge's deck, it is in places too thin for the strength test to check.
 
 seems_pieces =
     { $pieces ->

@@ -83,6 +83,7 @@ breaks_at = Het breekt bij een val op { $axis } = { $offset_mm } mm, bij { $plac
 breaks_near = Het breekt bij een val bij { $place }: het houdt maar { $percent }% van de kracht.
 buckles_near = Het is te dun en te lang bij { $place }: bij een val buigt het opzij en knakt het, het houdt maar { $percent }% van de kracht. Maak het dikker of korter.
 held_unjudged = Waar het van twee kanten gedragen wordt, zoals het dek van een brug, is het nog niet gecontroleerd: daarvoor is de volledige sterktetest nodig.
+held_too_thin = Waar het van twee kanten gedragen wordt, zoals het dek van een brug, is het op plekken te dun om door de sterktetest gecontroleerd te worden.
 
 seems_pieces =
     { $pieces ->

@@ -136,6 +136,7 @@ pub fn strength(t: &Texts, s: &Strength, medium: Medium) -> String {
     };
     match &s.held_both_ways {
         Some(held) if !held.judged_by_finite_elements => format!("{verdict} {}", t.get("held_unjudged")),
+        Some(held) if !held.too_thin_for_the_elements.is_empty() => format!("{verdict} {}", t.get("held_too_thin")),
         _ => verdict,
     }
 }
@@ -274,6 +275,28 @@ mod tests {
         let said = |language| strength(&Texts::of(language), &strong, Medium::Coloured);
         assert_eq!(said(Language::Nl), "Het is stevig: geen deel hangt aan een ander.");
         assert_eq!(said(Language::En), "It is strong: no part of it hangs on another.");
+    }
+
+    #[test]
+    fn a_deck_the_solve_draws_too_thick_is_said_to_be_unchecked() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/shapes/bridge.obj");
+        let model = load_path(&path, &ImportOptions::default()).unwrap().model;
+        let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
+        let mut s = printready_core::analysis::strength::analyse(&model, &Solid::build(&model, &profile), &profile);
+        let said = |s: &Strength| strength(&Texts::of(Language::En), s, Medium::Plain);
+        let held = s.held_both_ways.as_mut().unwrap();
+        assert!(held.judged_by_finite_elements && held.too_thin_for_the_elements.is_empty(), "{held:?}");
+        let checked = said(&s);
+        assert!(!checked.contains("held up from both sides"), "{checked}");
+        let held = s.held_both_ways.as_mut().unwrap();
+        held.too_thin_for_the_elements.push(held.narrowest[0].clone());
+        assert_eq!(
+            said(&s),
+            format!(
+                "{checked} Where it is held up from both sides, like a bridge's deck, it is in places too thin for the \
+                 strength test to check."
+            )
+        );
     }
 
     #[test]

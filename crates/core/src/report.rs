@@ -5,6 +5,7 @@ use crate::analysis::connectedness::{self, Connectedness};
 use crate::analysis::strength::{self, Strength};
 use crate::edit::corrections::Correction;
 use crate::edit::suggestions::{self, Suggestion};
+use crate::elasticity;
 use crate::io::import::{ImportError, Loaded};
 use crate::mesh::model::{Cleanup, Model};
 use crate::parallel;
@@ -99,7 +100,7 @@ impl ModelReport {
                         // The print density, which balance, the loads and the finite elements weigh
                         // the cells by, and then the finite elements, while the pieces are found;
                         // then balance and the loads, which share nothing.
-                        parallel::join(
+                        let (analysed, solved) = parallel::join(
                             || {
                                 let connectedness =
                                     stage("connectedness", || connectedness::analyse(model, &solid, profile));
@@ -113,9 +114,14 @@ impl ModelReport {
                             },
                             || {
                                 stage("print density", || solid.print_density().len());
-                                strength::finite_elements(&solid, profile)
+                                elasticity::analyse(&solid, profile)
                             },
-                        )
+                        );
+                        // The cuts came in beside the solve: a region they found held up from
+                        // both sides may need smaller elements.
+                        let solved =
+                            strength::solved_again_for_held(solved, &analysed.2.held_both_ways, &solid, profile);
+                        (analysed, solved)
                     },
                 );
                 let strength = strength::from_parts(model, profile, surface, cuts, elasticity);

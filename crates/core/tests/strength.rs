@@ -5,7 +5,9 @@ mod common;
 use common::{blocks_obj, cuboid, load};
 use printready_core::analysis::strength::{self, SectionLoad};
 use printready_core::analysis::thesis_weakness;
-use printready_core::io::import::{ImportOptions, load_bytes, load_path};
+use printready_core::elasticity;
+use printready_core::io::import::{ImportOptions, Loaded, load_bytes, load_path};
+use printready_core::report::ModelReport;
 use printready_core::volume::solid::Solid;
 use printready_core::{Model, PrintProfile};
 use std::f64::consts::TAU;
@@ -291,6 +293,51 @@ fn a_bridges_deck_is_left_to_the_finite_elements_as_held_from_both_sides() {
     assert!(close(deck.area_mm2, 50.0, 0.02), "{deck:?}");
     let solved = strength::analyse(&model, &solid, &profile);
     assert!(solved.held_both_ways.as_ref().is_some_and(|h| h.judged_by_finite_elements));
+}
+
+/// bridge.obj's legs (10 x 30 x 10, 50 mm apart) under a 10 mm wide deck `deck_mm` thick, printed
+/// at its own size, the solid at the default profile's cells.
+fn bridge_with_deck(deck_mm: f64) -> (Loaded, PrintProfile, Solid) {
+    let obj = blocks_obj(&[
+        cuboid([0.0, 0.0, 0.0], [10.0, 30.0, 10.0]),
+        cuboid([60.0, 0.0, 0.0], [10.0, 30.0, 10.0]),
+        cuboid([0.0, 30.0, 0.0], [70.0, deck_mm, 10.0]),
+    ]);
+    let loaded = load_bytes(obj.as_bytes(), "bridge.obj", &ImportOptions::default()).unwrap();
+    let profile = PrintProfile { target_size_mm: loaded.model.opened_extent, ..PrintProfile::default() };
+    let solid = Solid::build(&loaded.model, &profile);
+    (loaded, profile, solid)
+}
+
+#[test]
+fn a_deck_thinner_than_two_elements_of_the_budgets_mesh_is_solved_on_elements_half_its_thickness() {
+    let (loaded, profile, solid) = bridge_with_deck(2.0);
+    let model = &loaded.model;
+    let at_budget = elasticity::analyse(&solid, &profile).unwrap();
+    assert!(at_budget.mesh.side_mm > 1.0, "the budget's {} mm elements already draw the deck", at_budget.mesh.side_mm);
+    let solved = strength::analyse(model, &solid, &profile);
+    let elements = solved.finite_elements.as_ref().unwrap();
+    assert!(elements.element_mm <= 1.0 && elements.elements <= 2 * profile.max_elements, "{elements:?}");
+    let held = solved.held_both_ways.as_ref().unwrap();
+    assert!(held.judged_by_finite_elements && held.too_thin_for_the_elements.is_empty(), "{held:?}");
+    // The check solves at the budget beside the cuts, then again on the finer mesh: the same.
+    let checked = ModelReport::new("bridge.obj", &Ok(loaded.clone()), &profile);
+    assert_eq!(checked.strength.unwrap().finite_elements.as_ref(), Some(elements));
+}
+
+#[test]
+fn a_deck_too_thin_for_two_elements_within_twice_the_budget_is_said_to_be_unchecked() {
+    let (loaded, profile, solid) = bridge_with_deck(1.2);
+    let solved = strength::analyse(&loaded.model, &solid, &profile);
+    let elements = solved.finite_elements.as_ref().unwrap();
+    // Two elements through 1.2 mm take the solid's own 0.4 mm cells: 27 times the budget mesh's elements.
+    let at_budget = elasticity::analyse(&solid, &profile).unwrap().mesh.side_mm;
+    assert!((elements.element_mm - at_budget).abs() < 1e-6, "{elements:?}, the budget's {at_budget} mm");
+    let held = solved.held_both_ways.as_ref().unwrap();
+    assert!(held.judged_by_finite_elements, "{held:?}");
+    let deck = held.too_thin_for_the_elements.first().expect("the deck is listed as too thin");
+    assert!(deck.axis == "x" && (10.0..=60.0).contains(&deck.offset_mm), "{deck:?}");
+    assert!((deck.thickness_mm - 1.2).abs() < 1e-3 && (deck.position_mm[1] - 30.6).abs() < 1e-3, "{deck:?}");
 }
 
 #[test]

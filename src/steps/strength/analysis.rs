@@ -77,7 +77,7 @@ fn finish_first_look(
     colour(&current, &profile, *threads, *revision, result, &mut colours);
     let (model, profile, solid, first) = (current.shared(), profile.0.clone(), current.solid().clone(), result.clone());
     verdict.start(*revision, *threads, move || {
-        let elasticity = strength::finite_elements(solid.get(&model, &profile), &profile);
+        let elasticity = strength::finite_elements(solid.get(&model, &profile), &profile, &first.held);
         first.judged_by(elasticity, &model, &profile)
     });
 }

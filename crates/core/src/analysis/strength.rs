@@ -20,6 +20,7 @@
 //! The verdict: no thin region, and a safety factor of at least 1 everywhere.
 
 use crate::analysis::thesis_weakness::{self, ThesisWeakness};
+use crate::elasticity::mesh::VoxelMesh;
 use crate::elasticity::{self, Elasticity};
 use crate::mesh::model::Model;
 use crate::numbers::{round_point, round_significant, round_to};
@@ -61,6 +62,10 @@ pub struct Strength {
     /// Every region that carries a load, internal frame: for the app's colours and section viewer.
     #[serde(skip)]
     pub loads: Vec<SectionLoad>,
+    /// Every region held up from both sides, narrowest first, internal frame: the solve's mesh
+    /// is chosen to draw them.
+    #[serde(skip)]
+    pub held: Vec<HeldRegion>,
     /// The solve's elements where it judges, for the app's colours and section viewer.
     #[serde(skip)]
     pub elements: Option<Arc<ElementSafety>>,
@@ -124,9 +129,8 @@ impl ElementSafety {
     /// blocks is).
     pub fn sees(&self, load: &SectionLoad) -> bool {
         let radius = (load.area_mm2 / std::f64::consts::PI).sqrt();
-        let two_elements = 2.0 * self.side_mm;
-        load.area_mm2 >= two_elements.powi(2)
-            && load.thickness_mm >= two_elements
+        two_elements_across(load.area_mm2.sqrt(), self.side_mm)
+            && two_elements_across(load.thickness_mm, self.side_mm)
             && self.quotes_across(load.cut, load.centroid_mm, radius)
     }
 
@@ -182,6 +186,11 @@ pub struct HeldBothWays {
     /// The finite-element solve judged the verdict, these sections with it; where it did not,
     /// nothing checked them.
     pub judged_by_finite_elements: bool,
+    /// Where the solve judged, the sections it drew with fewer than two elements through them
+    /// (see [`HeldRegion::drawn_too_thick`]), thinnest first, each a different place: nothing
+    /// checks them. The solve takes finer elements, within twice the element budget, where that
+    /// leaves none ([`finite_elements`]), so these are left only where no such mesh does.
+    pub too_thin_for_the_elements: Vec<HeldSection>,
 }
 
 /// A section held up from both sides: which plane, in the file's axes.
@@ -190,6 +199,7 @@ pub struct HeldSection {
     pub axis: &'static str,
     pub offset_mm: f64,
     pub area_mm2: f64,
+    pub thickness_mm: f64,
     /// The region's centroid.
     pub position_mm: [f64; 3],
 }
@@ -398,7 +408,8 @@ impl SurfaceMeasures {
 /// finite-element solve.
 pub fn analyse(model: &Model, solid: &Solid, profile: &PrintProfile) -> Strength {
     let (surface, cuts) = surface_and_cuts(model, solid, profile);
-    from_parts(model, profile, surface, cuts, finite_elements(solid, profile))
+    let elasticity = finite_elements(solid, profile, &cuts.held_both_ways);
+    from_parts(model, profile, surface, cuts, elasticity)
 }
 
 /// The fast first look: the surface's measures and the sections' loads, no finite elements (the
@@ -412,10 +423,44 @@ fn surface_and_cuts(model: &Model, solid: &Solid, profile: &PrintProfile) -> (Su
     parallel::join(|| SurfaceMeasures::measure(model, profile), || section_loads(model, solid, profile))
 }
 
-/// The finite-element solve of the solid within the profile's element budget; none where no
-/// element rests on the plate.
-pub fn finite_elements(solid: &Solid, profile: &PrintProfile) -> Option<Elasticity> {
-    elasticity::analyse(solid, profile)
+/// The finite-element solve of the solid within the profile's element budget, on smaller
+/// elements where the regions `held` up from both sides need them (see [`finer_for_held`]);
+/// none where no element rests on the plate.
+pub fn finite_elements(solid: &Solid, profile: &PrintProfile, held: &[HeldRegion]) -> Option<Elasticity> {
+    let mesh = timing::stage("finite elements", || {
+        let mesh = VoxelMesh::within(solid, profile.max_elements);
+        finer_for_held(&mesh, held, solid, profile).unwrap_or(mesh)
+    });
+    (!mesh.elements.is_empty()).then(|| elasticity::analyse_mesh(mesh, profile))
+}
+
+/// A solve made within the element budget before the cuts were in ([`elasticity::analyse`]),
+/// solved again on smaller elements where the regions `held` up from both sides need them.
+pub fn solved_again_for_held(
+    solved: Option<Elasticity>,
+    held: &[HeldRegion],
+    solid: &Solid,
+    profile: &PrintProfile,
+) -> Option<Elasticity> {
+    let finer = solved
+        .as_ref()
+        .and_then(|e| timing::stage("finite elements", || finer_for_held(&e.mesh, held, solid, profile)));
+    match finer {
+        Some(mesh) => Some(elasticity::analyse_mesh(mesh, profile)),
+        None => solved,
+    }
+}
+
+/// Where `mesh` draws a region held up from both sides with fewer than two elements through it
+/// ([`HeldRegion::drawn_too_thick`]), which nothing else checks, the coarsest finer mesh within
+/// twice the element budget (as [`VoxelMesh::within`] allows for a thin wall) that draws none
+/// so; none where it draws none so, or no such mesh fits.
+fn finer_for_held(mesh: &VoxelMesh, held: &[HeldRegion], solid: &Solid, profile: &PrintProfile) -> Option<VoxelMesh> {
+    let draws_all = |side_mm: f64| !held.iter().any(|h| h.drawn_too_thick(side_mm));
+    if draws_all(mesh.side_mm) {
+        return None;
+    }
+    mesh.finer_within(solid, 2 * profile.max_elements, draws_all)
 }
 
 /// The strength report from the surface's measures, the cuts of `section_loads` and the
@@ -440,16 +485,11 @@ pub fn from_parts(
         .into_iter()
         .map(|l| weak_section(l, model))
         .collect();
-    let held_both_ways = (!held_both_ways.is_empty()).then(|| HeldBothWays {
+    let held_sections = (!held_both_ways.is_empty()).then(|| HeldBothWays {
         sections: held_both_ways.len(),
-        narrowest: different_places(&held_both_ways, |h| (h.cut.axis, h.centroid_mm), profile)
-            .into_iter()
-            .map(|h| {
-                let (axis, offset_mm, position_mm) = in_file(h.cut, h.centroid_mm, model);
-                HeldSection { axis, offset_mm, area_mm2: round_to(h.area_mm2, 1e-3), position_mm }
-            })
-            .collect(),
+        narrowest: held_at_different_places(&held_both_ways, model, profile),
         judged_by_finite_elements: false,
+        too_thin_for_the_elements: Vec::new(),
     });
     let first_look = Strength {
         approved: false,
@@ -458,11 +498,12 @@ pub fn from_parts(
         thin_regions,
         min_safety_factor: loads.first().map(|l| round_significant(l.safety_factor)),
         weakest_sections,
-        held_both_ways,
+        held_both_ways: held_sections,
         finite_elements: None,
         deciding: None,
         drop_factor: profile.drop_factor,
         loads,
+        held: held_both_ways,
         elements: None,
     };
     first_look.judged_by(elasticity, model, profile)
@@ -476,12 +517,34 @@ impl Strength {
         let judging = elasticity.as_ref().filter(|e| judges(e));
         if let Some(held) = &mut self.held_both_ways {
             held.judged_by_finite_elements = judging.is_some();
+            held.too_thin_for_the_elements = match judging {
+                Some(e) => {
+                    let mut too_thin: Vec<HeldRegion> =
+                        self.held.iter().filter(|h| h.drawn_too_thick(e.mesh.side_mm)).cloned().collect();
+                    too_thin.sort_by(|a, b| a.thickness_mm.total_cmp(&b.thickness_mm));
+                    held_at_different_places(&too_thin, model, profile)
+                }
+                None => Vec::new(),
+            };
         }
         self.elements = judging.map(|e| Arc::new(ElementSafety::of(e)));
         self.deciding = deciding(&self.loads, self.elements.as_deref(), self.finite_elements.as_ref(), model);
         self.approved = self.thin_regions.is_empty() && self.deciding.as_ref().is_none_or(|d| d.safety_factor() >= 1.0);
         self
     }
+}
+
+/// The first of the held regions at different places (see [`different_places`]), in the file's
+/// axes.
+fn held_at_different_places(held: &[HeldRegion], model: &Model, profile: &PrintProfile) -> Vec<HeldSection> {
+    different_places(held, |h| (h.cut.axis, h.centroid_mm), profile)
+        .into_iter()
+        .map(|h| {
+            let (axis, offset_mm, position_mm) = in_file(h.cut, h.centroid_mm, model);
+            let (area_mm2, thickness_mm) = (round_to(h.area_mm2, 1e-3), round_to(h.thickness_mm, 1e-3));
+            HeldSection { axis, offset_mm, area_mm2, thickness_mm, position_mm }
+        })
+        .collect()
 }
 
 /// The first [`REPORTED_SECTIONS`] of `cuts` at different places: each on another axis than
@@ -608,7 +671,26 @@ pub struct SectionCuts {
 pub struct HeldRegion {
     pub cut: Cut,
     pub area_mm2: f64,
+    /// Across the direction it bends most easily in ([`Region::bending_thickness`]).
+    pub thickness_mm: f64,
     pub centroid_mm: DVec3,
+}
+
+impl HeldRegion {
+    /// Whether elements `side_mm` a side draw the region with fewer than two through its
+    /// thickness: rounded to whole elements, it is drawn stiffer and stronger than it is. A region
+    /// narrower than two elements across a square of its area (a sliver where a cut grazes a
+    /// curve) is not counted, as [`ElementSafety::sees`] does not count it.
+    pub fn drawn_too_thick(&self, side_mm: f64) -> bool {
+        two_elements_across(self.area_mm2.sqrt(), side_mm) && !two_elements_across(self.thickness_mm, side_mm)
+    }
+}
+
+/// Whether a length spans at least two elements `side_mm` a side. A wall two elements thick on
+/// the grid measures that to within rounding (the union of a cut's outlines puts their points on
+/// an integer grid), and counts.
+fn two_elements_across(length_mm: f64, side_mm: f64) -> bool {
+    length_mm >= 2.0 * side_mm * (1.0 - 1e-6)
 }
 
 /// Every region of the cuts along all three axes, looking both ways, refined around the weakest
@@ -757,7 +839,8 @@ impl Cuts<'_> {
                 };
                 if cut.side == Side::Above && held_both_ways() {
                     let centroid_mm = section.point(region.centroid);
-                    self.held.push(HeldRegion { cut, area_mm2: region.area, centroid_mm });
+                    let thickness_mm = region.bending_thickness();
+                    self.held.push(HeldRegion { cut, area_mm2: region.area, thickness_mm, centroid_mm });
                 }
                 continue;
             }

@@ -152,6 +152,19 @@ impl VoxelMesh {
         mesh
     }
 
+    /// The coarsest mesh finer than this one, within `budget` elements, whose element side (mm)
+    /// `fits`; none where none does.
+    pub fn finer_within(&self, solid: &Solid, budget: usize, fits: impl Fn(f64) -> bool) -> Option<VoxelMesh> {
+        // Counted only where it fits: each finer mesh has more elements, so the first past the
+        // budget ends the search.
+        (1..self.cells_per_side)
+            .rev()
+            .filter(|&k| fits(k as f64 * solid.cell_mm))
+            .take_while(|&k| blocks_at_least_half_filled(solid, k) <= budget)
+            .map(|k| VoxelMesh::new(solid, k))
+            .next()
+    }
+
     /// A node's position, millimetres, internal frame.
     pub fn position(&self, node: usize) -> DVec3 {
         self.origin + DVec3::from_array(self.nodes[node].map(f64::from)) * self.side_mm
