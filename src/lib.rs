@@ -169,6 +169,15 @@ impl Plugin for AppPlugin {
                 ..default()
             },
         );
+        // No one watches the class report's pictures being drawn: each frame is drawn as it is
+        // made, waiting for what it needs compiled, so a picture settles in fewer frames.
+        let window = if self.picture {
+            window
+                .set(bevy::render::RenderPlugin { synchronous_pipeline_compilation: true, ..default() })
+                .disable::<bevy::render::pipelined_rendering::PipelinedRenderingPlugin>()
+        } else {
+            window
+        };
         if self.headset {
             app.add_plugins(third_party::openxr::with_headset(window));
             // After bevy_mod_openxr's plugins: they make the schedule the bindings are suggested in.

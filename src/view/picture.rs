@@ -3,10 +3,13 @@
 //! while the frame a picture is taken of is captured: under software rendering those frames would
 //! take the cores the analyses need. A picture shown at
 //! thumbnail size is drawn without multisampling, and with one shadow map reaching just past the
-//! model where the screen has a cascade of four.
+//! model where the screen has a cascade of four. Each frame is drawn as it is made and waits for
+//! what it needs compiled (the app's render settings), so a picture is taken the second frame
+//! after the work is done: the first puts the step's colours on.
 
 use super::background_work::BackgroundWork;
 use super::camera::{ViewCamera, framing_distance};
+use super::screenshot::SettleFrames;
 use crate::model::current::ModelOpened;
 use crate::model::placement::Workspace;
 use crate::schedule::AppSystems;
@@ -23,6 +26,7 @@ const SHADOW_MAP_SIZE: usize = 1024;
 
 pub fn plugin(app: &mut App) {
     app.insert_resource(PictureOnly)
+        .insert_resource(SettleFrames(2))
         .insert_resource(DirectionalLightShadowMap { size: SHADOW_MAP_SIZE })
         .add_systems(Update, (no_multisampling, shadows_to_the_model, draw_only_when_idle).in_set(AppSystems::Show));
 }
@@ -68,6 +72,8 @@ fn draw_only_when_idle(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::view::screenshot::{self, ScreenshotRequest};
+    use bevy::render::view::screenshot::Screenshot;
 
     #[test]
     fn the_view_is_not_drawn_while_a_picture_of_it_is_being_captured() {
@@ -83,5 +89,17 @@ mod tests {
         assert!(!drawn(&mut app), "the frame is captured: not drawn");
         app.world_mut().despawn(capture);
         assert!(drawn(&mut app), "saved: drawn again");
+    }
+
+    #[test]
+    fn a_picture_for_the_report_is_taken_the_second_frame_after_the_work_is_done() {
+        let mut app = crate::headless_app(None);
+        app.add_plugins((screenshot::plugin, plugin)).insert_resource(ScreenshotRequest("unsaved.png".into()));
+        let shots = |app: &mut App| {
+            app.update();
+            app.world_mut().query::<&Screenshot>().iter(app.world()).count()
+        };
+        assert_eq!(shots(&mut app), 0);
+        assert_eq!(shots(&mut app), 1);
     }
 }

@@ -22,10 +22,18 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Frames to render, once no work is running and no pipeline is being compiled, before the
-/// picture is taken. A frame is rendered while the next is made, so the third is the first sure to
-/// know whether drawing the first waited for a pipeline (a frame takes 0.06 s under software
-/// rendering).
-const SETTLE_FRAMES: u32 = 3;
+/// picture is taken. A frame is rendered while the next is made, so by default the third is the
+/// first sure to know whether drawing the first waited for a pipeline (a frame takes 0.06 s under
+/// software rendering). The class report's pictures draw each frame as it is made, compiling
+/// what it needs first ([`crate::view::picture`]), so the second is sure.
+#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+pub struct SettleFrames(pub u32);
+
+impl Default for SettleFrames {
+    fn default() -> Self {
+        SettleFrames(3)
+    }
+}
 
 /// How long the demo's model has been let go when its picture is taken: in the air or toppling.
 const MID_FALL_S: f32 = 0.4;
@@ -103,6 +111,7 @@ impl Compiling {
 pub(super) fn plugin(app: &mut App) {
     let compiling = Compiling::default();
     app.init_resource::<SettledFrames>()
+        .init_resource::<SettleFrames>()
         .insert_resource(compiling.clone())
         .add_systems(Update, take_screenshot.run_if(resource_exists::<ScreenshotRequest>).in_set(AppSystems::Show));
     if let Some(render) = app.get_sub_app_mut(RenderApp) {
@@ -121,7 +130,7 @@ fn take_screenshot(
     fall: Option<Res<Fall>>,
     drop_asked: Option<Res<DropWhenWeighed>>,
     demo: Option<Res<Demo>>,
-    mut settled: ResMut<SettledFrames>,
+    (settle, mut settled): (Res<SettleFrames>, ResMut<SettledFrames>),
 ) {
     if demo.is_some() {
         if fall.is_some_and(|f| f.elapsed_s >= MID_FALL_S && f.rest_seconds().is_none()) && settled.rendered == 0 {
@@ -147,7 +156,7 @@ fn take_screenshot(
         return;
     }
     settled.rendered += 1;
-    if settled.rendered == SETTLE_FRAMES {
+    if settled.rendered == settle.0 {
         save_screenshot(&mut commands, &request);
     }
 }
@@ -205,14 +214,15 @@ mod tests {
         let mut app = picture_app(true);
         assert_eq!(shots_after(&mut app, 10), 0, "nothing taken while a pipeline compiles");
         app.world().resource::<Compiling>().0.store(false, Ordering::Relaxed);
-        assert_eq!(shots_after(&mut app, SETTLE_FRAMES - 1), 0);
+        let settle = SettleFrames::default().0;
+        assert_eq!(shots_after(&mut app, settle - 1), 0);
         assert_eq!(shots_after(&mut app, 1), 1);
     }
 
     #[test]
     fn a_pipeline_that_never_compiles_holds_the_picture_back_only_so_long() {
         let mut app = picture_app(true);
-        assert_eq!(shots_after(&mut app, MOST_COMPILING_FRAMES + SETTLE_FRAMES - 2), 0);
+        assert_eq!(shots_after(&mut app, MOST_COMPILING_FRAMES + SettleFrames::default().0 - 2), 0);
         assert_eq!(shots_after(&mut app, 1), 1);
     }
 
