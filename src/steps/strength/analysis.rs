@@ -2,7 +2,8 @@
 //! the first look by the sections (a fraction of a second), then the finite-element solve, which
 //! judges it (seconds) and gives the verdict. At the strength step the latest is drawn on the
 //! model: each triangle green to red by the safety factor near it (the cuts' at first, the
-//! solve's once it judges), each wall too thin to print as an orange dot, and what decides the
+//! solve's once it judges), each wall too thin to print as an orange dot, each place held up from
+//! both sides too thin for the solve to check as an orange ring on its cut, and what decides the
 //! verdict, red where it would break in a drop, white where it holds: the weakest section as a
 //! ring on its cut, or the solve's weakest place, or where it buckles, as a ball.
 
@@ -14,7 +15,7 @@ use crate::schedule::AppSystems;
 use crate::steps::step::{Step, StepColours, analysed_at};
 use bevy::gizmos::config::GizmoConfigStore;
 use bevy::prelude::*;
-use printready_core::analysis::strength::{self, Deciding, Strength};
+use printready_core::analysis::strength::{self, Deciding, FILE_AXES, Strength};
 
 /// The verdict: the first look judged by the finite-element solve.
 pub type StrengthAnalysis = Background<Strength>;
@@ -115,6 +116,11 @@ fn colour(
     });
 }
 
+/// The radius of a round region of the area, mm: a cut's ring.
+fn round_radius_mm(area_mm2: f64) -> f64 {
+    (area_mm2 / std::f64::consts::PI).sqrt()
+}
+
 fn draw_strength(
     current: Option<Res<CurrentModel>>,
     (first_look, verdict): (Res<StrengthFirstLook>, Res<StrengthAnalysis>),
@@ -128,6 +134,16 @@ fn draw_strength(
         let at = placement.report_point(spot.position_mm);
         gizmos.sphere(Isometry3d::from_translation(at), size, palette::THIN_WALL);
     }
+    // The places held up from both sides too thin for the solve's elements: an orange ring on
+    // each one's cut.
+    for held in result.held_both_ways.iter().flat_map(|h| &h.too_thin_for_the_elements) {
+        let at = placement.report_point(held.position_mm);
+        let mut along = held.position_mm;
+        along[FILE_AXES.iter().position(|&a| a == held.axis).unwrap_or(1)] += 1.0;
+        let normal = (placement.report_point(along) - at).normalize_or(Vec3::Y);
+        let radius = placement.print_length(round_radius_mm(held.area_mm2)).max(size);
+        gizmos.circle(Isometry3d::new(at, Quat::from_rotation_arc(Vec3::Z, normal)), radius, palette::THIN_WALL);
+    }
     match &result.deciding {
         // The solve's weakest place, or where it buckles: a ball.
         Some(deciding @ (Deciding::FiniteElements(_) | Deciding::Buckling(_))) => {
@@ -140,7 +156,7 @@ fn draw_strength(
             if let Some(weakest) = result.loads.first() {
                 let colour = if weakest.safety_factor < 1.0 { palette::WARNING } else { palette::OUTLINE };
                 let normal = Vec3::from_array(std::array::from_fn(|a| if a == weakest.cut.axis { 1.0 } else { 0.0 }));
-                let radius = placement.print_length((weakest.area_mm2 / std::f64::consts::PI).sqrt());
+                let radius = placement.print_length(round_radius_mm(weakest.area_mm2));
                 let rotation = Quat::from_rotation_arc(Vec3::Z, normal);
                 let centre = Isometry3d::new(placement.print_point(weakest.centroid_mm), rotation);
                 gizmos.circle(centre, radius.max(size), colour);

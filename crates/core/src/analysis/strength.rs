@@ -633,6 +633,9 @@ fn finite_elements_report(result: &Elasticity, model: &Model, profile: &PrintPro
 }
 
 /// A cut's plane in the file's axes: its axis's name and offset, and a point on it (internal frame).
+/// The report's names of the file's axes, in order.
+pub const FILE_AXES: [&str; 3] = ["x", "y", "z"];
+
 fn in_file(cut: Cut, point: DVec3, model: &Model) -> (&'static str, f64, [f64; 3]) {
     // The up-axis turn is a rotation, so the cut's axis is one file axis, maybe reversed.
     let mut normal = DVec3::ZERO;
@@ -640,7 +643,7 @@ fn in_file(cut: Cut, point: DVec3, model: &Model) -> (&'static str, f64, [f64; 3
     let file_normal = model.up.to_file(normal).to_array();
     let axis = (0..3).find(|&a| file_normal[a] != 0.0).unwrap_or(cut.axis);
     let position = model.up.to_file(point);
-    (["x", "y", "z"][axis], round_to(position[axis], 1e-3), round_point(position.to_array()))
+    (FILE_AXES[axis], round_to(position[axis], 1e-3), round_point(position.to_array()))
 }
 
 fn weak_section(load: &SectionLoad, model: &Model) -> WeakSection {
