@@ -284,7 +284,7 @@ mod tests {
         let profile = PrintProfile { target_size_mm: model.opened_extent, ..PrintProfile::default() };
         let mut s = printready_core::analysis::strength::analyse(&model, &Solid::build(&model, &profile), &profile);
         let said = |s: &Strength| strength(&Texts::of(Language::En), s, Medium::Plain);
-        let held = s.held_both_ways.as_mut().unwrap();
+        let held = s.held_both_ways.as_ref().unwrap();
         assert!(held.judged_by_finite_elements && held.too_thin_for_the_elements.is_empty(), "{held:?}");
         let checked = said(&s);
         assert!(!checked.contains("held up from both sides"), "{checked}");

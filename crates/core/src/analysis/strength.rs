@@ -15,7 +15,8 @@
 //! sides share (a block on a wider one holds by their overlap, not by either's section). A region
 //! whose pieces on both sides reach the build plate (a bridge's deck) carries what the two sides'
 //! stiffness gives it, which cuts cannot tell: those are listed as left to the finite-element
-//! solve.
+//! solve, which takes elements small enough for two through each where that fits within twice
+//! its budget, and lists those it cannot draw so.
 //!
 //! The verdict: no thin region, and a safety factor of at least 1 everywhere.
 
